@@ -1,0 +1,10 @@
+add_library(offsetmesh_formats
+  boundary_file.cpp
+  density_file.cpp
+  geometry_file.cpp
+  grid_file.cpp
+  region_mesh_file.cpp
+  solution_file.cpp
+  system_file.cpp
+)
+target_link_libraries(offsetmesh_formats PUBLIC offsetmesh_common)

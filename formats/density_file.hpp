@@ -1,0 +1,22 @@
+// The density file (assess -> mesh2d, or written by hand): the target edge length h(x), an absolute
+// length, as nodal values on a background triangulation, interpolated linearly (P1).
+// Spec: formats/density.md.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "formats/common_types.hpp"
+
+namespace offsetmesh {
+
+struct DensityField {
+  std::vector<Vec2> nodes;
+  std::vector<Triangle> triangles;
+  std::vector<double> h;  // per node, > 0, same length unit as the geometry
+};
+
+DensityField read_density_file(const std::string& path);
+void write_density_file(const std::string& path, const DensityField& density);
+
+}  // namespace offsetmesh

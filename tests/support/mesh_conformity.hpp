@@ -1,0 +1,32 @@
+// Mesh conformity checks that every mesh test uses (the user's definition of a valid mesh):
+// every input segment present as a mesh edge or a chain of collinear mesh edges, no triangle
+// crossing a constraint, every triangle positively oriented, holes empty, area equal to the domain's.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "formats/common_types.hpp"
+
+namespace offsetmesh::test {
+
+struct ConformityReport {
+  std::size_t triangles = 0, nodes = 0;
+  std::size_t inverted_triangles = 0;       // orientation <= 0
+  std::size_t missing_segments = 0;         // input segments not covered by a chain of mesh edges
+  std::size_t crossing_triangles = 0;       // triangles whose interior meets an input segment
+  std::size_t duplicate_nodes = 0;          // distinct nodes at the same coordinates
+  double mesh_area = 0;
+  double min_angle_deg = 0, mean_radius_ratio = 0;
+  std::vector<std::string> problems;        // first few, human-readable
+  bool ok() const { return inverted_triangles == 0 && missing_segments == 0 && crossing_triangles == 0 && duplicate_nodes == 0; }
+};
+
+struct InputSegment { Vec2 a, b; };
+
+// Checks `triangles` on `nodes` against the input segments. Uses a uniform grid over the segments:
+// O(N) expected, no pairwise scans.
+ConformityReport check_conformity(const std::vector<Vec2>& nodes, const std::vector<Triangle>& triangles,
+                                  const std::vector<InputSegment>& segments);
+
+}  // namespace offsetmesh::test
