@@ -7,3 +7,9 @@ add_library(offsetmesh_common
 )
 target_include_directories(offsetmesh_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offsetmesh_common PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen CLI11::CLI11)
+
+# Headless drawing of meshes and contours (cairo), shared by post_process and assess.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mesh_picture.cpp)
+  add_library(offsetmesh_draw mesh_picture.cpp)
+  target_link_libraries(offsetmesh_draw PUBLIC offsetmesh_common PkgConfig::CAIRO)
+endif()

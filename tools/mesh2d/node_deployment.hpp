@@ -1,0 +1,54 @@
+// Node deployment by normal offsetting (section 2 of the paper): starting from the boundary loops,
+// each step offsets the active row along its node normals by the local size, then rectifies the new
+// row with the distance tolerance, angle tolerance, self-intersection and multi-loop (Boolean)
+// checks, and tests for termination. The result is the set of mesh nodes; triangulation is separate.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "formats/boundary_file.hpp"
+#include "formats/region_mesh_file.hpp"
+#include "tools/mesh2d/size_field.hpp"
+
+namespace offsetmesh::mesh2d {
+
+enum class Placement {
+  paper,      // offset each node along its normal (the paper)
+  staggered,  // new point above the midpoint of each active-row edge at sqrt(3)/2 h (frontal practice)
+};
+
+// Every tolerance of the method, named, with the paper's / the defaults.
+struct DeploymentOptions {
+  Placement placement = Placement::staggered;
+  double offset_convergence = 0.05;        // 2.3: re-evaluate h until it changes by < 5%
+  int offset_max_iterations = 10;          // 2.3: at most 10 re-evaluations
+  double snap_fraction = 0.5;              // 2.4: neighbours closer than 0.5 h are merged
+  double insert_fraction = 1.5;            // 2.4: a gap wider than 1.5 h gets a midpoint
+  double secondary_angle_deg = 60.0;       // 2.5: vertex angle < 60 deg leaves the row
+  double snap_angle_deg = 45.0;            // 2.5: < 45 deg also snaps the two neighbours
+  double collapse_tolerance = 1.0 / 3.0;   // 2.6.1: collapsed points within h/3 of the previous row go
+  double fixed_node_clearance = 0.5;       // deployed points closer than 0.5 h to a fixed node go
+  int max_layers = 100000;                 // safety bound on the number of steps
+};
+
+struct DeployedNode {
+  Vec2 position;
+  NodeOrigin origin = NodeOrigin::layer;
+  int layer = 0;                           // 0 boundary/fixed, k >= 1 offset layer
+  long boundary_id = -1;                   // geometry point id for boundary and fixed nodes
+};
+
+struct DeploymentStats {
+  int layers = 0;
+  std::vector<int> loops_per_layer;        // number of active loops after each step
+  std::size_t secondary_points = 0;
+  std::size_t boolean_operations = 0;
+};
+
+// Deploys nodes for one region. The returned nodes start with the boundary nodes (loops in file
+// order, then slits, then fixed nodes) followed by deployed nodes. Deterministic.
+std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const BlendedSize& size,
+                                       const DeploymentOptions& options, DeploymentStats* stats = nullptr);
+
+}  // namespace offsetmesh::mesh2d
