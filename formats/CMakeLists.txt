@@ -1,4 +1,5 @@
 add_library(offsetmesh_formats
+  json_io.cpp
   boundary_file.cpp
   density_file.cpp
   geometry_file.cpp
@@ -7,4 +8,4 @@ add_library(offsetmesh_formats
   solution_file.cpp
   system_file.cpp
 )
-target_link_libraries(offsetmesh_formats PUBLIC offsetmesh_common)
+target_link_libraries(offsetmesh_formats PUBLIC offsetmesh_common PRIVATE PkgConfig::MUPARSER)

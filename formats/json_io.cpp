@@ -1,0 +1,374 @@
+#include "formats/json_io.hpp"
+
+#include <climits>
+#include <cmath>
+
+namespace offsetmesh::format_io {
+
+namespace {
+
+// What a JSON value is, for "expected a number, got null".
+std::string describe(const Json& v) {
+  switch (v.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::object: return "an object";
+    case Json::value_t::number_float: return "a non-integer number";
+    default: return "a number";
+  }
+}
+
+[[noreturn]] void fail_value(const JsonCursor& at, const std::string& expected, const Json& v) {
+  at.fail("expected " + expected + ", got " + describe(v));
+}
+
+const Json::array_t& array_of(const JsonCursor& c) {
+  if (!c.value().is_array()) fail_value(c, "an array", c.value());
+  return c.value().get_ref<const Json::array_t&>();
+}
+
+// Number of an element, or a failure naming the element.
+inline double number_at(const JsonCursor& parent, std::size_t i, const Json& v) {
+  if (!v.is_number()) fail_value(parent.at(i), "a number", v);
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) parent.at(i).fail("number is not finite");
+  return x;
+}
+
+inline long long integer_value(const JsonCursor& parent, std::size_t i, const Json& v) {
+  if (!v.is_number_integer()) fail_value(parent.at(i), "an integer", v);
+  if (v.is_number_unsigned() && v.get<unsigned long long>() > (unsigned long long)LLONG_MAX)
+    parent.at(i).fail("integer too large");
+  return v.get<long long>();
+}
+
+inline int int_at(const JsonCursor& parent, std::size_t i, const Json& v) {
+  const long long x = integer_value(parent, i, v);
+  if (x < INT_MIN || x > INT_MAX) parent.at(i).fail("integer " + std::to_string(x) + " out of range");
+  return int(x);
+}
+
+// A fixed-size row [v0, v1, ...] of the bulk array `parent` at index i.
+inline const Json::array_t& row_at(const JsonCursor& parent, std::size_t i, const Json& v, std::size_t n,
+                                   const char* shape) {
+  if (!v.is_array() || v.size() != n) {
+    if (v.is_array()) parent.at(i).fail("expected " + std::string(shape) + ", got an array of " + std::to_string(v.size()));
+    fail_value(parent.at(i), shape, v);
+  }
+  return v.get_ref<const Json::array_t&>();
+}
+
+}  // namespace
+
+Json read_stage_document(const std::string& path, const std::string& kind) {
+  Json doc = read_json_file(path);
+  check_format_header(doc, path, "offsetmesh-" + kind, 1);
+  return doc;
+}
+
+Vec2 read_point(const JsonCursor& pair) {
+  const auto& r = array_of(pair);
+  if (r.size() != 2) pair.fail("expected a point [x, y], got an array of " + std::to_string(r.size()));
+  return {number_at(pair, 0, r[0]), number_at(pair, 1, r[1])};
+}
+
+int read_int(const JsonCursor& value) {
+  const long long x = value.integer();
+  if (x < INT_MIN || x > INT_MAX) value.fail("integer " + std::to_string(x) + " out of range");
+  return int(x);
+}
+
+std::vector<Vec2> read_points(const JsonCursor& array) {
+  const auto& a = array_of(array);
+  std::vector<Vec2> out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto& r = row_at(array, i, a[i], 2, "a point [x, y]");
+    // Cheap path first; a bad coordinate is reported through the element's own cursor.
+    if (!r[0].is_number() || !r[1].is_number()) {
+      const JsonCursor e = array.at(i);
+      number_at(e, 0, r[0]);
+      number_at(e, 1, r[1]);
+    }
+    out[i] = {r[0].get<double>(), r[1].get<double>()};
+    if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y)) array.at(i).fail("coordinate is not finite");
+  }
+  return out;
+}
+
+std::vector<double> read_doubles(const JsonCursor& array) {
+  const auto& a = array_of(array);
+  std::vector<double> out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[i] = number_at(array, i, a[i]);
+  return out;
+}
+
+std::vector<int> read_ints(const JsonCursor& array) {
+  const auto& a = array_of(array);
+  std::vector<int> out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[i] = int_at(array, i, a[i]);
+  return out;
+}
+
+std::vector<long> read_longs(const JsonCursor& array) {
+  const auto& a = array_of(array);
+  std::vector<long> out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[i] = long(integer_value(array, i, a[i]));
+  return out;
+}
+
+std::vector<Triangle> read_triangles(const JsonCursor& array) {
+  const auto& a = array_of(array);
+  std::vector<Triangle> out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto& r = row_at(array, i, a[i], 3, "a triangle [a, b, c]");
+    if (r[0].is_number_unsigned() && r[1].is_number_unsigned() && r[2].is_number_unsigned() &&
+        r[0].get<unsigned long long>() <= INT_MAX && r[1].get<unsigned long long>() <= INT_MAX &&
+        r[2].get<unsigned long long>() <= INT_MAX) {
+      out[i] = {int(r[0].get<unsigned long long>()), int(r[1].get<unsigned long long>()),
+                int(r[2].get<unsigned long long>())};
+    } else {
+      const JsonCursor e = array.at(i);
+      out[i] = {int_at(e, 0, r[0]), int_at(e, 1, r[1]), int_at(e, 2, r[2])};
+    }
+  }
+  return out;
+}
+
+std::vector<GroupedEdge> read_edges(const JsonCursor& array) {
+  const auto& a = array_of(array);
+  std::vector<GroupedEdge> out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto& r = row_at(array, i, a[i], 3, "an edge [a, b, group]");
+    const JsonCursor e = array.at(i);
+    out[i] = {int_at(e, 0, r[0]), int_at(e, 1, r[1]), int_at(e, 2, r[2])};
+  }
+  return out;
+}
+
+std::vector<BoundaryGroup> read_groups(const JsonCursor& array) {
+  const std::size_t n = array.size();
+  std::vector<BoundaryGroup> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonCursor g = array.at(i);
+    out[i].id = read_int(g.at("id"));
+    out[i].name = g.string_or("name", "");
+  }
+  return out;
+}
+
+MaterialRef read_material_ref(const JsonCursor& object) {
+  MaterialRef m;
+  m.id = read_int(object.at("id"));
+  m.name = object.string_or("name", "");
+  return m;
+}
+
+// ---- semantic checks ------------------------------------------------------------------------
+
+void fail(const std::string& file, const std::string& where, const std::string& problem) {
+  throw InputError(file + ": " + where + ": " + problem);
+}
+
+std::string item(const std::string& key, std::size_t index) { return key + "[" + std::to_string(index) + "]"; }
+
+void check_finite(const std::string& file, const std::string& key, const std::vector<Vec2>& points) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y))
+      fail(file, item(key, i), "coordinate is not finite");
+}
+
+void check_finite(const std::string& file, const std::string& key, const std::vector<double>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i])) fail(file, item(key, i), "value is not finite");
+}
+
+void check_length(const std::string& file, const std::string& key, std::size_t actual, std::size_t expected,
+                  const std::string& what) {
+  if (actual != expected)
+    fail(file, key, "has " + std::to_string(actual) + " entries, expected " + std::to_string(expected) + " (" + what + ")");
+}
+
+void check_triangles(const std::string& file, const std::string& key, const std::vector<Triangle>& triangles,
+                     std::size_t node_count) {
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const Triangle& t = triangles[i];
+    for (int v : t)
+      if (v < 0 || std::size_t(v) >= node_count)
+        fail(file, item(key, i), "node index " + std::to_string(v) + " out of range (" + std::to_string(node_count) + " nodes)");
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      fail(file, item(key, i), "repeats a node (" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " +
+                                   std::to_string(t[2]) + ")");
+  }
+}
+
+void check_group_ref(const std::string& file, const std::string& where, int group, const std::set<int>& group_ids) {
+  if (!reserved_group(group) && !group_ids.count(group))
+    fail(file, where, "boundary group " + std::to_string(group) + " is not listed in \"groups\"");
+}
+
+void check_edges(const std::string& file, const std::string& key, const std::vector<GroupedEdge>& edges,
+                 std::size_t node_count, const std::set<int>& group_ids) {
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const GroupedEdge& e = edges[i];
+    for (int v : {e.a, e.b})
+      if (v < 0 || std::size_t(v) >= node_count)
+        fail(file, item(key, i), "node index " + std::to_string(v) + " out of range (" + std::to_string(node_count) + " nodes)");
+    if (e.a == e.b) fail(file, item(key, i), "joins node " + std::to_string(e.a) + " to itself");
+    check_group_ref(file, item(key, i), e.group, group_ids);
+  }
+}
+
+std::set<int> check_groups(const std::string& file, const std::string& key, const std::vector<BoundaryGroup>& groups) {
+  std::set<int> ids;
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    if (!ids.insert(groups[i].id).second)
+      fail(file, item(key, i), "group id " + std::to_string(groups[i].id) + " appears twice");
+  return ids;
+}
+
+std::set<int> check_unique_ids(const std::string& file, const std::string& key, const std::vector<MaterialRef>& refs) {
+  std::set<int> ids;
+  for (std::size_t i = 0; i < refs.size(); ++i)
+    if (!ids.insert(refs[i].id).second) fail(file, item(key, i), "id " + std::to_string(refs[i].id) + " appears twice");
+  return ids;
+}
+
+// ---- writing --------------------------------------------------------------------------------
+
+namespace {
+constexpr std::size_t writer_flush_bytes = 1 << 20;  // buffer size before handing text to the stream
+}
+
+void append_double(std::string& out, double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
+
+std::string double_text(double x) {
+  std::string s;
+  append_double(s, x);
+  return s;
+}
+
+namespace {
+inline void append_int(std::string& out, long long i) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, i);
+  out.append(buf, r.ptr);
+}
+}  // namespace
+
+JsonWriter::JsonWriter(std::ostream& out) : out_(out) { buffer_.reserve(writer_flush_bytes + 4096); }
+
+JsonWriter::~JsonWriter() = default;
+
+void JsonWriter::flush_if_full() {
+  if (buffer_.size() >= writer_flush_bytes) {
+    out_.write(buffer_.data(), std::streamsize(buffer_.size()));
+    buffer_.clear();
+  }
+}
+
+void JsonWriter::header(const std::string& kind, int version) {
+  buffer_ += "{";
+  key("format");
+  string("offsetmesh-" + kind);
+  key("version");
+  integer(version);
+}
+
+void JsonWriter::key(std::string_view name) {
+  buffer_ += first_key_ ? "\n  " : ",\n  ";
+  first_key_ = false;
+  string(name);
+  buffer_ += ": ";
+}
+
+void JsonWriter::value(const Json& small) {
+  buffer_ += small.dump(-1, ' ', false, Json::error_handler_t::replace);
+  flush_if_full();
+}
+
+void JsonWriter::number(double x) { append_double(buffer_, x); }
+void JsonWriter::integer(long long i) { append_int(buffer_, i); }
+void JsonWriter::string(std::string_view s) { buffer_ += Json(std::string(s)).dump(-1, ' ', false, Json::error_handler_t::replace); }
+void JsonWriter::boolean(bool b) { buffer_ += b ? "true" : "false"; }
+void JsonWriter::raw(std::string_view text) {
+  buffer_ += text;
+  flush_if_full();
+}
+
+// Bulk arrays: "[\n    item,\n    item\n  ]".
+#define OFFSETMESH_WRITE_ARRAY(container, emit)            \
+  buffer_ += "[";                                         \
+  for (std::size_t i = 0; i < (container).size(); ++i) {  \
+    buffer_ += i ? ",\n    " : "\n    ";                  \
+    emit;                                                 \
+    flush_if_full();                                      \
+  }                                                       \
+  buffer_ += (container).empty() ? "]" : "\n  ]";
+
+void JsonWriter::points(const std::vector<Vec2>& p) {
+  OFFSETMESH_WRITE_ARRAY(p, {
+    buffer_ += '[';
+    append_double(buffer_, p[i].x);
+    buffer_ += ',';
+    append_double(buffer_, p[i].y);
+    buffer_ += ']';
+  })
+}
+
+void JsonWriter::doubles(const std::vector<double>& v) {
+  OFFSETMESH_WRITE_ARRAY(v, append_double(buffer_, v[i]))
+}
+
+void JsonWriter::ints(const std::vector<int>& v) { OFFSETMESH_WRITE_ARRAY(v, append_int(buffer_, v[i])) }
+void JsonWriter::longs(const std::vector<long>& v) { OFFSETMESH_WRITE_ARRAY(v, append_int(buffer_, v[i])) }
+
+void JsonWriter::triangles(const std::vector<Triangle>& t) {
+  OFFSETMESH_WRITE_ARRAY(t, {
+    buffer_ += '[';
+    append_int(buffer_, t[i][0]);
+    buffer_ += ',';
+    append_int(buffer_, t[i][1]);
+    buffer_ += ',';
+    append_int(buffer_, t[i][2]);
+    buffer_ += ']';
+  })
+}
+
+void JsonWriter::edges(const std::vector<GroupedEdge>& e) {
+  OFFSETMESH_WRITE_ARRAY(e, {
+    buffer_ += '[';
+    append_int(buffer_, e[i].a);
+    buffer_ += ',';
+    append_int(buffer_, e[i].b);
+    buffer_ += ',';
+    append_int(buffer_, e[i].group);
+    buffer_ += ']';
+  })
+}
+
+#undef OFFSETMESH_WRITE_ARRAY
+
+void JsonWriter::groups(const std::vector<BoundaryGroup>& g) { value(groups_json(g)); }
+
+void JsonWriter::finish() {
+  buffer_ += "\n}\n";
+  out_.write(buffer_.data(), std::streamsize(buffer_.size()));
+  buffer_.clear();
+  out_.flush();
+}
+
+Json groups_json(const std::vector<BoundaryGroup>& groups) {
+  Json a = Json::array();
+  for (const auto& g : groups) a.push_back({{"id", g.id}, {"name", g.name}});
+  return a;
+}
+
+Json material_ref_json(const MaterialRef& ref) { return {{"id", ref.id}, {"name", ref.name}}; }
+
+}  // namespace offsetmesh::format_io
