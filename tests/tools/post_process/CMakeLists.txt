@@ -1,0 +1,2 @@
+offsetmesh_add_test(post_process_merge_test SOURCES merge_regions_test.cpp LIBS post_process_lib)
+offsetmesh_add_test(post_process_rcm_test SOURCES rcm_ordering_test.cpp LIBS post_process_lib)

@@ -1,0 +1,63 @@
+// Reverse Cuthill-McKee: a shuffled numbering of a lattice grid has a bandwidth of the order of
+// the node count; RCM brings it down to the order of the lattice width (at least 10x smaller).
+#include "tools/post_process/rcm_ordering.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "tests/tools/post_process/lattice_regions.hpp"
+#include "tools/post_process/merge_regions.hpp"
+
+using namespace offsetmesh;
+
+namespace {
+
+Grid shuffled_lattice(int nx, int ny, unsigned seed) {
+  Grid grid = post_process::merge_region_meshes({test::lattice_region(1, 0, nx, ny, 1.0 / nx, nx + 1, false, false)}, {});
+  std::vector<int> perm(grid.nodes.size());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::mt19937 rng(seed);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  post_process::renumber_nodes(grid, perm);
+  return grid;
+}
+
+double area_of(const Grid& g) {
+  double a = 0;
+  for (const auto& t : g.triangles) a += orient2d(g.nodes[t[0]], g.nodes[t[1]], g.nodes[t[2]]) / 2;
+  return a;
+}
+
+}  // namespace
+
+TEST(RcmOrdering, ShuffledLatticeBandwidthDropsAtLeastTenfold) {
+  Grid grid = shuffled_lattice(60, 40, 12345);
+  const double area = area_of(grid);
+  const auto edges_before = grid.boundary_edges.size();
+  post_process::reduce_bandwidth(grid);
+  EXPECT_GT(grid.bandwidth_before, 1000);
+  EXPECT_LE(grid.bandwidth_after * 10, grid.bandwidth_before)
+      << "before " << grid.bandwidth_before << " after " << grid.bandwidth_after;
+  // A lattice 41 nodes high ordered level by level has a bandwidth near its width.
+  EXPECT_LE(grid.bandwidth_after, 2 * 41 + 2);
+  EXPECT_EQ(grid.bandwidth_after, post_process::mesh_bandwidth(grid.triangles));
+  // Same mesh: area, orientation and boundary preserved.
+  EXPECT_NEAR(area_of(grid), area, 1e-12);
+  for (const auto& t : grid.triangles) EXPECT_GT(orient2d(grid.nodes[t[0]], grid.nodes[t[1]], grid.nodes[t[2]]), 0);
+  EXPECT_EQ(grid.boundary_edges.size(), edges_before);
+}
+
+TEST(RcmOrdering, OrderingIsAPermutationEvenWithSeveralComponents) {
+  // Two disjoint lattices (no shared ids): two components.
+  Grid grid = post_process::merge_region_meshes(
+      {test::lattice_region(1, 0, 5, 5, 0.2, 100, false, false), test::lattice_region(2, 10, 15, 5, 0.2, 100, false, false)}, {});
+  const auto order = post_process::rcm_ordering(grid.nodes.size(), grid.triangles);
+  std::set<int> values(order.begin(), order.end());
+  ASSERT_EQ(values.size(), grid.nodes.size());
+  EXPECT_EQ(*values.begin(), 0);
+  EXPECT_EQ(*values.rbegin(), int(grid.nodes.size()) - 1);
+}

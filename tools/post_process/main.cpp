@@ -1,0 +1,37 @@
+// post_process: merges the region meshes of one geometry into the grid and its exports.
+//
+// Purpose:  Module 4 of the pipeline. Reads the region meshes listed by pre_process's index,
+//           coalesces the nodes shared by two regions (by geometry point id, coordinates
+//           checked), renumbers the nodes with reverse Cuthill-McKee (bandwidth before/after with
+//           -v and in the grid file), attaches boundary groups, and writes the grid and exports.
+// Reads:    W/regions/index.json (offsetmesh-region-index) and the region-K.mesh.json files it
+//           lists; optionally W/system.json (--system) for group and material names.
+// Writes:   W/grid.json (formats/grid.md), W/mesh.msh (Gmsh MSH 4.1 ASCII, physical groups named
+//           after materials and boundary groups), W/mesh.vtu (VTK XML, cell data material and
+//           region), W/mesh.mesh (medit, for FreeFem++ readmesh), W/mesh.png (the mesh drawn).
+// Sample runs:
+//   post_process out/plate/regions/index.json -o out/plate
+//   post_process out/plate/regions/index.json -o out/plate --system out/plate/system.json -v
+#include "libcommon/cli.hpp"
+#include "tools/post_process/post_process.hpp"
+
+int main(int argc, char** argv) {
+  offsetmesh::post_process::PostProcessOptions options;
+  return offsetmesh::run_tool(
+      argc, argv, "post_process", "Merge region meshes into one renumbered grid and export it (msh, vtu, medit, png).",
+      true,
+      [&](CLI::App& app) {
+        app.add_option("index", options.index_path, "region index written by pre_process (W/regions/index.json)")
+            ->required()
+            ->check(CLI::ExistingFile);
+        app.add_option("--system", options.system_path, "system file (W/system.json): names of groups and materials")
+            ->check(CLI::ExistingFile);
+        app.add_option("--picture-width", options.picture_width_px, "width of mesh.png in pixels")
+            ->check(CLI::Range(16, 20000));
+        app.add_flag("!--no-picture", options.write_picture, "do not draw mesh.png");
+      },
+      [&](const offsetmesh::CommonOptions& common) {
+        options.output_dir = common.output;
+        offsetmesh::post_process::run_post_process(options);
+      });
+}

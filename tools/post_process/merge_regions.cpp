@@ -1,0 +1,183 @@
+#include "tools/post_process/merge_regions.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "libcommon/error.hpp"
+
+namespace offsetmesh::post_process {
+namespace {
+
+std::string point_text(Vec2 p) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "(" << p.x << ", " << p.y << ")";
+  return s.str();
+}
+
+// Exact coordinate key: the bit patterns of x and y (with -0 folded into +0).
+struct CoordKey {
+  std::uint64_t x, y;
+  bool operator==(const CoordKey&) const = default;
+};
+struct CoordKeyHash {
+  std::size_t operator()(const CoordKey& k) const { return std::hash<std::uint64_t>()(k.x * 0x9E3779B97F4A7C15ull ^ k.y); }
+};
+CoordKey coord_key(Vec2 p) {
+  CoordKey k{};
+  const double x = p.x == 0 ? 0.0 : p.x, y = p.y == 0 ? 0.0 : p.y;
+  std::memcpy(&k.x, &x, sizeof x);
+  std::memcpy(&k.y, &y, sizeof y);
+  return k;
+}
+
+std::uint64_t edge_key(int a, int b) {
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
+  return (lo << 32) | hi;
+}
+
+}  // namespace
+
+Grid merge_region_meshes(const std::vector<RegionMesh>& meshes, const std::vector<std::string>& sources,
+                         const MergeOptions& options, MergeStats* stats_out) {
+  MergeStats stats;
+  Grid grid;
+  auto name_of = [&](std::size_t r) {
+    if (r < sources.size() && !sources[r].empty()) return sources[r];
+    return "region " + std::to_string(meshes[r].region_id);
+  };
+
+  BoundingBox box;
+  for (const auto& m : meshes)
+    for (const auto& p : m.nodes) box.add(p);
+  const double tolerance = options.coincidence_tolerance * std::max(box.empty() ? 1.0 : box.largest_extent(), 1e-300);
+
+  std::unordered_map<long, int> by_point_id;          // geometry point id -> merged node
+  std::unordered_map<CoordKey, int, CoordKeyHash> by_coordinates;  // boundary nodes of earlier regions
+  std::vector<int> node_region;                       // merged node -> first region (index) that made it
+  std::unordered_map<std::uint64_t, std::size_t> edge_slot;  // merged edge -> index in boundary_edges
+  std::map<int, std::string> group_names;
+  std::map<int, std::string> material_names;
+
+  for (std::size_t r = 0; r < meshes.size(); ++r) {
+    const RegionMesh& m = meshes[r];
+    const std::string file = name_of(r);
+    const std::size_t n = m.nodes.size();
+    if (!m.boundary_ids.empty() && m.boundary_ids.size() != n)
+      throw InputError(file + ": boundary_ids has " + std::to_string(m.boundary_ids.size()) + " entries for " +
+                       std::to_string(n) + " nodes");
+    stats.input_nodes += n;
+
+    // 1. Nodes: shared points by id (checked by coordinates), boundary nodes without an id by exact
+    //    coordinates against earlier regions, the rest new.
+    std::vector<int> to_merged(n, -1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 p = m.nodes[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        throw InputError(file + ": node " + std::to_string(i) + " has a coordinate that is not a finite number");
+      const long id = m.boundary_ids.empty() ? -1 : m.boundary_ids[i];
+      int merged = -1;
+      if (id >= 0) {
+        const auto it = by_point_id.find(id);
+        if (it != by_point_id.end()) {
+          merged = it->second;
+          if (node_region[merged] == int(r))
+            throw InputError(file + ": nodes " + std::to_string(i) + " and another node of this region both carry "
+                             "geometry point id " + std::to_string(id));
+          const Vec2 q = grid.nodes[merged];
+          if (distance(p, q) > tolerance)
+            throw InputError(file + ": node " + std::to_string(i) + " (geometry point " + std::to_string(id) + ") is at " +
+                             point_text(p) + " but " + name_of(node_region[merged]) + " has that point at " +
+                             point_text(q) + "; the region meshes do not come from one geometry, rerun pre_process and mesh2d");
+        }
+      }
+      const bool on_boundary =
+          id >= 0 || (i < m.origin.size() && (m.origin[i] == NodeOrigin::boundary || m.origin[i] == NodeOrigin::fixed));
+      if (merged < 0 && on_boundary) {
+        // A boundary point with an id not seen yet (or none) may still be an earlier region's node.
+        const auto it = by_coordinates.find(coord_key(p));
+        if (it != by_coordinates.end() && node_region[it->second] != int(r)) merged = it->second;
+      }
+      if (merged >= 0) {
+        ++stats.coalesced_nodes;
+      } else {
+        merged = static_cast<int>(grid.nodes.size());
+        grid.nodes.push_back(p);
+        node_region.push_back(int(r));
+        if (on_boundary) by_coordinates.emplace(coord_key(p), merged);
+      }
+      if (id >= 0) by_point_id.emplace(id, merged);
+      to_merged[i] = merged;
+    }
+
+    // 2. Triangles, checked for range and orientation.
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      Triangle tri = m.triangles[t];
+      for (int& v : tri) {
+        if (v < 0 || std::size_t(v) >= n)
+          throw InputError(file + ": triangle " + std::to_string(t) + " refers to node " + std::to_string(v) +
+                           " but the region mesh has " + std::to_string(n) + " nodes");
+        v = to_merged[std::size_t(v)];
+      }
+      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+        throw InputError(file + ": triangle " + std::to_string(t) + " uses one node twice after coalescing");
+      if (orient2d(grid.nodes[tri[0]], grid.nodes[tri[1]], grid.nodes[tri[2]]) <= 0)
+        throw InputError(file + ": triangle " + std::to_string(t) + " is not counter-clockwise (nodes " +
+                         point_text(grid.nodes[tri[0]]) + ", " + point_text(grid.nodes[tri[1]]) + ", " +
+                         point_text(grid.nodes[tri[2]]) + "); the region mesh is invalid");
+      grid.triangles.push_back(tri);
+      grid.triangle_material.push_back(m.material.id);
+      grid.triangle_region.push_back(m.region_id);
+    }
+
+    // 3. Boundary edges: an edge listed by two regions is an interface, written once.
+    for (std::size_t e = 0; e < m.boundary_edges.size(); ++e) {
+      const GroupedEdge& ge = m.boundary_edges[e];
+      if (ge.a < 0 || std::size_t(ge.a) >= n || ge.b < 0 || std::size_t(ge.b) >= n || ge.a == ge.b)
+        throw InputError(file + ": boundary edge " + std::to_string(e) + " (" + std::to_string(ge.a) + ", " +
+                         std::to_string(ge.b) + ") is not an edge between two nodes of the region mesh");
+      GroupedEdge merged{to_merged[std::size_t(ge.a)], to_merged[std::size_t(ge.b)], ge.group};
+      const auto [it, inserted] = edge_slot.emplace(edge_key(merged.a, merged.b), grid.boundary_edges.size());
+      if (inserted) grid.boundary_edges.push_back(merged);
+      else ++stats.interface_edges;
+    }
+
+    for (const auto& g : m.groups) group_names.emplace(g.id, g.name);
+    material_names.emplace(m.material.id, m.material.name);
+    grid.regions.push_back({m.region_id, m.region_name});
+  }
+
+  // 4. Drop nodes no triangle uses (a mesh node outside every triangle would make the FEM system
+  //    singular); boundary edges on them go too.
+  std::vector<int> used(grid.nodes.size(), 0);
+  for (const auto& t : grid.triangles)
+    for (int v : t) used[std::size_t(v)] = 1;
+  if (std::find(used.begin(), used.end(), 0) != used.end()) {
+    std::vector<int> renumber(grid.nodes.size(), -1);
+    std::vector<Vec2> kept;
+    for (std::size_t i = 0; i < grid.nodes.size(); ++i)
+      if (used[i]) renumber[i] = static_cast<int>(kept.size()), kept.push_back(grid.nodes[i]);
+    stats.dropped_nodes = grid.nodes.size() - kept.size();
+    grid.nodes = std::move(kept);
+    for (auto& t : grid.triangles)
+      for (int& v : t) v = renumber[std::size_t(v)];
+    std::vector<GroupedEdge> edges;
+    for (auto e : grid.boundary_edges)
+      if (renumber[std::size_t(e.a)] >= 0 && renumber[std::size_t(e.b)] >= 0)
+        edges.push_back({renumber[std::size_t(e.a)], renumber[std::size_t(e.b)], e.group});
+    grid.boundary_edges = std::move(edges);
+  }
+
+  for (const auto& [id, name] : material_names) grid.materials.push_back({id, name});
+  bool uses_interface = false;
+  for (const auto& e : grid.boundary_edges) uses_interface |= e.group == 0;
+  if (uses_interface) group_names.emplace(0, "interface");
+  for (const auto& [id, name] : group_names) grid.groups.push_back({id, name});
+  if (stats_out) *stats_out = stats;
+  return grid;
+}
+
+}  // namespace offsetmesh::post_process

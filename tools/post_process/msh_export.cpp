@@ -1,0 +1,123 @@
+#include "tools/post_process/msh_export.hpp"
+
+#include <algorithm>
+#include <map>
+#include <ostream>
+
+#include "libcommon/atomic_file.hpp"
+#include "libcommon/error.hpp"
+
+namespace offsetmesh::post_process {
+namespace {
+
+// MSH names are double-quoted strings: quotes and newlines in a name would break the file.
+std::string quoted(std::string name) {
+  for (char& c : name)
+    if (c == '"' || c == '\n' || c == '\r') c = '_';
+  return "\"" + name + "\"";
+}
+
+struct Extent {
+  BoundingBox box;
+  void write(std::ostream& out) const {
+    const Vec2 lo = box.empty() ? Vec2{0, 0} : box.min, hi = box.empty() ? Vec2{0, 0} : box.max;
+    out << lo.x << ' ' << lo.y << " 0 " << hi.x << ' ' << hi.y << " 0";
+  }
+};
+
+}  // namespace
+
+std::string boundary_group_label(const Grid& grid, int group_id) {
+  for (const auto& g : grid.groups)
+    if (g.id == group_id && !g.name.empty()) return g.name;
+  if (group_id == 0) return "interface";
+  if (group_id == -1) return "internal";
+  return "group-" + std::to_string(group_id);
+}
+
+void write_msh(std::ostream& out, const Grid& grid) {
+  if (grid.triangle_material.size() != grid.triangles.size())
+    throw InputError("msh export: the grid has " + std::to_string(grid.triangle_material.size()) +
+                     " material ids for " + std::to_string(grid.triangles.size()) + " triangles");
+  out.precision(17);
+
+  // Entities: surface s (1-based) per material id, curve c per boundary group id.
+  std::map<int, int> surface_of_material, curve_of_group;
+  for (int m : grid.triangle_material) surface_of_material.emplace(m, 0);
+  for (const auto& e : grid.boundary_edges) curve_of_group.emplace(e.group, 0);
+  int tag = 0;
+  for (auto& [m, s] : surface_of_material) s = ++tag;
+  tag = 0;
+  for (auto& [g, c] : curve_of_group) c = ++tag;
+  std::map<int, Extent> surface_extent, curve_extent;
+  for (std::size_t t = 0; t < grid.triangles.size(); ++t)
+    for (int v : grid.triangles[t]) surface_extent[surface_of_material[grid.triangle_material[t]]].box.add(grid.nodes[std::size_t(v)]);
+  for (const auto& e : grid.boundary_edges) {
+    auto& ext = curve_extent[curve_of_group[e.group]];
+    ext.box.add(grid.nodes[std::size_t(e.a)]);
+    ext.box.add(grid.nodes[std::size_t(e.b)]);
+  }
+  auto material_name = [&](int id) {
+    for (const auto& m : grid.materials)
+      if (m.id == id && !m.name.empty()) return m.name;
+    return "material-" + std::to_string(id);
+  };
+
+  out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+
+  // Physical tags equal the entity tags: physical surface s is material s's, curve c is group c's.
+  out << "$PhysicalNames\n" << surface_of_material.size() + curve_of_group.size() << "\n";
+  for (const auto& [g, c] : curve_of_group) out << "1 " << c << ' ' << quoted(boundary_group_label(grid, g)) << "\n";
+  for (const auto& [m, s] : surface_of_material) out << "2 " << s << ' ' << quoted(material_name(m)) << "\n";
+  out << "$EndPhysicalNames\n";
+
+  out << "$Entities\n0 " << curve_of_group.size() << ' ' << surface_of_material.size() << " 0\n";
+  for (const auto& [g, c] : curve_of_group) {
+    out << c << ' ';
+    curve_extent[c].write(out);
+    out << " 1 " << c << " 0\n";
+  }
+  for (const auto& [m, s] : surface_of_material) {
+    out << s << ' ';
+    surface_extent[s].write(out);
+    out << " 1 " << s << " 0\n";
+  }
+  out << "$EndEntities\n";
+
+  const std::size_t n = grid.nodes.size();
+  const int node_entity = surface_of_material.empty() ? 1 : surface_of_material.begin()->second;
+  out << "$Nodes\n" << (n ? 1 : 0) << ' ' << n << ' ' << (n ? 1 : 0) << ' ' << n << "\n";
+  if (n) {
+    out << "2 " << node_entity << " 0 " << n << "\n";
+    for (std::size_t i = 0; i < n; ++i) out << i + 1 << "\n";
+    for (const auto& p : grid.nodes) out << p.x << ' ' << p.y << " 0\n";
+  }
+  out << "$EndNodes\n";
+
+  // Elements, one block per entity.
+  std::map<int, std::vector<std::size_t>> edges_of_curve, triangles_of_surface;
+  for (std::size_t e = 0; e < grid.boundary_edges.size(); ++e) edges_of_curve[curve_of_group[grid.boundary_edges[e].group]].push_back(e);
+  for (std::size_t t = 0; t < grid.triangles.size(); ++t) triangles_of_surface[surface_of_material[grid.triangle_material[t]]].push_back(t);
+  const std::size_t total = grid.boundary_edges.size() + grid.triangles.size();
+  out << "$Elements\n" << edges_of_curve.size() + triangles_of_surface.size() << ' ' << total << ' ' << (total ? 1 : 0)
+      << ' ' << total << "\n";
+  std::size_t element = 0;
+  for (const auto& [c, list] : edges_of_curve) {
+    out << "1 " << c << " 1 " << list.size() << "\n";
+    for (auto e : list) out << ++element << ' ' << grid.boundary_edges[e].a + 1 << ' ' << grid.boundary_edges[e].b + 1 << "\n";
+  }
+  for (const auto& [s, list] : triangles_of_surface) {
+    out << "2 " << s << " 2 " << list.size() << "\n";
+    for (auto t : list) {
+      const auto& tri = grid.triangles[t];
+      out << ++element << ' ' << tri[0] + 1 << ' ' << tri[1] + 1 << ' ' << tri[2] + 1 << "\n";
+    }
+  }
+  out << "$EndElements\n";
+}
+
+void write_msh_file(const std::string& path, const Grid& grid) {
+  write_file_atomic(path, [&](std::ostream& out) { write_msh(out, grid); });
+}
+
+}  // namespace offsetmesh::post_process

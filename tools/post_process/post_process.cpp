@@ -1,0 +1,163 @@
+#include "tools/post_process/post_process.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "formats/region_mesh_file.hpp"
+#include "formats/system_file.hpp"
+#include "libcommon/error.hpp"
+#include "libcommon/log.hpp"
+#include "libcommon/mesh_picture.hpp"
+#include "tools/post_process/medit_export.hpp"
+#include "tools/post_process/msh_export.hpp"
+#include "tools/post_process/rcm_ordering.hpp"
+#include "tools/post_process/vtu_export.hpp"
+
+namespace offsetmesh::post_process {
+namespace {
+
+std::string format(const char* fmt, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, a);
+  return buf;
+}
+
+// Names from the system file fill groups and materials the meshes left unnamed.
+void attach_system_names(Grid& grid, const std::string& system_path) {
+  const SystemFile system = read_system_file(system_path);
+  for (const auto& sg : system.groups) {
+    auto it = std::find_if(grid.groups.begin(), grid.groups.end(), [&](const BoundaryGroup& g) { return g.id == sg.id; });
+    if (it == grid.groups.end()) grid.groups.push_back(sg);
+    else if (it->name.empty()) it->name = sg.name;
+  }
+  std::sort(grid.groups.begin(), grid.groups.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  for (auto& m : grid.materials)
+    if (m.name.empty())
+      for (const auto& sm : system.materials)
+        if (sm.id == m.id) m.name = sm.name;
+}
+
+}  // namespace
+
+MeshQuality mesh_quality(const Grid& grid) {
+  MeshQuality q;
+  if (grid.triangles.empty()) return q;
+  q.min_angle_deg = 180;
+  q.min_radius_ratio = 1;
+  double sum = 0;
+  for (const auto& t : grid.triangles) {
+    const Vec2 a = grid.nodes[std::size_t(t[0])], b = grid.nodes[std::size_t(t[1])], c = grid.nodes[std::size_t(t[2])];
+    const double rr = radius_ratio(a, b, c);
+    sum += rr;
+    q.min_radius_ratio = std::min(q.min_radius_ratio, rr);
+    q.min_angle_deg = std::min(q.min_angle_deg, min_angle_deg(a, b, c));
+    q.area += 0.5 * orient2d(a, b, c);
+  }
+  q.mean_radius_ratio = sum / double(grid.triangles.size());
+  return q;
+}
+
+PostProcessResult build_grid(const PostProcessOptions& options) {
+  PostProcessResult result;
+
+  // 1. The index and the region meshes it lists.
+  std::vector<RegionMesh> meshes;
+  std::vector<std::string> sources;
+  RegionIndex index;
+  {
+    PhaseTimer timer("read region meshes");
+    index = read_region_index(options.index_path);
+    for (const auto& entry : index.regions) {
+      if (!std::filesystem::exists(entry.mesh_path))
+        throw InputError(options.index_path + ": region " + std::to_string(entry.id) + " (" + entry.name +
+                         "): mesh file " + entry.mesh_path + " does not exist; run mesh2d on " + entry.boundary_path);
+      RegionMesh mesh = read_region_mesh_file(entry.mesh_path);
+      if (mesh.region_id != entry.id)
+        throw InputError(entry.mesh_path + ": holds region " + std::to_string(mesh.region_id) + " but " +
+                         options.index_path + " lists it as region " + std::to_string(entry.id));
+      meshes.push_back(std::move(mesh));
+      sources.push_back(entry.mesh_path);
+    }
+  }
+  result.domain_area = index.domain_area;
+
+  // 2. Merge, coalescing interface nodes.
+  {
+    PhaseTimer timer("merge");
+    result.grid = merge_region_meshes(meshes, sources, {}, &result.merge);
+    for (const auto& g : index.groups) {
+      auto it = std::find_if(result.grid.groups.begin(), result.grid.groups.end(), [&](const BoundaryGroup& x) { return x.id == g.id; });
+      if (it == result.grid.groups.end()) result.grid.groups.push_back(g);
+      else if (it->name.empty()) it->name = g.name;
+    }
+    std::sort(result.grid.groups.begin(), result.grid.groups.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+    if (!options.system_path.empty()) attach_system_names(result.grid, options.system_path);
+  }
+
+  // 3. Bandwidth reduction.
+  {
+    PhaseTimer timer("reverse Cuthill-McKee");
+    reduce_bandwidth(result.grid);
+  }
+  result.quality = mesh_quality(result.grid);
+
+  const Grid& g = result.grid;
+  log_verbose("merged " + std::to_string(meshes.size()) + " regions: " + std::to_string(result.merge.input_nodes) +
+              " region nodes, " + std::to_string(result.merge.coalesced_nodes) + " coalesced, " +
+              std::to_string(result.merge.interface_edges) + " interface edges written once");
+  log_verbose("bandwidth before RCM " + std::to_string(g.bandwidth_before) + ", after " + std::to_string(g.bandwidth_after));
+  if (result.merge.dropped_nodes)
+    log_warning(std::to_string(result.merge.dropped_nodes) + " region mesh nodes are in no triangle and were dropped");
+  if (result.domain_area > 0) {
+    const double rel = std::abs(result.quality.area - result.domain_area) / result.domain_area;
+    log_verbose("mesh area " + format("%.15g", result.quality.area) + ", domain area " + format("%.15g", result.domain_area) +
+                ", relative difference " + format("%.2e", rel));
+    if (rel > options.area_tolerance)
+      log_warning("mesh area " + format("%.15g", result.quality.area) + " differs from the domain area " +
+                  format("%.15g", result.domain_area) + " (relative " + format("%.2e", rel) +
+                  "): a hole is meshed or part of a region is missing");
+  }
+  return result;
+}
+
+void write_outputs(const PostProcessOptions& options, const PostProcessResult& result) {
+  PhaseTimer timer("write outputs");
+  const std::filesystem::path dir(options.output_dir);
+  std::filesystem::create_directories(dir);
+  const Grid& grid = result.grid;
+  write_grid_file((dir / "grid.json").string(), grid);
+  write_msh_file((dir / "mesh.msh").string(), grid);
+  write_vtu_file((dir / "mesh.vtu").string(), grid);
+  write_medit_file((dir / "mesh.mesh").string(), grid);
+  if (options.write_picture) {
+    std::vector<std::pair<int, int>> edges;
+    edges.reserve(grid.boundary_edges.size());
+    for (const auto& e : grid.boundary_edges) edges.emplace_back(e.a, e.b);
+    MeshDrawing drawing;
+    drawing.nodes = grid.nodes;
+    drawing.triangles = grid.triangles;
+    drawing.triangle_material = grid.triangle_material;
+    drawing.boundary_edges = edges;
+    PictureOptions picture;
+    picture.width_px = options.picture_width_px;
+    picture.title = std::to_string(grid.nodes.size()) + " nodes, " + std::to_string(grid.triangles.size()) +
+                    " triangles, min angle " + format("%.1f", result.quality.min_angle_deg) + " deg, mean radius ratio " +
+                    format("%.3f", result.quality.mean_radius_ratio);
+    draw_mesh_png((dir / "mesh.png").string(), drawing, picture);
+  }
+}
+
+PostProcessResult run_post_process(const PostProcessOptions& options) {
+  PostProcessResult result = build_grid(options);
+  write_outputs(options, result);
+  const auto& q = result.quality;
+  log_info(std::to_string(result.grid.nodes.size()) + " nodes, " + std::to_string(result.grid.triangles.size()) +
+           " triangles, min angle " + format("%.1f", q.min_angle_deg) + " deg, mean radius ratio " +
+           format("%.3f", q.mean_radius_ratio) + ", bandwidth " + std::to_string(result.grid.bandwidth_before) + " -> " +
+           std::to_string(result.grid.bandwidth_after));
+  return result;
+}
+
+}  // namespace offsetmesh::post_process

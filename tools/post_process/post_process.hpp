@@ -1,0 +1,50 @@
+// The post_process stage as phases: read the region index and the region meshes, merge them
+// (coalescing interface nodes), reduce the bandwidth (RCM), attach groups, write the grid file and
+// the exports (mesh.msh, mesh.vtu, mesh.mesh, mesh.png).
+#pragma once
+
+#include <string>
+
+#include "formats/grid_file.hpp"
+#include "tools/post_process/merge_regions.hpp"
+#include "tools/post_process/region_index.hpp"
+
+namespace offsetmesh::post_process {
+
+struct PostProcessOptions {
+  std::string index_path;        // W/regions/index.json
+  std::string output_dir;        // W
+  std::string system_path;       // optional: W/system.json, for group and material names
+  int picture_width_px = 1200;   // mesh.png width
+  bool write_picture = true;
+  // Mesh area and domain area (from the index) differing by more than this, relative, is warned
+  // about: a hole meshed or a region missing.
+  double area_tolerance = 1e-9;
+};
+
+struct MeshQuality {
+  double min_angle_deg = 0;
+  double mean_radius_ratio = 0;
+  double min_radius_ratio = 0;
+  double area = 0;
+};
+
+struct PostProcessResult {
+  Grid grid;
+  MergeStats merge;
+  MeshQuality quality;
+  double domain_area = 0;        // from the index (0 when it gives none)
+};
+
+MeshQuality mesh_quality(const Grid& grid);
+
+// Phases 1-3: read, merge, renumber. No files written.
+PostProcessResult build_grid(const PostProcessOptions& options);
+
+// Phase 4: grid.json, mesh.msh, mesh.vtu, mesh.mesh, mesh.png into options.output_dir.
+void write_outputs(const PostProcessOptions& options, const PostProcessResult& result);
+
+// The whole stage.
+PostProcessResult run_post_process(const PostProcessOptions& options);
+
+}  // namespace offsetmesh::post_process
