@@ -1,2 +1,6 @@
 offsetmesh_add_test(post_process_merge_test SOURCES merge_regions_test.cpp LIBS post_process_lib)
 offsetmesh_add_test(post_process_rcm_test SOURCES rcm_ordering_test.cpp LIBS post_process_lib)
+offsetmesh_add_test(post_process_exports_test SOURCES exports_test.cpp LIBS post_process_lib)
+# Runs the post_process executable: build it first.
+offsetmesh_add_test(post_process_tool_test SOURCES post_process_tool_test.cpp LIBS offsetmesh_formats)
+add_dependencies(post_process_tool_test post_process)

@@ -1,0 +1,77 @@
+// The post_process executable on region mesh files written by the formats library: outputs exist
+// and agree (grid file, msh, vtu, medit, png), bandwidth recorded, bad input exits 1 naming the
+// file, usage errors exit 2, and a failed run leaves no output behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "formats/grid_file.hpp"
+#include "formats/region_mesh_file.hpp"
+#include "libcommon/atomic_file.hpp"
+#include "libcommon/json_file.hpp"
+#include "tests/support/test_paths.hpp"
+#include "tests/tools/post_process/gmsh_reload.hpp"
+#include "tests/tools/post_process/lattice_regions.hpp"
+
+using namespace offsetmesh;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int n = 10;
+
+// W/regions/index.json plus two region meshes; returns W.
+std::string write_two_region_case(const std::string& name) {
+  const std::string w = test::scratch_dir(name);
+  fs::create_directories(w + "/regions");
+  write_region_mesh_file(w + "/regions/region-1.mesh.json", test::lattice_region(1, 0, n, n, 0.1, 2 * n + 1, false, true));
+  write_region_mesh_file(w + "/regions/region-2.mesh.json", test::lattice_region(2, n, 2 * n, n, 0.1, 2 * n + 1, true, false));
+  const Json index = {
+      {"format", "offsetmesh-region-index"},
+      {"version", 1},
+      {"regions",
+       {{{"id", 1}, {"name", "left"}, {"material", "material-1"}, {"boundary", "region-1.boundary.json"}, {"mesh", "region-1.mesh.json"}, {"area", 1.0}},
+        {{"id", 2}, {"name", "right"}, {"material", "material-2"}, {"boundary", "region-2.boundary.json"}, {"mesh", "region-2.mesh.json"}, {"area", 1.0}}}},
+      {"domain_area", 2.0},
+      {"groups", {{{"id", 1}, {"name", "wall"}}}},
+      {"sources", Json::array()}};
+  write_file_atomic(w + "/regions/index.json", index.dump(2));
+  return w;
+}
+
+}  // namespace
+
+TEST(PostProcessTool, WritesConsistentOutputs) {
+  const std::string w = write_two_region_case("PostProcessTool.Writes");
+  const std::string log = w + "/log.txt";
+  ASSERT_EQ(test::run_command(test::tool("post_process") + " " + w + "/regions/index.json -o " + w + " -v", log), 0)
+      << read_file_text(log);
+  for (const char* f : {"grid.json", "mesh.msh", "mesh.vtu", "mesh.mesh", "mesh.png"}) EXPECT_TRUE(fs::exists(w + "/" + f)) << f;
+  const Grid g = read_grid_file(w + "/grid.json");
+  EXPECT_EQ(g.nodes.size(), std::size_t((2 * n + 1) * (n + 1)));
+  EXPECT_EQ(g.triangles.size(), std::size_t(4 * n * n));
+  EXPECT_GT(g.bandwidth_before, 0);
+  EXPECT_LE(g.bandwidth_after, g.bandwidth_before);
+  EXPECT_NE(read_file_text(log).find("bandwidth before RCM"), std::string::npos);
+  const auto counts = test::gmsh_reload(w + "/mesh.msh", w);
+  ASSERT_TRUE(counts.ok) << counts.log;
+  EXPECT_EQ(counts.nodes, g.nodes.size());
+  EXPECT_EQ(counts.triangles, g.triangles.size());
+  EXPECT_EQ(counts.lines, g.boundary_edges.size());
+}
+
+TEST(PostProcessTool, MissingRegionMeshExitsOneNamingTheFile) {
+  const std::string w = write_two_region_case("PostProcessTool.Missing");
+  fs::remove(w + "/regions/region-2.mesh.json");
+  const std::string log = w + "/log.txt";
+  EXPECT_EQ(test::run_command(test::tool("post_process") + " " + w + "/regions/index.json -o " + w, log), 1);
+  EXPECT_NE(read_file_text(log).find("region-2.mesh.json"), std::string::npos) << read_file_text(log);
+  for (const char* f : {"grid.json", "mesh.msh", "mesh.vtu", "mesh.mesh", "mesh.png"}) EXPECT_FALSE(fs::exists(w + "/" + f)) << f;
+}
+
+TEST(PostProcessTool, UsageErrorsExitTwo) {
+  const std::string w = write_two_region_case("PostProcessTool.Usage");
+  EXPECT_EQ(test::run_command(test::tool("post_process") + " " + w + "/regions/index.json", w + "/log1.txt"), 2);  // no -o
+  EXPECT_EQ(test::run_command(test::tool("post_process") + " --no-such-option", w + "/log2.txt"), 2);
+  EXPECT_EQ(test::run_command(test::tool("post_process") + " --help", w + "/log3.txt"), 0);
+}
