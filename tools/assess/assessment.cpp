@@ -1,0 +1,169 @@
+#include "tools/assess/assessment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "libcommon/error.hpp"
+#include "libcommon/json_file.hpp"
+#include "libcommon/log.hpp"
+#include "tools/assess/contour_plot.hpp"
+#include "tools/assess/density_transfer.hpp"
+#include "tools/assess/exact_error.hpp"
+#include "tools/assess/grid_fields.hpp"
+#include "tools/assess/size_gradation.hpp"
+#include "tools/assess/zz_estimator.hpp"
+
+namespace offsetmesh::assess {
+
+Criterion parse_criterion(const std::string& name) {
+  if (name == "gradient") return Criterion::gradient;
+  if (name == "zz") return Criterion::zz;
+  throw UsageError("--criterion must be gradient or zz (got '" + name + "')");
+}
+
+std::string criterion_name(Criterion criterion) { return criterion == Criterion::gradient ? "gradient" : "zz"; }
+
+namespace {
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+AssessResult assess_solution(const Grid& grid, const Solution& solution, const SystemFile& system,
+                             const std::optional<DensityField>& previous, const AssessOptions& options,
+                             const std::string& where) {
+  // 1. The inputs must describe the same grid.
+  require(!grid.triangles.empty(), where + ": the grid has no triangles");
+  require(!solution.steps.empty(), where + ": the solution has no time step");
+  const SolutionStep& step = solution.steps.back();  // steady: the only one; transient: the last
+  require(step.T.size() == grid.nodes.size(),
+          where + ": the solution has " + std::to_string(step.T.size()) + " nodal temperatures but the grid has " +
+              std::to_string(grid.nodes.size()) + " nodes; was it solved on this grid?");
+  for (const Triangle& t : grid.triangles)
+    for (int v : t)
+      require(v >= 0 && static_cast<std::size_t>(v) < grid.nodes.size(),
+              where + ": a grid triangle refers to node " + std::to_string(v) + ", which does not exist");
+
+  AssessResult result;
+  result.criterion = options.criterion;
+  result.norm = options.norm;
+  result.nodes = grid.nodes.size();
+  result.triangles = grid.triangles.size();
+
+  // 2. Gradients: the solution's recovered ones when it has them, else recovered here the same way.
+  const auto areas = triangle_areas(grid);
+  std::vector<Vec2> grad = step.grad;
+  if (grad.size() != grid.nodes.size()) grad = recovered_gradients(grid, element_gradients(grid, step.T), areas);
+
+  const int resolution = options.physics_resolution.value_or(system.physics_resolution);
+  const auto [t_lo, t_hi] = std::minmax_element(step.T.begin(), step.T.end());
+  const double range = *t_hi - *t_lo;
+  if (resolution >= 1) result.target_change = target_value_change(step.T, resolution);
+  const SizeLimits limits = resolve_size_limits(grid_extent(grid), options.min_size, options.max_size, options.gradation);
+
+  // 3. The size the physics asks for.
+  std::vector<double> h;
+  const ZzEstimate estimate = zz_estimate(grid, step.T);
+  result.error_estimate = estimate.gradient_norm > 0 ? estimate.total / estimate.gradient_norm : 0.0;
+  if (options.criterion == Criterion::gradient) {
+    require(resolution >= 1, where + ": the gradient criterion needs a physics resolution >= 1 (the system file has " +
+                                 std::to_string(system.physics_resolution) +
+                                 "); set physics_resolution in the problem or pass --physics-resolution");
+    h = gradient_size(grad, result.target_change, limits);
+  } else {
+    ZzTarget target;
+    target.relative_error = options.target_error;
+    target.nodes = options.target_nodes;
+    if (!target.relative_error && !target.nodes) target.nodes = static_cast<long>(grid.nodes.size());
+    require(!(target.relative_error && target.nodes), where + ": give only one of --target-nodes and --target-error");
+    h = zz_size(grid, estimate, target, limits);
+  }
+  limit_gradation(grid, h, limits.gradation);
+
+  // 4. Convergence against the previous density, interpolated onto this grid.
+  std::optional<std::vector<double>> h_previous;
+  if (previous) h_previous = transfer_density(*previous, grid.nodes);
+  const auto decision = decide_convergence(h, h_previous, lumped_node_areas(grid, areas), options.norm, options.tolerance);
+  result.converged = decision.converged;
+  result.size_change = decision.size_change;
+
+  // 5. Figures of the current mesh.
+  result.dT = value_change_statistics(element_value_change(grid, step.T));
+  if (system.exact && !system.exact->empty()) {
+    const ExactError e = exact_energy_error(grid, step.T, *system.exact, step.time, where + ": system exact");
+    result.exact_error = e.exact_energy > 0 ? e.energy / e.exact_energy : e.energy;
+  }
+  result.contour_interval = options.contour_interval.value_or(
+      result.target_change > 0 ? result.target_change : range > 0 ? range / default_isolines_per_range : 1.0);
+  require(result.contour_interval > 0, where + ": the contour interval must be > 0");
+  const auto [h_lo, h_hi] = std::minmax_element(h.begin(), h.end());
+  result.h_min = *h_lo;
+  result.h_max = *h_hi;
+
+  result.density.nodes = grid.nodes;
+  result.density.triangles = grid.triangles;
+  result.density.h = std::move(h);
+  return result;
+}
+
+std::string result_json_line(const AssessResult& result) {
+  Json line = {
+      {"converged", result.converged},
+      {"size_change", result.size_change ? Json(*result.size_change) : Json(nullptr)},
+      {"norm", change_norm_name(result.norm)},
+      {"dT_max", result.dT.max},
+      {"dT_mean", result.dT.mean},
+      {"dT_p95", result.dT.p95},
+      {"dT_cv", result.dT.cv},
+      {"dT_target", result.target_change},
+      {"nodes", result.nodes},
+      {"triangles", result.triangles},
+      {"h_min", result.h_min},
+      {"h_max", result.h_max},
+      {"criterion", criterion_name(result.criterion)},
+      {"error_estimate", result.error_estimate},
+  };
+  if (result.exact_error) line["exact_error"] = *result.exact_error;
+  return line.dump();
+}
+
+AssessResult run_assess(const AssessPaths& paths, const AssessOptions& options) {
+  Grid grid;
+  Solution solution;
+  SystemFile system;
+  std::optional<DensityField> previous;
+  {
+    PhaseTimer timer("read");
+    grid = read_grid_file(paths.grid);
+    solution = read_solution_file(paths.solution);
+    system = read_system_file(paths.system);
+    if (paths.previous) previous = read_density_file(*paths.previous);
+  }
+  AssessResult result;
+  {
+    PhaseTimer timer("estimate");
+    result = assess_solution(grid, solution, system, previous, options, paths.solution);
+  }
+  {
+    PhaseTimer timer("write");
+    std::filesystem::create_directories(paths.output_dir);
+    const std::filesystem::path dir(paths.output_dir);
+    write_density_file((dir / "density.json").string(), result.density);
+    draw_contours_png((dir / "contours.png").string(), grid, solution.steps.back().T, result.contour_interval,
+                      "temperature, isolines every " + format_number(result.contour_interval));
+    draw_density_png((dir / "density.png").string(), grid, result.density.h,
+                     "target edge length (" + criterion_name(options.criterion) + ")");
+  }
+  log_verbose("nodes " + std::to_string(result.nodes) + ", dT mean " + format_number(result.dT.mean) + ", p95 " +
+              format_number(result.dT.p95) + ", h " + format_number(result.h_min) + " .. " + format_number(result.h_max));
+  return result;
+}
+
+}  // namespace offsetmesh::assess

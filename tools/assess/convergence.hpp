@@ -1,0 +1,41 @@
+// The convergence decision of the adaptive loop (the paper's Module 6): the new size field against
+// the previous iteration's, interpolated onto the current grid; converged when the relative change
+// in a named norm is below the tolerance.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace offsetmesh::assess {
+
+enum class ChangeNorm {
+  l2,    // sqrt( integral (h_new - h_old)^2 ) / sqrt( integral h_old^2 ), lumped nodal areas
+  linf,  // max over nodes of |h_new - h_old| / h_old
+};
+
+// "l2" or "linf"; throws UsageError otherwise.
+ChangeNorm parse_change_norm(const std::string& name);
+std::string change_norm_name(ChangeNorm norm);
+
+// Default tolerance 0.1: a 10% change in the target edge length is a ~20% change in the local node
+// count, about what mesh2d's offset layers reproduce of a prescribed size (layers hold a whole
+// number of nodes, distance tolerances snap them), so asking for less would chase meshing noise;
+// asking for more would stop while the physics still moves the nodes.
+inline constexpr double default_convergence_tolerance = 0.1;
+
+// Relative change of h_new against h_old (both #nodes, > 0) in `norm`, with node_area (#nodes, the
+// lumped area of each node) as the L2 weights.
+double relative_size_change(const std::vector<double>& h_new, const std::vector<double>& h_old,
+                            const std::vector<double>& node_area, ChangeNorm norm);
+
+struct ConvergenceDecision {
+  bool converged = false;
+  std::optional<double> size_change;  // none on the first iteration (no previous density)
+};
+
+// Without a previous field the loop has not converged (first iteration).
+ConvergenceDecision decide_convergence(const std::vector<double>& h_new, const std::optional<std::vector<double>>& h_old,
+                                       const std::vector<double>& node_area, ChangeNorm norm, double tolerance);
+
+}  // namespace offsetmesh::assess

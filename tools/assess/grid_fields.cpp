@@ -1,0 +1,96 @@
+#include "tools/assess/grid_fields.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace offsetmesh::assess {
+
+NodeTriangles node_triangles(const Grid& grid) {
+  NodeTriangles adj;
+  adj.offset.assign(grid.nodes.size() + 1, 0);
+  for (const Triangle& t : grid.triangles)
+    for (int v : t) ++adj.offset[v + 1];
+  for (std::size_t i = 0; i < grid.nodes.size(); ++i) adj.offset[i + 1] += adj.offset[i];
+  adj.triangle.resize(adj.offset.back());
+  std::vector<int> fill(adj.offset.begin(), adj.offset.end() - 1);
+  for (std::size_t k = 0; k < grid.triangles.size(); ++k)
+    for (int v : grid.triangles[k]) adj.triangle[fill[v]++] = static_cast<int>(k);
+  return adj;
+}
+
+std::vector<std::array<int, 2>> unique_edges(const Grid& grid) {
+  std::vector<std::array<int, 2>> edges;
+  edges.reserve(grid.triangles.size() * 3);
+  for (const Triangle& t : grid.triangles)
+    for (int e = 0; e < 3; ++e) {
+      int a = t[e], b = t[(e + 1) % 3];
+      if (a > b) std::swap(a, b);
+      edges.push_back({a, b});
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+std::vector<double> triangle_areas(const Grid& grid) {
+  std::vector<double> areas(grid.triangles.size());
+  for (std::size_t k = 0; k < grid.triangles.size(); ++k) {
+    const Triangle& t = grid.triangles[k];
+    areas[k] = 0.5 * orient2d(grid.nodes[t[0]], grid.nodes[t[1]], grid.nodes[t[2]]);
+  }
+  return areas;
+}
+
+std::vector<Vec2> element_gradients(const Grid& grid, const std::vector<double>& T) {
+  std::vector<Vec2> grad(grid.triangles.size());
+  for (std::size_t k = 0; k < grid.triangles.size(); ++k) {
+    const Triangle& t = grid.triangles[k];
+    const Vec2 a = grid.nodes[t[0]], b = grid.nodes[t[1]], c = grid.nodes[t[2]];
+    const double twice_area = orient2d(a, b, c);
+    if (twice_area == 0) continue;  // degenerate: no gradient defined, contributes nothing
+    // grad T = sum_i T_i grad(phi_i), grad(phi_i) = the opposite edge, taken counter-clockwise
+    // and turned +90 degrees (towards vertex i), over 2 |K|.
+    const Vec2 g = perp_left(c - b) * T[t[0]] + perp_left(a - c) * T[t[1]] + perp_left(b - a) * T[t[2]];
+    grad[k] = g / twice_area;
+  }
+  return grad;
+}
+
+std::vector<Vec2> recovered_gradients(const Grid& grid, const std::vector<Vec2>& element_grad,
+                                      const std::vector<double>& areas) {
+  std::vector<Vec2> sum(grid.nodes.size());
+  std::vector<double> weight(grid.nodes.size(), 0.0);
+  for (std::size_t k = 0; k < grid.triangles.size(); ++k) {
+    const double w = std::fabs(areas[k]);
+    for (int v : grid.triangles[k]) {
+      sum[v] += element_grad[k] * w;
+      weight[v] += w;
+    }
+  }
+  for (std::size_t i = 0; i < sum.size(); ++i)
+    if (weight[i] > 0) sum[i] = sum[i] / weight[i];
+  return sum;
+}
+
+std::vector<double> element_value_change(const Grid& grid, const std::vector<double>& T) {
+  std::vector<double> change(grid.triangles.size());
+  for (std::size_t k = 0; k < grid.triangles.size(); ++k) {
+    const Triangle& t = grid.triangles[k];
+    const auto [lo, hi] = std::minmax({T[t[0]], T[t[1]], T[t[2]]});
+    change[k] = hi - lo;
+  }
+  return change;
+}
+
+double equilateral_edge_for_area(double area) { return std::sqrt(4.0 * std::fabs(area) / std::sqrt(3.0)); }
+
+std::vector<double> lumped_node_areas(const Grid& grid, const std::vector<double>& areas) {
+  std::vector<double> lumped(grid.nodes.size(), 0.0);
+  for (std::size_t k = 0; k < grid.triangles.size(); ++k)
+    for (int v : grid.triangles[k]) lumped[v] += std::fabs(areas[k]) / 3.0;
+  return lumped;
+}
+
+double grid_extent(const Grid& grid) { return bounding_box(grid.nodes).largest_extent(); }
+
+}  // namespace offsetmesh::assess

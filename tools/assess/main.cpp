@@ -1,0 +1,100 @@
+// assess: the contour display and mesh assessment stage (Sullivan & Zhang 1997, Module 6).
+//
+// Purpose: decide from a solution where the mesh is too coarse or too fine, write the target edge
+//   length for the next mesh (the current grid becomes the next background mesh), say whether the
+//   adaptive loop has converged, and draw the temperature contours.
+//   Criteria: `gradient` (default, the paper's: dT* = (max T - min T) / R per element,
+//   hp = dT* / |grad T|) or `zz` (Zienkiewicz-Zhu error equidistribution for a target node count
+//   or error). Sizes are clamped to [--min-size, --max-size] (defaults extent/1000, extent/4) and
+//   gradation-limited (--gradation, default 0.5: h_j <= h_i + 0.5 |x_i - x_j|).
+//   Converged when the new size differs from --previous (interpolated onto this grid) by less than
+//   --tolerance (default 0.1) in --norm (default l2, area-weighted, relative).
+// Reads: W/grid.json (Grid), W/solution.json (Solution, the last time step), W/system.json
+//   (SystemFile: physics_resolution, exact), optionally PREV/density.json (DensityField).
+// Writes: W/density.json (DensityField: h at the current grid's nodes), W/contours.png (mesh,
+//   materials shaded, isolines every --contour-interval, default dT*), W/density.png (h filled);
+//   one JSON line on stdout: {"converged", "size_change", "norm", "dT_max", "dT_mean", "dT_p95",
+//   "dT_cv", "dT_target", "nodes", "triangles", "h_min", "h_max", "criterion", "error_estimate",
+//   ["exact_error"]}, where dT is the per-element temperature change (max - min nodal T).
+// Exit status: 0 converged, 3 not converged (also every first iteration, without --previous),
+//   1 bad input or failed computation, 2 usage.
+// Sample runs:
+//   assess W/grid.json W/solution.json W/system.json -o W
+//   assess W2/grid.json W2/solution.json W2/system.json -o W2 --previous W/density.json
+//   assess W/grid.json W/solution.json W/system.json -o W --criterion zz --target-nodes 20000
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "libcommon/cli.hpp"
+#include "tools/assess/assessment.hpp"
+
+namespace {
+
+// Exit status when the loop has not converged yet (documented in the header above).
+constexpr int exit_not_converged = 3;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace offsetmesh;
+  assess::AssessPaths paths;
+  assess::AssessOptions options;
+  std::string previous, criterion = "gradient", norm = "l2";
+  int physics_resolution = 0;
+  double min_size = 0, max_size = 0, gradation = 0, target_error = 0, contour_interval = 0;
+  long target_nodes = 0;
+  CLI::Option *previous_opt = nullptr, *resolution_opt = nullptr, *min_opt = nullptr, *max_opt = nullptr,
+              *gradation_opt = nullptr, *nodes_opt = nullptr, *error_opt = nullptr, *interval_opt = nullptr;
+  bool converged = false;
+
+  const int status = run_tool(
+      argc, argv, "assess", "Mesh assessment: the physics size field for the next mesh, convergence, contours",
+      true,
+      [&](CLI::App& app) {
+        app.add_option("grid", paths.grid, "grid file (W/grid.json)")->required();
+        app.add_option("solution", paths.solution, "solution file (W/solution.json)")->required();
+        app.add_option("system", paths.system, "system file (W/system.json)")->required();
+        previous_opt = app.add_option("--previous", previous, "the previous iteration's density.json");
+        app.add_option("--criterion", criterion, "gradient (the paper's) or zz")->check(CLI::IsMember({"gradient", "zz"}));
+        resolution_opt = app.add_option("--physics-resolution", physics_resolution,
+                                        "elements along the solution range (overrides the system file)")
+                             ->check(CLI::PositiveNumber);
+        min_opt = app.add_option("--min-size", min_size, "smallest target edge length (default extent/1000)")
+                      ->check(CLI::PositiveNumber);
+        max_opt = app.add_option("--max-size", max_size, "largest target edge length (default extent/4)")
+                      ->check(CLI::PositiveNumber);
+        gradation_opt = app.add_option("--gradation", gradation, "size growth per unit length (default 0.5; 0: off)")
+                            ->check(CLI::NonNegativeNumber);
+        app.add_option("--tolerance", options.tolerance, "relative size change below which the loop has converged")
+            ->check(CLI::PositiveNumber);
+        app.add_option("--norm", norm, "norm of the size change: l2 (area-weighted) or linf")
+            ->check(CLI::IsMember({"l2", "linf"}));
+        nodes_opt = app.add_option("--target-nodes", target_nodes, "zz: node count of the next mesh")
+                        ->check(CLI::PositiveNumber);
+        error_opt = app.add_option("--target-error", target_error, "zz: relative energy error of the next mesh")
+                        ->check(CLI::PositiveNumber);
+        nodes_opt->excludes(error_opt);
+        interval_opt = app.add_option("--contour-interval", contour_interval,
+                                      "temperature step between isolines (default dT*)")
+                           ->check(CLI::PositiveNumber);
+      },
+      [&](const CommonOptions& common) {
+        paths.output_dir = common.output;
+        if (previous_opt->count()) paths.previous = previous;
+        options.criterion = assess::parse_criterion(criterion);
+        options.norm = assess::parse_change_norm(norm);
+        if (resolution_opt->count()) options.physics_resolution = physics_resolution;
+        if (min_opt->count()) options.min_size = min_size;
+        if (max_opt->count()) options.max_size = max_size;
+        if (gradation_opt->count()) options.gradation = gradation;
+        if (nodes_opt->count()) options.target_nodes = target_nodes;
+        if (error_opt->count()) options.target_error = target_error;
+        if (interval_opt->count()) options.contour_interval = contour_interval;
+        const assess::AssessResult result = assess::run_assess(paths, options);
+        std::cout << assess::result_json_line(result) << std::endl;
+        converged = result.converged;
+      });
+  if (status != 0) return status;
+  return converged ? 0 : exit_not_converged;
+}
