@@ -172,10 +172,9 @@ Grid merge_region_meshes(const std::vector<RegionMesh>& meshes, const std::vecto
   }
 
   for (const auto& [id, name] : material_names) grid.materials.push_back({id, name});
-  bool uses_interface = false;
-  for (const auto& e : grid.boundary_edges) uses_interface |= e.group == 0;
-  if (uses_interface) group_names.emplace(0, "interface");
-  for (const auto& [id, name] : group_names) grid.groups.push_back({id, name});
+  // Reserved groups (0 interface, -1 internal) are not listed: exports name them themselves.
+  for (const auto& [id, name] : group_names)
+    if (id > 0) grid.groups.push_back({id, name});
   if (stats_out) *stats_out = stats;
   return grid;
 }

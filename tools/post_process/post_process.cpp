@@ -28,6 +28,7 @@ std::string format(const char* fmt, double a) {
 void attach_system_names(Grid& grid, const std::string& system_path) {
   const SystemFile system = read_system_file(system_path);
   for (const auto& sg : system.groups) {
+    if (sg.id <= 0) continue;
     auto it = std::find_if(grid.groups.begin(), grid.groups.end(), [&](const BoundaryGroup& g) { return g.id == sg.id; });
     if (it == grid.groups.end()) grid.groups.push_back(sg);
     else if (it->name.empty()) it->name = sg.name;
@@ -88,6 +89,7 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
     PhaseTimer timer("merge");
     result.grid = merge_region_meshes(meshes, sources, {}, &result.merge);
     for (const auto& g : index.groups) {
+      if (g.id <= 0) continue;  // reserved (interface, internal): not listed in the grid
       auto it = std::find_if(result.grid.groups.begin(), result.grid.groups.end(), [&](const BoundaryGroup& x) { return x.id == g.id; });
       if (it == result.grid.groups.end()) result.grid.groups.push_back(g);
       else if (it->name.empty()) it->name = g.name;

@@ -67,9 +67,9 @@ TEST(MergeRegions, TwoSquaresShareTheirInterfaceNodes) {
   // Groups and materials attached with names.
   ASSERT_EQ(grid.materials.size(), 2u);
   EXPECT_EQ(grid.materials[1].name, "material-2");
-  bool wall = false, interface = false;
-  for (const auto& g : grid.groups) wall |= g.id == 1 && g.name == "wall", interface |= g.id == 0;
-  EXPECT_TRUE(wall && interface);
+  ASSERT_EQ(grid.groups.size(), 1u);  // reserved group 0 (interface) is not listed
+  EXPECT_EQ(grid.groups[0].id, 1);
+  EXPECT_EQ(grid.groups[0].name, "wall");
 }
 
 TEST(MergeRegions, QualityOfTheMergedLatticeIsThatOfItsRightTriangles) {
