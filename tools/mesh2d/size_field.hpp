@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "formats/boundary_file.hpp"
 #include "formats/density_file.hpp"
@@ -49,5 +50,65 @@ struct BlendedSize {
   // Size for a point of offset layer `layer` (1 = first offset layer).
   double at(Vec2 p, int layer) const;
 };
+
+
+// ---- Additions (mesh2d work): the P1 field with its point locator, gradation, size estimates ----
+
+// Default gradation limit g (--gradation): along every edge of a density mesh,
+// h_j <= h_i + (g - 1) * |x_i - x_j|, i.e. |grad h| <= g - 1, so an element of size h has
+// neighbours of size at most about g * h. 1.5 keeps neighbouring elements within a ratio of 1.5.
+inline constexpr double default_gradation = 1.5;
+
+// A P1 (piecewise linear) field on a triangulation, with a uniform bucket grid of triangles for
+// point location: O(1) expected per query. Points outside every triangle take the value at the
+// nearest point of the nearest triangle (clamp). nodes #N, triangles #T (indices into nodes, any
+// orientation), values #N (> 0 for a size field).
+class P1SizeField : public SizeField {
+ public:
+  P1SizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangles, std::vector<double> values);
+  double size_at(Vec2 p) const override;
+  // The triangle containing p (or nearest to it) and p's barycentric coordinates in it (clamped
+  // to the triangle for outside points).
+  int locate(Vec2 p, double barycentric[3]) const;
+  const std::vector<Vec2>& nodes() const { return nodes_; }
+  const std::vector<Triangle>& triangles() const { return triangles_; }
+  const std::vector<double>& values() const { return values_; }
+
+ private:
+  bool barycentric_in(int t, Vec2 p, double l[3]) const;
+  int nearest_triangle(Vec2 p, int cx, int cy) const;
+  std::vector<Vec2> nodes_;
+  std::vector<Triangle> triangles_;
+  std::vector<double> values_;
+  BoundingBox box_;
+  int nx_ = 1, ny_ = 1;
+  double cell_w_ = 1, cell_h_ = 1;
+  std::vector<int> cell_start_;   // CSR: triangles of cell c are cell_triangles_[cell_start_[c] .. cell_start_[c+1])
+  std::vector<int> cell_triangles_;
+};
+
+// The geometric field with its background mesh exposed (nodes = unique boundary nodes, all finite
+// triangles of their CDT, in_region per triangle), used for node-count estimates.
+class GeometricSizeField : public P1SizeField {
+ public:
+  GeometricSizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangles, std::vector<double> values,
+                     std::vector<char> in_region)
+      : P1SizeField(std::move(nodes), std::move(triangles), std::move(values)), in_region_(std::move(in_region)) {}
+  const std::vector<char>& in_region() const { return in_region_; }
+
+ private:
+  std::vector<char> in_region_;
+};
+std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile& boundary);
+
+// Limits the gradation of a density field's nodal h (see default_gradation): every h_j becomes
+// min over nodes i of h_i + (g - 1) * (graph distance from i to j along mesh edges). Values only
+// decrease; g >= 1 (1 makes the field the minimum everywhere on each connected piece). O(E log N).
+DensityField limit_gradation(DensityField density, double gradation);
+
+// Estimated number of triangles of the mesh the blended size would give on the region:
+// integral of 1 / (sqrt(3)/4 h^2) over the region's background triangles (each split into 16
+// sub-triangles, h at their centroids, offset layer 2, i.e. the physics-dominated size).
+double estimate_triangle_count(const GeometricSizeField& background, const BlendedSize& size);
 
 }  // namespace offsetmesh::mesh2d

@@ -1,0 +1,84 @@
+// mesh2d: node deployment by normal offsetting and constrained Delaunay triangulation of one region.
+//
+// Purpose:  Module 3 of the pipeline (Sullivan & Zhang 1997, section 2). Builds the size field
+//           (geometric background mesh of the boundary nodes, optionally blended with a density
+//           file or an analytic expression), deploys nodes layer by layer from the boundary loops,
+//           triangulates them with every boundary segment a constraint (no Steiner points), and
+//           writes the region mesh. -v prints per-phase timings and mesh quality.
+// Reads:    W/regions/region-K.boundary.json (formats/boundary.md); optionally a density file
+//           (formats/density.md, from assess) given with --density.
+// Writes:   W/regions/region-K.mesh.json (formats/region_mesh.md), atomically.
+// Sample runs:
+//   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json
+//   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v \
+//          --density out/plate/density.json --gradation 1.3
+//   mesh2d region-1.boundary.json -o region-1.mesh.json --size-expr "0.005 + 0.1*x" --placement paper
+#include <cstdio>
+#include <map>
+
+#include "libcommon/cli.hpp"
+#include "libcommon/log.hpp"
+#include "tools/mesh2d/mesh2d_run.hpp"
+
+int main(int argc, char** argv) {
+  using namespace offsetmesh::mesh2d;
+  Mesh2dOptions options;
+  DeploymentOptions& d = options.deployment;
+  return offsetmesh::run_tool(
+      argc, argv, "mesh2d", "Mesh one region: normal-offsetting node deployment + constrained Delaunay triangulation.",
+      true,
+      [&](CLI::App& app) {
+        app.add_option("boundary", options.boundary_path, "region boundary file (W/regions/region-K.boundary.json)")
+            ->required()
+            ->check(CLI::ExistingFile);
+        app.add_option("--density", options.density_path, "density file: target edge length h on a background mesh")
+            ->check(CLI::ExistingFile);
+        app.add_option("--size-expr", options.size_expression, "target edge length h(x, y) as a muparser expression");
+        const std::map<std::string, Placement> placements{{"staggered", Placement::staggered}, {"paper", Placement::paper}};
+        app.add_option("--placement", d.placement, "new points: staggered (above edge midpoints) or paper (along node normals)")
+            ->transform(CLI::CheckedTransformer(placements, CLI::ignore_case))
+            ->capture_default_str();
+        app.add_option("--geometry-weight-first", options.geometry_weight_first, "Wg on offset layer 1 (h = Wg hg + (1-Wg) hp)")
+            ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+        app.add_option("--geometry-weight-later", options.geometry_weight_later, "Wg after offset layer 1")
+            ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+        app.add_option("--gradation", options.gradation, "gradation limit g on the density field: |grad h| <= g - 1")
+            ->check(CLI::Range(1.0, 100.0))->capture_default_str();
+        app.add_option("--smooth", options.smooth_iterations, "Laplacian smoothing sweeps (0 = off)")
+            ->check(CLI::Range(0, 1000))->capture_default_str();
+        app.add_option("--max-nodes", options.max_nodes, "refuse regions whose estimated node count is above this")
+            ->check(CLI::PositiveNumber)->capture_default_str();
+        // The paper's tolerances (DeploymentOptions), each a named option.
+        app.add_option("--offset-convergence", d.offset_convergence, "2.3: re-evaluate h until it changes by less than this fraction")
+            ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+        app.add_option("--offset-max-iterations", d.offset_max_iterations, "2.3: at most this many re-evaluations")
+            ->check(CLI::Range(1, 1000))->capture_default_str();
+        app.add_option("--snap-fraction", d.snap_fraction, "2.4: neighbours closer than this times h are merged")
+            ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+        app.add_option("--insert-fraction", d.insert_fraction, "2.4: gaps wider than this times h get a midpoint")
+            ->check(CLI::Range(1.0, 10.0))->capture_default_str();
+        app.add_option("--secondary-angle", d.secondary_angle_deg, "2.5: vertex angle (deg) below which a point leaves the row")
+            ->check(CLI::Range(0.0, 180.0))->capture_default_str();
+        app.add_option("--snap-angle", d.snap_angle_deg, "2.5: vertex angle (deg) below which its neighbours are snapped")
+            ->check(CLI::Range(0.0, 180.0))->capture_default_str();
+        app.add_option("--collapse-tolerance", d.collapse_tolerance, "2.6.1: collapsed points within this times h of the previous row go")
+            ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+        app.add_option("--fixed-node-clearance", d.fixed_node_clearance, "deployed points within this times h of a fixed node go")
+            ->check(CLI::Range(0.0, 10.0))->capture_default_str();
+        app.add_option("--max-layers", d.max_layers, "safety bound on the number of offset layers")
+            ->check(CLI::PositiveNumber)->capture_default_str();
+      },
+      [&](const offsetmesh::CommonOptions& common) {
+        options.output_path = common.output;
+        const Mesh2dResult r = run_mesh2d(options);
+        const Mesh2dTimes& t = r.times;
+        char line[256];
+        std::snprintf(line, sizeof line, "read %.3f s, size field %.3f s, deploy %.3f s, triangulate %.3f s, write %.3f s",
+                      t.read_s, t.size_field_s, t.deploy_s, t.triangulate_s, t.write_s);
+        offsetmesh::log_verbose(line);
+        std::snprintf(line, sizeof line, "%d layers, %zu secondary points, %zu Boolean operations", r.deployment.layers,
+                      r.deployment.secondary_points, r.deployment.boolean_operations);
+        offsetmesh::log_verbose(line);
+        offsetmesh::log_verbose(r.quality.summary());
+      });
+}

@@ -1,0 +1,95 @@
+#include "tools/mesh2d/mesh2d_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "libcommon/error.hpp"
+#include "libcommon/log.hpp"
+
+namespace offsetmesh::mesh2d {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string format_count(double n) {
+  std::ostringstream out;
+  out.precision(3);
+  out << n;
+  return out.str();
+}
+
+}  // namespace
+
+Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& options, const DensityField* density) {
+  Mesh2dResult result;
+  const std::string label = region_label(boundary);
+
+  // 1. Size fields: the geometric background, the optional physics field, their blend.
+  auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<GeometricSizeField> geometric = make_geometric_background(boundary);
+  std::unique_ptr<SizeField> physics;
+  if (!options.size_expression.empty()) {
+    physics = make_expression_size_field(options.size_expression);
+  } else if (density != nullptr) {
+    physics = make_density_size_field(limit_gradation(*density, options.gradation));
+  }
+  BlendedSize size;
+  size.geometric = geometric.get();
+  size.physics = physics.get();
+  size.geometry_weight_first_layer = options.geometry_weight_first;
+  size.geometry_weight_later = options.geometry_weight_later;
+  size.max_size = boundary.max_size;
+  // Resource guard: about one node per two triangles.
+  result.estimated_triangles = estimate_triangle_count(*geometric, size);
+  const double estimated_nodes = 0.5 * result.estimated_triangles;
+  if (estimated_nodes > options.max_nodes)
+    throw InputError(label + ": the size field asks for about " + format_count(estimated_nodes) + " nodes (" +
+                     format_count(result.estimated_triangles) + " triangles), above --max-nodes " +
+                     format_count(options.max_nodes) + "; coarsen the size field or raise --max-nodes");
+  result.times.size_field_s = seconds_since(start);
+  log_verbose(label + ": estimated " + format_count(result.estimated_triangles) + " triangles");
+
+  // 2. Node deployment by normal offsetting.
+  start = std::chrono::steady_clock::now();
+  std::vector<DeployedNode> nodes = deploy_nodes(boundary, size, options.deployment, &result.deployment);
+  result.times.deploy_s = seconds_since(start);
+
+  // 3. Constrained Delaunay triangulation of boundary and deployed nodes.
+  start = std::chrono::steady_clock::now();
+  result.mesh = triangulate_region(boundary, nodes, &result.triangulation);
+  result.times.triangulate_s = seconds_since(start);
+  const TriangulationStats& ts = result.triangulation;
+  const std::size_t dropped = ts.dropped_outside + ts.dropped_on_constraint + ts.dropped_duplicate;
+  if (dropped > 0)
+    log_verbose(label + ": dropped " + std::to_string(dropped) + " deployed nodes (" + std::to_string(ts.dropped_outside) +
+                " outside, " + std::to_string(ts.dropped_on_constraint) + " on a segment, " +
+                std::to_string(ts.dropped_duplicate) + " duplicates)");
+
+  result.quality = compute_mesh_quality(result.mesh.nodes, result.mesh.triangles,
+                                        [&](Vec2 p) { return size.at(p, 2); });
+  return result;
+}
+
+Mesh2dResult run_mesh2d(const Mesh2dOptions& options) {
+  if (!options.density_path.empty() && !options.size_expression.empty())
+    throw UsageError("give either --density or --size-expr, not both");
+  auto start = std::chrono::steady_clock::now();
+  const BoundaryFile boundary = read_boundary_file(options.boundary_path);
+  std::optional<DensityField> density;
+  if (!options.density_path.empty()) density = read_density_file(options.density_path);
+  const double read_s = seconds_since(start);
+
+  Mesh2dResult result = mesh_region(boundary, options, density ? &*density : nullptr);
+  result.times.read_s = read_s;
+
+  start = std::chrono::steady_clock::now();
+  write_region_mesh_file(options.output_path, result.mesh);
+  result.times.write_s = seconds_since(start);
+  return result;
+}
+
+}  // namespace offsetmesh::mesh2d

@@ -1,0 +1,54 @@
+// The mesh2d stage as a library function: read the boundary file (and density file), build the
+// size fields, deploy nodes, triangulate, write the region mesh. main.cpp is a thin wrapper.
+#pragma once
+
+#include <string>
+
+#include "formats/boundary_file.hpp"
+#include "formats/density_file.hpp"
+#include "formats/region_mesh_file.hpp"
+#include "tools/mesh2d/mesh_quality.hpp"
+#include "tools/mesh2d/node_deployment.hpp"
+#include "tools/mesh2d/size_field.hpp"
+#include "tools/mesh2d/triangulate.hpp"
+
+namespace offsetmesh::mesh2d {
+
+// Default resource guard: refuse regions whose estimated node count is above this.
+inline constexpr double default_max_nodes = 20e6;
+
+struct Mesh2dOptions {
+  std::string boundary_path;          // region-K.boundary.json
+  std::string output_path;            // region-K.mesh.json ("-" for stdout)
+  std::string density_path;           // optional density file (physics field hp)
+  std::string size_expression;        // optional muparser expression of x, y (physics field hp)
+  DeploymentOptions deployment;
+  double geometry_weight_first = 0.75;  // Wg on offset layer 1 (the paper)
+  double geometry_weight_later = 0.0;   // Wg after layer 1 (the paper)
+  double gradation = default_gradation; // applied to the density file's nodal h
+  int smooth_iterations = 0;            // Laplacian smoothing sweeps (2.9), off by default
+  double max_nodes = default_max_nodes; // resource guard on the estimated node count
+};
+
+struct Mesh2dTimes {
+  double read_s = 0, size_field_s = 0, deploy_s = 0, triangulate_s = 0, write_s = 0;
+};
+
+struct Mesh2dResult {
+  RegionMesh mesh;
+  MeshQuality quality;
+  DeploymentStats deployment;
+  TriangulationStats triangulation;
+  Mesh2dTimes times;
+  double estimated_triangles = 0;
+};
+
+// Meshes one region in memory. `density` (optional) is the physics field before gradation
+// limiting; options.size_expression, when not empty, is used instead of it if both are given
+// (the caller rejects that combination). Throws InputError when the estimate exceeds max_nodes.
+Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& options, const DensityField* density = nullptr);
+
+// The whole stage: reads options.boundary_path (and density_path), meshes, writes output_path.
+Mesh2dResult run_mesh2d(const Mesh2dOptions& options);
+
+}  // namespace offsetmesh::mesh2d

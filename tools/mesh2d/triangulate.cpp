@@ -1,0 +1,326 @@
+#include "tools/mesh2d/triangulate.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+
+#include <deque>
+#include <numeric>
+#include <sstream>
+#include <unordered_set>
+
+#include "libcommon/error.hpp"
+
+namespace offsetmesh::mesh2d {
+
+namespace {
+
+// The triangulation types of this file (vertex and face info are specific to the region CDT).
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_2;
+struct VertexInfo {
+  int input = -1;  // smallest input index at this vertex; -1 would be a Steiner vertex
+};
+struct FaceInfo {
+  int nesting = -1;  // number of loop segments crossed from the infinite face; odd = in region
+  bool in_region() const { return nesting % 2 == 1; }
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel>;
+using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel, Fbi>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+// Exact_predicates_tag lets CGAL resolve crossing constraints with a Steiner vertex; we detect
+// that vertex (info().input == -1) and report the region's boundary as invalid instead.
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
+using Vertex_handle = Cdt::Vertex_handle;
+using Face_handle = Cdt::Face_handle;
+
+std::string format_point(Vec2 p) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "(" << p.x << ", " << p.y << ")";
+  return out.str();
+}
+
+std::uint64_t edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+// Indices of `points` in CGAL's spatial sort order (Hilbert curve with BRIO), for insertion and
+// location with the previous point as hint.
+std::vector<std::size_t> spatial_order(const std::vector<Point>& points) {
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  using Pmap = CGAL::Pointer_property_map<Point>::const_type;
+  using Sort_traits = CGAL::Spatial_sort_traits_adapter_2<Kernel, Pmap>;
+  CGAL::spatial_sort(order.begin(), order.end(), Sort_traits(CGAL::make_property_map(points)));
+  return order;
+}
+
+// Inserts `points` (indices 0..n-1) in spatially sorted order; returns a handle per index.
+// Coincident points share one vertex whose info is the smallest index.
+std::vector<Vertex_handle> insert_points(Cdt& cdt, const std::vector<Point>& points) {
+  const std::vector<std::size_t> order = spatial_order(points);
+  std::vector<Vertex_handle> handles(points.size());
+  Face_handle hint;
+  for (std::size_t i : order) {
+    Vertex_handle v = cdt.insert(points[i], hint);
+    if (v->info().input < 0 || static_cast<int>(i) < v->info().input) v->info().input = static_cast<int>(i);
+    handles[i] = v;
+    hint = v->face();
+  }
+  return handles;
+}
+
+// The region's boundary CDT: boundary nodes, loop and slit constraints, faces marked by nesting.
+struct BoundaryCdt {
+  Cdt cdt;
+  std::vector<Vertex_handle> handles;  // per boundary node (boundary-file order)
+  std::size_t fixed_begin = 0;         // index of the first fixed node
+};
+
+// Flood fill from the infinite face: crossing a loop segment raises the nesting level by one,
+// crossing a slit or an unconstrained edge keeps it (a slit has the region on both sides).
+// 0-1 breadth-first search, so each face gets its smallest crossing count.
+void mark_nesting(Cdt& cdt, const std::unordered_set<std::uint64_t>& loop_edges) {
+  for (Face_handle f : cdt.all_face_handles()) f->info().nesting = -1;
+  std::deque<Face_handle> queue;
+  cdt.infinite_face()->info().nesting = 0;
+  queue.push_back(cdt.infinite_face());
+  while (!queue.empty()) {
+    Face_handle f = queue.front();
+    queue.pop_front();
+    const int level = f->info().nesting;
+    for (int i = 0; i < 3; ++i) {
+      Face_handle g = f->neighbor(i);
+      bool crosses_loop = false;
+      if (f->is_constrained(i)) {
+        const Vertex_handle a = f->vertex(Cdt::cw(i)), b = f->vertex(Cdt::ccw(i));
+        crosses_loop = !cdt.is_infinite(a) && !cdt.is_infinite(b) && loop_edges.count(edge_key(a->info().input, b->info().input)) > 0;
+      }
+      const int next = level + (crosses_loop ? 1 : 0);
+      if (g->info().nesting < 0 || next < g->info().nesting) {
+        g->info().nesting = next;
+        if (crosses_loop) queue.push_back(g); else queue.push_front(g);
+      }
+    }
+  }
+}
+
+BoundaryCdt build_boundary_cdt(const BoundaryFile& boundary) {
+  const std::string label = region_label(boundary);
+  require(!boundary.loops.empty(), label + ": the boundary file has no loops");
+  const std::vector<Vec2> positions = boundary_nodes_in_order(boundary);
+  std::vector<Point> points;
+  points.reserve(positions.size());
+  for (const Vec2& p : positions) {
+    require(std::isfinite(p.x) && std::isfinite(p.y), label + ": boundary node at " + format_point(p) + " is not finite");
+    points.emplace_back(p.x, p.y);
+  }
+  BoundaryCdt result;
+  result.handles = insert_points(result.cdt, points);
+  Cdt& cdt = result.cdt;
+
+  // Constraints: every loop segment (closed) and every slit segment (open).
+  std::unordered_set<std::uint64_t> loop_edges;
+  std::size_t base = 0;
+  for (std::size_t li = 0; li < boundary.loops.size(); ++li) {
+    const std::size_t m = boundary.loops[li].points.size();
+    require(m >= 3, label + ": loop " + std::to_string(li) + " has " + std::to_string(m) + " points; a loop needs at least 3");
+    for (std::size_t i = 0; i < m; ++i) {
+      const Vertex_handle a = result.handles[base + i], b = result.handles[base + (i + 1) % m];
+      require(a != b, label + ": loop " + std::to_string(li) + " segment " + std::to_string(i) + " has zero length at " +
+                          format_point(boundary.loops[li].points[i]));
+      cdt.insert_constraint(a, b);
+      loop_edges.insert(edge_key(a->info().input, b->info().input));
+    }
+    base += m;
+  }
+  for (std::size_t si = 0; si < boundary.slits.size(); ++si) {
+    const std::size_t m = boundary.slits[si].points.size();
+    for (std::size_t i = 0; i + 1 < m; ++i) {
+      const Vertex_handle a = result.handles[base + i], b = result.handles[base + i + 1];
+      require(a != b, label + ": slit " + std::to_string(si) + " segment " + std::to_string(i) + " has zero length");
+      cdt.insert_constraint(a, b);
+    }
+    base += m;
+  }
+  result.fixed_begin = base;
+
+  // No Steiner points: a vertex CGAL created at a constraint intersection means the boundary
+  // segments cross each other.
+  for (Vertex_handle v : cdt.finite_vertex_handles())
+    if (v->info().input < 0)
+      throw InputError(label + ": boundary segments intersect at " + format_point({v->point().x(), v->point().y()}) +
+                       "; the region's loops and slits must not cross (check the geometry for self-intersections)");
+
+  // After the constraints: the loop edge keys use the representative vertices' inputs, which are
+  // final now (coincident nodes were merged on insertion).
+  mark_nesting(cdt, loop_edges);
+  return result;
+}
+
+}  // namespace
+
+std::string region_label(const BoundaryFile& boundary) {
+  std::string s = "region " + std::to_string(boundary.region_id);
+  if (!boundary.region_name.empty()) s += " (" + boundary.region_name + ")";
+  return s;
+}
+
+std::vector<Vec2> boundary_nodes_in_order(const BoundaryFile& boundary) {
+  std::vector<Vec2> nodes;
+  for (const BoundaryLoop& loop : boundary.loops) nodes.insert(nodes.end(), loop.points.begin(), loop.points.end());
+  for (const BoundarySlit& slit : boundary.slits) nodes.insert(nodes.end(), slit.points.begin(), slit.points.end());
+  nodes.insert(nodes.end(), boundary.fixed_nodes.begin(), boundary.fixed_nodes.end());
+  return nodes;
+}
+
+BoundaryTriangulation triangulate_boundary(const BoundaryFile& boundary) {
+  BoundaryCdt b = build_boundary_cdt(boundary);
+  BoundaryTriangulation out;
+  std::vector<int> vertex_node(b.handles.size(), -1);  // by representative input index
+  out.input_to_node.resize(b.handles.size());
+  for (std::size_t i = 0; i < b.handles.size(); ++i) {
+    const int rep = b.handles[i]->info().input;
+    if (vertex_node[rep] < 0) {
+      vertex_node[rep] = static_cast<int>(out.nodes.size());
+      out.nodes.push_back({b.handles[i]->point().x(), b.handles[i]->point().y()});
+    }
+    out.input_to_node[i] = vertex_node[rep];
+  }
+  for (Face_handle f : b.cdt.finite_face_handles()) {
+    out.triangles.push_back({vertex_node[f->vertex(0)->info().input], vertex_node[f->vertex(1)->info().input],
+                             vertex_node[f->vertex(2)->info().input]});
+    out.in_region.push_back(f->info().in_region() ? 1 : 0);
+  }
+  return out;
+}
+
+RegionMesh triangulate_region(const BoundaryFile& boundary, const std::vector<DeployedNode>& nodes,
+                              TriangulationStats* stats_out) {
+  const std::string label = region_label(boundary);
+  TriangulationStats stats;
+  stats.input_nodes = nodes.size();
+
+  // 1. The boundary CDT, constraints, nesting marks.
+  BoundaryCdt b = build_boundary_cdt(boundary);
+  Cdt& cdt = b.cdt;
+  const std::size_t nb = b.handles.size();
+  stats.boundary_nodes = nb;
+  if (nodes.size() < nb)
+    throw std::logic_error(label + ": triangulate_region got " + std::to_string(nodes.size()) +
+                           " nodes, fewer than the " + std::to_string(nb) + " boundary nodes");
+  {
+    const std::vector<Vec2> positions = boundary_nodes_in_order(boundary);
+    for (std::size_t i = 0; i < nb; ++i)
+      if (!(nodes[i].position == positions[i]))
+        throw std::logic_error(label + ": node " + std::to_string(i) + " at " + format_point(nodes[i].position) +
+                               " is not boundary node " + format_point(positions[i]) + " (deployment must list boundary nodes first)");
+  }
+  for (std::size_t i = 0; i < nb; ++i)
+    if (b.handles[i]->info().input != static_cast<int>(i)) ++stats.merged_boundary_nodes;
+  // Fixed nodes must lie inside the region (on a segment is allowed: they then split nothing,
+  // since CGAL found them before the constraints; the constraint passes through them).
+  for (std::size_t i = b.fixed_begin; i < nb; ++i) {
+    bool inside = false;
+    Cdt::Face_circulator fc = cdt.incident_faces(b.handles[i]), done = fc;
+    do {
+      if (!cdt.is_infinite(fc) && fc->info().in_region()) inside = true;
+    } while (++fc != done && !inside);
+    require(inside, label + ": fixed node " + std::to_string(i - b.fixed_begin) + " at " + format_point(nodes[i].position) +
+                        " lies outside the region");
+  }
+
+  // 2. Deployed nodes, spatially sorted, each located (with the previous one as hint) and
+  //    inserted only when strictly inside the region, not on a constraint and not a duplicate.
+  //    All faces a Delaunay insertion creates are incident to the new vertex and lie in the
+  //    cavity, which no constraint crosses, so they inherit the located face's nesting level.
+  std::vector<Point> deployed;
+  deployed.reserve(nodes.size() - nb);
+  for (std::size_t i = nb; i < nodes.size(); ++i) deployed.emplace_back(nodes[i].position.x, nodes[i].position.y);
+  const std::vector<std::size_t> order = spatial_order(deployed);
+  Face_handle hint = cdt.infinite_face();
+  for (std::size_t k : order) {
+    const Point& p = deployed[k];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) { ++stats.dropped_outside; continue; }
+    Cdt::Locate_type lt;
+    int li;
+    Face_handle f = cdt.locate(p, lt, li, hint);
+    hint = f;
+    if (lt == Cdt::VERTEX) { ++stats.dropped_duplicate; continue; }
+    if (lt == Cdt::OUTSIDE_CONVEX_HULL || lt == Cdt::OUTSIDE_AFFINE_HULL || !f->info().in_region()) {
+      ++stats.dropped_outside;
+      continue;
+    }
+    if (lt == Cdt::EDGE && f->is_constrained(li)) { ++stats.dropped_on_constraint; continue; }
+    const int level = f->info().nesting;
+    Vertex_handle v = cdt.insert(p, lt, f, li);
+    v->info().input = static_cast<int>(nb + k);
+    Cdt::Face_circulator fc = cdt.incident_faces(v), done = fc;
+    do fc->info().nesting = level;
+    while (++fc != done);
+    hint = v->face();
+  }
+
+  // 3. Output: kept nodes in input order, region triangles (CGAL faces are CCW), boundary edges.
+  RegionMesh mesh;
+  mesh.region_id = boundary.region_id;
+  mesh.region_name = boundary.region_name;
+  mesh.material = boundary.material;
+  mesh.groups = boundary.groups;
+  std::vector<int> mesh_index(nodes.size(), -1);
+  std::vector<char> kept(nodes.size(), 0);
+  for (Vertex_handle v : cdt.finite_vertex_handles()) kept[v->info().input] = 1;
+  const std::vector<Vec2> positions = boundary_nodes_in_order(boundary);
+  std::vector<long> file_ids;
+  for (const BoundaryLoop& loop : boundary.loops) {
+    for (std::size_t i = 0; i < loop.points.size(); ++i) file_ids.push_back(i < loop.point_ids.size() ? loop.point_ids[i] : -1);
+  }
+  for (const BoundarySlit& slit : boundary.slits)
+    for (std::size_t i = 0; i < slit.points.size(); ++i) file_ids.push_back(i < slit.point_ids.size() ? slit.point_ids[i] : -1);
+  for (std::size_t i = 0; i < boundary.fixed_nodes.size(); ++i) file_ids.push_back(i < boundary.fixed_ids.size() ? boundary.fixed_ids[i] : -1);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (!kept[i]) continue;
+    mesh_index[i] = static_cast<int>(mesh.nodes.size());
+    const DeployedNode& n = nodes[i];
+    mesh.nodes.push_back(n.position);
+    if (i < nb) {
+      mesh.origin.push_back(i >= b.fixed_begin ? NodeOrigin::fixed : NodeOrigin::boundary);
+      mesh.layer.push_back(0);
+      mesh.boundary_ids.push_back(n.boundary_id >= 0 ? n.boundary_id : file_ids[i]);
+    } else {
+      mesh.origin.push_back(n.origin);
+      mesh.layer.push_back(n.layer);
+      mesh.boundary_ids.push_back(n.boundary_id);
+    }
+  }
+  for (std::size_t i = 0; i < nb; ++i) mesh_index[i] = mesh_index[b.handles[i]->info().input];
+  mesh.triangles.reserve(cdt.number_of_faces());
+  for (Face_handle f : cdt.finite_face_handles())
+    if (f->info().in_region())
+      mesh.triangles.push_back({mesh_index[f->vertex(0)->info().input], mesh_index[f->vertex(1)->info().input],
+                                mesh_index[f->vertex(2)->info().input]});
+  std::size_t base = 0;
+  for (const BoundaryLoop& loop : boundary.loops) {
+    const std::size_t m = loop.points.size();
+    for (std::size_t i = 0; i < m; ++i)
+      mesh.boundary_edges.push_back({mesh_index[base + i], mesh_index[base + (i + 1) % m], i < loop.groups.size() ? loop.groups[i] : 0});
+    base += m;
+  }
+  for (const BoundarySlit& slit : boundary.slits) {
+    const std::size_t m = slit.points.size();
+    for (std::size_t i = 0; i + 1 < m; ++i)
+      mesh.boundary_edges.push_back({mesh_index[base + i], mesh_index[base + i + 1], i < slit.groups.size() ? slit.groups[i] : -1});
+    base += m;
+  }
+  if (stats_out) *stats_out = stats;
+  return mesh;
+}
+
+}  // namespace offsetmesh::mesh2d
