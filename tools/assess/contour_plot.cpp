@@ -44,6 +44,7 @@ void draw_contours_png(const std::string& path, const Grid& grid, const std::vec
   options.title = title;
   options.fill_scalar = false;  // materials shaded underneath, isolines on top
   options.colour_bar = false;
+  options.edge_width_px = contour_mesh_edge_width_px;
   options.isoline_interval = interval;
   draw_mesh_png(path, drawing_of(grid, boundary, T), options);
 }

@@ -12,6 +12,8 @@ namespace offsetmesh::assess {
 
 // Image width of both pictures; the height follows the domain's aspect ratio.
 inline constexpr int picture_width_px = 1200;
+// Mesh edges under the isolines are drawn thinner than mesh.png's so the 1 px isolines stand out.
+inline constexpr double contour_mesh_edge_width_px = 0.3;
 
 // T: #nodes; interval > 0, the temperature step between isolines.
 void draw_contours_png(const std::string& path, const Grid& grid, const std::vector<double>& T, double interval,

@@ -1,3 +1,6 @@
 offsetmesh_add_test(assess_size_rules_test SOURCES size_rules_test.cpp LIBS assess_lib)
 offsetmesh_add_test(assess_zz_estimator_test SOURCES zz_estimator_test.cpp LIBS assess_lib)
 offsetmesh_add_test(assess_density_transfer_test SOURCES density_transfer_test.cpp LIBS assess_lib)
+offsetmesh_add_test(assess_tool_test SOURCES assess_tool_test.cpp LIBS assess_lib PkgConfig::CAIRO)
+# The tool test runs the executable.
+add_dependencies(assess_tool_test assess)
