@@ -1,0 +1,210 @@
+// End to end: every external case (../shared/cases: 7 Triangle .poly files and 28 archive polygons,
+// at boundary resolutions 50 and 85) and every example in data/ goes through scripts/adapt, and the
+// final mesh is checked as a user would: every input segment an edge or a chain of edges, no
+// triangle crossing a boundary or interface, all triangles positive, no duplicate nodes, holes
+// empty (mesh area equals the domain area to 1e-9 relative), and gmsh reloads mesh.msh with the
+// same node and element counts. Quality per case (mean radius ratio 2r/R, minimum angle excluding
+// triangles at input corners sharper than 40 degrees) goes into the test log and into the table
+// <build>/pipeline-quality.tsv.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "formats/boundary_file.hpp"
+#include "formats/grid_file.hpp"
+#include "libcommon/atomic_file.hpp"
+#include "libcommon/json_file.hpp"
+#include "tests/support/mesh_conformity.hpp"
+#include "tests/support/test_paths.hpp"
+#include "tests/tools/post_process/gmsh_reload.hpp"
+
+using namespace offsetmesh;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double area_tolerance = 1e-9;        // relative: holes empty, nothing missing
+constexpr double sharp_corner_deg = 40.0;      // triangles at input corners sharper than this are excluded from min angle
+constexpr double target_mean_radius_ratio = 0.95;  // the quality targets
+constexpr double target_min_angle_deg = 25.0;
+constexpr int data_max_iterations = 2;          // data/ examples with physics: two iterations keep the test short
+
+struct PipelineCase {
+  std::string name;        // test name: letters, digits, underscores
+  std::string input;
+  int boundary_resolution = 0;  // 0: the input's own
+};
+
+// gtest prints a parameter in failure messages and test listings: the input path, not bytes.
+void PrintTo(const PipelineCase& c, std::ostream* os) { *os << c.input; }
+
+std::string test_name(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+std::vector<PipelineCase> all_cases() {
+  std::vector<PipelineCase> cases;
+  const fs::path shared = fs::path(test::source_dir()).parent_path() / "shared" / "cases";
+  if (!fs::is_directory(shared)) {
+    cases.push_back({"shared_cases_missing", "", 0});  // fails: tests never skip
+  } else {
+    std::vector<fs::path> inputs;
+    for (const char* sub : {"triangle-poly", "polygon-archive"})
+      if (fs::is_directory(shared / sub))
+        for (const auto& e : fs::directory_iterator(shared / sub))
+          if (e.path().extension() == ".poly" || e.path().extension() == ".json") inputs.push_back(e.path());
+    std::sort(inputs.begin(), inputs.end());
+    for (const auto& p : inputs)
+      for (int resolution : {50, 85})
+        cases.push_back({test_name(p.stem().string()) + "_r" + std::to_string(resolution), p.string(), resolution});
+  }
+  const fs::path data = fs::path(test::source_dir()) / "data";
+  std::vector<fs::path> problems;
+  if (fs::is_directory(data))
+    for (const auto& e : fs::directory_iterator(data))
+      if (fs::is_regular_file(e.path() / "problem.json")) problems.push_back(e.path() / "problem.json");
+  std::sort(problems.begin(), problems.end());
+  for (const auto& p : problems) cases.push_back({"data_" + test_name(p.parent_path().filename().string()), p.string(), 0});
+  return cases;
+}
+
+// The segments every mesh must honour: the loops and slits of every region's boundary file
+// (interfaces appear in both regions' files; checking them twice is harmless).
+std::vector<test::InputSegment> boundary_segments(const std::string& regions_dir, const Json& index) {
+  std::vector<test::InputSegment> segments;
+  for (const auto& r : index.at("regions")) {
+    const BoundaryFile b = read_boundary_file(regions_dir + "/" + r.at("boundary").get<std::string>());
+    for (const auto& loop : b.loops)
+      for (std::size_t i = 0; i < loop.points.size(); ++i)
+        segments.push_back({loop.points[i], loop.points[(i + 1) % loop.points.size()]});
+    for (const auto& slit : b.slits)
+      for (std::size_t i = 0; i + 1 < slit.points.size(); ++i) segments.push_back({slit.points[i], slit.points[i + 1]});
+  }
+  return segments;
+}
+
+struct Quality {
+  double mean_radius_ratio = 0, min_angle_deg = 0;
+  std::size_t excluded_triangles = 0;
+};
+
+// Triangles at a node whose angles sum to less than sharp_corner_deg sit in an input corner that
+// sharp: no mesher can do better there, so they are left out of the minimum angle.
+Quality mesh_quality(const Grid& g) {
+  Quality q;
+  std::vector<double> angle_sum(g.nodes.size(), 0.0);
+  auto angle_at = [&](int a, int b, int c) {
+    const Vec2 u = g.nodes[b] - g.nodes[a], v = g.nodes[c] - g.nodes[a];
+    return std::atan2(std::abs(cross(u, v)), dot(u, v)) * 180.0 / M_PI;
+  };
+  for (const auto& t : g.triangles)
+    for (int k = 0; k < 3; ++k) angle_sum[t[k]] += angle_at(t[k], t[(k + 1) % 3], t[(k + 2) % 3]);
+  double sum = 0;
+  q.min_angle_deg = 180;
+  for (const auto& t : g.triangles) {
+    sum += radius_ratio(g.nodes[t[0]], g.nodes[t[1]], g.nodes[t[2]]);
+    if (angle_sum[t[0]] < sharp_corner_deg || angle_sum[t[1]] < sharp_corner_deg || angle_sum[t[2]] < sharp_corner_deg) {
+      ++q.excluded_triangles;
+      continue;
+    }
+    q.min_angle_deg = std::min(q.min_angle_deg, min_angle_deg(g.nodes[t[0]], g.nodes[t[1]], g.nodes[t[2]]));
+  }
+  q.mean_radius_ratio = g.triangles.empty() ? 0 : sum / double(g.triangles.size());
+  return q;
+}
+
+// One row per case in <build>/pipeline-quality/<case>.tsv; the table is rebuilt from all rows
+// after each case, so parallel test processes never lose a row.
+void record_quality(const std::string& row_name, const std::string& row) {
+  const fs::path dir = fs::path(OFFSETMESH_BINARY_DIR) / "pipeline-quality";
+  fs::create_directories(dir);
+  write_file_atomic((dir / (row_name + ".tsv")).string(), row + "\n");
+  std::vector<fs::path> rows;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".tsv") rows.push_back(e.path());
+  std::sort(rows.begin(), rows.end());
+  std::string table = "case\tnodes\ttriangles\tmean_radius_ratio\tmin_angle_deg\texcluded_sharp_corner_triangles\tseconds\n";
+  for (const auto& r : rows) {
+    std::ifstream in(r);
+    std::string line;
+    if (std::getline(in, line)) table += line + "\n";
+  }
+  write_file_atomic((fs::path(OFFSETMESH_BINARY_DIR) / "pipeline-quality.tsv").string(), table);
+}
+
+class Pipeline : public ::testing::TestWithParam<PipelineCase> {};
+
+}  // namespace
+
+TEST_P(Pipeline, MeshIsConformingAndReloads) {
+  const PipelineCase& c = GetParam();
+  if (c.input.empty()) {
+    test::shared_cases_dir();  // throws with the message saying where the cases were looked for
+    FAIL() << "../shared/cases is missing";
+  }
+  const std::string out = test::scratch_dir("pipeline/" + c.name);
+  const std::string log = out + ".log";
+  std::string command = "OFFSETMESH_BIN='" + test::bin_dir() + "' python3 '" + test::source_dir() + "/scripts/adapt' '" +
+                        c.input + "' -o '" + out + "' -q";
+  if (c.boundary_resolution > 0) command += " --boundary-resolution " + std::to_string(c.boundary_resolution);
+  else command += " --max-iterations " + std::to_string(data_max_iterations);
+  const auto start = std::chrono::steady_clock::now();
+  const int status = test::run_command(command, log);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(status, 0) << command << "\n" << read_file_text(log);
+
+  // The final mesh and the geometry it must honour.
+  ASSERT_TRUE(fs::exists(out + "/mesh.msh"));
+  ASSERT_TRUE(fs::exists(out + "/mesh.png"));
+  const Json report = read_json_file(out + "/report.json");
+  ASSERT_FALSE(report.at("iterations").empty());
+  const Grid g = read_grid_file(out + "/grid.json");
+  const std::string regions_dir = out + "/iter-1/regions";
+  const Json index = read_json_file(regions_dir + "/index.json");
+  const double domain_area = index.at("domain_area").get<double>();
+  const auto segments = boundary_segments(regions_dir, index);
+
+  const test::ConformityReport r = test::check_conformity(g.nodes, g.triangles, segments);
+  std::string problems;
+  for (const auto& p : r.problems) problems += "\n  " + p;
+  EXPECT_TRUE(r.ok()) << c.name << ": " << r.inverted_triangles << " inverted, " << r.missing_segments << " missing segments, "
+                      << r.crossing_triangles << " crossing triangles, " << r.duplicate_nodes << " duplicate nodes" << problems;
+  EXPECT_EQ(r.inverted_triangles, 0u);
+  EXPECT_EQ(r.missing_segments, 0u);
+  EXPECT_EQ(r.crossing_triangles, 0u);
+  EXPECT_EQ(r.duplicate_nodes, 0u);
+  double area = 0;
+  for (const auto& t : g.triangles) area += 0.5 * orient2d(g.nodes[t[0]], g.nodes[t[1]], g.nodes[t[2]]);
+  ASSERT_GT(domain_area, 0);
+  EXPECT_LE(std::abs(area - domain_area) / domain_area, area_tolerance)
+      << "mesh area " << area << " vs domain area " << domain_area << ": a hole is meshed or part of the domain is missing";
+
+  // Gmsh reads the same mesh back.
+  const test::GmshCounts counts = test::gmsh_reload(out + "/mesh.msh", out);
+  ASSERT_TRUE(counts.ok) << counts.log;
+  EXPECT_EQ(counts.nodes, g.nodes.size());
+  EXPECT_EQ(counts.triangles, g.triangles.size());
+  EXPECT_EQ(counts.lines, g.boundary_edges.size());
+
+  // Quality: reported for every case, held to the targets.
+  const Quality q = mesh_quality(g);
+  char row[512];
+  std::snprintf(row, sizeof row, "%s\t%zu\t%zu\t%.4f\t%.2f\t%zu\t%.2f", c.name.c_str(), g.nodes.size(), g.triangles.size(),
+                q.mean_radius_ratio, q.min_angle_deg, q.excluded_triangles, seconds);
+  std::cout << "[quality] " << row << std::endl;
+  record_quality(c.name, row);
+  EXPECT_GE(q.mean_radius_ratio, target_mean_radius_ratio) << c.name << ": mean radius ratio below the target";
+  EXPECT_GE(q.min_angle_deg, target_min_angle_deg) << c.name << ": minimum angle (sharp input corners excluded) below the target";
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, Pipeline, ::testing::ValuesIn(all_cases()),
+                         [](const ::testing::TestParamInfo<PipelineCase>& info) { return info.param.name; });
