@@ -1,0 +1,38 @@
+// Assembly of the P1 system on the grid. The sparsity pattern is built once from the triangles
+// (linear time, no triplet sort) and every matrix shares it, so K, M and their combinations are
+// sums of value arrays.
+//   K_int  (#nodes by #nodes): conduction  int k grad(phi_j) . grad(phi_i)  +  perfusion  int omega phi_j phi_i
+//   K_bnd  (#nodes by #nodes): Robin  int_edges h phi_j phi_i
+//   M      (#nodes by #nodes): capacity  int c phi_j phi_i  (consistent mass)
+// Element integrals are exact for piecewise-constant coefficients.
+#pragma once
+
+#include <Eigen/Sparse>
+#include <vector>
+
+#include "tools/fem2d/heat_model.hpp"
+
+namespace offsetmesh::fem2d {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+using Vector = Eigen::VectorXd;
+
+struct SparsityPattern {
+  SparseMatrix matrix;               // the pattern with zero values, columns sorted
+  std::vector<int> triangle_slots;   // 9 per triangle: value index of local entry (row a, column b) at [9e+3b+a]
+};
+
+SparsityPattern build_sparsity_pattern(const Grid& grid);
+
+// Value index of entry (row, col) of the pattern; the entry must exist.
+int pattern_slot(const SparseMatrix& pattern, int row, int col);
+
+SparseMatrix assemble_interior_operator(const HeatModel& model, const SparsityPattern& pattern);
+SparseMatrix assemble_capacity(const HeatModel& model, const SparsityPattern& pattern);
+// Robin terms at time t (zero matrix on the same pattern when there is no Robin boundary).
+SparseMatrix assemble_robin_operator(const HeatModel& model, const SparsityPattern& pattern, double t);
+
+// Load from perfusion: int omega Ta phi_i.
+Vector assemble_perfusion_load(const HeatModel& model);
+
+}  // namespace offsetmesh::fem2d

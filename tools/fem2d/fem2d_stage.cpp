@@ -1,0 +1,104 @@
+#include "tools/fem2d/fem2d_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "formats/grid_file.hpp"
+#include "formats/system_file.hpp"
+#include "libcommon/log.hpp"
+#include "tools/fem2d/solution_vtu.hpp"
+
+namespace offsetmesh::fem2d {
+
+namespace {
+
+const char* bc_name(BcType t) {
+  switch (t) {
+    case BcType::dirichlet: return "dirichlet";
+    case BcType::neumann: return "neumann";
+    case BcType::robin: return "robin";
+  }
+  return "?";
+}
+
+}  // namespace
+
+nlohmann::json summarise(const HeatModel& model, const SolveResult& result) {
+  using nlohmann::json;
+  const Grid& grid = *model.grid;
+  const std::vector<double>& T = result.steps.back().T;
+  std::vector<double> lo(model.materials.size(), INFINITY), hi(model.materials.size(), -INFINITY);
+  for (std::size_t e = 0; e < grid.triangles.size(); ++e)
+    for (int v : grid.triangles[e]) {
+      lo[model.triangle_material[e]] = std::min(lo[model.triangle_material[e]], T[v]);
+      hi[model.triangle_material[e]] = std::max(hi[model.triangle_material[e]], T[v]);
+    }
+  json materials = json::array();
+  for (std::size_t m = 0; m < model.materials.size(); ++m) {
+    if (!std::isfinite(lo[m])) continue;  // not on this grid
+    materials.push_back({{"id", model.materials[m].id}, {"name", model.materials[m].name}, {"T_min", lo[m]}, {"T_max", hi[m]}});
+  }
+  json groups = json::array();
+  for (const GroupFlow& g : result.balance.groups)
+    groups.push_back({{"id", g.group}, {"name", g.name}, {"type", bc_name(g.type)}, {"heat_outflow", g.outflow},
+                      {"heat_outflow_recovered", g.outflow_recovered}});
+  const HeatBalance& b = result.balance;
+  return json{{"tool", "fem2d"},
+              {"nodes", grid.nodes.size()},
+              {"triangles", grid.triangles.size()},
+              {"unknowns", result.unknowns},
+              {"solver", result.solver_name},
+              {"iterations", result.iterations},
+              {"transient", result.steps.size() > 1 || result.steps.back().time != 0},
+              {"time", result.steps.back().time},
+              {"seconds", {{"assemble", result.assemble_s}, {"factor", result.factor_s}, {"solve", result.solve_s}}},
+              {"materials", materials},
+              {"boundary_groups", groups},
+              {"energy_balance",
+               {{"sources", b.sources},
+                {"boundary_outflow", b.boundary_outflow},
+                {"perfusion", b.perfusion},
+                {"storage", b.storage},
+                {"relative_imbalance", b.relative_imbalance()}}}};
+}
+
+nlohmann::json run_stage(const StageOptions& options) {
+  Grid grid;
+  SystemFile system;
+  {
+    PhaseTimer timer("read");
+    grid = read_grid_file(options.grid_path);
+    system = read_system_file(options.system_path);
+  }
+  const bool steady = options.time.steady || !(system.time.transient || options.time.dt || options.time.fourier ||
+                                               options.time.steps || options.time.end_time);
+  ModelOptions mo;
+  mo.grid_path = options.grid_path;
+  mo.system_path = options.system_path;
+  mo.source_scale = options.source_scale;
+  mo.steady = steady;
+  const HeatModel model = build_heat_model(grid, system, mo);
+  SolveOptions so;
+  so.solver = options.solver;
+  resolve_time_settings(model, system.time, options.time, options.system_path, so);
+  log_verbose("grid: " + std::to_string(grid.nodes.size()) + " nodes, " + std::to_string(grid.triangles.size()) +
+              " triangles; " + (so.transient ? std::to_string(so.steps) + " time steps" : std::string("steady")));
+  const SolveResult result = solve_heat(model, so);
+
+  Solution solution;
+  solution.node_count = grid.nodes.size();
+  solution.grid = options.grid_path;
+  solution.solver = "fem2d";
+  solution.steps = result.steps;
+  {
+    PhaseTimer timer("write");
+    write_solution_file(options.output_path, solution);
+    if (!options.vtu_path.empty()) {
+      if (so.transient) write_solution_vtu_series(options.vtu_path, grid, solution);
+      else write_solution_vtu(options.vtu_path, grid, solution.steps.back());
+    }
+  }
+  return summarise(model, result);
+}
+
+}  // namespace offsetmesh::fem2d

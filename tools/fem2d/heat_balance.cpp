@@ -1,0 +1,157 @@
+#include "tools/fem2d/heat_balance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "tools/fem2d/boundary_conditions.hpp"
+#include "tools/fem2d/gradient_recovery.hpp"
+#include "tools/fem2d/quadrature.hpp"
+#include "tools/fem2d/sources.hpp"
+
+namespace offsetmesh::fem2d {
+
+double HeatBalance::relative_imbalance() const {
+  const double scale = std::max({std::fabs(sources), std::fabs(boundary_outflow), std::fabs(perfusion), std::fabs(storage)});
+  const double gap = std::fabs(sources - boundary_outflow - perfusion - storage);
+  return scale > 0 ? gap / scale : gap;
+}
+
+namespace {
+
+// Heat leaving through one Neumann or Robin edge: int q0, or int h (T - Tamb), with the same
+// integration rules as the assembly, so the sum over a group equals its assembled terms.
+double edge_outflow(const BoundaryModel& b, Vec2 pa, Vec2 pb, double Ta, double Tb, double t) {
+  const double len = distance(pa, pb);
+  if (b.type == BcType::neumann) {
+    if (b.value.is_constant()) return b.value.constant() * len;
+    double s = 0;
+    for (const EdgePoint& q : edge_rule_degree5()) {
+      const Vec2 x = pa + (pb - pa) * q.s;
+      s += b.value(x.x, x.y, t) * q.w * len;
+    }
+    return s;
+  }
+  if (b.h.is_constant() && b.Tamb.is_constant())
+    return b.h.constant() * len * (0.5 * (Ta + Tb) - b.Tamb.constant());
+  double s = 0;
+  for (const EdgePoint& q : edge_rule_degree5()) {
+    const Vec2 x = pa + (pb - pa) * q.s;
+    const double T = Ta * (1 - q.s) + Tb * q.s;
+    s += b.h(x.x, x.y, t) * (T - b.Tamb(x.x, x.y, t)) * q.w * len;
+  }
+  return s;
+}
+
+double perfusion_integral(const HeatModel& model, const Vector& T) {
+  double s = 0;
+  for (std::size_t e = 0; e < model.grid->triangles.size(); ++e) {
+    const MaterialModel& m = model.materials[model.triangle_material[e]];
+    if (m.omega == 0) continue;
+    const Triangle& t = model.grid->triangles[e];
+    s += m.omega * model.triangle_area[e] * ((T[t[0]] + T[t[1]] + T[t[2]]) / 3 - m.Ta);
+  }
+  return s;
+}
+
+std::uint64_t edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+}
+
+}  // namespace
+
+HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& pattern, const SparseMatrix& K_int,
+                                 const SparseMatrix* M, const StepState& step) {
+  const Grid& grid = *model.grid;
+  const bool steady = step.T0 == nullptr;
+  const double theta = steady ? 1.0 : step.theta;
+  const Vector& T1 = *step.T1;
+  const Vector Fp = assemble_perfusion_load(model);
+
+  // The full residual R = [M (T1 - T0) / dt] + theta (K(t1) T1 - F(t1)) + (1 - theta) (K(t0) T0 - F(t0)).
+  HeatBalance hb;
+  Vector R = Vector::Zero(T1.size());
+  auto add_part = [&](double weight, double t, const Vector& T) {
+    if (weight == 0) return;
+    const SparseMatrix K = K_int + assemble_robin_operator(model, pattern, t);
+    const Vector Fs = assemble_source_load(model, t);
+    R += weight * (K * T - Fs - assemble_boundary_load(model, t) - Fp);
+    hb.sources += weight * Fs.sum();
+    hb.perfusion += weight * perfusion_integral(model, T);
+  };
+  add_part(theta, step.t1, T1);
+  if (!steady) {
+    add_part(1 - theta, step.t0, *step.T0);
+    const Vector storage = (*M) * (T1 - *step.T0) / step.dt;
+    R += storage;
+    hb.storage = storage.sum();
+  }
+  const Vector T_theta = steady ? T1 : Vector(theta * T1 + (1 - theta) * *step.T0);
+
+  // Dirichlet reactions, split between the groups of each node by edge length.
+  std::unordered_map<int, std::vector<std::pair<int, double>>> node_share;
+  for (std::size_t bi = 0; bi < model.boundaries.size(); ++bi) {
+    const BoundaryModel& b = model.boundaries[bi];
+    if (b.type != BcType::dirichlet) continue;
+    for (int ei : b.edges) {
+      const GroupedEdge& e = grid.boundary_edges[ei];
+      const double half = 0.5 * distance(grid.nodes[e.a], grid.nodes[e.b]);
+      for (int v : {e.a, e.b}) {
+        auto& shares = node_share[v];
+        auto it = std::find_if(shares.begin(), shares.end(), [&](auto& s) { return s.first == static_cast<int>(bi); });
+        if (it == shares.end()) shares.emplace_back(static_cast<int>(bi), half);
+        else it->second += half;
+      }
+    }
+  }
+  hb.groups.resize(model.boundaries.size());
+  for (const auto& [node, shares] : node_share) {
+    double total = 0;
+    for (const auto& s : shares) total += s.second;
+    for (const auto& s : shares) hb.groups[s.first].outflow += -R[node] * s.second / total;
+  }
+
+  // Neumann and Robin groups from their assembled terms; recovered-gradient flows for every group.
+  std::unordered_map<std::uint64_t, int> triangle_of_edge;
+  for (const GroupedEdge& e : grid.boundary_edges) triangle_of_edge[edge_key(e.a, e.b)] = -1;
+  for (std::size_t k = 0; k < grid.triangles.size(); ++k) {
+    const Triangle& t = grid.triangles[k];
+    for (int a = 0; a < 3; ++a) {
+      auto it = triangle_of_edge.find(edge_key(t[a], t[(a + 1) % 3]));
+      if (it != triangle_of_edge.end()) it->second = static_cast<int>(k);
+    }
+  }
+  const std::vector<Vec2> g = recover_gradients(grid, T_theta);
+  for (std::size_t bi = 0; bi < model.boundaries.size(); ++bi) {
+    const BoundaryModel& b = model.boundaries[bi];
+    GroupFlow& flow = hb.groups[bi];
+    flow.group = b.group;
+    flow.name = b.name;
+    flow.type = b.type;
+    for (int ei : b.edges) {
+      const GroupedEdge& e = grid.boundary_edges[ei];
+      const Vec2 pa = grid.nodes[e.a], pb = grid.nodes[e.b];
+      if (b.type != BcType::dirichlet) {
+        flow.outflow += theta * edge_outflow(b, pa, pb, T1[e.a], T1[e.b], step.t1);
+        if (!steady && theta < 1) flow.outflow += (1 - theta) * edge_outflow(b, pa, pb, (*step.T0)[e.a], (*step.T0)[e.b], step.t0);
+      }
+      const int tri = triangle_of_edge[edge_key(e.a, e.b)];
+      if (tri < 0) continue;
+      const Triangle& t = grid.triangles[tri];
+      int c = t[0];
+      for (int v : t)
+        if (v != e.a && v != e.b) c = v;
+      Vec2 n = perp_left(pb - pa);  // length |ab|
+      if (dot(n, grid.nodes[c] - pa) > 0) n = n * -1.0;
+      const MaterialModel& m = model.materials[model.triangle_material[tri]];
+      const Vec2 gm = (g[e.a] + g[e.b]) * 0.5;
+      const Vec2 q{-(m.k[0] * gm.x + m.k[1] * gm.y), -(m.k[2] * gm.x + m.k[3] * gm.y)};
+      flow.outflow_recovered += dot(q, n);
+    }
+    hb.boundary_outflow += flow.outflow;
+  }
+  return hb;
+}
+
+}  // namespace offsetmesh::fem2d

@@ -1,0 +1,87 @@
+#include "tools/fem2d/heat_solver.hpp"
+
+#include <chrono>
+
+#include "libcommon/log.hpp"
+#include "tools/fem2d/boundary_conditions.hpp"
+#include "tools/fem2d/gradient_recovery.hpp"
+#include "tools/fem2d/sources.hpp"
+#include "tools/fem2d/transient.hpp"
+
+namespace offsetmesh::fem2d {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+SolutionStep make_step(const Grid& grid, double t, const Vector& T) {
+  SolutionStep s;
+  s.time = t;
+  s.T.assign(T.data(), T.data() + T.size());
+  s.grad = recover_gradients(grid, T);
+  return s;
+}
+
+namespace {
+
+SolveResult solve_steady(const HeatModel& model, const SolveOptions& options) {
+  const Grid& grid = *model.grid;
+  SolveResult r;
+  auto clock = std::chrono::steady_clock::now();
+  SparsityPattern pattern;
+  SparseMatrix K_int, A;
+  Vector F;
+  {
+    PhaseTimer timer("assemble");
+    pattern = build_sparsity_pattern(grid);
+    K_int = assemble_interior_operator(model, pattern);
+    A = K_int + assemble_robin_operator(model, pattern, 0);
+    F = assemble_source_load(model, 0) + assemble_boundary_load(model, 0) + assemble_perfusion_load(model);
+  }
+  Vector T = Vector::Zero(static_cast<Eigen::Index>(grid.nodes.size()));
+  const DirichletNodes dirichlet = find_dirichlet_nodes(model);
+  apply_dirichlet_values(model, dirichlet, 0, T);
+  SparseMatrix A_ff;
+  Vector b_f;
+  {
+    PhaseTimer timer("eliminate Dirichlet values");
+    A_ff = eliminate_dirichlet(A, dirichlet);
+    b_f = reduced_rhs(A, F, T, dirichlet);
+  }
+  r.assemble_s = seconds_since(clock);
+  r.unknowns = static_cast<long>(dirichlet.free_nodes.size());
+  if (r.unknowns > 0) {
+    auto solver = make_linear_solver(options.solver, r.unknowns);
+    r.solver_name = solver->name();
+    clock = std::chrono::steady_clock::now();
+    {
+      PhaseTimer timer("factor (" + solver->name() + ")");
+      solver->factor(A_ff);
+    }
+    r.factor_s = seconds_since(clock);
+    r.factorizations = 1;
+    clock = std::chrono::steady_clock::now();
+    {
+      PhaseTimer timer("solve");
+      scatter_free(solver->solve(b_f), dirichlet, T);
+    }
+    r.solve_s = seconds_since(clock);
+    r.iterations = solver->last_iterations;
+  }
+  {
+    PhaseTimer timer("gradient recovery and heat balance");
+    r.steps.push_back(make_step(grid, 0, T));
+    StepState state;
+    state.T1 = &T;
+    r.balance = compute_heat_balance(model, pattern, K_int, nullptr, state);
+  }
+  return r;
+}
+
+}  // namespace
+
+SolveResult solve_heat(const HeatModel& model, const SolveOptions& options) {
+  return options.transient ? solve_transient(model, options) : solve_steady(model, options);
+}
+
+}  // namespace offsetmesh::fem2d

@@ -1,0 +1,224 @@
+#include "tools/fem2d/linear_solver.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <sstream>
+
+#include "libcommon/error.hpp"
+#include "libcommon/log.hpp"
+
+#ifdef OFFSETMESH_HAVE_HYPRE
+#include <HYPRE.h>
+#include <HYPRE_IJ_mv.h>
+#include <HYPRE_parcsr_ls.h>
+#include <HYPRE_utilities.h>
+#include <mpi.h>
+#else
+#include <Eigen/IterativeLinearSolvers>
+#endif
+
+namespace offsetmesh::fem2d {
+
+SolverKind parse_solver_kind(const std::string& text) {
+  if (text == "auto") return SolverKind::automatic;
+  if (text == "direct") return SolverKind::direct;
+  if (text == "amg") return SolverKind::amg;
+  throw UsageError("--solver must be auto, direct or amg, not '" + text + "'");
+}
+
+namespace {
+
+// Below this many unknowns CHOLMOD's default AMD ordering is as good as METIS and cheaper to compute.
+constexpr long metis_min_unknowns = 20000;
+
+class CholmodSolver final : public LinearSolver {
+ public:
+  void factor(const SparseMatrix& A) override {
+    if (A.rows() >= metis_min_unknowns) {
+      chol_.cholmod().nmethods = 1;
+      chol_.cholmod().method[0].ordering = CHOLMOD_METIS;
+      chol_.cholmod().postorder = 1;
+    }
+    chol_.compute(A);
+    if (chol_.info() != Eigen::Success)
+      throw InputError("the system matrix is not positive definite (CHOLMOD factorisation failed); check that k > 0 "
+                       "and that the problem has a Dirichlet or Robin boundary or perfusion");
+  }
+  Vector solve(const Vector& b) override {
+    Vector x = chol_.solve(b);
+    if (chol_.info() != Eigen::Success) throw InputError("CHOLMOD solve failed");
+    return x;
+  }
+  std::string name() const override { return "cholmod"; }
+
+ private:
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> chol_;
+};
+
+#ifdef OFFSETMESH_HAVE_HYPRE
+
+// hypre is built with MPI; fem2d runs it on one process (MPI_COMM_WORLD of a singleton).
+void ensure_hypre_initialised() {
+  static bool done = false;
+  if (done) return;
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (!initialised) {
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SINGLE, &provided);
+    std::atexit([] {
+      int finalised = 0;
+      MPI_Finalized(&finalised);
+      if (!finalised) MPI_Finalize();
+    });
+  }
+  HYPRE_Init();
+  done = true;
+}
+
+class HypreAmgSolver final : public LinearSolver {
+ public:
+  explicit HypreAmgSolver(const SolverSettings& s) : settings_(s) { ensure_hypre_initialised(); }
+  ~HypreAmgSolver() override { release(); }
+
+  void factor(const SparseMatrix& A) override {
+    release();
+    n_ = static_cast<HYPRE_Int>(A.rows());
+    HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n_ - 1, 0, n_ - 1, &ij_matrix_);
+    HYPRE_IJMatrixSetObjectType(ij_matrix_, HYPRE_PARCSR);
+    // A is symmetric, so its CSC columns are the CSR rows.
+    std::vector<HYPRE_Int> sizes(n_);
+    for (HYPRE_Int i = 0; i < n_; ++i) sizes[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
+    HYPRE_IJMatrixSetRowSizes(ij_matrix_, sizes.data());
+    HYPRE_IJMatrixInitialize(ij_matrix_);
+    std::vector<HYPRE_BigInt> rows(n_), cols(A.nonZeros());
+    for (HYPRE_Int i = 0; i < n_; ++i) rows[i] = i;
+    for (Eigen::Index k = 0; k < A.nonZeros(); ++k) cols[k] = A.innerIndexPtr()[k];
+    HYPRE_IJMatrixSetValues(ij_matrix_, n_, sizes.data(), rows.data(), cols.data(), A.valuePtr());
+    HYPRE_IJMatrixAssemble(ij_matrix_);
+    HYPRE_IJMatrixGetObject(ij_matrix_, reinterpret_cast<void**>(&par_matrix_));
+
+    HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n_ - 1, &ij_b_);
+    HYPRE_IJVectorSetObjectType(ij_b_, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(ij_b_);
+    HYPRE_IJVectorAssemble(ij_b_);
+    HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n_ - 1, &ij_x_);
+    HYPRE_IJVectorSetObjectType(ij_x_, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(ij_x_);
+    HYPRE_IJVectorAssemble(ij_x_);
+    HYPRE_IJVectorGetObject(ij_b_, reinterpret_cast<void**>(&par_b_));
+    HYPRE_IJVectorGetObject(ij_x_, reinterpret_cast<void**>(&par_x_));
+
+    HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg_);
+    HYPRE_PCGSetTol(pcg_, settings_.amg_relative_tolerance);
+    HYPRE_PCGSetMaxIter(pcg_, settings_.amg_max_iterations);
+    HYPRE_PCGSetTwoNorm(pcg_, 1);
+    HYPRE_PCGSetPrintLevel(pcg_, 0);
+    HYPRE_BoomerAMGCreate(&amg_);
+    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
+    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);   // HMIS
+    HYPRE_BoomerAMGSetInterpType(amg_, 6);     // extended+i
+    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
+    HYPRE_BoomerAMGSetAggNumLevels(amg_, 0);
+    HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.25);
+    HYPRE_BoomerAMGSetRelaxType(amg_, 6);      // symmetric hybrid Gauss-Seidel: keeps PCG's preconditioner SPD
+    HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
+    HYPRE_BoomerAMGSetTol(amg_, 0.0);
+    HYPRE_BoomerAMGSetMaxIter(amg_, 1);
+    HYPRE_PCGSetPrecond(pcg_, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                        reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg_);
+    HYPRE_ParCSRPCGSetup(pcg_, par_matrix_, par_b_, par_x_);
+  }
+
+  Vector solve(const Vector& b) override {
+    std::vector<HYPRE_BigInt> idx(n_);
+    for (HYPRE_Int i = 0; i < n_; ++i) idx[i] = i;
+    std::vector<double> zero(n_, 0.0);
+    HYPRE_IJVectorSetValues(ij_b_, n_, idx.data(), b.data());
+    HYPRE_IJVectorSetValues(ij_x_, n_, idx.data(), zero.data());
+    HYPRE_ParCSRPCGSolve(pcg_, par_matrix_, par_b_, par_x_);
+    HYPRE_Int iterations = 0;
+    double residual = 0;
+    HYPRE_PCGGetNumIterations(pcg_, &iterations);
+    HYPRE_PCGGetFinalRelativeResidualNorm(pcg_, &residual);
+    last_iterations = iterations;
+    if (!(residual <= settings_.amg_relative_tolerance * 10) && b.norm() > 0) {
+      std::ostringstream m;
+      m << "AMG-preconditioned CG did not converge: relative residual " << residual << " after " << iterations
+        << " iterations; try --solver direct";
+      throw InputError(m.str());
+    }
+    Vector x(n_);
+    HYPRE_IJVectorGetValues(ij_x_, n_, idx.data(), x.data());
+    return x;
+  }
+  std::string name() const override { return "hypre-boomeramg-pcg"; }
+
+ private:
+  void release() {
+    if (pcg_) HYPRE_ParCSRPCGDestroy(pcg_);
+    if (amg_) HYPRE_BoomerAMGDestroy(amg_);
+    if (ij_matrix_) HYPRE_IJMatrixDestroy(ij_matrix_);
+    if (ij_b_) HYPRE_IJVectorDestroy(ij_b_);
+    if (ij_x_) HYPRE_IJVectorDestroy(ij_x_);
+    pcg_ = amg_ = nullptr;
+    ij_matrix_ = nullptr;
+    ij_b_ = ij_x_ = nullptr;
+  }
+  SolverSettings settings_;
+  HYPRE_Int n_ = 0;
+  HYPRE_IJMatrix ij_matrix_ = nullptr;
+  HYPRE_ParCSRMatrix par_matrix_ = nullptr;
+  HYPRE_IJVector ij_b_ = nullptr, ij_x_ = nullptr;
+  HYPRE_ParVector par_b_ = nullptr, par_x_ = nullptr;
+  HYPRE_Solver pcg_ = nullptr, amg_ = nullptr;
+};
+
+#else
+
+// Fallback when hypre is missing at build time: CG with incomplete Cholesky (much slower on big grids).
+class EigenIcSolver final : public LinearSolver {
+ public:
+  explicit EigenIcSolver(const SolverSettings& s) : settings_(s) {}
+  void factor(const SparseMatrix& A) override {
+    cg_.setTolerance(settings_.amg_relative_tolerance);
+    cg_.setMaxIterations(settings_.amg_max_iterations * 20);
+    cg_.compute(A);
+  }
+  Vector solve(const Vector& b) override {
+    Vector x = cg_.solve(b);
+    last_iterations = static_cast<int>(cg_.iterations());
+    if (cg_.info() != Eigen::Success) throw InputError("CG with incomplete Cholesky did not converge; try --solver direct");
+    return x;
+  }
+  std::string name() const override { return "eigen-cg-ichol"; }
+
+ private:
+  SolverSettings settings_;
+  Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg_;
+};
+
+#endif
+
+}  // namespace
+
+bool amg_available() {
+#ifdef OFFSETMESH_HAVE_HYPRE
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverSettings& settings, long unknowns) {
+  SolverKind kind = settings.kind;
+  if (kind == SolverKind::automatic) kind = unknowns <= settings.direct_max_unknowns ? SolverKind::direct : SolverKind::amg;
+  if (kind == SolverKind::direct) return std::make_unique<CholmodSolver>();
+#ifdef OFFSETMESH_HAVE_HYPRE
+  return std::make_unique<HypreAmgSolver>(settings);
+#else
+  log_warning("built without hypre: using CG with incomplete Cholesky for --solver amg");
+  return std::make_unique<EigenIcSolver>(settings);
+#endif
+}
+
+}  // namespace offsetmesh::fem2d

@@ -1,0 +1,42 @@
+// Linear solvers for the symmetric positive definite systems of fem2d:
+//   direct: CHOLMOD supernodal Cholesky (SuiteSparse, through Eigen's CholmodSupport), METIS
+//           nested-dissection ordering on large systems;
+//   amg:    conjugate gradients preconditioned with hypre's BoomerAMG (serial use of the IJ interface).
+// `auto` picks direct up to `direct_max_unknowns` and amg above (see linear_solver.cpp for the
+// measurement behind the default).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "tools/fem2d/assembly.hpp"
+
+namespace offsetmesh::fem2d {
+
+enum class SolverKind { automatic, direct, amg };
+
+SolverKind parse_solver_kind(const std::string& text);  // "auto" | "direct" | "amg"; UsageError otherwise
+
+struct SolverSettings {
+  SolverKind kind = SolverKind::automatic;
+  long direct_max_unknowns = 400000;
+  double amg_relative_tolerance = 1e-12;  // on the residual norm relative to the rhs norm
+  int amg_max_iterations = 500;
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  // Factors (direct) or sets up the preconditioner (amg) for A (n by n, SPD, both triangles stored).
+  virtual void factor(const SparseMatrix& A) = 0;
+  // Solves A x = b for the A of the last factor(); throws InputError when it fails.
+  virtual Vector solve(const Vector& b) = 0;
+  virtual std::string name() const = 0;  // "cholmod" or "hypre-boomeramg-pcg"
+  int last_iterations = 0;               // amg: PCG iterations of the last solve
+};
+
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverSettings& settings, long unknowns);
+
+bool amg_available();  // false when built without hypre
+
+}  // namespace offsetmesh::fem2d

@@ -1,0 +1,175 @@
+#include "tools/fem2d/transient.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "formats/solution_file.hpp"
+#include "libcommon/error.hpp"
+#include "libcommon/log.hpp"
+#include "tools/fem2d/boundary_conditions.hpp"
+#include "tools/fem2d/sources.hpp"
+
+namespace offsetmesh::fem2d {
+
+namespace {
+
+Vector full_load(const HeatModel& model, const Vector& Fp, double t) {
+  return assemble_source_load(model, t) + assemble_boundary_load(model, t) + Fp;
+}
+
+}  // namespace
+
+SolveResult solve_transient(const HeatModel& model, const SolveOptions& options) {
+  const Grid& grid = *model.grid;
+  const double theta = options.theta, dt = options.dt;
+  require(theta >= 0 && theta <= 1, "theta must be in [0, 1]");
+  require(dt > 0 && std::isfinite(dt), "the time step must be > 0");
+  require(options.steps >= 1, "a transient run needs at least one time step");
+  SolveResult r;
+  auto clock = std::chrono::steady_clock::now();
+  const SparsityPattern pattern = build_sparsity_pattern(grid);
+  const SparseMatrix K_int = assemble_interior_operator(model, pattern);
+  const SparseMatrix M = assemble_capacity(model, pattern);
+  const Vector Fp = assemble_perfusion_load(model);
+  const DirichletNodes dirichlet = find_dirichlet_nodes(model);
+  r.unknowns = static_cast<long>(dirichlet.free_nodes.size());
+  const Eigen::Index n = static_cast<Eigen::Index>(grid.nodes.size());
+
+  Vector T0(n);
+  if (!options.initial_values.empty()) {
+    require(options.initial_values.size() == grid.nodes.size(), "the initial field has the wrong number of nodes");
+    for (Eigen::Index i = 0; i < n; ++i) T0[i] = options.initial_values[i];
+  } else {
+    for (Eigen::Index i = 0; i < n; ++i) T0[i] = options.initial(grid.nodes[i].x, grid.nodes[i].y, 0);
+  }
+  r.steps.push_back(make_step(grid, 0, T0));
+
+  SparseMatrix K0 = K_int + assemble_robin_operator(model, pattern, 0);
+  Vector F0 = full_load(model, Fp, 0);
+  SparseMatrix A, A_ff;
+  auto solver = make_linear_solver(options.solver, r.unknowns);
+  r.solver_name = solver->name();
+  auto refactor = [&](const SparseMatrix& K1) {
+    A = M / dt + theta * K1;
+    A_ff = eliminate_dirichlet(A, dirichlet);
+    auto c = std::chrono::steady_clock::now();
+    if (r.unknowns > 0) solver->factor(A_ff);
+    r.factor_s += seconds_since(c);
+    ++r.factorizations;
+  };
+  r.assemble_s = seconds_since(clock);
+  if (!model.time_dependent_operator) refactor(K0);
+
+  Vector T1 = T0;
+  for (int step = 1; step <= options.steps; ++step) {
+    const double t0 = (step - 1) * dt, t1 = step * dt;
+    SparseMatrix K1 = model.time_dependent_operator ? SparseMatrix(K_int + assemble_robin_operator(model, pattern, t1)) : K0;
+    if (model.time_dependent_operator) refactor(K1);
+    const Vector F1 = full_load(model, Fp, t1);
+    const Vector rhs = M * T0 / dt - (1 - theta) * (K0 * T0) + theta * F1 + (1 - theta) * F0;
+    T1 = T0;
+    apply_dirichlet_values(model, dirichlet, t1, T1);
+    auto c = std::chrono::steady_clock::now();
+    if (r.unknowns > 0) scatter_free(solver->solve(reduced_rhs(A, rhs, T1, dirichlet)), dirichlet, T1);
+    r.solve_s += seconds_since(c);
+    r.iterations = solver->last_iterations;
+    if (step % options.output_every == 0 || step == options.steps) r.steps.push_back(make_step(grid, t1, T1));
+    if (step == options.steps) {
+      StepState state;
+      state.T1 = &T1;
+      state.T0 = &T0;
+      state.t1 = t1;
+      state.t0 = t0;
+      state.theta = theta;
+      state.dt = dt;
+      r.balance = compute_heat_balance(model, pattern, K_int, &M, state);
+    }
+    if (progress_enabled()) log_progress("step " + std::to_string(step) + " of " + std::to_string(options.steps));
+    T0 = T1;
+    F0 = F1;
+    if (model.time_dependent_operator) K0 = std::move(K1);
+  }
+  return r;
+}
+
+namespace {
+
+std::string trimmed(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t");
+  const auto b = s.find_last_not_of(" \t");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+}  // namespace
+
+void resolve_time_settings(const HeatModel& model, const TimeSettings& time, const TimeOverrides& o,
+                           const std::string& system_path, SolveOptions& options) {
+  options.transient = !o.steady && (time.transient || o.dt || o.fourier || o.steps || o.end_time);
+  if (!options.transient) return;
+  options.theta = o.theta.value_or(time.theta);
+  require(options.theta >= 0 && options.theta <= 1, "theta must be in [0, 1], got " + std::to_string(options.theta));
+  options.output_every = o.output_every.value_or(time.output_every);
+  require(options.output_every >= 1, "output every N steps needs N >= 1");
+  const std::optional<double> dt = o.dt ? o.dt : (o.fourier ? std::nullopt : time.dt);
+  const std::optional<double> fourier = o.fourier ? o.fourier : time.fourier;
+  if (dt) {
+    options.dt = *dt;
+  } else if (fourier) {
+    // The most restrictive triangle: smallest c h^2 / k_max.
+    const Grid& grid = *model.grid;
+    double ratio = INFINITY;
+    for (std::size_t e = 0; e < grid.triangles.size(); ++e) {
+      const Triangle& t = grid.triangles[e];
+      double h = INFINITY;
+      for (int a = 0; a < 3; ++a) h = std::fmin(h, distance(grid.nodes[t[a]], grid.nodes[t[(a + 1) % 3]]));
+      const MaterialModel& m = model.materials[model.triangle_material[e]];
+      const double tr = 0.5 * (m.k[0] + m.k[3]);
+      const double k_max = tr + std::sqrt(std::fmax(0.0, tr * tr - (m.k[0] * m.k[3] - m.k[1] * m.k[2])));
+      ratio = std::fmin(ratio, m.c * h * h / k_max);
+    }
+    options.dt = *fourier * ratio;
+  } else {
+    throw InputError(system_path + ": time: a transient run needs dt or a Fourier number (or --dt / --fourier)");
+  }
+  require(options.dt > 0 && std::isfinite(options.dt), system_path + ": time: dt must be > 0");
+  const std::optional<int> steps = o.steps ? o.steps : (o.end_time ? std::nullopt : time.steps);
+  const std::optional<double> end_time = o.end_time ? o.end_time : time.end_time;
+  if (steps) {
+    options.steps = *steps;
+  } else if (end_time) {
+    require(*end_time > 0, system_path + ": time: end_time must be > 0");
+    options.steps = static_cast<int>(std::ceil(*end_time / options.dt - 1e-9));
+    options.dt = *end_time / options.steps;
+  } else {
+    throw InputError(system_path + ": time: a transient run needs steps or end_time (or --steps / --end-time)");
+  }
+  require(options.steps >= 1, system_path + ": time: steps must be >= 1");
+
+  // Initial field: --initial (number, expression or solution file), else the system's.
+  std::string initial_file = time.initial_solution;
+  std::optional<ScalarExpr> initial_expr;
+  if (o.initial) {
+    const std::string text = trimmed(*o.initial);
+    if (text.find(".json") != std::string::npos) {
+      initial_file = text;
+    } else {
+      initial_file.clear();
+      ScalarExpr e;
+      e.expr = text;
+      e.is_constant = false;
+      initial_expr = e;
+    }
+  }
+  if (!initial_file.empty()) {
+    const Solution previous = read_solution_file(initial_file);
+    require(previous.node_count == model.grid->nodes.size() && !previous.steps.empty() &&
+                previous.steps.back().T.size() == model.grid->nodes.size(),
+            initial_file + ": the initial solution has " + std::to_string(previous.node_count) + " nodes, the grid " +
+                std::to_string(model.grid->nodes.size()) + "; it must come from the same grid");
+    options.initial_values = previous.steps.back().T;
+  } else {
+    options.initial = FieldExpression::from(initial_expr.value_or(time.initial), system_path + ": time: initial");
+  }
+}
+
+}  // namespace offsetmesh::fem2d
