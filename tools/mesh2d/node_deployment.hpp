@@ -29,6 +29,9 @@ struct DeploymentOptions {
   double snap_angle_deg = 45.0;            // 2.5: < 45 deg also snaps the two neighbours
   double collapse_tolerance = 1.0 / 3.0;   // 2.6.1: collapsed points within h/3 of the previous row go
   double fixed_node_clearance = 0.5;       // deployed points closer than 0.5 h to a fixed node go
+  double boundary_clearance = 0.5;         // deployed points closer than 0.5 h to a boundary/slit segment go
+  double staggered_fan_angle_deg = 60.0;   // staggered: a reflex vertex turning by phi gets
+                                           // round(phi / 60 deg) - 1 extra points fanned at h
   int max_layers = 100000;                 // safety bound on the number of steps
 };
 
@@ -42,6 +45,10 @@ struct DeployedNode {
 struct DeploymentStats {
   int layers = 0;
   std::vector<int> loops_per_layer;        // number of active loops after each step
+  std::vector<int> meshed_loops_per_layer; // of which loops around meshed space (holes, merged holes)
+  std::size_t crossings = 0;               // self-crossings resolved (2.6.1)
+  std::size_t collapsed_regions = 0;       // terminal loops and overlaps collapsed (2.6.1, 2.6.2)
+  std::size_t rejected_points = 0;         // points dropped: outside, or too close to a node
   std::size_t secondary_points = 0;
   std::size_t boolean_operations = 0;
 };

@@ -1,0 +1,31 @@
+// Multi-loop intersection (section 2.6.2): loops of the row that collide are combined with exact
+// Boolean set operations (CGAL's 2D regularized Booleans): colliding loops around meshed space
+// (holes expanding outward) are united; a loop around unmeshed space (the exterior front moving
+// inward) minus the united holes gives the new loops. The doubly advanced areas (one loop's band
+// past the other's front) are returned as overlaps, to be collapsed to their centre lines like a
+// self-overlap (2.6.1).
+#pragma once
+
+#include <vector>
+
+#include "tools/mesh2d/active_row.hpp"
+
+namespace offsetmesh::mesh2d {
+
+// Groups (each of >= 2 loop indices, ascending) of loops connected by segment crossings, found
+// through one SegmentGrid of all segments. Loops that cross nothing are in no group.
+std::vector<std::vector<int>> find_colliding_loops(const std::vector<RowLoop>& loops);
+
+struct LoopBooleanResult {
+  bool ok = true;                            // false: a loop was not simple; nothing changed
+  std::vector<RowLoop> loops;                // the new loops replacing the group
+  std::vector<std::vector<Vec2>> overlaps;   // doubly advanced areas (outer boundaries)
+};
+
+// Combines one group of colliding, individually simple loops:
+//   only loops around meshed space:      union of their insides -> loops around the union's
+//                                        outer boundaries, plus islands (its holes);
+//   with loops around unmeshed space U:  (union of U's insides) minus (union of the others).
+LoopBooleanResult combine_loops(const std::vector<RowLoop>& group);
+
+}  // namespace offsetmesh::mesh2d

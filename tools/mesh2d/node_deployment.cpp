@@ -1,0 +1,298 @@
+// deploy_nodes(): the step loop of section 2 over the units of this folder:
+//   offset (offset_layer) -> distance tolerance -> angle tolerance -> termination (row_termination)
+//   -> self-intersection (self_intersection) -> multi-loop Booleans (loop_boolean) -> placement of
+//   the surviving points as nodes (inside the region, clear of every existing node).
+#include "tools/mesh2d/node_deployment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "libcommon/error.hpp"
+#include "tools/mesh2d/active_row.hpp"
+#include "tools/mesh2d/angle_tolerance.hpp"
+#include "tools/mesh2d/distance_tolerance.hpp"
+#include "tools/mesh2d/loop_boolean.hpp"
+#include "tools/mesh2d/offset_layer.hpp"
+#include "tools/mesh2d/row_termination.hpp"
+#include "tools/mesh2d/segment_grid.hpp"
+#include "tools/mesh2d/self_intersection.hpp"
+
+namespace offsetmesh::mesh2d {
+
+namespace {
+
+// How far (in units of h) a new point is searched for boundary segments to decide on which side
+// of the boundary it is. A front advances about h per step, so a point that left the region is
+// within this distance of the boundary it crossed.
+constexpr double boundary_search_radius = 3.0;
+// Size-field samples per side of the region's bounding box used to size the node grid's cells.
+constexpr int size_samples_per_side = 48;
+
+// Node tags in the node grid: which clearance applies.
+enum NodeTag : int { tag_deployed = 0, tag_boundary = 1, tag_fixed = 2 };
+
+// The region's boundary (loops and slits) for "is p inside, and clear of the boundary" queries.
+class RegionGuard {
+ public:
+  RegionGuard(const std::vector<std::vector<Vec2>>& loops, const std::vector<std::vector<Vec2>>& slits)
+      : loops_(loops), loop_count_(static_cast<int>(loops.size())) {
+    std::vector<GridSegment> segs;
+    for (std::size_t k = 0; k < loops.size(); ++k)
+      for (std::size_t i = 0; i < loops[k].size(); ++i)
+        segs.push_back({loops[k][i], loops[k][(i + 1) % loops[k].size()], static_cast<int>(k), static_cast<int>(i)});
+    for (std::size_t k = 0; k < slits.size(); ++k)
+      for (std::size_t i = 0; i + 1 < slits[k].size(); ++i)
+        segs.push_back({slits[k][i], slits[k][i + 1], loop_count_ + static_cast<int>(k), static_cast<int>(i)});
+    grid_ = std::make_unique<SegmentGrid>(std::move(segs));
+  }
+
+  // True when p lies inside the region and at least `clearance` from every boundary and slit segment.
+  bool accepts(Vec2 p, double clearance, double search_radius) const {
+    const double r = std::max(search_radius, clearance);
+    double best = INFINITY, best_loop = INFINITY;
+    int best_seg = -1;
+    grid_->for_each_near(p - Vec2{r, r}, p + Vec2{r, r}, [&](int s) {
+      const GridSegment& g = grid_->segments()[s];
+      const double d = point_segment_distance(p, g.a, g.b);
+      best = std::min(best, d);
+      if (g.loop < loop_count_ && d < best_loop) {
+        best_loop = d;
+        best_seg = s;
+      }
+    });
+    if (best < clearance) return false;
+    if (best_seg < 0) return true;  // far from every loop: fronts never get this far outside
+    // Side of the nearest loop segment (the region is to its right); at a shared vertex the
+    // corner decides: convex -> right of both segments, reflex -> right of either.
+    const GridSegment& g = grid_->segments()[best_seg];
+    const auto& pts = loops_[g.loop];
+    const std::size_t n = pts.size(), i = static_cast<std::size_t>(g.index);
+    const Vec2 ab = g.b - g.a;
+    const double len2 = dot(ab, ab);
+    const double t = len2 > 0 ? dot(p - g.a, ab) / len2 : 0.0;
+    auto right_of = [&](Vec2 a, Vec2 b) { return orient2d(a, b, p) < 0; };
+    if (t > 0 && t < 1) return right_of(g.a, g.b);
+    Vec2 u, v, w;  // corner v between segments u->v and v->w
+    if (t <= 0) {
+      u = pts[(i + n - 1) % n], v = g.a, w = g.b;
+    } else {
+      u = g.a, v = g.b, w = pts[(i + 2) % n];
+    }
+    const bool convex = cross(v - u, w - v) < 0;
+    return convex ? (right_of(u, v) && right_of(v, w)) : (right_of(u, v) || right_of(v, w));
+  }
+
+ private:
+  const std::vector<std::vector<Vec2>>& loops_;
+  int loop_count_;
+  std::unique_ptr<SegmentGrid> grid_;
+};
+
+std::vector<Vec2> oriented(std::vector<Vec2> pts, bool clockwise) {
+  const double a = signed_area(pts);
+  if ((clockwise && a > 0) || (!clockwise && a < 0)) std::reverse(pts.begin(), pts.end());
+  return pts;
+}
+
+// The zero-area loop around a slit p0..pm: out along one side, back along the other.
+std::vector<Vec2> slit_loop(const std::vector<Vec2>& chain) {
+  std::vector<Vec2> loop(chain.begin(), chain.end());
+  for (std::size_t i = chain.size() - 1; i-- > 1;) loop.push_back(chain[i]);
+  return loop;
+}
+
+struct Deployer {
+  const BoundaryFile& boundary;
+  const BlendedSize& size;
+  const DeploymentOptions& options;
+  DeploymentStats& stats;
+  std::vector<DeployedNode> nodes;
+  std::vector<std::vector<Vec2>> region_loops, region_slits;
+  std::unique_ptr<RegionGuard> guard;
+  std::unique_ptr<PointGrid> node_grid;
+
+  Deployer(const BoundaryFile& b, const BlendedSize& s, const DeploymentOptions& o, DeploymentStats& st)
+      : boundary(b), size(s), options(o), stats(st) {}
+
+  double clearance_of_tag(int tag, double h) const {
+    return (tag == tag_fixed ? std::max(options.fixed_node_clearance, options.snap_fraction) : options.snap_fraction) * h;
+  }
+
+  // Places p as a node of `layer` when it is inside the region and clear of every node.
+  bool place(Vec2 p, int layer, NodeOrigin origin) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+    const double h = size.at(p, layer);
+    if (!guard->accepts(p, options.boundary_clearance * h, boundary_search_radius * h)) return false;
+    const double max_r = std::max(options.fixed_node_clearance, options.snap_fraction) * h;
+    if (node_grid->any_within(p, max_r, [&](int tag) { return clearance_of_tag(tag, h); })) return false;
+    node_grid->add(p, tag_deployed);
+    nodes.push_back({p, origin, layer, -1});
+    return true;
+  }
+
+  void add_boundary_nodes(ActiveRow& row) {
+    BoundingBox box;
+    for (std::size_t k = 0; k < boundary.loops.size(); ++k) {
+      const BoundaryLoop& loop = boundary.loops[k];
+      require(loop.points.size() >= 3, "boundary of region " + std::to_string(boundary.region_id) + ": loop " +
+                                           std::to_string(k) + " has fewer than 3 points");
+      for (std::size_t i = 0; i < loop.points.size(); ++i) {
+        const long id = i < loop.point_ids.size() ? loop.point_ids[i] : -1;
+        nodes.push_back({loop.points[i], NodeOrigin::boundary, 0, id});
+        box.add(loop.points[i]);
+      }
+      const bool outer = k == 0;
+      region_loops.push_back(oriented(loop.points, outer));
+      row.loops.push_back({region_loops.back(), outer, 0.0});
+    }
+    for (const BoundarySlit& slit : boundary.slits) {
+      for (std::size_t i = 0; i < slit.points.size(); ++i) {
+        const long id = i < slit.point_ids.size() ? slit.point_ids[i] : -1;
+        nodes.push_back({slit.points[i], NodeOrigin::boundary, 0, id});
+      }
+      if (slit.points.size() >= 2) {
+        region_slits.push_back(slit.points);
+        row.loops.push_back({slit_loop(slit.points), false, 0.0});
+      }
+    }
+    for (std::size_t i = 0; i < boundary.fixed_nodes.size(); ++i) {
+      const long id = i < boundary.fixed_ids.size() ? boundary.fixed_ids[i] : -1;
+      nodes.push_back({boundary.fixed_nodes[i], NodeOrigin::fixed, 0, id});
+    }
+    guard = std::make_unique<RegionGuard>(region_loops, region_slits);
+
+    // Node grid cells of about half the smallest size met on a lattice over the region.
+    double h_min = INFINITY;
+    for (const DeployedNode& n : nodes) h_min = std::min(h_min, size.at(n.position, 1));
+    for (int iy = 0; iy <= size_samples_per_side; ++iy)
+      for (int ix = 0; ix <= size_samples_per_side; ++ix) {
+        const Vec2 p{box.min.x + box.width() * ix / size_samples_per_side,
+                     box.min.y + box.height() * iy / size_samples_per_side};
+        h_min = std::min({h_min, size.at(p, 1), size.at(p, 2)});
+      }
+    require(std::isfinite(h_min) && h_min > 0,
+            "region " + std::to_string(boundary.region_id) + ": the size field gives no positive size");
+    const double expected = std::max(1.0, std::fabs(boundary.area)) / (0.43 * h_min * h_min);
+    node_grid = std::make_unique<PointGrid>(box, 0.5 * h_min, static_cast<std::size_t>(std::min(expected, 1e7)));
+    for (const DeployedNode& n : nodes) node_grid->add(n.position, n.origin == NodeOrigin::fixed ? tag_fixed : tag_boundary);
+  }
+
+  void collapse(const std::vector<Vec2>& polygon, int layer, const SegmentGrid& previous, std::vector<Vec2>& secondary) {
+    ++stats.collapsed_regions;
+    const auto pts = collapse_overlap(polygon, size, layer, options, &previous);
+    secondary.insert(secondary.end(), pts.begin(), pts.end());
+  }
+
+  // One step: the row `row` (layer - 1) becomes layer `layer`. Returns the new row.
+  ActiveRow step(const ActiveRow& row, int layer) {
+    std::vector<GridSegment> parent_segments;
+    for (std::size_t k = 0; k < row.loops.size(); ++k) {
+      const auto& p = row.loops[k].points;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        parent_segments.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
+    }
+    const SegmentGrid previous(std::move(parent_segments));
+
+    std::vector<Vec2> secondary, final_points;
+    std::vector<RowLoop> loops;
+    // 2.3 - 2.5, 2.7 and 2.6.1, loop by loop.
+    for (const RowLoop& parent : row.loops) {
+      RowLoop loop = offset_loop(parent, size, layer, options);
+      apply_distance_tolerance(loop, size, layer, options);
+      apply_angle_tolerance(loop, options, secondary);
+      switch (classify_loop(loop)) {
+        case LoopFate::too_few:
+        case LoopFate::element:
+          final_points.insert(final_points.end(), loop.points.begin(), loop.points.end());
+          continue;
+        case LoopFate::drop:
+          continue;
+        case LoopFate::collapse:
+          collapse(loop.points, layer, previous, secondary);
+          continue;
+        case LoopFate::advance:
+          break;
+      }
+      SelfIntersectionSplit split = split_self_intersections(loop);
+      stats.crossings += split.crossings;
+      for (const auto& overlap : split.overlaps) collapse(overlap, layer, previous, secondary);
+      for (RowLoop& piece : split.loops) {
+        if (split.crossings > 0) snap_close_points(piece, size, layer, options);
+        loops.push_back(std::move(piece));
+      }
+    }
+    // 2.6.2: colliding loops combined by Booleans.
+    const auto groups = find_colliding_loops(loops);
+    if (!groups.empty()) {
+      std::vector<char> replaced(loops.size(), 0);
+      std::vector<RowLoop> combined;
+      for (const auto& group : groups) {
+        std::vector<RowLoop> members;
+        for (int k : group) members.push_back(loops[k]);
+        LoopBooleanResult result = combine_loops(members);
+        if (!result.ok) continue;  // a non-simple loop: leave the group as it is this step
+        ++stats.boolean_operations;
+        for (int k : group) replaced[k] = 1;
+        for (const auto& overlap : result.overlaps) collapse(overlap, layer, previous, secondary);
+        for (RowLoop& l : result.loops) {
+          apply_distance_tolerance(l, size, layer, options);
+          combined.push_back(std::move(l));
+        }
+      }
+      std::vector<RowLoop> kept;
+      for (std::size_t k = 0; k < loops.size(); ++k)
+        if (!replaced[k]) kept.push_back(std::move(loops[k]));
+      for (RowLoop& l : combined) kept.push_back(std::move(l));
+      loops.swap(kept);
+    }
+
+    // Placement: row points first (they carry the front), then the points that leave the row.
+    ActiveRow next;
+    for (RowLoop& loop : loops) {
+      std::vector<Vec2> placed;
+      placed.reserve(loop.size());
+      for (const Vec2& p : loop.points) {
+        if (place(p, layer, NodeOrigin::layer))
+          placed.push_back(p);
+        else
+          ++stats.rejected_points;
+      }
+      loop.points.swap(placed);
+      if (loop.size() > element_node_count) next.loops.push_back(std::move(loop));
+    }
+    for (const Vec2& p : final_points)
+      if (!place(p, layer, NodeOrigin::layer)) ++stats.rejected_points;
+    for (const Vec2& p : secondary) {
+      if (place(p, layer, NodeOrigin::secondary))
+        ++stats.secondary_points;
+      else
+        ++stats.rejected_points;
+    }
+    return next;
+  }
+};
+
+}  // namespace
+
+std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const BlendedSize& size,
+                                       const DeploymentOptions& options, DeploymentStats* stats_out) {
+  require(size.geometric != nullptr, "node deployment: no geometric size field");
+  require(!boundary.loops.empty(), "boundary of region " + std::to_string(boundary.region_id) + ": no loops");
+  DeploymentStats stats;
+  Deployer d(boundary, size, options, stats);
+  ActiveRow row;
+  d.add_boundary_nodes(row);
+  for (int layer = 1; layer <= options.max_layers && !row.loops.empty(); ++layer) {
+    row = d.step(row, layer);
+    stats.layers = layer;
+    stats.loops_per_layer.push_back(static_cast<int>(row.loops.size()));
+    int meshed = 0;
+    for (const RowLoop& l : row.loops) meshed += l.encloses_unmeshed ? 0 : 1;
+    stats.meshed_loops_per_layer.push_back(meshed);
+  }
+  if (stats_out) *stats_out = std::move(stats);
+  return std::move(d.nodes);
+}
+
+}  // namespace offsetmesh::mesh2d

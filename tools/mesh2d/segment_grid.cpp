@@ -1,0 +1,154 @@
+#include "tools/mesh2d/segment_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace offsetmesh::mesh2d {
+
+namespace {
+// A grid never has more than this many cells per item (memory bound for very long segments).
+constexpr double max_cells_per_item = 4.0;
+// Crossing parameters this close to a segment end count as touching, not crossing.
+constexpr double crossing_end_tolerance = 1e-12;
+
+int clamp_cell(double v, int n) {
+  if (!(v >= 0)) return 0;  // also catches NaN
+  if (v >= n) return n - 1;
+  return static_cast<int>(v);
+}
+}  // namespace
+
+bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double* ta, double* tb) {
+  const double d1 = orient2d(c, d, a), d2 = orient2d(c, d, b);
+  if (!((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0))) return false;
+  const double d3 = orient2d(a, b, c), d4 = orient2d(a, b, d);
+  if (!((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return false;
+  const double s = d1 / (d1 - d2);
+  const double t = d3 / (d3 - d4);
+  if (s <= crossing_end_tolerance || s >= 1 - crossing_end_tolerance) return false;
+  if (t <= crossing_end_tolerance || t >= 1 - crossing_end_tolerance) return false;
+  if (ta) *ta = s;
+  if (tb) *tb = t;
+  return true;
+}
+
+SegmentGrid::SegmentGrid(std::vector<GridSegment> segments, double cell_size) : segments_(std::move(segments)) {
+  if (segments_.empty()) {
+    cell_start_.assign(2, 0);
+    return;
+  }
+  BoundingBox box;
+  double total_length = 0;
+  for (const GridSegment& s : segments_) {
+    box.add(s.a);
+    box.add(s.b);
+    total_length += distance(s.a, s.b);
+  }
+  const double n = static_cast<double>(segments_.size());
+  double cell = cell_size > 0 ? cell_size : total_length / n;
+  const double extent = std::max(box.largest_extent(), 1e-300);
+  // Bound the cell count: (w/cell)(h/cell) <= max_cells_per_item * n.
+  const double min_cell = std::sqrt(std::max(box.width(), extent * 1e-9) * std::max(box.height(), extent * 1e-9) /
+                                    (max_cells_per_item * n));
+  cell = std::max({cell, min_cell, extent * 1e-9});
+  cell_ = cell;
+  origin_ = box.min;
+  nx_ = std::max(1, static_cast<int>(std::ceil(box.width() / cell)) + 1);
+  ny_ = std::max(1, static_cast<int>(std::ceil(box.height() / cell)) + 1);
+  const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
+  cell_start_.assign(cells + 1, 0);
+  // Two passes: count, then fill (counting sort into CSR).
+  for (const GridSegment& s : segments_) {
+    const int x0 = cell_x(std::min(s.a.x, s.b.x)), x1 = cell_x(std::max(s.a.x, s.b.x));
+    const int y0 = cell_y(std::min(s.a.y, s.b.y)), y1 = cell_y(std::max(s.a.y, s.b.y));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) ++cell_start_[static_cast<std::size_t>(y) * nx_ + x + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(cell_start_[cells]);
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < segments_.size(); ++i) {
+    const GridSegment& s = segments_[i];
+    const int x0 = cell_x(std::min(s.a.x, s.b.x)), x1 = cell_x(std::max(s.a.x, s.b.x));
+    const int y0 = cell_y(std::min(s.a.y, s.b.y)), y1 = cell_y(std::max(s.a.y, s.b.y));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) cell_items_[fill[static_cast<std::size_t>(y) * nx_ + x]++] = static_cast<std::uint32_t>(i);
+  }
+}
+
+int SegmentGrid::cell_x(double x) const { return clamp_cell((x - origin_.x) / cell_, nx_); }
+int SegmentGrid::cell_y(double y) const { return clamp_cell((y - origin_.y) / cell_, ny_); }
+
+std::vector<SegmentCrossing> SegmentGrid::crossings(
+    const std::function<bool(const GridSegment&, const GridSegment&)>& skip) const {
+  std::vector<SegmentCrossing> out;
+  const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
+  for (std::size_t c = 0; c < cells; ++c) {
+    const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
+    if (end - begin < 2) continue;
+    const int cx = static_cast<int>(c % nx_), cy = static_cast<int>(c / nx_);
+    for (std::uint32_t p = begin; p < end; ++p) {
+      const GridSegment& s = segments_[cell_items_[p]];
+      const int sx0 = cell_x(std::min(s.a.x, s.b.x)), sy0 = cell_y(std::min(s.a.y, s.b.y));
+      for (std::uint32_t q = p + 1; q < end; ++q) {
+        const GridSegment& u = segments_[cell_items_[q]];
+        // Report a pair only in the first cell both bounding boxes share.
+        const int ux0 = cell_x(std::min(u.a.x, u.b.x)), uy0 = cell_y(std::min(u.a.y, u.b.y));
+        if (std::max(sx0, ux0) != cx || std::max(sy0, uy0) != cy) continue;
+        if (skip && skip(s, u)) continue;
+        double ts = 0, tu = 0;
+        if (!proper_crossing(s.a, s.b, u.a, u.b, &ts, &tu)) continue;
+        SegmentCrossing x;
+        int i = static_cast<int>(cell_items_[p]), j = static_cast<int>(cell_items_[q]);
+        if (i > j) {
+          std::swap(i, j);
+          std::swap(ts, tu);
+        }
+        x.first = i;
+        x.second = j;
+        x.t_first = ts;
+        x.t_second = tu;
+        const GridSegment& f = segments_[i];
+        x.point = f.a + (f.b - f.a) * ts;
+        out.push_back(x);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const SegmentCrossing& l, const SegmentCrossing& r) {
+    return l.first != r.first ? l.first < r.first : l.second < r.second;
+  });
+  return out;
+}
+
+PointGrid::PointGrid(BoundingBox box, double cell_size, std::size_t expected_points) {
+  if (box.empty()) box.add({0, 0});
+  const double extent = std::max(box.largest_extent(), 1e-300);
+  // At most ~4M cells whatever the requested size (16 MiB of heads).
+  constexpr double max_cells = 4.0e6;
+  double cell = std::max(cell_size, extent * 1e-9);
+  const double w = std::max(box.width(), extent * 1e-9), h = std::max(box.height(), extent * 1e-9);
+  cell = std::max(cell, std::sqrt(w * h / max_cells));
+  cell_ = cell;
+  origin_ = box.min;
+  nx_ = std::max(1, static_cast<int>(std::ceil(w / cell)) + 1);
+  ny_ = std::max(1, static_cast<int>(std::ceil(h / cell)) + 1);
+  head_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
+  points_.reserve(expected_points);
+  tags_.reserve(expected_points);
+  next_.reserve(expected_points);
+}
+
+int PointGrid::cell_x(double x) const { return clamp_cell((x - origin_.x) / cell_, nx_); }
+int PointGrid::cell_y(double y) const { return clamp_cell((y - origin_.y) / cell_, ny_); }
+
+int PointGrid::add(Vec2 p, int tag) {
+  const int i = static_cast<int>(points_.size());
+  points_.push_back(p);
+  tags_.push_back(tag);
+  const std::size_t c = static_cast<std::size_t>(cell_y(p.y)) * nx_ + cell_x(p.x);
+  next_.push_back(head_[c]);
+  head_[c] = i;
+  return i;
+}
+
+}  // namespace offsetmesh::mesh2d

@@ -1,0 +1,112 @@
+// Uniform spatial grids for the deployment's geometric queries, stored as flat arrays (CSR cells
+// for segments, singly linked cell lists for points): no per-item heap allocation, O(1) expected
+// work per query, so every check of a layer is linear in the layer's size.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "libcommon/geometry.hpp"
+
+namespace offsetmesh::mesh2d {
+
+struct GridSegment {
+  Vec2 a, b;
+  int loop = 0;    // which loop (or chain) the segment belongs to
+  int index = 0;   // segment index inside its loop: joins points[index] and points[index + 1]
+};
+
+// A proper crossing of two segments: they cross at one point interior to both.
+struct SegmentCrossing {
+  int first = 0, second = 0;  // indices into the segment list, first < second
+  double t_first = 0, t_second = 0;  // parameters along each segment, in (0, 1)
+  Vec2 point;
+};
+
+// Proper-crossing test of ab and cd with floating-point orientation predicates. Segments that only
+// touch (an endpoint on the other segment, collinear overlap) do not cross. On success fills ta, tb.
+bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double* ta, double* tb);
+
+// Segments bucketed into square cells; cell size chosen from the mean segment length, bounded so
+// that the grid has at most a few cells per segment.
+class SegmentGrid {
+ public:
+  explicit SegmentGrid(std::vector<GridSegment> segments, double cell_size = 0);
+
+  const std::vector<GridSegment>& segments() const { return segments_; }
+
+  // Every proper crossing between two segments, each reported once, sorted by (first, second).
+  // `skip(i, j)` may veto a pair (e.g. neighbours in one loop, or two segments of one loop).
+  std::vector<SegmentCrossing> crossings(const std::function<bool(const GridSegment&, const GridSegment&)>& skip = {}) const;
+
+  // Calls visit(segment_index) for every segment whose cell range meets the box [lo, hi]; a segment
+  // may be visited more than once.
+  template <class Visit>
+  void for_each_near(Vec2 lo, Vec2 hi, Visit&& visit) const {
+    if (segments_.empty()) return;
+    const int x0 = cell_x(lo.x), x1 = cell_x(hi.x), y0 = cell_y(lo.y), y1 = cell_y(hi.y);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) visit(static_cast<int>(cell_items_[k]));
+      }
+  }
+
+ private:
+  int cell_x(double x) const;
+  int cell_y(double y) const;
+
+  std::vector<GridSegment> segments_;
+  Vec2 origin_;
+  double cell_ = 1;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::uint32_t> cell_start_;  // nx*ny + 1
+  std::vector<std::uint32_t> cell_items_;
+};
+
+// Points in square cells over a fixed box, for "is there a node within r of p" queries. Points
+// outside the box are clamped into the border cells (still found, only slower).
+class PointGrid {
+ public:
+  PointGrid(BoundingBox box, double cell_size, std::size_t expected_points = 0);
+
+  // Adds p with a tag (e.g. the node's origin) and returns its index.
+  int add(Vec2 p, int tag = 0);
+  std::size_t size() const { return points_.size(); }
+  Vec2 point(int i) const { return points_[i]; }
+  int tag(int i) const { return tags_[i]; }
+
+  // True when some point q with dist(p, q) < radius(tag(q)) exists; radius_of_tag(tag) gives the
+  // rejection radius for points of that tag, max_radius bounds it.
+  template <class RadiusOfTag>
+  bool any_within(Vec2 p, double max_radius, RadiusOfTag&& radius_of_tag) const {
+    const int x0 = cell_x(p.x - max_radius), x1 = cell_x(p.x + max_radius);
+    const int y0 = cell_y(p.y - max_radius), y1 = cell_y(p.y + max_radius);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        for (int k = head_[static_cast<std::size_t>(y) * nx_ + x]; k >= 0; k = next_[k]) {
+          const double r = radius_of_tag(tags_[k]);
+          const Vec2 d = points_[k] - p;
+          if (d.x * d.x + d.y * d.y < r * r) return true;
+        }
+    return false;
+  }
+  bool any_within(Vec2 p, double radius) const {
+    return any_within(p, radius, [radius](int) { return radius; });
+  }
+
+ private:
+  int cell_x(double x) const;
+  int cell_y(double y) const;
+
+  Vec2 origin_;
+  double cell_ = 1;
+  int nx_ = 1, ny_ = 1;
+  std::vector<int> head_;
+  std::vector<int> next_;
+  std::vector<Vec2> points_;
+  std::vector<int> tags_;
+};
+
+}  // namespace offsetmesh::mesh2d
