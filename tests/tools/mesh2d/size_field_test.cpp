@@ -58,6 +58,7 @@ TEST(SizeField, GeometricFieldCarriesBoundarySpacing) {
   // the local spacing at the boundary nodes and in between linear-ish in x.
   BoundaryFile b = test::make_boundary({test::discretise_polygon({{0, 0}, {0, 1}, {1, 1}, {1, 0}},
                                                                  [](Vec2 p) { return 0.02 + 0.08 * p.x; })});
+  b.loops[0].spacing.clear();  // no spacing in the file: derived from the segments
   const auto field = make_geometric_size_field(b);
   // On a side the value is the mean of the two attached segment lengths.
   const BoundaryLoop& loop = b.loops[0];

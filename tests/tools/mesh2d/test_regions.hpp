@@ -51,6 +51,27 @@ inline std::vector<Vec2> circle(Vec2 c, double r, int n, bool clockwise) {
   return points;
 }
 
+// A circle whose points are spaced by about h(x) along it.
+inline std::vector<Vec2> graded_circle(Vec2 c, double r, const SizeFunction& h, bool clockwise) {
+  const int samples = 720;
+  std::vector<double> cumulative(samples + 1, 0.0);
+  for (int k = 0; k < samples; ++k) {
+    const double t = 2 * M_PI * (k + 0.5) / samples;
+    cumulative[k + 1] = cumulative[k] + (2 * M_PI * r / samples) / h({c.x + r * std::cos(t), c.y + r * std::sin(t)});
+  }
+  const int n = std::max(8, static_cast<int>(std::lround(cumulative[samples])));
+  std::vector<Vec2> points;
+  int k = 0;
+  for (int j = 0; j < n; ++j) {
+    const double target = cumulative[samples] * j / n;
+    while (cumulative[k + 1] < target) ++k;
+    const double f = cumulative[k + 1] > cumulative[k] ? (target - cumulative[k]) / (cumulative[k + 1] - cumulative[k]) : 0;
+    const double t = 2 * M_PI * (k + f) / samples * (clockwise ? -1 : 1);
+    points.push_back({c.x + r * std::cos(t), c.y + r * std::sin(t)});
+  }
+  return points;
+}
+
 inline std::vector<Vec2> circle(Vec2 c, double r, double h, bool clockwise) {
   return circle(c, r, std::max(8, static_cast<int>(std::lround(2 * M_PI * r / h))), clockwise);
 }
@@ -59,9 +80,13 @@ inline BoundaryLoop make_loop(std::vector<Vec2> points, bool outer, int group, l
   BoundaryLoop loop;
   loop.outer = outer;
   loop.points = std::move(points);
-  for (std::size_t i = 0; i < loop.points.size(); ++i) {
+  const std::size_t n = loop.points.size();
+  for (std::size_t i = 0; i < n; ++i) {
     loop.point_ids.push_back(next_id++);
     loop.groups.push_back(group);
+    // Local spacing as pre_process writes it: the mean of the two attached segment lengths.
+    loop.spacing.push_back(0.5 * (distance(loop.points[i], loop.points[(i + 1) % n]) +
+                                  distance(loop.points[i], loop.points[(i + n - 1) % n])));
   }
   return loop;
 }
@@ -76,7 +101,11 @@ inline BoundaryFile make_boundary(std::vector<std::vector<Vec2>> loops) {
   for (std::size_t i = 0; i < loops.size(); ++i) b.loops.push_back(make_loop(std::move(loops[i]), i == 0, i == 0 ? 1 : 2, next_id));
   b.area = 0;
   for (const BoundaryLoop& l : b.loops) b.area -= signed_area(l.points);  // outer CW (< 0), holes CCW (> 0)
-  b.h0 = 0;
+  // Base spacing: the outer loop's mean segment length.
+  const auto& outer = b.loops[0].points;
+  double perimeter = 0;
+  for (std::size_t i = 0; i < outer.size(); ++i) perimeter += distance(outer[i], outer[(i + 1) % outer.size()]);
+  b.h0 = perimeter / outer.size();
   return b;
 }
 
@@ -93,11 +122,7 @@ inline BoundaryFile annulus_region(double h) {
 
 // The plate: [0,2] x [0,1] with two circular holes (radius 0.2 at (0.5,0.5), 0.15 at (1.4,0.5)).
 inline BoundaryFile plate_region(const SizeFunction& h) {
-  auto hole = [&](Vec2 c, double r) {
-    const double hc = h(c);
-    std::vector<Vec2> pts = circle(c, r, std::max(12, static_cast<int>(std::lround(2 * M_PI * r / hc))), false);
-    return pts;
-  };
+  auto hole = [&](Vec2 c, double r) { return graded_circle(c, r, h, false); };
   return make_boundary({discretise_polygon({{0, 0}, {0, 1}, {2, 1}, {2, 0}}, h), hole({0.5, 0.5}, 0.2), hole({1.4, 0.5}, 0.15)});
 }
 

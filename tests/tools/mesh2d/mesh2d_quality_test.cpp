@@ -1,0 +1,121 @@
+// The issue's "done means" for mesh2d as a whole (deploy_nodes + triangulate_region):
+// on a square, a disk, an annulus and the plate with holes at uniform size, both placements are
+// measured and printed; the default placement reaches mean radius ratio >= 0.95 and minimum angle
+// >= 25 degrees; with an analytic size field varying 20x across the plate, >= 85% of interior
+// edges are within [0.71, 1.41] x h at their midpoint. Every mesh is also checked for validity.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "libcommon/error.hpp"
+#include "tests/support/mesh_conformity.hpp"
+#include "tests/tools/mesh2d/test_regions.hpp"
+#include "tools/mesh2d/mesh2d_run.hpp"
+
+namespace offsetmesh::mesh2d {
+namespace {
+
+// Targets from the issue.
+constexpr double target_mean_radius_ratio = 0.95;
+constexpr double target_min_angle_deg = 25.0;
+constexpr double target_edge_share = 0.85;
+
+struct NamedRegion {
+  const char* name;
+  BoundaryFile boundary;
+};
+
+std::vector<NamedRegion> uniform_regions(double h) {
+  return {{"square", test::square_region(h)},
+          {"disk", test::disk_region(h)},
+          {"annulus", test::annulus_region(h)},
+          {"plate", test::plate_region(h)}};
+}
+
+void expect_valid(const BoundaryFile& b, const Mesh2dResult& r, const char* what) {
+  const RegionMesh& m = r.mesh;
+  double area = 0;
+  for (const Triangle& t : m.triangles) {
+    const double a2 = orient2d(m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]]);
+    ASSERT_GT(a2, 0) << what;
+    area += 0.5 * a2;
+  }
+  EXPECT_NEAR(area, b.area, 1e-9 * b.area) << what;
+  ASSERT_EQ(m.origin.size(), m.nodes.size());
+  std::size_t boundary_nodes = 0;
+  for (const BoundaryLoop& l : b.loops) boundary_nodes += l.points.size();
+  std::size_t recorded_boundary = 0;
+  for (NodeOrigin o : m.origin) recorded_boundary += o == NodeOrigin::boundary;
+  EXPECT_EQ(recorded_boundary, boundary_nodes) << what;
+#ifndef OFFSETMESH_NO_CONFORMITY_CHECK
+  std::vector<offsetmesh::test::InputSegment> segs;
+  for (const BoundaryLoop& l : b.loops)
+    for (std::size_t i = 0; i < l.points.size(); ++i) segs.push_back({l.points[i], l.points[(i + 1) % l.points.size()]});
+  const auto report = offsetmesh::test::check_conformity(m.nodes, m.triangles, segs);
+  EXPECT_TRUE(report.ok()) << what << ": " << (report.problems.empty() ? "" : report.problems.front());
+#endif
+}
+
+TEST(Mesh2dQuality, UniformSizeBothPlacements) {
+  const double h = 0.04;
+  for (Placement placement : {Placement::staggered, Placement::paper}) {
+    const bool is_default = placement == DeploymentOptions{}.placement;
+    for (const NamedRegion& region : uniform_regions(h)) {
+      Mesh2dOptions options;
+      options.deployment.placement = placement;
+      const Mesh2dResult r = mesh_region(region.boundary, options);
+      const char* pname = placement == Placement::staggered ? "staggered" : "paper";
+      std::printf("[quality] %-8s %-9s h=%.3f: %6zu triangles, min angle %5.1f deg, mean radius ratio %.4f, "
+                  "%.1f%% edges in band, %zu dropped\n",
+                  region.name, pname, h, r.quality.triangles, r.quality.min_angle_deg, r.quality.mean_radius_ratio,
+                  100 * r.quality.edge_share_in_band,
+                  r.triangulation.dropped_outside + r.triangulation.dropped_on_constraint + r.triangulation.dropped_duplicate);
+      const std::string what = std::string(region.name) + " / " + pname;
+      expect_valid(region.boundary, r, what.c_str());
+      if (is_default) {
+        EXPECT_GE(r.quality.mean_radius_ratio, target_mean_radius_ratio) << what;
+        EXPECT_GE(r.quality.min_angle_deg, target_min_angle_deg) << what;
+      }
+    }
+  }
+}
+
+TEST(Mesh2dQuality, GradedPlateEdgesFollowTheSizeField) {
+  // h varies 20x across the plate: 0.004 at x = 0 to 0.08 at x = 2, linearly.
+  const std::string expression = "0.004 * (1 + 9.5 * x)";
+  auto h = [](Vec2 p) { return 0.004 * (1 + 9.5 * p.x); };
+  const BoundaryFile plate = test::plate_region(h);
+  for (Placement placement : {Placement::staggered, Placement::paper}) {
+    Mesh2dOptions options;
+    options.size_expression = expression;
+    options.deployment.placement = placement;
+    const Mesh2dResult r = mesh_region(plate, options);
+    const char* pname = placement == Placement::staggered ? "staggered" : "paper";
+    std::printf("[quality] plate-20x %-9s: %6zu triangles (estimated %.0f), min angle %5.1f deg, mean radius ratio %.4f, "
+                "%.1f%% interior edges within [0.71, 1.41] h, mean length/h %.3f\n",
+                pname, r.quality.triangles, r.estimated_triangles, r.quality.min_angle_deg, r.quality.mean_radius_ratio,
+                100 * r.quality.edge_share_in_band, r.quality.mean_edge_ratio);
+    expect_valid(plate, r, pname);
+    if (placement == DeploymentOptions{}.placement) {
+      EXPECT_GE(r.quality.edge_share_in_band, target_edge_share);
+    }
+    // The estimate used by --max-nodes is within a factor 1.5 of the real count.
+    EXPECT_GT(r.estimated_triangles, r.quality.triangles / 1.5);
+    EXPECT_LT(r.estimated_triangles, r.quality.triangles * 1.5);
+  }
+}
+
+TEST(Mesh2dQuality, MaxNodesGuardRefusesWithTheEstimate) {
+  Mesh2dOptions options;
+  options.max_nodes = 1000;
+  options.size_expression = "0.001";
+  try {
+    mesh_region(test::square_region(0.05), options);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--max-nodes"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace offsetmesh::mesh2d

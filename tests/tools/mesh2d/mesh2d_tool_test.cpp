@@ -1,0 +1,81 @@
+// The mesh2d executable: a boundary file in, a region mesh out (read back and checked), exit
+// codes 0 / 1 (bad input, message naming the problem) / 2 (usage), no partial output on failure.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "formats/density_file.hpp"
+#include "tests/support/test_paths.hpp"
+#include "tests/tools/mesh2d/test_regions.hpp"
+
+namespace offsetmesh::mesh2d {
+namespace {
+
+namespace fs = std::filesystem;
+using offsetmesh::test::run_command;
+using offsetmesh::test::scratch_dir;
+using offsetmesh::test::tool;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Mesh2dTool, MeshesAPlateAndWritesTheRegionMesh) {
+  const std::string dir = scratch_dir("mesh2d_tool_plate");
+  BoundaryFile b = test::plate_region(0.05);
+  write_boundary_file(dir + "/region-1.boundary.json", b);
+  const std::string out = dir + "/region-1.mesh.json";
+  ASSERT_EQ(run_command(tool("mesh2d") + " " + dir + "/region-1.boundary.json -o " + out + " -v", dir + "/log.txt"), 0)
+      << slurp(dir + "/log.txt");
+  const RegionMesh m = read_region_mesh_file(out);
+  EXPECT_GT(m.triangles.size(), 1000u);
+  EXPECT_EQ(m.origin.size(), m.nodes.size());
+  double area = 0;
+  for (const Triangle& t : m.triangles) area += 0.5 * orient2d(m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]]);
+  EXPECT_NEAR(area, b.area, 1e-9 * b.area);
+  // -v reports the phases and the quality.
+  const std::string log = slurp(dir + "/log.txt");
+  EXPECT_NE(log.find("triangulate"), std::string::npos) << log;
+  EXPECT_NE(log.find("mean radius ratio"), std::string::npos) << log;
+
+  // A density file makes the mesh finer: h = 0.02 everywhere (physics-dominated after layer 1).
+  DensityField d;
+  d.nodes = {{-1, -1}, {3, -1}, {3, 2}, {-1, 2}};
+  d.triangles = {{0, 1, 2}, {0, 2, 3}};
+  d.h = {0.02, 0.02, 0.02, 0.02};
+  write_density_file(dir + "/density.json", d);
+  ASSERT_EQ(run_command(tool("mesh2d") + " " + dir + "/region-1.boundary.json -o " + dir + "/fine.mesh.json --density " +
+                            dir + "/density.json --placement paper",
+                        dir + "/log2.txt"),
+            0)
+      << slurp(dir + "/log2.txt");
+  EXPECT_GT(read_region_mesh_file(dir + "/fine.mesh.json").triangles.size(), 3 * m.triangles.size());
+}
+
+TEST(Mesh2dTool, ExitCodes) {
+  const std::string dir = scratch_dir("mesh2d_tool_exit");
+  write_boundary_file(dir + "/b.json", test::square_region(0.1));
+  EXPECT_EQ(run_command(tool("mesh2d") + " --help", dir + "/help.txt"), 0);
+  EXPECT_NE(slurp(dir + "/help.txt").find("--snap-fraction"), std::string::npos);
+  EXPECT_EQ(run_command(tool("mesh2d") + " " + dir + "/b.json", dir + "/log.txt"), 2);  // no -o
+  EXPECT_EQ(run_command(tool("mesh2d") + " " + dir + "/b.json -o " + dir + "/m.json --placement sideways", dir + "/log.txt"), 2);
+  // A bad size expression: exit 1, the message names it, no output file.
+  EXPECT_EQ(run_command(tool("mesh2d") + " " + dir + "/b.json -o " + dir + "/m.json --size-expr '0.1+('", dir + "/log.txt"), 1);
+  EXPECT_NE(slurp(dir + "/log.txt").find("size expression"), std::string::npos) << slurp(dir + "/log.txt");
+  EXPECT_FALSE(fs::exists(dir + "/m.json"));
+  // The resource guard.
+  EXPECT_EQ(run_command(tool("mesh2d") + " " + dir + "/b.json -o " + dir + "/m.json --size-expr 0.0001 --max-nodes 1e5", dir + "/log.txt"), 1);
+  EXPECT_NE(slurp(dir + "/log.txt").find("--max-nodes"), std::string::npos) << slurp(dir + "/log.txt");
+  EXPECT_FALSE(fs::exists(dir + "/m.json"));
+  // A broken boundary file.
+  std::ofstream(dir + "/broken.json") << "{\"format\": \"nonsense\"}";
+  EXPECT_EQ(run_command(tool("mesh2d") + " " + dir + "/broken.json -o " + dir + "/m.json", dir + "/log.txt"), 1);
+}
+
+}  // namespace
+}  // namespace offsetmesh::mesh2d
