@@ -63,7 +63,14 @@ inline const Json::array_t& row_at(const JsonCursor& parent, std::size_t i, cons
 }  // namespace
 
 Json read_stage_document(const std::string& path, const std::string& kind) {
-  Json doc = read_json_file(path);
+  Json doc;
+  try {
+    doc = read_json_file(path);
+  } catch (const Json::exception& e) {
+    // Syntax errors come back from read_json_file as InputError; this is the rest (a number
+    // literal that overflows a double, invalid UTF-8).
+    throw InputError(path + ": unreadable JSON: " + e.what());
+  }
   check_format_header(doc, path, "offsetmesh-" + kind, 1);
   return doc;
 }
@@ -242,8 +249,13 @@ constexpr std::size_t writer_flush_bytes = 1 << 20;  // buffer size before handi
 }
 
 void append_double(std::string& out, double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  char buf[40];
+  auto r = std::to_chars(buf, buf + 32, x);
+  // "3" would read back as an integer and "-0" as integer zero, losing the sign: keep a float form.
+  bool integral_text = true;
+  for (const char* p = buf; p != r.ptr; ++p)
+    if (*p == '.' || *p == 'e' || *p == 'n' || *p == 'i') { integral_text = false; break; }
+  if (integral_text) { *r.ptr++ = '.'; *r.ptr++ = '0'; }
   out.append(buf, r.ptr);
 }
 

@@ -1,0 +1,64 @@
+// A large grid survives the round trip; the DISABLED_ case measures the 1M-node write and read:
+//   build-*/bin/formats_test --gtest_also_run_disabled_tests --gtest_filter='*MillionNode*'
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "formats/grid_file.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace offsetmesh::test {
+namespace {
+
+// An n x n node structured grid of the unit square, two CCW triangles per cell, slightly perturbed
+// coordinates so that every double has 17 significant digits.
+Grid structured_grid(int n) {
+  Grid g;
+  g.nodes.reserve(std::size_t(n) * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      g.nodes.push_back({(i + 0.1 * std::sin(i * 7.0 + j)) / (n - 1), (j + 0.1 * std::cos(j * 3.0 + i)) / (n - 1)});
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
+      g.triangles.push_back({a, b, c});
+      g.triangles.push_back({a, c, d});
+    }
+  g.materials = {{1, "tissue"}, {2, "tumour"}};
+  g.regions = {{1, "outside"}, {2, "inside"}};
+  g.groups = {{1, "skin"}};
+  g.triangle_material.resize(g.triangles.size());
+  g.triangle_region.resize(g.triangles.size());
+  for (std::size_t t = 0; t < g.triangles.size(); ++t) g.triangle_material[t] = g.triangle_region[t] = 1 + int(t % 2);
+  for (int i = 0; i + 1 < n; ++i) g.boundary_edges.push_back({i, i + 1, 1});
+  return g;
+}
+
+void round_trip(int n, bool report) {
+  const Grid a = structured_grid(n);
+  const std::string path = scratch_dir("formats_grid_large_" + std::to_string(n)) + "/grid.json";
+  const auto t0 = std::chrono::steady_clock::now();
+  write_grid_file(path, a);
+  const auto t1 = std::chrono::steady_clock::now();
+  const Grid b = read_grid_file(path);
+  const auto t2 = std::chrono::steady_clock::now();
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_TRUE(a.nodes == b.nodes);
+  EXPECT_TRUE(a.triangles == b.triangles);
+  EXPECT_TRUE(a.triangle_material == b.triangle_material);
+  if (report)
+    std::printf("grid %zu nodes, %zu triangles, %.1f MB: write %.2f s, read %.2f s\n", a.nodes.size(), a.triangles.size(),
+                double(std::filesystem::file_size(path)) / 1e6, std::chrono::duration<double>(t1 - t0).count(),
+                std::chrono::duration<double>(t2 - t1).count());
+  std::filesystem::remove(path);
+}
+
+TEST(GridFile, LargeRoundTripIsExact) { round_trip(150, false); }
+
+TEST(GridFile, DISABLED_MillionNodeWriteAndRead) { round_trip(1000, true); }
+
+}  // namespace
+}  // namespace offsetmesh::test
