@@ -5,7 +5,7 @@
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/json_file.hpp"
 
-namespace offsetmesh {
+namespace offsetmesh::pre_process {
 
 namespace {
 const char* source_type_name(SourceType t) {
@@ -86,4 +86,4 @@ RegionIndex read_region_index(const std::string& path) {
   return index;
 }
 
-}  // namespace offsetmesh
+}  // namespace offsetmesh::pre_process

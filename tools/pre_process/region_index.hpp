@@ -10,7 +10,7 @@
 #include "formats/common_types.hpp"
 #include "formats/system_file.hpp"
 
-namespace offsetmesh {
+namespace offsetmesh::pre_process {
 
 struct RegionIndexEntry {
   int id = 0;                 // K, 1-based, stable for a given geometry
@@ -45,4 +45,4 @@ inline constexpr int region_index_version = 1;
 void write_region_index(const std::string& path, const RegionIndex& index);
 RegionIndex read_region_index(const std::string& path);
 
-}  // namespace offsetmesh
+}  // namespace offsetmesh::pre_process

@@ -25,19 +25,41 @@ namespace {
 // above rounding.
 constexpr double loop_side_probe_fraction = 1e-6;
 
-// The faces inside the closed loop formed by the segments of `entity`: candidates are faces whose
-// outer cycle runs along the entity; a probe point just inside the face next to that segment is
-// tested against the entity's segments by the even-odd rule.
+// A face bounded by an entity's loop whose own segments do not close (a shared edge belongs to
+// the neighbouring loop) must run along the entity for more than this fraction of its outer loop.
+constexpr double open_loop_majority = 0.5;
+
+// The faces inside the loop formed by the segments of `entity`. Candidates are faces whose outer
+// cycle runs along the entity. When the entity's segments close (every vertex of even degree), a
+// probe point just inside the face next to such a segment is tested against them by the even-odd
+// rule; otherwise a candidate must run along the entity for most of its outer loop.
 std::vector<int> faces_inside_entity_loop(const PlanarFaces& faces, int entity) {
   const SegmentGraph& g = faces.graph();
   std::vector<int> entity_edges;
+  std::map<int, int> degree;
   for (int e = 0; e < static_cast<int>(g.edges.size()); ++e)
-    if (g.edges[e].entity == entity) entity_edges.push_back(e);
+    if (g.edges[e].entity == entity) {
+      entity_edges.push_back(e);
+      ++degree[g.edges[e].a];
+      ++degree[g.edges[e].b];
+    }
+  bool closed = !entity_edges.empty();
+  for (const auto& [v, d] : degree) closed = closed && d % 2 == 0;
   std::set<int> tested, inside;
   for (int e : entity_edges)
     for (int h : {2 * e, 2 * e + 1}) {
       const int f = faces.face_of_half_edge(h);
       if (f < 0 || faces.cycle_of(h) != faces.face_outer_cycle(f) || !tested.insert(f).second) continue;
+      if (!closed) {
+        double along = 0, total = 0;
+        for (int k : faces.cycle(faces.face_outer_cycle(f))) {
+          const double len = distance(g.points[faces.tail(k)], g.points[faces.head(k)]);
+          total += len;
+          if (g.edges[k >> 1].entity == entity) along += len;
+        }
+        if (along > open_loop_majority * total) inside.insert(f);
+        continue;
+      }
       const Vec2 a = g.points[faces.tail(h)], b = g.points[faces.head(h)];
       const Vec2 probe = (a + b) * 0.5 + perp_left(b - a) * loop_side_probe_fraction;
       bool odd = false;

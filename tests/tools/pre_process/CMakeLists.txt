@@ -1,0 +1,1 @@
+offsetmesh_add_test(pre_process_region_split_test SOURCES region_split_test.cpp LIBS pre_process_lib)
