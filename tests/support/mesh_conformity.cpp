@@ -216,27 +216,41 @@ ConformityReport check_conformity(const std::vector<Vec2>& nodes, const std::vec
       }
   }
 
-  // 3. Directed edges, sorted: one used twice means overlapping or folded triangles.
-  std::vector<std::uint64_t> directed;
-  directed.reserve(triangles.size() * 3);
+  // 3. Edges: one key per triangle side, (undirected edge << 1 | direction), sorted, so the sides
+  // of one edge are adjacent. An interior edge has exactly two sides in opposite directions; two
+  // sides in the same direction (or three sides) mean overlapping or folded triangles.
+  std::vector<std::uint64_t> sides;
+  sides.reserve(triangles.size() * 3);
   for (const Triangle& tri : triangles) {
     bool valid = true;
     for (int v : tri) valid = valid && v >= 0 && std::size_t(v) < nodes.size();
     if (!valid) continue;
-    for (int k = 0; k < 3; ++k)
-      directed.push_back((std::uint64_t(std::uint32_t(tri[std::size_t(k)])) << 32) | std::uint32_t(tri[std::size_t((k + 1) % 3)]));
-  }
-  std::sort(directed.begin(), directed.end());
-  for (std::size_t k = 1; k < directed.size(); ++k)
-    if (directed[k] == directed[k - 1] && (k < 2 || directed[k - 2] != directed[k])) {
-      ++r.overlapping_edges;
-      add_problem(r, "edge " + std::to_string(directed[k] >> 32) + "-" + std::to_string(directed[k] & 0xffffffffu) +
-                         " is used twice in the same direction (overlapping triangles)");
+    for (int k = 0; k < 3; ++k) {
+      const int a = tri[std::size_t(k)], b = tri[std::size_t((k + 1) % 3)];
+      sides.push_back(edge_key(a, b) << 1 | std::uint64_t(a > b));
     }
-  auto has_directed = [&](int a, int b) {
-    return std::binary_search(directed.begin(), directed.end(), (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b));
+  }
+  std::sort(sides.begin(), sides.end());
+  std::vector<std::uint64_t> single_sides;  // mesh-boundary edges, as (edge key << 1 | direction)
+  for (std::size_t k = 0; k < sides.size();) {
+    std::size_t end_run = k + 1;
+    while (end_run < sides.size() && (sides[end_run] >> 1) == (sides[k] >> 1)) ++end_run;
+    const std::size_t count = end_run - k;
+    if (count == 1) {
+      single_sides.push_back(sides[k]);
+    } else if (count > 2 || sides[k] == sides[k + 1]) {
+      ++r.overlapping_edges;
+      const std::uint64_t e = sides[k] >> 1;
+      add_problem(r, "edge " + std::to_string(e >> 32) + "-" + std::to_string(e & 0xffffffffu) + " has " + std::to_string(count) +
+                         " triangle sides" + (count == 2 ? " in the same direction" : "") + " (overlapping triangles)");
+    }
+    k = end_run;
+  }
+  auto has_edge = [&](int a, int b) {
+    const std::uint64_t key = edge_key(a, b) << 1;
+    const auto it = std::lower_bound(sides.begin(), sides.end(), key);
+    return it != sides.end() && (*it >> 1) == (key >> 1);
   };
-  auto has_edge = [&](int a, int b) { return has_directed(a, b) || has_directed(b, a); };
 
   // 4. The segment grid. Cell size: about the mean segment length, but never so small that the
   // grid has more than cells_per_item cells per node and segment.
@@ -302,9 +316,10 @@ ConformityReport check_conformity(const std::vector<Vec2>& nodes, const std::vec
   // 6. Open edges: a directed edge without its reverse is on the mesh boundary, and the mesh
   // boundary must lie on input segments, between consecutive nodes of a segment's chain.
   std::sort(chain_pairs.begin(), chain_pairs.end());
-  for (const std::uint64_t e : directed) {
+  for (const std::uint64_t side : single_sides) {
+    const std::uint64_t e = side >> 1;
+    if (std::binary_search(chain_pairs.begin(), chain_pairs.end(), e)) continue;
     const int a = int(e >> 32), b = int(e & 0xffffffffu);
-    if (has_directed(b, a) || std::binary_search(chain_pairs.begin(), chain_pairs.end(), edge_key(a, b))) continue;
     ++r.open_edges;
     add_problem(r, "mesh edge " + std::to_string(a) + "-" + std::to_string(b) + " from " + point_text(nodes[std::size_t(a)]) +
                        " has a triangle on one side only and lies on no input segment (crack, T-junction or missing triangle)");
