@@ -44,7 +44,7 @@ struct TimeOverrides {
 };
 
 // Fills the time fields of `options` from the system file and the overrides:
-//   dt from --dt / time.dt, else from the Fourier number Fo = k dt / (c h^2) with the smallest
+//   dt from --dt / time.dt, else end_time / steps when both are given, else from the Fourier number Fo = k dt / (c h^2) with the smallest
 //   c h^2 / k over the triangles (h = shortest edge, k = largest eigenvalue of the tensor);
 //   steps from --steps / time.steps, else ceil(end_time / dt) with dt shrunk to end exactly there.
 // A previous solution file as the initial field must have the grid's node count.

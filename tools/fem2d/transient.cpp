@@ -112,8 +112,12 @@ void resolve_time_settings(const HeatModel& model, const TimeSettings& time, con
   require(options.output_every >= 1, "output every N steps needs N >= 1");
   const std::optional<double> dt = o.dt ? o.dt : (o.fourier ? std::nullopt : time.dt);
   const std::optional<double> fourier = o.fourier ? o.fourier : time.fourier;
+  const std::optional<int> steps_given = o.steps ? o.steps : time.steps;
+  const std::optional<double> end_given = o.end_time ? o.end_time : time.end_time;
   if (dt) {
     options.dt = *dt;
+  } else if (!fourier && steps_given && end_given && *steps_given > 0) {
+    options.dt = *end_given / *steps_given;  // steps and end time: the step that ends there
   } else if (fourier) {
     // The most restrictive triangle: smallest c h^2 / k_max.
     const Grid& grid = *model.grid;

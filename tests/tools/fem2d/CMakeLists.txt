@@ -2,3 +2,4 @@ add_library(fem2d_test_grids STATIC test_grids.cpp)
 target_link_libraries(fem2d_test_grids PUBLIC fem2d_lib offsetmesh_formats)
 
 offsetmesh_add_test(fem2d_manufactured_test SOURCES test_manufactured.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_transient_test SOURCES test_transient.cpp LIBS fem2d_test_grids)
