@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
       },
       [&](const offsetmesh::CommonOptions& common) {
         options.output_path = common.output;
+        options.compute_quality = common.verbose;
         const Mesh2dResult r = run_mesh2d(options);
         const Mesh2dTimes& t = r.times;
         char line[256];
@@ -79,6 +80,6 @@ int main(int argc, char** argv) {
         std::snprintf(line, sizeof line, "%d layers, %zu secondary points, %zu Boolean operations", r.deployment.layers,
                       r.deployment.secondary_points, r.deployment.boolean_operations);
         offsetmesh::log_verbose(line);
-        offsetmesh::log_verbose(r.quality.summary());
+        if (options.compute_quality) offsetmesh::log_verbose(r.quality.summary());
       });
 }

@@ -69,8 +69,8 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
                 " outside, " + std::to_string(ts.dropped_on_constraint) + " on a segment, " +
                 std::to_string(ts.dropped_duplicate) + " duplicates)");
 
-  result.quality = compute_mesh_quality(result.mesh.nodes, result.mesh.triangles,
-                                        [&](Vec2 p) { return size.at(p, 2); });
+  if (options.compute_quality)
+    result.quality = compute_mesh_quality(result.mesh.nodes, result.mesh.triangles, [&](Vec2 p) { return size.at(p, 2); });
   return result;
 }
 

@@ -28,6 +28,7 @@ struct Mesh2dOptions {
   double gradation = default_gradation; // applied to the density file's nodal h
   int smooth_iterations = 0;            // Laplacian smoothing sweeps (2.9), off by default
   double max_nodes = default_max_nodes; // resource guard on the estimated node count
+  bool compute_quality = true;          // fill Mesh2dResult::quality (costs about 15% of the run)
 };
 
 struct Mesh2dTimes {
@@ -36,7 +37,7 @@ struct Mesh2dTimes {
 
 struct Mesh2dResult {
   RegionMesh mesh;
-  MeshQuality quality;
+  MeshQuality quality;                // empty unless options.compute_quality
   DeploymentStats deployment;
   TriangulationStats triangulation;
   Mesh2dTimes times;

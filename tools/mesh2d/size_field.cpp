@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <queue>
 #include <sstream>
@@ -21,6 +22,8 @@ namespace {
 constexpr double inside_tolerance = 1e-12;
 // About this many triangles per bucket-grid cell on average.
 constexpr double triangles_per_cell = 1.0;
+// Steps of the walk from the previous query's triangle before falling back to the bucket grid.
+constexpr int max_walk_steps = 12;
 
 std::string format_point(Vec2 p) {
   std::ostringstream out;
@@ -93,6 +96,27 @@ P1SizeField::P1SizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangle
         if (meets) visit(iy * nx_ + ix);
       }
   };
+  // Triangle adjacency by sorting directed edge keys.
+  neighbours_.assign(triangles_.size() * 3, -1);
+  {
+    struct EdgeRef { std::uint64_t key; int slot; };
+    std::vector<EdgeRef> refs;
+    refs.reserve(triangles_.size() * 3);
+    for (int t = 0; t < static_cast<int>(triangles_.size()); ++t)
+      for (int k = 0; k < 3; ++k) {
+        std::uint32_t a = triangles_[t][(k + 1) % 3], b = triangles_[t][(k + 2) % 3];
+        if (a > b) std::swap(a, b);
+        refs.push_back({(static_cast<std::uint64_t>(a) << 32) | b, 3 * t + k});
+      }
+    std::sort(refs.begin(), refs.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.key < y.key; });
+    for (std::size_t i = 0; i + 1 < refs.size(); ++i)
+      if (refs[i].key == refs[i + 1].key) {
+        neighbours_[refs[i].slot] = refs[i + 1].slot / 3;
+        neighbours_[refs[i + 1].slot] = refs[i].slot / 3;
+        ++i;
+      }
+  }
+
   cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
   for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) for_each_cell(t, [&](int c) { ++cell_start_[c + 1]; });
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
@@ -104,7 +128,10 @@ P1SizeField::P1SizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangle
 bool P1SizeField::barycentric_in(int t, Vec2 p, double l[3]) const {
   const Vec2 a = nodes_[triangles_[t][0]], b = nodes_[triangles_[t][1]], c = nodes_[triangles_[t][2]];
   const double area = orient2d(a, b, c);
-  if (area == 0) return false;
+  if (area == 0) {
+    l[0] = l[1] = l[2] = -1;  // degenerate: contains nothing; the walk steps on
+    return false;
+  }
   l[0] = orient2d(p, b, c) / area;
   l[1] = orient2d(a, p, c) / area;
   l[2] = 1.0 - l[0] - l[1];
@@ -145,7 +172,30 @@ int P1SizeField::nearest_triangle(Vec2 p, int cx, int cy) const {
   return best_t;
 }
 
+int P1SizeField::walk_from_hint(Vec2 p, double l[3]) const {
+  int t = hint_.load(std::memory_order_relaxed);
+  if (t < 0 || t >= static_cast<int>(triangles_.size())) t = 0;
+  for (int step = 0; step < max_walk_steps; ++step) {
+    if (barycentric_in(t, p, l)) return t;
+    // Cross the edge opposite the most negative barycentric coordinate.
+    int k = 0;
+    if (l[1] < l[k]) k = 1;
+    if (l[2] < l[k]) k = 2;
+    const int next = neighbours_[3 * t + k];
+    if (next < 0) return -1;  // p is beyond the hull on this side: leave it to the grid
+    t = next;
+  }
+  return -1;
+}
+
 int P1SizeField::locate(Vec2 p, double l[3]) const {
+  if (const int t = walk_from_hint(p, l); t >= 0) {
+    hint_.store(t, std::memory_order_relaxed);
+    l[0] = std::max(l[0], 0.0); l[1] = std::max(l[1], 0.0); l[2] = std::max(l[2], 0.0);
+    const double s = l[0] + l[1] + l[2];
+    l[0] /= s; l[1] /= s; l[2] /= s;
+    return t;
+  }
   const int cx = std::clamp(static_cast<int>(std::floor((p.x - box_.min.x) / cell_w_)), 0, nx_ - 1);
   const int cy = std::clamp(static_cast<int>(std::floor((p.y - box_.min.y) / cell_h_)), 0, ny_ - 1);
   const int c = cy * nx_ + cx;
@@ -154,6 +204,7 @@ int P1SizeField::locate(Vec2 p, double l[3]) const {
       l[0] = std::max(l[0], 0.0); l[1] = std::max(l[1], 0.0); l[2] = std::max(l[2], 0.0);
       const double s = l[0] + l[1] + l[2];
       l[0] /= s; l[1] /= s; l[2] /= s;
+      hint_.store(cell_triangles_[k], std::memory_order_relaxed);
       return cell_triangles_[k];
     }
   const int t = nearest_triangle(p, cx, cy);

@@ -8,6 +8,7 @@
 // with none, h = hg.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -77,6 +78,7 @@ class P1SizeField : public SizeField {
  private:
   bool barycentric_in(int t, Vec2 p, double l[3]) const;
   int nearest_triangle(Vec2 p, int cx, int cy) const;
+  int walk_from_hint(Vec2 p, double l[3]) const;
   std::vector<Vec2> nodes_;
   std::vector<Triangle> triangles_;
   std::vector<double> values_;
@@ -85,6 +87,12 @@ class P1SizeField : public SizeField {
   double cell_w_ = 1, cell_h_ = 1;
   std::vector<int> cell_start_;   // CSR: triangles of cell c are cell_triangles_[cell_start_[c] .. cell_start_[c+1])
   std::vector<int> cell_triangles_;
+  // Neighbour of triangle t across the edge opposite its vertex k: neighbours_[3 t + k], -1 on the
+  // hull. Queries come in spatially coherent order (a front, a mesh), so each starts with a short
+  // walk from the previous answer before the bucket grid; long thin background triangles (a CDT
+  // of boundary nodes only) make grid cells crowded, the walk avoids scanning them.
+  std::vector<int> neighbours_;
+  mutable std::atomic<int> hint_{0};  // only a hint: relaxed, any value is valid
 };
 
 // The geometric field with its background mesh exposed (nodes = unique boundary nodes, all finite

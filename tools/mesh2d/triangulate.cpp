@@ -244,7 +244,7 @@ RegionMesh triangulate_region(const BoundaryFile& boundary, const std::vector<De
   std::vector<Point> deployed;
   deployed.reserve(nodes.size() - nb);
   for (std::size_t i = nb; i < nodes.size(); ++i) deployed.emplace_back(nodes[i].position.x, nodes[i].position.y);
-  const std::vector<std::size_t> order = spatial_order(deployed);
+  std::vector<std::size_t> order = spatial_order(deployed);
   Face_handle hint = cdt.infinite_face();
   for (std::size_t k : order) {
     const Point& p = deployed[k];
@@ -267,6 +267,10 @@ RegionMesh triangulate_region(const BoundaryFile& boundary, const std::vector<De
     while (++fc != done);
     hint = v->face();
   }
+
+  // Peak memory is reached while the output is built beside the CDT: free the sorted copies.
+  std::vector<Point>().swap(deployed);
+  std::vector<std::size_t>().swap(order);
 
   // 3. Output: kept nodes in input order, region triangles (CGAL faces are CCW), boundary edges.
   RegionMesh mesh;

@@ -1,0 +1,62 @@
+// mesh2d at 10k, 100k and 1M triangles: the unit square with a square hole [0.4, 0.6]^2 at uniform
+// size, meshed in memory (size field + node deployment + CDT; no file I/O). Counters:
+//   triangles, tri_per_s (whole mesh_region, per CPU second: the machine may be shared), deploy_s / triangulate_s (phase times of the last
+//   iteration), peak_rss_MB and B_per_tri (getrusage ru_maxrss: the process's peak so far, so run
+//   the sizes in increasing order, as registered), mean_rr / min_angle (quality).
+// Run:  build/bin/mesh2d_bench --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <cmath>
+
+#include "tests/tools/mesh2d/test_regions.hpp"
+#include "tools/mesh2d/mesh2d_run.hpp"
+
+namespace {
+
+using namespace offsetmesh;
+using namespace offsetmesh::mesh2d;
+
+double peak_rss_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux: kilobytes
+}
+
+// Uniform h giving about `triangles` equilateral triangles on the square with a hole (area 0.96).
+double size_for(double triangles) { return std::sqrt(0.96 / (std::sqrt(3.0) / 4 * triangles)); }
+
+void mesh_square_with_hole(benchmark::State& state, Placement placement) {
+  const double h = size_for(static_cast<double>(state.range(0)));
+  const BoundaryFile boundary = test::square_with_hole_region(h);
+  Mesh2dOptions options;
+  options.deployment.placement = placement;
+  options.compute_quality = false;  // as mesh2d runs without -v; quality computed once below
+  Mesh2dResult last;
+  for (auto _ : state) {
+    Mesh2dResult r = mesh_region(boundary, options);
+    benchmark::DoNotOptimize(r.mesh.triangles.data());
+    last = std::move(r);
+  }
+  const double tris = static_cast<double>(last.mesh.triangles.size());
+  last.quality = compute_mesh_quality(last.mesh.nodes, last.mesh.triangles);
+  state.counters["triangles"] = tris;
+  state.counters["tri_per_s"] = benchmark::Counter(tris, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["size_field_s"] = last.times.size_field_s;
+  state.counters["deploy_s"] = last.times.deploy_s;
+  state.counters["triangulate_s"] = last.times.triangulate_s;
+  state.counters["peak_rss_MB"] = peak_rss_bytes() / 1e6;
+  state.counters["B_per_tri"] = peak_rss_bytes() / tris;
+  state.counters["mean_rr"] = last.quality.mean_radius_ratio;
+  state.counters["min_angle"] = last.quality.min_angle_deg;
+}
+
+void BM_mesh2d_staggered(benchmark::State& state) { mesh_square_with_hole(state, Placement::staggered); }
+void BM_mesh2d_paper(benchmark::State& state) { mesh_square_with_hole(state, Placement::paper); }
+
+BENCHMARK(BM_mesh2d_staggered)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_mesh2d_paper)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
