@@ -304,6 +304,15 @@ void JsonWriter::value(const Json& small) {
   flush_if_full();
 }
 
+void JsonWriter::pretty(const Json& small) {
+  const std::string text = small.dump(2, ' ', false, Json::error_handler_t::replace);
+  for (char ch : text) {
+    buffer_ += ch;
+    if (ch == '\n') buffer_ += "  ";
+  }
+  flush_if_full();
+}
+
 void JsonWriter::number(double x) { append_double(buffer_, x); }
 void JsonWriter::integer(long long i) { append_int(buffer_, i); }
 void JsonWriter::string(std::string_view s) { buffer_ += Json(std::string(s)).dump(-1, ' ', false, Json::error_handler_t::replace); }

@@ -72,7 +72,8 @@ class JsonWriter {
 
   void header(const std::string& kind, int version = 1);  // opens the object
   void key(std::string_view name);                          // writes "name": (with comma handling)
-  void value(const Json& small);                            // any small value via nlohmann
+  void value(const Json& small);                            // any small value via nlohmann, one line
+  void pretty(const Json& small);                           // the same, indented over several lines
   void number(double x);
   void integer(long long i);
   void string(std::string_view s);

@@ -262,9 +262,6 @@ SystemFile read_system_file(const std::string& path) {
 void write_system_file(const std::string& path, const SystemFile& system) {
   validate_system(system, path + ": not written");
   Json doc = Json::object();
-  doc["format"] = "offsetmesh-system";
-  doc["version"] = 1;
-  doc["physics_resolution"] = system.physics_resolution;
   Json mats = Json::array();
   for (const MaterialProps& m : system.materials) {
     Json j = {{"id", m.id}, {"name", m.name}, {"c", m.c}};
@@ -308,8 +305,18 @@ void write_system_file(const std::string& path, const SystemFile& system) {
   time["output_every"] = t.output_every;
   doc["time"] = std::move(time);
   if (system.exact) doc["exact"] = *system.exact;
-  // Small file: a plain ordered dump; nlohmann writes doubles in their shortest exact form.
-  write_file_atomic(path, doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+  // A small file: each section through nlohmann (shortest exact doubles), in the spec's order.
+  write_file_atomic(path, [&](std::ostream& out) {
+    JsonWriter w(out);
+    w.header("system");
+    w.key("physics_resolution"); w.integer(system.physics_resolution);
+    for (const char* key : {"materials", "groups", "boundary_conditions", "sources", "time", "exact"}) {
+      if (!doc.contains(key)) continue;
+      w.key(key);
+      w.pretty(doc[key]);
+    }
+    w.finish();
+  });
 }
 
 }  // namespace offsetmesh

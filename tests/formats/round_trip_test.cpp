@@ -92,10 +92,14 @@ TEST(FormatRoundTrip, Geometry) {
     EXPECT_EQ(a.regions[i].name, b.regions[i].name);
     EXPECT_EQ(a.regions[i].material, b.regions[i].material);
     ASSERT_EQ(a.regions[i].seed.has_value(), b.regions[i].seed.has_value());
-    if (a.regions[i].seed) expect_same({*a.regions[i].seed}, {*b.regions[i].seed});
+    if (a.regions[i].seed) {
+      expect_same({*a.regions[i].seed}, {*b.regions[i].seed});
+    }
     EXPECT_EQ(a.regions[i].loop_entity, b.regions[i].loop_entity);
     ASSERT_EQ(a.regions[i].max_size.has_value(), b.regions[i].max_size.has_value());
-    if (a.regions[i].max_size) EXPECT_TRUE(same_double(*a.regions[i].max_size, *b.regions[i].max_size));
+    if (a.regions[i].max_size) {
+      EXPECT_TRUE(same_double(*a.regions[i].max_size, *b.regions[i].max_size));
+    }
   }
   EXPECT_EQ(a.default_material, b.default_material);
   expect_same(a.holes, b.holes);

@@ -1,6 +1,6 @@
 // The JSON schemas in formats/schemas/ are valid JSON (draft 2020-12) and agree with the readers:
-// each key a schema requires is one the reader cannot do without, and each key the writer emits
-// that the schema does not require can be left out.
+// each key a schema requires is one the reader cannot do without, and no key the writer emits
+// that the schema leaves optional is reported missing when left out.
 #include <gtest/gtest.h>
 
 #include "libcommon/atomic_file.hpp"
@@ -75,8 +75,12 @@ TEST_P(SchemaMatchesReader, HeaderAndTopLevelKeys) {
     trimmed.erase(key);
     const std::string path = dir + "/optional-" + key + ".json";
     write_json_text(path, trimmed);
+    // Leaving it out may break a reference (segments name groups), but never as a missing key.
     std::string message;
-    EXPECT_TRUE(reads(kind, path, &message)) << kind << ": \"" << key << "\" is optional in the schema but: " << message;
+    if (!reads(kind, path, &message)) {
+      EXPECT_EQ(message.find("missing required key \"" + key + "\""), std::string::npos)
+          << kind << ": \"" << key << "\" is optional in the schema but: " << message;
+    }
   }
 }
 
@@ -125,6 +129,22 @@ TEST(Schemas, IndexListsEveryKind) {
     EXPECT_NE(index.find("schemas/" + kind + ".schema.json"), std::string::npos) << kind;
     EXPECT_NO_THROW(read_file_text(source_dir() + "/formats/" + spec + ".md")) << spec;
   }
+}
+
+TEST_P(SchemaMatchesReader, SpecExampleIsAValidFile) {
+  // The first ```json block of formats/<kind>.md is read by the kind's reader.
+  const std::string kind = GetParam();
+  std::string spec = kind;
+  std::replace(spec.begin(), spec.end(), '-', '_');
+  const std::string text = read_file_text(source_dir() + "/formats/" + spec + ".md");
+  const std::size_t open = text.find("```json\n");
+  ASSERT_NE(open, std::string::npos) << spec << ".md has no ```json example";
+  const std::size_t close = text.find("```", open + 8);
+  ASSERT_NE(close, std::string::npos);
+  const std::string path = scratch_dir("formats_spec_example_" + kind) + "/" + kind + ".json";
+  write_file_atomic(path, text.substr(open + 8, close - open - 8));
+  std::string message;
+  EXPECT_TRUE(reads(kind, path, &message)) << spec << ".md example: " << message;
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, SchemaMatchesReader, ::testing::Values("geometry", "boundary", "region-mesh", "grid", "density", "solution", "system"),
