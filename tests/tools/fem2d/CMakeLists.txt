@@ -3,3 +3,6 @@ target_link_libraries(fem2d_test_grids PUBLIC fem2d_lib offsetmesh_formats)
 
 offsetmesh_add_test(fem2d_manufactured_test SOURCES test_manufactured.cpp LIBS fem2d_test_grids)
 offsetmesh_add_test(fem2d_transient_test SOURCES test_transient.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_heat_balance_test SOURCES test_heat_balance.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_stage_test SOURCES test_stage.cpp LIBS fem2d_test_grids)
+add_dependencies(fem2d_stage_test fem2d)

@@ -1,0 +1,166 @@
+// The fem2d executable end to end: files in, solution / VTU / JSON summary out, and bad input
+// (missing properties, a boundary group without condition, k <= 0, NaN, inverted triangles) gives
+// a clear message and exit status 1; a usage error exit status 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "formats/grid_file.hpp"
+#include "formats/solution_file.hpp"
+#include "libcommon/atomic_file.hpp"
+#include "libcommon/error.hpp"
+#include "tests/support/test_paths.hpp"
+#include "tests/tools/fem2d/test_grids.hpp"
+#include "tools/fem2d/heat_model.hpp"
+
+namespace offsetmesh::fem2d::test {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+using offsetmesh::test::run_command;
+using offsetmesh::test::scratch_dir;
+using offsetmesh::test::tool;
+
+Grid two_material_grid(int n) { return square_grid({.n = n, .material = [](Vec2 c) { return c.x < 0.5 ? 1 : 2; }}); }
+
+SystemFile mixed_system() {
+  return system_with({material(1, "a", 1.0, 1.0), material(2, "b", 12.0, 3.0, 1.5, 0.1)},
+                     {dirichlet(left, constant(0.5)), neumann(top, constant(0.3)), robin(right, constant(2), constant(0.2)),
+                      neumann(bottom, constant(0))},
+                     {area_source("a", constant(10)), area_source("b", expr("5*x*y"))});
+}
+
+struct ToolRun {
+  int status = 0;
+  std::string out, err;
+};
+
+ToolRun run_fem2d(const std::string& dir, const std::string& args) {
+  ToolRun r;
+  r.status = run_command(tool("fem2d") + " " + args + " >" + dir + "/stdout.txt 2>" + dir + "/stderr.txt");
+  r.out = read_file_text(dir + "/stdout.txt");
+  r.err = read_file_text(dir + "/stderr.txt");
+  return r;
+}
+
+TEST(Fem2dStage, SteadyRunWritesSolutionVtuAndSummary) {
+  const std::string dir = scratch_dir("fem2d_stage_steady");
+  const Grid grid = two_material_grid(16);
+  write_grid_file(dir + "/grid.json", grid);
+  write_system_file(dir + "/system.json", mixed_system());
+  const ToolRun r = run_fem2d(dir, dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json --vtu " + dir +
+                                   "/solution.vtu --json --source-scale 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Solution s = read_solution_file(dir + "/solution.json");
+  EXPECT_EQ(s.node_count, grid.nodes.size());
+  ASSERT_EQ(s.steps.size(), 1u);
+  EXPECT_EQ(s.solver, "fem2d");
+  EXPECT_TRUE(fs::file_size(dir + "/solution.vtu") > 1000);
+  EXPECT_NE(read_file_text(dir + "/solution.vtu").find("Name=\"temperature\""), std::string::npos);
+  const json summary = json::parse(r.out);
+  EXPECT_LT(summary["energy_balance"]["relative_imbalance"].get<double>(), 1e-10);
+  EXPECT_NEAR(summary["energy_balance"]["sources"].get<double>(), 2 * (10 * 0.5 + 5 * 0.375 * 0.5), 1e-12);
+  ASSERT_EQ(summary["materials"].size(), 2u);
+  EXPECT_EQ(summary["boundary_groups"].size(), 4u);
+  for (const json& m : summary["materials"]) EXPECT_LE(m["T_min"].get<double>(), m["T_max"].get<double>());
+}
+
+TEST(Fem2dStage, TransientRunKeepsEveryNthStepAndWritesPvd) {
+  const std::string dir = scratch_dir("fem2d_stage_transient");
+  write_grid_file(dir + "/grid.json", two_material_grid(8));
+  write_system_file(dir + "/system.json", mixed_system());
+  const ToolRun r = run_fem2d(dir, dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json --vtu " + dir +
+                                   "/solution.vtu --theta 0.5 --dt 0.01 --steps 4 --output-every 2 --initial 0.5 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Solution s = read_solution_file(dir + "/solution.json");
+  ASSERT_EQ(s.steps.size(), 3u);
+  EXPECT_NEAR(s.steps[2].time, 0.04, 1e-14);
+  EXPECT_TRUE(fs::exists(dir + "/solution.pvd"));
+  EXPECT_TRUE(fs::exists(dir + "/solution-0002.vtu"));
+  EXPECT_LT(json::parse(r.out)["energy_balance"]["relative_imbalance"].get<double>(), 1e-10);
+  // Restart from the previous solution file.
+  const ToolRun again = run_fem2d(dir, dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution2.json --dt 0.01 --steps 1 --initial " +
+                                       dir + "/solution.json");
+  ASSERT_EQ(again.status, 0) << again.err;
+}
+
+// Writes the two files, lets `edit` change their JSON text, runs fem2d and expects exit 1 with a
+// message containing `expected`.
+void expect_bad_input(const std::string& name, const SystemFile& system, const std::function<void(json&, json&)>& edit,
+                      const std::string& expected) {
+  const std::string dir = scratch_dir("fem2d_bad_" + name);
+  write_grid_file(dir + "/grid.json", two_material_grid(4));
+  write_system_file(dir + "/system.json", system);
+  json g = json::parse(read_file_text(dir + "/grid.json")), s = json::parse(read_file_text(dir + "/system.json"));
+  edit(g, s);
+  write_file_atomic(dir + "/grid.json", g.dump());
+  write_file_atomic(dir + "/system.json", s.dump());
+  const ToolRun r = run_fem2d(dir, dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << "message: " << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/solution.json")) << "no output on failure";
+}
+
+TEST(Fem2dStage, BadInputIsAClearErrorWithExitStatus1) {
+  const auto none = [](json&, json&) {};
+  SystemFile missing_material = mixed_system();
+  missing_material.materials.pop_back();
+  missing_material.sources.pop_back();
+  expect_bad_input("missing_material", missing_material, none, "material 2");
+
+  SystemFile missing_bc = mixed_system();
+  missing_bc.boundary_conditions.pop_back();  // bottom
+  expect_bad_input("missing_condition", missing_bc, none, "boundary group 1");
+
+  expect_bad_input("k_zero", mixed_system(), [](json&, json& s) { s["materials"][1]["k"] = 0.0; }, "conductivity");
+  expect_bad_input("k_negative", mixed_system(), [](json&, json& s) { s["materials"][0]["k"] = -2.0; }, "conductivity");
+  expect_bad_input("inverted", mixed_system(), [](json& g, json&) { std::swap(g["triangles"][3][0], g["triangles"][3][1]); },
+                   "triangle");
+  // NaN cannot be written as JSON: the file is edited as text.
+  const std::string dir = scratch_dir("fem2d_bad_nan");
+  write_grid_file(dir + "/grid.json", two_material_grid(4));
+  write_system_file(dir + "/system.json", mixed_system());
+  std::string text = read_file_text(dir + "/system.json");
+  const auto at = text.find("\"omega\": 1.5");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 12, "\"omega\": NaN");
+  write_file_atomic(dir + "/system.json", text);
+  const ToolRun r = run_fem2d(dir, dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("system.json"), std::string::npos) << r.err;
+}
+
+TEST(Fem2dStage, UsageErrorIsExitStatus2) {
+  const std::string dir = scratch_dir("fem2d_usage");
+  EXPECT_EQ(run_fem2d(dir, "a.json b.json -o c.json --solver banded").status, 2);
+  EXPECT_EQ(run_fem2d(dir, "--no-such-option").status, 2);
+}
+
+TEST(Fem2dModel, LibraryRejectsBadProperties) {
+  const Grid grid = two_material_grid(4);
+  SystemFile s = mixed_system();
+  s.materials[0].k[1] = 0.3;  // not symmetric
+  EXPECT_THROW(build_heat_model(grid, s, ModelOptions{}), InputError);
+  s = mixed_system();
+  s.materials[1].omega = -1;
+  EXPECT_THROW(build_heat_model(grid, s, ModelOptions{}), InputError);
+  s = mixed_system();
+  s.boundary_conditions = {neumann(left, constant(0)), neumann(top, constant(0)), neumann(right, constant(0)),
+                           neumann(bottom, constant(0))};
+  s.materials[1].omega = 0;
+  try {
+    build_heat_model(grid, s, ModelOptions{});
+    ADD_FAILURE() << "a pure Neumann steady problem must be rejected";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("only up to a constant"), std::string::npos) << e.what();
+  }
+  Grid nan_grid = grid;
+  nan_grid.nodes[5].x = std::nan("");
+  EXPECT_THROW(build_heat_model(nan_grid, mixed_system(), ModelOptions{}), InputError);
+}
+
+}  // namespace
+}  // namespace offsetmesh::fem2d::test
