@@ -70,41 +70,41 @@ Json ids_json(const std::vector<long>& ids) { return Json(ids); }
 }  // namespace
 
 BoundaryFile read_boundary_file(const std::string& path) {
-  const Json doc = read_stage_document(path, "boundary");
-  const JsonCursor root(doc, path);
-  BoundaryFile b;
-  b.region_id = read_int(root.at("region_id"));
-  b.region_name = root.string_or("region_name", "");
-  b.material = read_material_ref(root.at("material"));
-  b.h0 = root.at("h0").number();
-  if (root.has("max_size") && !root.at("max_size").value().is_null()) b.max_size = root.at("max_size").number();
-  b.area = root.at("area").number();
-  b.groups = read_groups(root.at("groups"));
-  const JsonCursor loops = root.at("loops");
-  b.loops.resize(loops.size());
-  for (std::size_t l = 0; l < b.loops.size(); ++l) {
-    const JsonCursor c = loops.at(l);
-    BoundaryLoop& loop = b.loops[l];
-    loop.outer = c.at("outer").boolean();
-    loop.points = read_points(c.at("points"));
-    if (c.has("point_ids")) loop.point_ids = read_longs(c.at("point_ids"));
-    loop.spacing = read_doubles(c.at("spacing"));
-    loop.groups = read_ints(c.at("groups"));
-  }
-  if (root.has("slits")) {
-    const JsonCursor slits = root.at("slits");
-    b.slits.resize(slits.size());
-    for (std::size_t s = 0; s < b.slits.size(); ++s) {
-      const JsonCursor c = slits.at(s);
-      b.slits[s].points = read_points(c.at("points"));
-      if (c.has("point_ids")) b.slits[s].point_ids = read_longs(c.at("point_ids"));
-      b.slits[s].groups = read_ints(c.at("groups"));
+  return read_stage_file(path, "boundary", [&](const JsonCursor& root) {
+    BoundaryFile b;
+    b.region_id = read_int(root.at("region_id"));
+    b.region_name = root.string_or("region_name", "");
+    b.material = read_material_ref(root.at("material"));
+    b.h0 = root.at("h0").number();
+    if (root.has("max_size") && !root.at("max_size").value().is_null()) b.max_size = root.at("max_size").number();
+    b.area = root.at("area").number();
+    b.groups = read_groups(root.at("groups"));
+    const JsonCursor loops = root.at("loops");
+    b.loops.resize(loops.size());
+    for (std::size_t l = 0; l < b.loops.size(); ++l) {
+      const JsonCursor c = loops.at(l);
+      BoundaryLoop& loop = b.loops[l];
+      loop.outer = c.at("outer").boolean();
+      loop.points = read_points(c.at("points"));
+      if (c.has("point_ids")) loop.point_ids = read_longs(c.at("point_ids"));
+      loop.spacing = read_doubles(c.at("spacing"));
+      loop.groups = read_ints(c.at("groups"));
     }
-  }
-  if (root.has("fixed_nodes")) b.fixed_nodes = read_points(root.at("fixed_nodes"));
-  if (root.has("fixed_ids")) b.fixed_ids = read_longs(root.at("fixed_ids"));
-  validate_boundary(b, path);
-  return b;
+    if (root.has("slits")) {
+      const JsonCursor slits = root.at("slits");
+      b.slits.resize(slits.size());
+      for (std::size_t s = 0; s < b.slits.size(); ++s) {
+        const JsonCursor c = slits.at(s);
+        b.slits[s].points = read_points(c.at("points"));
+        if (c.has("point_ids")) b.slits[s].point_ids = read_longs(c.at("point_ids"));
+        b.slits[s].groups = read_ints(c.at("groups"));
+      }
+    }
+    if (root.has("fixed_nodes")) b.fixed_nodes = read_points(root.at("fixed_nodes"));
+    if (root.has("fixed_ids")) b.fixed_ids = read_longs(root.at("fixed_ids"));
+    validate_boundary(b, path);
+    return b;
+  });
 }
 
 void write_boundary_file(const std::string& path, const BoundaryFile& boundary) {

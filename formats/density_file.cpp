@@ -24,14 +24,14 @@ void validate_density(const DensityField& d, const std::string& file) {
 }  // namespace
 
 DensityField read_density_file(const std::string& path) {
-  const Json doc = read_stage_document(path, "density");
-  const JsonCursor root(doc, path);
-  DensityField d;
-  d.nodes = read_points(root.at("nodes"));
-  d.triangles = read_triangles(root.at("triangles"));
-  d.h = read_doubles(root.at("h"));
-  validate_density(d, path);
-  return d;
+  return read_stage_file(path, "density", [&](const JsonCursor& root) {
+    DensityField d;
+    d.nodes = read_points(root.at("nodes"));
+    d.triangles = read_triangles(root.at("triangles"));
+    d.h = read_doubles(root.at("h"));
+    validate_density(d, path);
+    return d;
+  });
 }
 
 void write_density_file(const std::string& path, const DensityField& density) {

@@ -57,54 +57,68 @@ void validate_geometry(const GeometryFile& g, const std::string& file) {
 }  // namespace
 
 GeometryFile read_geometry_file(const std::string& path) {
-  const Json doc = read_stage_document(path, "geometry");
-  const JsonCursor root(doc, path);
-  GeometryFile g;
-  g.source = root.string_or("source", "");
-  g.units = root.string_or("units", "1");
-  if (root.has("boundary_resolution")) g.boundary_resolution = read_int(root.at("boundary_resolution"));
-  if (root.has("physics_resolution")) g.physics_resolution = read_int(root.at("physics_resolution"));
-  g.h0 = root.at("h0").number();
-  g.points = read_points(root.at("points"));
-  g.spacing = read_doubles(root.at("spacing"));
-  {
-    const JsonCursor segs = root.at("segments");
-    g.segments.resize(segs.size());
-    for (std::size_t i = 0; i < g.segments.size(); ++i) {
-      const JsonCursor s = segs.at(i);
-      const std::size_t len = s.size();
-      if (len != 3 && len != 4) s.fail("expected a segment [a, b, group, entity], got an array of " + std::to_string(len));
-      g.segments[i].a = read_int(s.at(0));
-      g.segments[i].b = read_int(s.at(1));
-      g.segments[i].group = read_int(s.at(2));
-      g.segments[i].entity = len == 4 ? read_int(s.at(3)) : 0;
+  return read_stage_file(path, "geometry", [&](const JsonCursor& root) {
+    GeometryFile g;
+    g.source = root.string_or("source", "");
+    g.units = root.string_or("units", "1");
+    if (root.has("boundary_resolution")) g.boundary_resolution = read_int(root.at("boundary_resolution"));
+    if (root.has("physics_resolution")) g.physics_resolution = read_int(root.at("physics_resolution"));
+    g.h0 = root.at("h0").number();
+    g.points = read_points(root.at("points"));
+    g.spacing = read_doubles(root.at("spacing"));
+    {
+      const JsonCursor segs = root.at("segments");
+      if (const auto b = bulk_shape(segs.value())) {
+        // Rows [a, b, group] or [a, b, group, entity], decoded from the lean document's block.
+        if (b->count > 0 && (!b->all_integers || (b->width != 3 && b->width != 4))) throw NeedPlainDocument{};
+        const std::size_t w = b->count > 0 ? b->width : 3;
+        g.segments.resize(b->count / w);
+        auto int_at = [&](std::size_t i) {
+          const double v = b->value(i);
+          if (!(v >= -2147483648.0 && v <= 2147483647.0)) throw NeedPlainDocument{};
+          return int(v);
+        };
+        for (std::size_t i = 0; i < g.segments.size(); ++i)
+          g.segments[i] = {int_at(w * i), int_at(w * i + 1), int_at(w * i + 2), w == 4 ? int_at(w * i + 3) : 0};
+      } else {
+        g.segments.resize(segs.size());
+        for (std::size_t i = 0; i < g.segments.size(); ++i) {
+          const JsonCursor s = segs.at(i);
+          const std::size_t len = s.size();
+          if (len != 3 && len != 4) s.fail("expected a segment [a, b, group, entity], got an array of " + std::to_string(len));
+          g.segments[i].a = read_int(s.at(0));
+          g.segments[i].b = read_int(s.at(1));
+          g.segments[i].group = read_int(s.at(2));
+          g.segments[i].entity = len == 4 ? read_int(s.at(3)) : 0;
+        }
+      }
     }
-  }
-  if (root.has("entities")) {
-    const JsonCursor e = root.at("entities");
-    g.entities.resize(e.size());
-    for (std::size_t i = 0; i < g.entities.size(); ++i) g.entities[i] = e.at(i).string();
-  }
-  if (root.has("groups")) g.groups = read_groups(root.at("groups"));
-  if (root.has("regions")) {
-    const JsonCursor regions = root.at("regions");
-    g.regions.resize(regions.size());
-    for (std::size_t r = 0; r < g.regions.size(); ++r) {
-      const JsonCursor c = regions.at(r);
-      RegionDef& def = g.regions[r];
-      def.name = c.string_or("name", "");
-      def.material = c.at("material").string();
-      if (c.has("seed")) def.seed = read_point(c.at("seed"));
-      if (c.has("loop_entity")) def.loop_entity = read_int(c.at("loop_entity"));
-      if (c.has("max_size")) def.max_size = c.at("max_size").number();
+    if (root.has("entities")) {
+      const JsonCursor e = root.at("entities");
+      g.entities.resize(e.size());
+      for (std::size_t i = 0; i < g.entities.size(); ++i) g.entities[i] = e.at(i).string();
     }
-  }
-  g.default_material = root.string_or("default_material", "default");
-  if (root.has("holes")) g.holes = read_points(root.at("holes"));
-  if (root.has("fixed_points")) g.fixed_points = read_ints(root.at("fixed_points"));
-  if (root.has("convex_hull")) g.convex_hull = root.at("convex_hull").boolean();
-  validate_geometry(g, path);
-  return g;
+    if (root.has("groups")) g.groups = read_groups(root.at("groups"));
+    if (root.has("regions")) {
+      const JsonCursor regions = root.at("regions");
+      g.regions.resize(regions.size());
+      for (std::size_t r = 0; r < g.regions.size(); ++r) {
+        const JsonCursor c = regions.at(r);
+        RegionDef& def = g.regions[r];
+        def.name = c.string_or("name", "");
+        def.material = c.at("material").string();
+        if (c.has("seed")) def.seed = read_point(c.at("seed"));
+        if (c.has("loop_entity")) def.loop_entity = read_int(c.at("loop_entity"));
+        if (c.has("max_size")) def.max_size = c.at("max_size").number();
+      }
+    }
+    g.default_material = root.string_or("default_material", "default");
+    if (root.has("holes")) g.holes = read_points(root.at("holes"));
+    if (root.has("fixed_points")) g.fixed_points = read_ints(root.at("fixed_points"));
+    if (root.has("convex_hull")) g.convex_hull = root.at("convex_hull").boolean();
+    validate_geometry(g, path);
+    return g;
+  });
 }
 
 void write_geometry_file(const std::string& path, const GeometryFile& geometry) {

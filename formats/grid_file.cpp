@@ -47,21 +47,21 @@ Json refs_json(const std::vector<MaterialRef>& refs) {
 }  // namespace
 
 Grid read_grid_file(const std::string& path) {
-  const Json doc = read_stage_document(path, "grid");
-  const JsonCursor root(doc, path);
-  Grid g;
-  g.nodes = read_points(root.at("nodes"));
-  g.triangles = read_triangles(root.at("triangles"));
-  g.triangle_material = read_ints(root.at("triangle_material"));
-  g.triangle_region = read_ints(root.at("triangle_region"));
-  g.materials = read_refs(root.at("materials"));
-  g.regions = read_refs(root.at("regions"));
-  g.groups = read_groups(root.at("groups"));
-  g.boundary_edges = read_edges(root.at("boundary_edges"));
-  if (root.has("bandwidth_before")) g.bandwidth_before = long(root.at("bandwidth_before").integer());
-  if (root.has("bandwidth_after")) g.bandwidth_after = long(root.at("bandwidth_after").integer());
-  validate_grid(g, path);
-  return g;
+  return read_stage_file(path, "grid", [&](const JsonCursor& root) {
+    Grid g;
+    g.nodes = read_points(root.at("nodes"));
+    g.triangles = read_triangles(root.at("triangles"));
+    g.triangle_material = read_ints(root.at("triangle_material"));
+    g.triangle_region = read_ints(root.at("triangle_region"));
+    g.materials = read_refs(root.at("materials"));
+    g.regions = read_refs(root.at("regions"));
+    g.groups = read_groups(root.at("groups"));
+    g.boundary_edges = read_edges(root.at("boundary_edges"));
+    if (root.has("bandwidth_before")) g.bandwidth_before = long(root.at("bandwidth_before").integer());
+    if (root.has("bandwidth_after")) g.bandwidth_after = long(root.at("bandwidth_after").integer());
+    validate_grid(g, path);
+    return g;
+  });
 }
 
 void write_grid_file(const std::string& path, const Grid& grid) {

@@ -2,6 +2,7 @@
 
 #include <climits>
 #include <cmath>
+#include <fstream>
 
 namespace offsetmesh::format_io {
 
@@ -75,6 +76,189 @@ Json read_stage_document(const std::string& path, const std::string& kind) {
   return doc;
 }
 
+namespace {
+
+// The keys whose arrays may be bulk blocks (see read_lean_document).
+bool bulk_key(const std::string& key) {
+  static const std::set<std::string> keys = {"nodes", "triangles", "triangle_material", "triangle_region",
+                                             "boundary_edges", "h", "T", "grad", "origin", "layer",
+                                             "boundary_ids", "points", "spacing", "segments"};
+  return keys.count(key) > 0;
+}
+
+// nlohmann SAX handler building the lean document. Bulk blocks are stored as binary values (which
+// JSON text cannot contain, so they are unambiguous) with subtype = 2 * width + all_integers.
+class LeanBuilder {
+ public:
+  using number_integer_t = Json::number_integer_t;
+  using number_unsigned_t = Json::number_unsigned_t;
+  using number_float_t = Json::number_float_t;
+  using string_t = Json::string_t;
+  using binary_t = Json::binary_t;
+
+  Json root;
+
+  bool null() { return capturing_ ? irregular() : add(Json(nullptr)); }
+  bool boolean(bool b) { return capturing_ ? irregular() : add(Json(b)); }
+  bool number_integer(number_integer_t v) { return capturing_ ? capture(double(v), true) : add(Json(v)); }
+  bool number_unsigned(number_unsigned_t v) { return capturing_ ? capture(double(v), true) : add(Json(v)); }
+  bool number_float(number_float_t v, const string_t&) { return capturing_ ? capture(v, false) : add(Json(v)); }
+  bool string(string_t& v) { return capturing_ ? irregular() : add(Json(std::move(v))); }
+  bool binary(binary_t&) { return false; }
+  bool start_object(std::size_t) {
+    if (capturing_) return irregular();
+    return open(Json::object());
+  }
+  bool key(string_t& k) {
+    key_ = std::move(k);
+    return true;
+  }
+  bool end_object() {
+    stack_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) {
+    if (capturing_) {
+      if (depth_ >= 2) return irregular();
+      ++depth_;
+      if (flat_) return irregular();
+      row_length_ = 0;
+      return true;
+    }
+    if (!stack_.empty() && stack_.back()->is_object() && bulk_key(key_)) {
+      capturing_ = true;
+      depth_ = 1;
+      width_ = 0;
+      flat_ = false;
+      all_integers_ = true;
+      bytes_.clear();
+      return true;
+    }
+    return open(Json::array());
+  }
+  bool end_array() {
+    if (!capturing_) {
+      stack_.pop_back();
+      return true;
+    }
+    if (depth_ == 2) {
+      if (row_length_ == 0 || (width_ != 0 && row_length_ != width_)) return irregular();
+      width_ = row_length_;
+      --depth_;
+      return true;
+    }
+    capturing_ = false;
+    return add(Json::binary(std::move(bytes_), std::uint64_t(2 * width_ + (all_integers_ ? 1 : 0))));
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
+
+ private:
+  bool irregular() { return false; }  // stop: the caller falls back to the plain document
+
+  bool capture(double v, bool integer) {
+    if (depth_ == 1) {
+      if (width_ != 0) return irregular();
+      flat_ = true;
+    } else {
+      ++row_length_;
+    }
+    all_integers_ = all_integers_ && integer;
+    unsigned char b[sizeof(double)];
+    std::memcpy(b, &v, sizeof v);
+    bytes_.insert(bytes_.end(), b, b + sizeof v);
+    return true;
+  }
+
+  Json* place(Json&& v) {
+    if (stack_.empty()) {
+      root = std::move(v);
+      return &root;
+    }
+    Json& top = *stack_.back();
+    if (top.is_array()) {
+      top.push_back(std::move(v));
+      return &top.back();
+    }
+    Json& slot = top[key_];
+    slot = std::move(v);
+    return &slot;
+  }
+  bool add(Json&& v) {
+    place(std::move(v));
+    return true;
+  }
+  bool open(Json&& container) {
+    stack_.push_back(place(std::move(container)));
+    return true;
+  }
+
+  std::vector<Json*> stack_;
+  std::string key_;
+  bool capturing_ = false, flat_ = false, all_integers_ = true;
+  int depth_ = 0;
+  std::size_t width_ = 0, row_length_ = 0;
+  std::vector<std::uint8_t> bytes_;
+};
+
+// The whole file in one string, without the stringstream copy.
+std::optional<std::string> slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return std::nullopt;
+  const std::streamoff size = in.tellg();
+  if (size < 0) return std::nullopt;
+  std::string text(std::size_t(size), '\0');
+  in.seekg(0);
+  if (!in.read(text.data(), size)) return std::nullopt;
+  return text;
+}
+
+}  // namespace
+
+std::optional<Json> read_lean_document(const std::string& path) {
+  const std::optional<std::string> text = slurp(path);
+  if (!text) return std::nullopt;
+  LeanBuilder builder;
+  bool ok = false;
+  try {
+    ok = Json::sax_parse(*text, &builder);
+  } catch (const Json::exception&) {
+    ok = false;
+  }
+  if (!ok || !builder.root.is_object()) return std::nullopt;
+  return std::move(builder.root);
+}
+
+std::optional<BulkShape> bulk_shape(const Json& value) {
+  if (!value.is_binary()) return std::nullopt;
+  const Json::binary_t& b = value.get_binary();
+  BulkShape shape;
+  shape.width = std::size_t(b.subtype() / 2);
+  shape.all_integers = b.subtype() % 2 == 1;
+  shape.count = b.size() / sizeof(double);
+  shape.bytes = b.data();
+  return shape;
+}
+
+namespace {
+
+// A bulk block of `width`-wide rows (0: flat), or nullopt for a plain array; a block of another
+// width sends the caller to the plain document. An empty block fits every width.
+std::optional<BulkShape> block(const JsonCursor& c, std::size_t width, bool integers) {
+  std::optional<BulkShape> shape = bulk_shape(c.value());
+  if (!shape) return std::nullopt;
+  if (shape->count == 0) return shape;
+  if (shape->width != width || (integers && !shape->all_integers)) throw NeedPlainDocument{};
+  return shape;
+}
+
+inline int block_int(const BulkShape& b, std::size_t i) {
+  const double v = b.value(i);
+  if (!(v >= double(INT_MIN) && v <= double(INT_MAX))) throw NeedPlainDocument{};
+  return int(v);
+}
+
+}  // namespace
+
 Vec2 read_point(const JsonCursor& pair) {
   const auto& r = array_of(pair);
   if (r.size() != 2) pair.fail("expected a point [x, y], got an array of " + std::to_string(r.size()));
@@ -88,6 +272,13 @@ int read_int(const JsonCursor& value) {
 }
 
 std::vector<Vec2> read_points(const JsonCursor& array) {
+  if (const auto b = block(array, 2, false)) {
+    std::vector<Vec2> out(b->count / 2);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {b->value(2 * i), b->value(2 * i + 1)};
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y)) throw NeedPlainDocument{};
+    return out;
+  }
   const auto& a = array_of(array);
   std::vector<Vec2> out(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -105,6 +296,12 @@ std::vector<Vec2> read_points(const JsonCursor& array) {
 }
 
 std::vector<double> read_doubles(const JsonCursor& array) {
+  if (const auto b = block(array, 0, false)) {
+    std::vector<double> out(b->count);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (!std::isfinite(out[i] = b->value(i))) throw NeedPlainDocument{};
+    return out;
+  }
   const auto& a = array_of(array);
   std::vector<double> out(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) out[i] = number_at(array, i, a[i]);
@@ -112,6 +309,11 @@ std::vector<double> read_doubles(const JsonCursor& array) {
 }
 
 std::vector<int> read_ints(const JsonCursor& array) {
+  if (const auto b = block(array, 0, true)) {
+    std::vector<int> out(b->count);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = block_int(*b, i);
+    return out;
+  }
   const auto& a = array_of(array);
   std::vector<int> out(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) out[i] = int_at(array, i, a[i]);
@@ -119,6 +321,15 @@ std::vector<int> read_ints(const JsonCursor& array) {
 }
 
 std::vector<long> read_longs(const JsonCursor& array) {
+  if (const auto b = block(array, 0, true)) {
+    std::vector<long> out(b->count);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const double v = b->value(i);
+      if (!(std::fabs(v) < 9007199254740992.0)) throw NeedPlainDocument{};  // beyond 2^53: not exact
+      out[i] = long(v);
+    }
+    return out;
+  }
   const auto& a = array_of(array);
   std::vector<long> out(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) out[i] = long(integer_value(array, i, a[i]));
@@ -126,6 +337,11 @@ std::vector<long> read_longs(const JsonCursor& array) {
 }
 
 std::vector<Triangle> read_triangles(const JsonCursor& array) {
+  if (const auto b = block(array, 3, true)) {
+    std::vector<Triangle> out(b->count / 3);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {block_int(*b, 3 * i), block_int(*b, 3 * i + 1), block_int(*b, 3 * i + 2)};
+    return out;
+  }
   const auto& a = array_of(array);
   std::vector<Triangle> out(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -144,6 +360,11 @@ std::vector<Triangle> read_triangles(const JsonCursor& array) {
 }
 
 std::vector<GroupedEdge> read_edges(const JsonCursor& array) {
+  if (const auto b = block(array, 3, true)) {
+    std::vector<GroupedEdge> out(b->count / 3);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {block_int(*b, 3 * i), block_int(*b, 3 * i + 1), block_int(*b, 3 * i + 2)};
+    return out;
+  }
   const auto& a = array_of(array);
   std::vector<GroupedEdge> out(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) {

@@ -33,23 +33,23 @@ void validate_region_mesh(const RegionMesh& m, const std::string& file) {
 }  // namespace
 
 RegionMesh read_region_mesh_file(const std::string& path) {
-  const Json doc = read_stage_document(path, "region-mesh");
-  const JsonCursor root(doc, path);
-  RegionMesh m;
-  m.region_id = read_int(root.at("region_id"));
-  m.region_name = root.string_or("region_name", "");
-  m.material = read_material_ref(root.at("material"));
-  m.nodes = read_points(root.at("nodes"));
-  const std::vector<int> origin = read_ints(root.at("origin"));
-  m.origin.reserve(origin.size());
-  for (int o : origin) m.origin.push_back(NodeOrigin(o));
-  m.layer = read_ints(root.at("layer"));
-  m.boundary_ids = read_longs(root.at("boundary_ids"));
-  m.triangles = read_triangles(root.at("triangles"));
-  m.boundary_edges = read_edges(root.at("boundary_edges"));
-  m.groups = read_groups(root.at("groups"));
-  validate_region_mesh(m, path);
-  return m;
+  return read_stage_file(path, "region-mesh", [&](const JsonCursor& root) {
+    RegionMesh m;
+    m.region_id = read_int(root.at("region_id"));
+    m.region_name = root.string_or("region_name", "");
+    m.material = read_material_ref(root.at("material"));
+    m.nodes = read_points(root.at("nodes"));
+    const std::vector<int> origin = read_ints(root.at("origin"));
+    m.origin.reserve(origin.size());
+    for (int o : origin) m.origin.push_back(NodeOrigin(o));
+    m.layer = read_ints(root.at("layer"));
+    m.boundary_ids = read_longs(root.at("boundary_ids"));
+    m.triangles = read_triangles(root.at("triangles"));
+    m.boundary_edges = read_edges(root.at("boundary_edges"));
+    m.groups = read_groups(root.at("groups"));
+    validate_region_mesh(m, path);
+    return m;
+  });
 }
 
 void write_region_mesh_file(const std::string& path, const RegionMesh& mesh) {

@@ -29,24 +29,24 @@ void validate_solution(const Solution& s, const std::string& file) {
 }  // namespace
 
 Solution read_solution_file(const std::string& path) {
-  const Json doc = read_stage_document(path, "solution");
-  const JsonCursor root(doc, path);
-  Solution s;
-  const long long n = root.at("node_count").integer();
-  if (n < 0) root.at("node_count").fail("must be >= 0");
-  s.node_count = std::size_t(n);
-  s.grid = root.string_or("grid", "");
-  s.solver = root.string_or("solver", "");
-  const JsonCursor steps = root.at("steps");
-  s.steps.resize(steps.size());
-  for (std::size_t k = 0; k < s.steps.size(); ++k) {
-    const JsonCursor step = steps.at(k);
-    s.steps[k].time = step.at("time").number();
-    s.steps[k].T = read_doubles(step.at("T"));
-    s.steps[k].grad = read_points(step.at("grad"));
-  }
-  validate_solution(s, path);
-  return s;
+  return read_stage_file(path, "solution", [&](const JsonCursor& root) {
+    Solution s;
+    const long long n = root.at("node_count").integer();
+    if (n < 0) root.at("node_count").fail("must be >= 0");
+    s.node_count = std::size_t(n);
+    s.grid = root.string_or("grid", "");
+    s.solver = root.string_or("solver", "");
+    const JsonCursor steps = root.at("steps");
+    s.steps.resize(steps.size());
+    for (std::size_t k = 0; k < s.steps.size(); ++k) {
+      const JsonCursor step = steps.at(k);
+      s.steps[k].time = step.at("time").number();
+      s.steps[k].T = read_doubles(step.at("T"));
+      s.steps[k].grad = read_points(step.at("grad"));
+    }
+    validate_solution(s, path);
+    return s;
+  });
 }
 
 void write_solution_file(const std::string& path, const Solution& solution) {

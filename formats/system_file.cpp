@@ -182,81 +182,81 @@ void read_k(const JsonCursor& c, const std::string& material_where_text, double 
 }  // namespace
 
 SystemFile read_system_file(const std::string& path) {
-  const Json doc = read_stage_document(path, "system");
-  const JsonCursor root(doc, path);
-  SystemFile s;
-  if (root.has("physics_resolution")) s.physics_resolution = read_int(root.at("physics_resolution"));
-  {
-    const JsonCursor mats = root.at("materials");
-    s.materials.resize(mats.size());
-    for (std::size_t i = 0; i < s.materials.size(); ++i) {
-      const JsonCursor c = mats.at(i);
-      MaterialProps& m = s.materials[i];
-      m.id = read_int(c.at("id"));
-      m.name = c.at("name").string();
-      m.c = c.number_or("c", 1.0);
-      if (c.has("k")) read_k(c.at("k"), path + ": " + material_where(m, i), m.k);
-      m.omega = c.number_or("omega", 0.0);
-      m.Ta = c.number_or("Ta", 0.0);
-    }
-  }
-  if (root.has("groups")) s.groups = read_groups(root.at("groups"));
-  if (root.has("boundary_conditions")) {
-    const JsonCursor bcs = root.at("boundary_conditions");
-    s.boundary_conditions.resize(bcs.size());
-    for (std::size_t i = 0; i < s.boundary_conditions.size(); ++i) {
-      const JsonCursor c = bcs.at(i);
-      BoundaryCondition& bc = s.boundary_conditions[i];
-      bc.group = read_int(c.at("group"));
-      bc.group_name = c.string_or("group_name", "");
-      const std::string type = c.at("type").string();
-      if (type == "dirichlet" || type == "neumann") {
-        bc.type = type == "dirichlet" ? BcType::dirichlet : BcType::neumann;
-        bc.value = read_scalar(c.at("value"));
-      } else if (type == "robin") {
-        bc.type = BcType::robin;
-        bc.h = read_scalar(c.at("h"));
-        bc.Tamb = read_scalar(c.at("Tamb"));
-      } else {
-        c.at("type").fail("unknown boundary condition type \"" + type + "\" (dirichlet, neumann or robin)");
+  return read_stage_file(path, "system", [&](const JsonCursor& root) {
+    SystemFile s;
+    if (root.has("physics_resolution")) s.physics_resolution = read_int(root.at("physics_resolution"));
+    {
+      const JsonCursor mats = root.at("materials");
+      s.materials.resize(mats.size());
+      for (std::size_t i = 0; i < s.materials.size(); ++i) {
+        const JsonCursor c = mats.at(i);
+        MaterialProps& m = s.materials[i];
+        m.id = read_int(c.at("id"));
+        m.name = c.at("name").string();
+        m.c = c.number_or("c", 1.0);
+        if (c.has("k")) read_k(c.at("k"), path + ": " + material_where(m, i), m.k);
+        m.omega = c.number_or("omega", 0.0);
+        m.Ta = c.number_or("Ta", 0.0);
       }
     }
-  }
-  if (root.has("sources")) {
-    const JsonCursor srcs = root.at("sources");
-    s.sources.resize(srcs.size());
-    for (std::size_t i = 0; i < s.sources.size(); ++i) {
-      const JsonCursor c = srcs.at(i);
-      Source& src = s.sources[i];
-      const std::string type = c.at("type").string();
-      if (type == "area") src.type = SourceType::area;
-      else if (type == "disc") src.type = SourceType::disc;
-      else if (type == "point") src.type = SourceType::point;
-      else c.at("type").fail("unknown source type \"" + type + "\" (area, disc or point)");
-      src.name = c.string_or("name", "");
-      src.strength = read_scalar(c.at("strength"));
-      if (src.type == SourceType::area) src.material = c.string_or("material", "");
-      if (src.type != SourceType::area) src.center = read_point(c.at("center"));
-      if (src.type == SourceType::disc) src.radius = c.at("radius").number();
+    if (root.has("groups")) s.groups = read_groups(root.at("groups"));
+    if (root.has("boundary_conditions")) {
+      const JsonCursor bcs = root.at("boundary_conditions");
+      s.boundary_conditions.resize(bcs.size());
+      for (std::size_t i = 0; i < s.boundary_conditions.size(); ++i) {
+        const JsonCursor c = bcs.at(i);
+        BoundaryCondition& bc = s.boundary_conditions[i];
+        bc.group = read_int(c.at("group"));
+        bc.group_name = c.string_or("group_name", "");
+        const std::string type = c.at("type").string();
+        if (type == "dirichlet" || type == "neumann") {
+          bc.type = type == "dirichlet" ? BcType::dirichlet : BcType::neumann;
+          bc.value = read_scalar(c.at("value"));
+        } else if (type == "robin") {
+          bc.type = BcType::robin;
+          bc.h = read_scalar(c.at("h"));
+          bc.Tamb = read_scalar(c.at("Tamb"));
+        } else {
+          c.at("type").fail("unknown boundary condition type \"" + type + "\" (dirichlet, neumann or robin)");
+        }
+      }
     }
-  }
-  if (root.has("time")) {
-    const JsonCursor c = root.at("time");
-    if (!c.value().is_object()) c.fail("expected an object");
-    TimeSettings& t = s.time;
-    if (c.has("transient")) t.transient = c.at("transient").boolean();
-    t.theta = c.number_or("theta", 1.0);
-    if (c.has("dt")) t.dt = c.at("dt").number();
-    if (c.has("fourier")) t.fourier = c.at("fourier").number();
-    if (c.has("steps")) t.steps = read_int(c.at("steps"));
-    if (c.has("end_time")) t.end_time = c.at("end_time").number();
-    t.initial = read_scalar_or(c, "initial", 0.0);
-    t.initial_solution = c.string_or("initial_solution", "");
-    if (c.has("output_every")) t.output_every = read_int(c.at("output_every"));
-  }
-  if (root.has("exact")) s.exact = root.at("exact").string();
-  validate_system(s, path);
-  return s;
+    if (root.has("sources")) {
+      const JsonCursor srcs = root.at("sources");
+      s.sources.resize(srcs.size());
+      for (std::size_t i = 0; i < s.sources.size(); ++i) {
+        const JsonCursor c = srcs.at(i);
+        Source& src = s.sources[i];
+        const std::string type = c.at("type").string();
+        if (type == "area") src.type = SourceType::area;
+        else if (type == "disc") src.type = SourceType::disc;
+        else if (type == "point") src.type = SourceType::point;
+        else c.at("type").fail("unknown source type \"" + type + "\" (area, disc or point)");
+        src.name = c.string_or("name", "");
+        src.strength = read_scalar(c.at("strength"));
+        if (src.type == SourceType::area) src.material = c.string_or("material", "");
+        if (src.type != SourceType::area) src.center = read_point(c.at("center"));
+        if (src.type == SourceType::disc) src.radius = c.at("radius").number();
+      }
+    }
+    if (root.has("time")) {
+      const JsonCursor c = root.at("time");
+      if (!c.value().is_object()) c.fail("expected an object");
+      TimeSettings& t = s.time;
+      if (c.has("transient")) t.transient = c.at("transient").boolean();
+      t.theta = c.number_or("theta", 1.0);
+      if (c.has("dt")) t.dt = c.at("dt").number();
+      if (c.has("fourier")) t.fourier = c.at("fourier").number();
+      if (c.has("steps")) t.steps = read_int(c.at("steps"));
+      if (c.has("end_time")) t.end_time = c.at("end_time").number();
+      t.initial = read_scalar_or(c, "initial", 0.0);
+      t.initial_solution = c.string_or("initial_solution", "");
+      if (c.has("output_every")) t.output_every = read_int(c.at("output_every"));
+    }
+    if (root.has("exact")) s.exact = root.at("exact").string();
+    validate_system(s, path);
+    return s;
+  });
 }
 
 void write_system_file(const std::string& path, const SystemFile& system) {

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "formats/grid_file.hpp"
+#include "libcommon/json_file.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace offsetmesh::test {
@@ -41,18 +43,26 @@ void round_trip(int n, bool report) {
   const Grid a = structured_grid(n);
   const std::string path = scratch_dir("formats_grid_large_" + std::to_string(n)) + "/grid.json";
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   write_grid_file(path, a);
   const auto t1 = std::chrono::steady_clock::now();
+  const std::clock_t c1 = std::clock();
   const Grid b = read_grid_file(path);
   const auto t2 = std::chrono::steady_clock::now();
+  const std::clock_t c2 = std::clock();
   ASSERT_EQ(a.nodes.size(), b.nodes.size());
   EXPECT_TRUE(a.nodes == b.nodes);
   EXPECT_TRUE(a.triangles == b.triangles);
   EXPECT_TRUE(a.triangle_material == b.triangle_material);
-  if (report)
-    std::printf("grid %zu nodes, %zu triangles, %.1f MB: write %.2f s, read %.2f s\n", a.nodes.size(), a.triangles.size(),
-                double(std::filesystem::file_size(path)) / 1e6, std::chrono::duration<double>(t1 - t0).count(),
-                std::chrono::duration<double>(t2 - t1).count());
+  if (report) {
+    std::printf("grid %zu nodes, %zu triangles, %.1f MB: write %.2f s (cpu %.2f s), read %.2f s (cpu %.2f s)\n", a.nodes.size(),
+                a.triangles.size(), double(std::filesystem::file_size(path)) / 1e6, std::chrono::duration<double>(t1 - t0).count(),
+                double(c1 - c0) / CLOCKS_PER_SEC, std::chrono::duration<double>(t2 - t1).count(), double(c2 - c1) / CLOCKS_PER_SEC);
+    // For comparison: the plain nlohmann tree of the same file (what the reader falls back to).
+    const std::clock_t c3 = std::clock();
+    const Json plain = read_json_file(path);
+    std::printf("plain nlohmann parse of the same file: cpu %.2f s\n", double(std::clock() - c3) / CLOCKS_PER_SEC);
+  }
   std::filesystem::remove(path);
 }
 
