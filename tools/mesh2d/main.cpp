@@ -65,6 +65,10 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(0.0, 1.0))->capture_default_str();
         app.add_option("--fixed-node-clearance", d.fixed_node_clearance, "deployed points within this times h of a fixed node go")
             ->check(CLI::Range(0.0, 10.0))->capture_default_str();
+        app.add_option("--boundary-clearance", d.boundary_clearance, "deployed points within this times h of a boundary segment go")
+            ->check(CLI::Range(0.0, 10.0))->capture_default_str();
+        app.add_option("--staggered-fan-angle", d.staggered_fan_angle_deg, "staggered: extra points fanned per this turn (deg) at reflex vertices")
+            ->check(CLI::Range(1.0, 180.0))->capture_default_str();
         app.add_option("--max-layers", d.max_layers, "safety bound on the number of offset layers")
             ->check(CLI::PositiveNumber)->capture_default_str();
       },

@@ -6,6 +6,7 @@
 
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
+#include "tools/mesh2d/laplacian_smoothing.hpp"
 
 namespace offsetmesh::mesh2d {
 
@@ -61,6 +62,17 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
   // 3. Constrained Delaunay triangulation of boundary and deployed nodes.
   start = std::chrono::steady_clock::now();
   result.mesh = triangulate_region(boundary, nodes, &result.triangulation);
+  // 4. Optional Laplacian smoothing (2.9) over the mesh's own connectivity; boundary and fixed
+  //    nodes stay, and a move that would invert a triangle is not made.
+  if (options.smooth_iterations > 0) {
+    std::vector<DeployedNode> mesh_nodes(result.mesh.nodes.size());
+    for (std::size_t i = 0; i < mesh_nodes.size(); ++i)
+      mesh_nodes[i] = {result.mesh.nodes[i], result.mesh.origin[i], result.mesh.layer[i], result.mesh.boundary_ids[i]};
+    SmoothingOptions smoothing;
+    smoothing.iterations = options.smooth_iterations;
+    smooth_deployed_nodes(mesh_nodes, result.mesh.triangles, smoothing);
+    for (std::size_t i = 0; i < mesh_nodes.size(); ++i) result.mesh.nodes[i] = mesh_nodes[i].position;
+  }
   result.times.triangulate_s = seconds_since(start);
   const TriangulationStats& ts = result.triangulation;
   const std::size_t dropped = ts.dropped_outside + ts.dropped_on_constraint + ts.dropped_duplicate;

@@ -105,6 +105,22 @@ TEST(Mesh2dQuality, GradedPlateEdgesFollowTheSizeField) {
   }
 }
 
+TEST(Mesh2dQuality, SmoothingKeepsTheMeshValidAndTheBoundaryFixed) {
+  const BoundaryFile plate = test::plate_region(0.05);
+  Mesh2dOptions options;
+  options.deployment.placement = Placement::paper;
+  const Mesh2dResult raw = mesh_region(plate, options);
+  options.smooth_iterations = 3;
+  const Mesh2dResult smooth = mesh_region(plate, options);
+  expect_valid(plate, smooth, "smoothed plate");
+  ASSERT_EQ(smooth.mesh.nodes.size(), raw.mesh.nodes.size());
+  for (std::size_t i = 0; i < raw.mesh.nodes.size(); ++i)
+    if (raw.mesh.origin[i] == NodeOrigin::boundary) ASSERT_EQ(smooth.mesh.nodes[i], raw.mesh.nodes[i]);
+  std::printf("[quality] plate paper h=0.05: mean radius ratio %.4f raw, %.4f after 3 smoothing sweeps\n",
+              raw.quality.mean_radius_ratio, smooth.quality.mean_radius_ratio);
+  EXPECT_GE(smooth.quality.mean_radius_ratio, raw.quality.mean_radius_ratio - 0.01);
+}
+
 TEST(Mesh2dQuality, MaxNodesGuardRefusesWithTheEstimate) {
   Mesh2dOptions options;
   options.max_nodes = 1000;
