@@ -12,7 +12,7 @@ namespace offsetmesh::fem2d {
 Vector assemble_boundary_load(const HeatModel& model, double t);
 
 // Nodes on Dirichlet edges. A node on two Dirichlet groups takes the value of the first group in
-// model.boundaries; a node on a Dirichlet and a Neumann/Robin group is Dirichlet.
+// model.boundaries (the lower group id); a node on a Dirichlet and a Neumann/Robin group is Dirichlet.
 struct DirichletNodes {
   std::vector<int> nodes;          // sorted
   std::vector<int> boundary;       // per entry of `nodes`: index into model.boundaries giving its value
