@@ -1,0 +1,204 @@
+#include "tools/data_input/curve_discretisation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "libcommon/error.hpp"
+#include "libcommon/log.hpp"
+#include "tools/data_input/region_seeds.hpp"
+
+namespace offsetmesh::data_input {
+
+namespace {
+
+// Arc positions in [0, L] of the points of one piece (both ends included) for spacing h(p).
+// Equidistributes the integral of 1/h along the piece, so the segments follow h and are exactly
+// equal where h is constant.
+std::vector<double> piece_positions(const Curve& curve, bool closed, const SizeFunction& h,
+                                    const DiscretisationOptions& options) {
+  const double length = curve.length();
+  // March along the piece accumulating I(s) = integral of ds / h.
+  std::vector<double> s_table{0.0}, i_table{0.0};
+  double s = 0, h_prev = h(curve.point_at(0));
+  const double min_step = length * 1e-9;
+  while (s < length) {
+    const double step = std::max(min_step, options.march_fraction * h_prev);
+    const double s_next = std::min(length, s + step);
+    const double h_next = h(curve.point_at(s_next));
+    i_table.push_back(i_table.back() + (s_next - s) * 0.5 * (1.0 / h_prev + 1.0 / h_next));
+    s_table.push_back(s_next);
+    s = s_next;
+    h_prev = h_next;
+  }
+  const double total = i_table.back();
+  // ceil with a small allowance so that a length of exactly k spacings gives k segments.
+  constexpr double count_allowance = 1e-6;
+  int n = std::max(1, int(std::ceil(total - count_allowance)));
+  if (closed) n = std::max(n, options.min_segments_closed);
+  else if (!curve.is_straight()) n = std::max(n, options.min_segments_curve);
+  std::vector<double> positions{0.0};
+  std::size_t j = 0;
+  for (int k = 1; k < n; ++k) {
+    const double target = total * double(k) / n;
+    while (j + 1 < i_table.size() && i_table[j + 1] < target) ++j;
+    const double i0 = i_table[j], i1 = i_table[j + 1];
+    const double t = i1 > i0 ? (target - i0) / (i1 - i0) : 0.0;
+    positions.push_back(s_table[j] + t * (s_table[j + 1] - s_table[j]));
+  }
+  positions.push_back(length);
+  return positions;
+}
+
+struct Discrete {
+  GeometryFile geometry;
+  std::vector<std::vector<int>> piece_points;     // ordered point indices along each piece
+  std::vector<std::vector<double>> piece_positions;
+};
+
+Discrete build(const BoundaryModel& model, const SizeFunction& h, const DiscretisationOptions& options) {
+  Discrete d;
+  GeometryFile& g = d.geometry;
+  g.points = model.vertices;
+  d.piece_points.resize(model.pieces.size());
+  d.piece_positions.resize(model.pieces.size());
+  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    const Piece& piece = model.pieces[i];
+    const bool closed = piece.start == piece.end;
+    std::vector<double> positions = piece_positions(*piece.curve, closed, h, options);
+    std::vector<int>& ids = d.piece_points[i];
+    ids.push_back(piece.start);
+    for (std::size_t k = 1; k + 1 < positions.size(); ++k) {
+      ids.push_back(int(g.points.size()));
+      g.points.push_back(piece.curve->point_at(positions[k]));
+    }
+    ids.push_back(piece.end);
+    for (std::size_t k = 0; k + 1 < ids.size(); ++k)
+      g.segments.push_back({ids[k], ids[k + 1], piece.group, piece.entity});
+    d.piece_positions[i] = std::move(positions);
+  }
+  return d;
+}
+
+GapQueryInput gap_input(const BoundaryModel& model, const Discrete& d) {
+  GapQueryInput in;
+  in.points = d.geometry.points;
+  in.vertex_count = int(model.vertices.size());
+  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    const Piece& piece = model.pieces[i];
+    in.piece_vertices.push_back({piece.start, piece.end});
+    in.piece_length.push_back(piece.curve->length());
+    in.piece_closed.push_back(piece.start == piece.end);
+    const auto& ids = d.piece_points[i];
+    const auto& pos = d.piece_positions[i];
+    for (std::size_t k = 0; k + 1 < ids.size(); ++k) {
+      in.segments.push_back({ids[k], ids[k + 1]});
+      in.segment_start.push_back({int(i), pos[k]});
+      in.segment_end.push_back({int(i), pos[k + 1]});
+    }
+  }
+  return in;
+}
+
+// Gap samples: every point and every segment midpoint, located on its piece.
+std::vector<GapSample> gap_samples(const BoundaryModel& model, const Discrete& d) {
+  std::vector<GapSample> samples;
+  std::vector<BoundaryLocation> vertex_where(model.vertices.size());
+  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    const Piece& piece = model.pieces[i];
+    vertex_where[piece.start] = {int(i), 0.0};
+    vertex_where[piece.end] = {int(i), piece.curve->length()};
+  }
+  for (std::size_t v = 0; v < model.vertices.size(); ++v) samples.push_back({model.vertices[v], vertex_where[v]});
+  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    const auto& ids = d.piece_points[i];
+    const auto& pos = d.piece_positions[i];
+    for (std::size_t k = 0; k + 1 < ids.size(); ++k) {
+      if (k > 0) samples.push_back({d.geometry.points[ids[k]], {int(i), pos[k]}});
+      const double mid = 0.5 * (pos[k] + pos[k + 1]);
+      samples.push_back({model.pieces[i].curve->point_at(mid), {int(i), mid}});
+    }
+  }
+  return samples;
+}
+
+}  // namespace
+
+BoundingBox model_bounding_box(const BoundaryModel& model) {
+  BoundingBox box = bounding_box(model.vertices);
+  for (const Piece& piece : model.pieces)
+    for (const Vec2& p : piece.curve->extent_points()) box.add(p);
+  return box;
+}
+
+GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions& options,
+                        DiscretisationReport* report) {
+  require(model.boundary_resolution > 0, model.source + ": boundary_resolution must be a positive integer, not " +
+                                             std::to_string(model.boundary_resolution));
+  const BoundingBox box = model_bounding_box(model);
+  require(!box.empty() && box.largest_extent() > 0,
+          model.source + ": the boundary has no extent (no entities, or all points coincide)");
+  const double h0 = box.largest_extent() / model.boundary_resolution;
+  const FeatureSizeOptions& fs = options.feature;
+  const double h_floor = fs.min_spacing_ratio * h0;
+  const double h_floor_wedge = std::max(h_floor, fs.wedge_min_spacing_ratio * h0);
+  // Gaps up to gap_spacings * h0 wide need a spacing below h0.
+  const double search_radius = fs.gap_spacings * h0;
+  // Relative margin below which a new gap sample counts as already satisfied.
+  constexpr double converged_ratio = 0.9;
+
+  SizeFunction h(box, h0, fs.grading);
+  Discrete d = build(model, h, options);
+  int iterations = 1;
+  for (; iterations < fs.max_iterations; ++iterations) {
+    const std::vector<GapSample> samples = gap_samples(model, d);
+    const std::vector<GapWidth> widths = gap_widths(gap_input(model, d), samples, search_radius, fs);
+    bool changed = false;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      if (!std::isfinite(widths[k].width)) continue;
+      const double target = std::max(widths[k].connected ? h_floor_wedge : h_floor, widths[k].width / fs.gap_spacings);
+      if (target < converged_ratio * h(samples[k].p)) {
+        h.add_sample(samples[k].p, target);
+        changed = true;
+      }
+    }
+    if (!changed) break;
+    d = build(model, h, options);
+    log_verbose("feature size round " + std::to_string(iterations) + ": " + std::to_string(h.sample_count()) +
+                " reduced samples, smallest spacing " + std::to_string(h.min_value()));
+  }
+
+  GeometryFile& g = d.geometry;
+  g.source = model.source;
+  g.units = model.units;
+  g.boundary_resolution = model.boundary_resolution;
+  g.physics_resolution = model.physics_resolution;
+  g.h0 = h0;
+  g.entities = model.entities;
+  g.groups = model.groups;
+  g.regions = model.regions;
+  g.default_material = model.default_material;
+  g.holes = model.holes;
+  g.fixed_points = model.fixed_vertices;
+  g.convex_hull = model.convex_hull;
+  // Per-point spacing: the mean length of the point's segments, or h(p) for a free point.
+  std::vector<double> sum(g.points.size(), 0.0);
+  std::vector<int> count(g.points.size(), 0);
+  for (const GeometrySegment& s : g.segments) {
+    const double len = distance(g.points[s.a], g.points[s.b]);
+    sum[s.a] += len; sum[s.b] += len;
+    ++count[s.a]; ++count[s.b];
+  }
+  g.spacing.resize(g.points.size());
+  for (std::size_t i = 0; i < g.points.size(); ++i)
+    g.spacing[i] = count[i] > 0 ? sum[i] / count[i] : h(g.points[i]);
+
+  resolve_loop_seeds(model, d.piece_points, g);
+  if (report) {
+    report->iterations = iterations;
+    report->reduced_samples = h.sample_count();
+    report->min_spacing = h.min_value();
+  }
+  return g;
+}
+
+}  // namespace offsetmesh::data_input

@@ -1,0 +1,79 @@
+#include "tools/data_input/data_input.hpp"
+
+#include <filesystem>
+
+#include "libcommon/atomic_file.hpp"
+#include "libcommon/error.hpp"
+#include "libcommon/log.hpp"
+#include "tools/data_input/contours_import.hpp"
+#include "tools/data_input/poly_import.hpp"
+#include "tools/data_input/problem_reader.hpp"
+
+namespace offsetmesh::data_input {
+
+InputKind detect_input_kind(const std::string& path, const std::string& text) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".poly") return InputKind::poly;
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '[') return InputKind::contours;
+  if (first != std::string::npos && text[first] == '{') return InputKind::problem;
+  throw InputError(path + ": not a problem: expected a Triangle .poly file, a contours JSON array or a problem JSON object");
+}
+
+DataInputResult run_data_input(const DataInputOptions& options) {
+  DataInputResult result;
+  BoundaryModel model;
+  {
+    PhaseTimer timer("read input");
+    const std::string text = read_file_text(options.input);
+    result.kind = detect_input_kind(options.input, text);
+    if (result.kind == InputKind::poly) {
+      PolyImport imported = import_poly(options.input, text);
+      model = std::move(imported.model);
+      result.system = std::move(imported.system);
+    } else {
+      const Json doc = read_json_file(options.input);
+      if (result.kind == InputKind::contours) {
+        ContoursImport imported = import_contours(options.input, doc);
+        model = std::move(imported.model);
+        result.system = std::move(imported.system);
+      } else {
+        ProblemImport imported = read_problem(options.input, doc);
+        model = std::move(imported.model);
+        result.system = std::move(imported.system);
+        result.mesh = std::move(imported.mesh);
+      }
+    }
+  }
+  if (options.boundary_resolution) {
+    if (*options.boundary_resolution <= 0)
+      throw UsageError("--boundary-resolution must be a positive integer, not " + std::to_string(*options.boundary_resolution));
+    model.boundary_resolution = *options.boundary_resolution;
+  }
+  if (options.physics_resolution) {
+    if (*options.physics_resolution < 0)
+      throw UsageError("--physics-resolution must be >= 0, not " + std::to_string(*options.physics_resolution));
+    model.physics_resolution = *options.physics_resolution;
+  }
+  if (options.convex_hull) model.convex_hull = true;
+  result.system.physics_resolution = model.physics_resolution;
+  {
+    PhaseTimer timer("discretise boundary");
+    result.geometry = discretise(model, options.discretisation, &result.report);
+  }
+  log_verbose(std::to_string(result.geometry.points.size()) + " boundary points, " +
+              std::to_string(result.geometry.segments.size()) + " segments, h0 " + std::to_string(result.geometry.h0) +
+              ", " + std::to_string(result.report.iterations) + " feature-size rounds");
+  return result;
+}
+
+void write_data_input_outputs(const std::string& dir, const DataInputResult& result) {
+  PhaseTimer timer("write outputs");
+  std::filesystem::create_directories(dir);
+  write_geometry_file(dir + "/geometry.json", result.geometry);
+  write_system_file(dir + "/system.json", result.system);
+  if (result.mesh) write_file_atomic(dir + "/mesh.json", result.mesh->dump(2) + "\n");
+}
+
+}  // namespace offsetmesh::data_input

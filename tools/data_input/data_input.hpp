@@ -1,0 +1,42 @@
+// The data_input stage: reads a problem (native JSON, Triangle .poly, or polygon-archive contours
+// JSON), discretises its boundary at the boundary resolution with local feature-size reduction, and
+// produces the geometry file and the system file.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "formats/geometry_file.hpp"
+#include "formats/system_file.hpp"
+#include "libcommon/json_file.hpp"
+#include "tools/data_input/curve_discretisation.hpp"
+
+namespace offsetmesh::data_input {
+
+enum class InputKind { problem, poly, contours };
+
+struct DataInputOptions {
+  std::string input;
+  std::optional<int> boundary_resolution;  // overrides the problem's
+  std::optional<int> physics_resolution;   // overrides the problem's
+  bool convex_hull = false;                // --convex-hull: Triangle's -c
+  DiscretisationOptions discretisation;
+};
+
+struct DataInputResult {
+  InputKind kind = InputKind::problem;
+  GeometryFile geometry;
+  SystemFile system;
+  std::optional<Json> mesh;  // the problem's "mesh" parameters, when it has them
+  DiscretisationReport report;
+};
+
+// .poly by extension; otherwise JSON: an array is a contours file, an object a problem.
+InputKind detect_input_kind(const std::string& path, const std::string& text);
+
+DataInputResult run_data_input(const DataInputOptions& options);
+
+// Writes DIR/geometry.json, DIR/system.json (and DIR/mesh.json when the problem has mesh parameters).
+void write_data_input_outputs(const std::string& dir, const DataInputResult& result);
+
+}  // namespace offsetmesh::data_input

@@ -1,0 +1,196 @@
+#include "tools/data_input/feature_size.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <unordered_map>
+
+namespace offsetmesh::data_input {
+
+namespace {
+constexpr double infinity = std::numeric_limits<double>::infinity();
+// Uniform grids stay bounded for any input: at most this many cells per axis.
+constexpr int max_grid_cells_per_axis = 4096;
+
+struct UniformGrid {
+  BoundingBox box;
+  double cell = 1;
+  int nx = 1, ny = 1;
+  UniformGrid(BoundingBox b, double cell_size) : box(b), cell(cell_size) {
+    if (box.empty()) box.add({0, 0});
+    cell = std::max(cell, std::max(box.width(), box.height()) / max_grid_cells_per_axis);
+    if (!(cell > 0)) cell = 1;
+    nx = std::max(1, int(std::ceil(box.width() / cell)) + 1);
+    ny = std::max(1, int(std::ceil(box.height() / cell)) + 1);
+  }
+  int ix(double x) const { return std::clamp(int(std::floor((x - box.min.x) / cell)), 0, nx - 1); }
+  int iy(double y) const { return std::clamp(int(std::floor((y - box.min.y) / cell)), 0, ny - 1); }
+};
+}  // namespace
+
+SizeFunction::SizeFunction(BoundingBox box, double h0, double grading)
+    : box_(box), h0_(h0), grading_(grading), min_h_(h0) {
+  const UniformGrid grid(box_, h0_);
+  box_ = grid.box;
+  nx_ = grid.nx;
+  ny_ = grid.ny;
+  cells_.resize(std::size_t(nx_) * ny_);
+}
+
+std::size_t SizeFunction::cell_of(Vec2 p) const {
+  UniformGrid grid(box_, h0_);
+  return std::size_t(grid.iy(p.y)) * nx_ + grid.ix(p.x);
+}
+
+void SizeFunction::add_sample(Vec2 p, double h) {
+  if (!(h < h0_)) return;
+  min_h_ = std::min(min_h_, h);
+  cells_[cell_of(p)].push_back(int(samples_.size()));
+  samples_.push_back({p, h});
+}
+
+double SizeFunction::operator()(Vec2 p) const {
+  double h = h0_;
+  if (samples_.empty()) return h;
+  // A sample can lower h only within (h0 - h_i) / grading of itself.
+  const UniformGrid grid(box_, h0_);
+  const double reach = (h0_ - min_h_) / grading_;
+  const int r = int(std::ceil(reach / grid.cell));
+  const int cx = grid.ix(p.x), cy = grid.iy(p.y);
+  for (int y = std::max(0, cy - r); y <= std::min(ny_ - 1, cy + r); ++y)
+    for (int x = std::max(0, cx - r); x <= std::min(nx_ - 1, cx + r); ++x)
+      for (const int i : cells_[std::size_t(y) * nx_ + x]) {
+        const Sample& s = samples_[i];
+        h = std::min(h, s.h + grading_ * distance(p, s.p));
+      }
+  return h;
+}
+
+namespace {
+
+// Bounded Dijkstra over the corner-vertex graph (pieces are its edges), cached per source vertex.
+class BoundaryPaths {
+ public:
+  BoundaryPaths(const GapQueryInput& b, double cutoff) : b_(b), cutoff_(cutoff), adjacency_(b.vertex_count),
+                                                         cache_(b.vertex_count) {
+    for (std::size_t i = 0; i < b.piece_vertices.size(); ++i) {
+      const auto [u, w] = b.piece_vertices[i];
+      if (u == w) continue;
+      adjacency_[u].push_back({w, b.piece_length[i]});
+      adjacency_[w].push_back({u, b.piece_length[i]});
+    }
+  }
+
+  double between_vertices(int u, int w) {
+    if (u == w) return 0;
+    auto& from_u = distances_from(u);
+    const auto it = from_u.find(w);
+    return it == from_u.end() ? infinity : it->second;
+  }
+
+  // Shortest path along the boundary between two located points (infinity beyond the cutoff).
+  double between(BoundaryLocation p, BoundaryLocation q) {
+    if (p.piece < 0 || q.piece < 0) return infinity;
+    double best = infinity;
+    if (p.piece == q.piece) {
+      const double d = std::fabs(p.s - q.s);
+      best = b_.piece_closed[p.piece] ? std::min(d, b_.piece_length[p.piece] - d) : d;
+    }
+    const double lp = b_.piece_length[p.piece], lq = b_.piece_length[q.piece];
+    const std::array<std::pair<int, double>, 2> ends_p{{{b_.piece_vertices[p.piece][0], p.s},
+                                                        {b_.piece_vertices[p.piece][1], lp - p.s}}};
+    const std::array<std::pair<int, double>, 2> ends_q{{{b_.piece_vertices[q.piece][0], q.s},
+                                                        {b_.piece_vertices[q.piece][1], lq - q.s}}};
+    for (const auto& [u, du] : ends_p)
+      for (const auto& [w, dw] : ends_q) best = std::min(best, du + between_vertices(u, w) + dw);
+    return best;
+  }
+
+ private:
+  const std::unordered_map<int, double>& distances_from(int source) {
+    auto& cached = cache_[source];
+    if (cached) return *cached;
+    cached = std::make_unique<std::unordered_map<int, double>>();
+    auto& dist = *cached;
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    dist[source] = 0;
+    queue.push({0, source});
+    while (!queue.empty()) {
+      const auto [d, u] = queue.top();
+      queue.pop();
+      if (d > dist[u]) continue;
+      for (const auto& [w, len] : adjacency_[u]) {
+        const double nd = d + len;
+        if (nd > cutoff_) continue;
+        const auto it = dist.find(w);
+        if (it == dist.end() || nd < it->second) {
+          dist[w] = nd;
+          queue.push({nd, w});
+        }
+      }
+    }
+    return dist;
+  }
+
+  const GapQueryInput& b_;
+  double cutoff_;
+  std::vector<std::vector<std::pair<int, double>>> adjacency_;
+  std::vector<std::unique_ptr<std::unordered_map<int, double>>> cache_;
+};
+
+}  // namespace
+
+std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vector<GapSample>& samples,
+                                 double search_radius, const FeatureSizeOptions& options) {
+  std::vector<GapWidth> widths(samples.size(), GapWidth{infinity, false});
+  if (boundary.segments.empty()) return widths;
+  BoundingBox box = bounding_box(boundary.points);
+  for (const GapSample& s : samples) box.add(s.p);
+  const UniformGrid grid(box, search_radius);
+  std::vector<std::vector<int>> cells(std::size_t(grid.nx) * grid.ny);
+  for (std::size_t i = 0; i < boundary.segments.size(); ++i) {
+    const Vec2 a = boundary.points[boundary.segments[i][0]], b = boundary.points[boundary.segments[i][1]];
+    for (int y = grid.iy(std::min(a.y, b.y)); y <= grid.iy(std::max(a.y, b.y)); ++y)
+      for (int x = grid.ix(std::min(a.x, b.x)); x <= grid.ix(std::max(a.x, b.x)); ++x)
+        cells[std::size_t(y) * grid.nx + x].push_back(int(i));
+  }
+  BoundaryPaths paths(boundary, options.path_ratio * search_radius);
+  // Points this close along the boundary are the same point.
+  constexpr double contact_tolerance_rel = 1e-9;
+  const double contact = contact_tolerance_rel * search_radius;
+  std::vector<std::size_t> seen(boundary.segments.size(), 0);
+  std::size_t stamp = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const GapSample& sample = samples[k];
+    ++stamp;
+    const int cx = grid.ix(sample.p.x), cy = grid.iy(sample.p.y);
+    double best = infinity;
+    bool connected = false;
+    for (int y = std::max(0, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(grid.nx - 1, cx + 1); ++x)
+        for (const int i : cells[std::size_t(y) * grid.nx + x]) {
+          if (seen[i] == stamp) continue;
+          seen[i] = stamp;
+          const Vec2 a = boundary.points[boundary.segments[i][0]], b = boundary.points[boundary.segments[i][1]];
+          const Vec2 ab = b - a;
+          const double len2 = dot(ab, ab);
+          const double t = len2 > 0 ? std::clamp(dot(sample.p - a, ab) / len2, 0.0, 1.0) : 0.0;
+          const Vec2 q = a + ab * t;
+          const double d = distance(sample.p, q);
+          if (!(d < search_radius) || !(d < best)) continue;
+          const BoundaryLocation qa = boundary.segment_start[i], qb = boundary.segment_end[i];
+          const BoundaryLocation where_q{qa.piece, qa.s + (qb.s - qa.s) * t};
+          // Rounding makes the sample's own segment sit a hair away: allow contact_tolerance.
+          const double path = paths.between(sample.where, where_q);
+          if (path <= options.path_ratio * d + contact) continue;
+          best = d;
+          connected = std::isfinite(path);
+        }
+    widths[k] = {best, connected};
+  }
+  return widths;
+}
+
+}  // namespace offsetmesh::data_input

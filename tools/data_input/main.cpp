@@ -1,0 +1,40 @@
+// Purpose: data_input, stage 1 of the offsetmesh pipeline: reads a 2D problem and writes its
+//   boundary, discretised at the boundary resolution h0 = (largest bounding-box extent) /
+//   boundary_resolution with the spacing reduced in narrow gaps, and the system definition.
+// Reads: INPUT, one of: a native problem JSON (formats/problem.md), a Triangle .poly file (with its
+//   .node file when the .poly has no vertices), a polygon-archive contours JSON array.
+// Writes: DIR/geometry.json (formats/geometry.md), DIR/system.json (formats/system.md), and
+//   DIR/mesh.json when the problem has a "mesh" parameters object.
+// Sample runs:
+//   data_input data/plate/problem.json -o work/plate
+//   data_input ../shared/cases/triangle-poly/la.poly -o work/la --boundary-resolution 85
+//   data_input ../shared/cases/polygon-archive/held-1.json -o work/held-1 -v
+//   data_input ../shared/cases/triangle-poly/face.poly -o work/face --convex-hull
+#include <optional>
+
+#include "libcommon/cli.hpp"
+#include "tools/data_input/data_input.hpp"
+
+int main(int argc, char** argv) {
+  using namespace offsetmesh;
+  data_input::DataInputOptions options;
+  int boundary_resolution = 0, physics_resolution = -1;
+  CLI::Option* br = nullptr;
+  CLI::Option* pr = nullptr;
+  return run_tool(
+      argc, argv, "data_input", "Reads a 2D problem and writes its discretised boundary and system definition.",
+      true,
+      [&](CLI::App& app) {
+        app.add_option("INPUT", options.input, "problem JSON, Triangle .poly or contours JSON")->required();
+        br = app.add_option("--boundary-resolution", boundary_resolution,
+                            "h0 = largest bounding-box extent / N (overrides the problem's)");
+        pr = app.add_option("--physics-resolution", physics_resolution, "physics resolution (overrides the problem's)");
+        app.add_flag("--convex-hull", options.convex_hull, "the convex hull closes the domain (Triangle's -c)");
+      },
+      [&](const CommonOptions& common) {
+        if (br->count()) options.boundary_resolution = boundary_resolution;
+        if (pr->count()) options.physics_resolution = physics_resolution;
+        const auto result = data_input::run_data_input(options);
+        data_input::write_data_input_outputs(common.output, result);
+      });
+}
