@@ -41,7 +41,7 @@ void snap_points(std::vector<Vec2>& pts, bool closed, const BlendedSize& size, i
   // A merged point can come close to its next neighbour; passes repeat until none merges (each
   // pass removes at least one point, and in practice two or three passes suffice).
   for (int pass = 0; pass < 8; ++pass)
-    if (snap_pass(pts, closed, size, layer, options.snap_fraction) == 0) break;
+    if (snap_pass(pts, closed, size, layer, row_snap_fraction(options)) == 0) break;
 }
 
 void bisect(Vec2 a, Vec2 b, const BlendedSize& size, int layer, double fraction, int depth, std::vector<Vec2>& out) {

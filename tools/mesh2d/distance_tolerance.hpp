@@ -9,7 +9,7 @@
 
 namespace offsetmesh::mesh2d {
 
-// Snaps adjacent points closer than options.snap_fraction * h into their midpoint (repeatedly, so
+// Snaps adjacent points closer than row_snap_fraction(options) * h into their midpoint (repeatedly, so
 // a cluster collapses to one point), h the local size at the pair's midpoint. Closed loop.
 void snap_close_points(RowLoop& loop, const BlendedSize& size, int layer, const DeploymentOptions& options);
 

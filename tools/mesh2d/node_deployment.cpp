@@ -288,8 +288,14 @@ std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const Blend
     stats.layers = layer;
     stats.loops_per_layer.push_back(static_cast<int>(row.loops.size()));
     int meshed = 0;
-    for (const RowLoop& l : row.loops) meshed += l.encloses_unmeshed ? 0 : 1;
+    std::vector<LoopSummary> summary;
+    summary.reserve(row.loops.size());
+    for (const RowLoop& l : row.loops) {
+      meshed += l.encloses_unmeshed ? 0 : 1;
+      summary.push_back({bounding_box(l.points), signed_area(l.points), l.encloses_unmeshed, l.size()});
+    }
     stats.meshed_loops_per_layer.push_back(meshed);
+    stats.loops_after_layer.push_back(std::move(summary));
   }
   if (stats_out) *stats_out = std::move(stats);
   return std::move(d.nodes);

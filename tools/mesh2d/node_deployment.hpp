@@ -23,7 +23,12 @@ struct DeploymentOptions {
   Placement placement = Placement::staggered;
   double offset_convergence = 0.05;        // 2.3: re-evaluate h until it changes by < 5%
   int offset_max_iterations = 10;          // 2.3: at most 10 re-evaluations
-  double snap_fraction = 0.5;              // 2.4: neighbours closer than 0.5 h are merged
+  double snap_fraction = 0.5;              // 2.4: neighbours closer than 0.5 h are merged (paper
+                                           // placement); also no node within 0.5 h of another
+  double staggered_snap_fraction = 0.7;    // 2.4 with staggered placement: one point per edge
+                                           // compresses a converging row, so its neighbours merge
+                                           // below 0.7 h (disk, uniform h: mean 2r/R 0.93 -> 0.96,
+                                           // triangles 1.29 -> 1.06 x area/(sqrt(3)/4 h^2))
   double insert_fraction = 1.5;            // 2.4: a gap wider than 1.5 h gets a midpoint
   double secondary_angle_deg = 60.0;       // 2.5: vertex angle < 60 deg leaves the row
   double snap_angle_deg = 45.0;            // 2.5: < 45 deg also snaps the two neighbours
@@ -35,6 +40,11 @@ struct DeploymentOptions {
   int max_layers = 100000;                 // safety bound on the number of steps
 };
 
+// The tangential snapping threshold of 2.4 for the chosen placement (in units of h).
+inline double row_snap_fraction(const DeploymentOptions& o) {
+  return o.placement == Placement::staggered ? o.staggered_snap_fraction : o.snap_fraction;
+}
+
 struct DeployedNode {
   Vec2 position;
   NodeOrigin origin = NodeOrigin::layer;
@@ -42,10 +52,19 @@ struct DeployedNode {
   long boundary_id = -1;                   // geometry point id for boundary and fixed nodes
 };
 
+// One loop of the active row after a step (for tests and -v reports: the Fig. 3 fixture).
+struct LoopSummary {
+  BoundingBox box;
+  double area = 0;                         // signed (clockwise < 0)
+  bool encloses_unmeshed = true;           // false: a loop around meshed space (holes, merged holes)
+  std::size_t points = 0;
+};
+
 struct DeploymentStats {
   int layers = 0;
   std::vector<int> loops_per_layer;        // number of active loops after each step
   std::vector<int> meshed_loops_per_layer; // of which loops around meshed space (holes, merged holes)
+  std::vector<std::vector<LoopSummary>> loops_after_layer;  // the row after each step
   std::size_t crossings = 0;               // self-crossings resolved (2.6.1)
   std::size_t collapsed_regions = 0;       // terminal loops and overlaps collapsed (2.6.1, 2.6.2)
   std::size_t rejected_points = 0;         // points dropped: outside, or too close to a node

@@ -1,0 +1,92 @@
+// Multi-loop intersection (2.6.2) with CGAL's Booleans: union of holes, difference outer - hole.
+#include <gtest/gtest.h>
+
+#include "deploy_test_support.hpp"
+#include "tools/mesh2d/loop_boolean.hpp"
+
+namespace offsetmesh::mesh2d {
+namespace {
+
+using deploy_test::make_row_loop;
+
+RowLoop square(double x0, double y0, double x1, double y1, bool encloses_unmeshed) {
+  // Clockwise around unmeshed space, counter-clockwise around meshed space.
+  if (encloses_unmeshed) return make_row_loop({{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}}, true);
+  return make_row_loop({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, false);
+}
+
+double total_area(const std::vector<std::vector<Vec2>>& polygons) {
+  double a = 0;
+  for (const auto& p : polygons) a += std::fabs(signed_area(p));
+  return a;
+}
+
+TEST(DeploymentLoopBoolean, CollidingHolesAreUnited) {
+  const std::vector<RowLoop> loops{square(0, 0, 4, 4, false), square(3, 1, 7, 5, false)};
+  const auto groups = find_colliding_loops(loops);
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_EQ(groups[0], (std::vector<int>{0, 1}));
+  const LoopBooleanResult r = combine_loops(loops);
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.loops.size(), 1u);
+  EXPECT_FALSE(r.loops[0].encloses_unmeshed);
+  EXPECT_NEAR(signed_area(r.loops[0].points), 16 + 16 - 3, 1e-9);  // counter-clockwise union
+  EXPECT_NEAR(total_area(r.overlaps), 3, 1e-9);                   // [3,4] x [1,4] advanced twice
+}
+
+TEST(DeploymentLoopBoolean, UnitedHolesEncloseAnIsland) {
+  // Two U shapes facing each other, overlapping at their tips: the space between is an island.
+  const RowLoop left = make_row_loop({{0, 0}, {5, 0}, {5, 1}, {1, 1}, {1, 4}, {5, 4}, {5, 5}, {0, 5}}, false);
+  const RowLoop right = make_row_loop({{4, 0}, {9, 0}, {9, 5}, {4, 5}, {4, 4}, {8, 4}, {8, 1}, {4, 1}}, false);
+  ASSERT_GT(signed_area(left.points), 0);
+  ASSERT_GT(signed_area(right.points), 0);
+  const LoopBooleanResult r = combine_loops({left, right});
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.loops.size(), 2u);
+  int islands = 0;
+  for (const RowLoop& l : r.loops) {
+    if (l.encloses_unmeshed) {
+      ++islands;
+      EXPECT_NEAR(signed_area(l.points), -21, 1e-9);  // [1,8] x [1,4], clockwise
+    } else {
+      EXPECT_NEAR(signed_area(l.points), 45, 1e-9);
+    }
+  }
+  EXPECT_EQ(islands, 1);
+}
+
+TEST(DeploymentLoopBoolean, HoleCollidingWithTheOuterLoopIsSubtracted) {
+  const std::vector<RowLoop> loops{square(0, 0, 10, 10, true), square(8, 4, 12, 6, false)};
+  EXPECT_EQ(find_colliding_loops(loops).size(), 1u);
+  const LoopBooleanResult r = combine_loops(loops);
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.loops.size(), 1u);
+  EXPECT_TRUE(r.loops[0].encloses_unmeshed);
+  EXPECT_NEAR(signed_area(r.loops[0].points), -(100 - 4), 1e-9);  // clockwise
+  EXPECT_NEAR(total_area(r.overlaps), 4, 1e-9);                  // [10,12] x [4,6] beyond the front
+}
+
+TEST(DeploymentLoopBoolean, HoleCuttingThroughSplitsTheOuterLoopInTwo) {
+  const LoopBooleanResult r = combine_loops({square(0, 0, 10, 4, true), square(4, -1, 6, 5, false)});
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.loops.size(), 2u);
+  for (const RowLoop& l : r.loops) {
+    EXPECT_TRUE(l.encloses_unmeshed);
+    EXPECT_NEAR(signed_area(l.points), -16, 1e-9);
+  }
+}
+
+TEST(DeploymentLoopBoolean, SeparateLoopsAreNotGrouped) {
+  const std::vector<RowLoop> loops{square(0, 0, 10, 10, true), square(2, 2, 3, 3, false), square(5, 5, 6, 6, false)};
+  EXPECT_TRUE(find_colliding_loops(loops).empty());
+}
+
+TEST(DeploymentLoopBoolean, NonSimpleLoopIsReportedNotCombined) {
+  const RowLoop bow = make_row_loop({{0, 0}, {2, 2}, {2, 0}, {0, 2}}, false);
+  const LoopBooleanResult r = combine_loops({bow, square(1, 1, 3, 3, false)});
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.loops.size(), 2u);
+}
+
+}  // namespace
+}  // namespace offsetmesh::mesh2d
