@@ -1,0 +1,147 @@
+// fem2d benchmark: assemble + factor + solve a steady two-material problem (Dirichlet, Robin,
+// Neumann, area sources) on a structured unit-square grid of (N+1)^2 nodes, one size per process
+// so that the peak memory (getrusage) belongs to that size. Prints one JSON line.
+//   fem2d_bench --cells N [--solver direct|amg] [--write DIR]
+// --write also writes DIR/mesh.mesh (medit) and DIR/system.json for the FreeFem++ comparison in
+// bench/fem2d_vs_freefem.sh. Not a Google Benchmark: one cold run is what a pipeline stage costs.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "formats/system_file.hpp"
+#include "tools/fem2d/boundary_conditions.hpp"
+#include "tools/fem2d/heat_model.hpp"
+#include "tools/fem2d/linear_solver.hpp"
+#include "tools/fem2d/sources.hpp"
+
+using namespace offsetmesh;
+using namespace offsetmesh::fem2d;
+
+namespace {
+
+Grid square(int n) {
+  Grid g;
+  auto id = [n](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) g.nodes.push_back({double(i) / n, double(j) / n});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int m = (i + 0.5) / n < 0.5 ? 1 : 2;
+      g.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      g.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      g.triangle_material.push_back(m);
+      g.triangle_material.push_back(m);
+    }
+  g.triangle_region = g.triangle_material;
+  g.materials = g.regions = {{1, "a"}, {2, "b"}};
+  g.groups = {{1, "bottom"}, {2, "right"}, {3, "top"}, {4, "left"}};
+  for (int k = 0; k < n; ++k) {
+    g.boundary_edges.push_back({id(k, 0), id(k + 1, 0), 1});
+    g.boundary_edges.push_back({id(n, k), id(n, k + 1), 2});
+    g.boundary_edges.push_back({id(k, n), id(k + 1, n), 3});
+    g.boundary_edges.push_back({id(0, k), id(0, k + 1), 4});
+  }
+  return g;
+}
+
+ScalarExpr num(double v) {
+  ScalarExpr e;
+  e.constant = v;
+  e.expr = std::to_string(v);
+  return e;
+}
+
+SystemFile problem() {
+  SystemFile s;
+  MaterialProps a, b;
+  a.id = 1; a.name = "a"; a.k[0] = a.k[3] = 1; a.k[1] = a.k[2] = 0;
+  b.id = 2; b.name = "b"; b.k[0] = b.k[3] = 10; b.k[1] = b.k[2] = 0; b.omega = 0.5; b.Ta = 37;
+  s.materials = {a, b};
+  s.groups = {{1, "bottom"}, {2, "right"}, {3, "top"}, {4, "left"}};
+  BoundaryCondition left, right, top, bottom;
+  left.group = 4; left.type = BcType::dirichlet; left.value = num(20);
+  right.group = 2; right.type = BcType::robin; right.h = num(5); right.Tamb = num(25);
+  top.group = 3; top.type = BcType::neumann; top.value = num(0.5);
+  bottom.group = 1; bottom.type = BcType::neumann; bottom.value = num(0);
+  s.boundary_conditions = {bottom, right, top, left};
+  Source sa, sb;
+  sa.material = "a"; sa.strength = num(100);
+  sb.material = "b"; sb.strength = num(-10);
+  s.sources = {sa, sb};
+  s.physics_resolution = 1;
+  return s;
+}
+
+void write_medit(const std::string& path, const Grid& g) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "MeshVersionFormatted 2\nDimension 2\nVertices\n" << g.nodes.size() << "\n";
+  for (const Vec2& p : g.nodes) out << p.x << " " << p.y << " 0\n";
+  out << "Triangles\n" << g.triangles.size() << "\n";
+  for (std::size_t e = 0; e < g.triangles.size(); ++e)
+    out << g.triangles[e][0] + 1 << " " << g.triangles[e][1] + 1 << " " << g.triangles[e][2] + 1 << " " << g.triangle_material[e] << "\n";
+  out << "Edges\n" << g.boundary_edges.size() << "\n";
+  for (const GroupedEdge& e : g.boundary_edges) out << e.a + 1 << " " << e.b + 1 << " " << e.group << "\n";
+  out << "End\n";
+}
+
+double since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int cells = 99;
+  std::string solver = "direct", write_dir;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--cells")) cells = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--solver")) solver = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--write")) write_dir = argv[i + 1];
+  }
+  const Grid grid = square(cells);
+  const SystemFile system = problem();
+  if (!write_dir.empty()) {
+    write_medit(write_dir + "/mesh.mesh", grid);
+    write_system_file(write_dir + "/system.json", system);
+  }
+  const HeatModel model = build_heat_model(grid, system, ModelOptions{});
+
+  auto t = std::chrono::steady_clock::now();
+  const SparsityPattern pattern = build_sparsity_pattern(grid);
+  const double pattern_s = since(t);
+  const SparseMatrix A = assemble_interior_operator(model, pattern) + assemble_robin_operator(model, pattern, 0);
+  const Vector F = assemble_source_load(model, 0) + assemble_boundary_load(model, 0) + assemble_perfusion_load(model);
+  const double operator_s = since(t) - pattern_s;
+  const DirichletNodes d = find_dirichlet_nodes(model);
+  Vector T = Vector::Zero(F.size());
+  apply_dirichlet_values(model, d, 0, T);
+  const SparseMatrix A_ff = eliminate_dirichlet(A, d);
+  const Vector b = reduced_rhs(A, F, T, d);
+  const double assemble_s = since(t);
+
+  SolverSettings settings;
+  settings.kind = parse_solver_kind(solver);
+  auto linear = make_linear_solver(settings, A_ff.rows());
+  t = std::chrono::steady_clock::now();
+  linear->factor(A_ff);
+  const double factor_s = since(t);
+  t = std::chrono::steady_clock::now();
+  const Vector x = linear->solve(b);
+  const double solve_s = since(t);
+  scatter_free(x, d, T);
+  const double residual = (A_ff * x - b).norm() / b.norm();
+
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("{\"nodes\": %zu, \"solver\": \"%s\", \"assemble_s\": %.3f, \"factor_s\": %.3f, \"solve_s\": %.3f, "
+              "\"total_s\": %.3f, \"cpu_s\": %.3f, \"pattern_s\": %.3f, \"operator_and_load_s\": %.3f, \"peak_rss_mb\": %.1f, \"relative_residual\": %.2e, \"iterations\": %d, \"T_max\": %.10g}\n",
+              grid.nodes.size(), linear->name().c_str(), assemble_s, factor_s, solve_s, assemble_s + factor_s + solve_s,
+              usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec),
+              pattern_s, operator_s, usage.ru_maxrss / 1024.0, residual, linear->last_iterations, T.maxCoeff());
+  return 0;
+}
