@@ -87,6 +87,8 @@ LoopBooleanResult combine_loops(const std::vector<RowLoop>& group) {
   LoopBooleanResult result;
   ExactPolygonSet unmeshed, meshed, doubly;
   bool any_unmeshed = false, any_meshed = false;
+  std::vector<ExactPolygon> meshed_polygons, unmeshed_polygons;
+  std::vector<BoundingBox> meshed_boxes;
   ExactPolygon polygon;
   for (const RowLoop& loop : group) {
     if (!to_polygon(loop, polygon)) {
@@ -95,18 +97,32 @@ LoopBooleanResult combine_loops(const std::vector<RowLoop>& group) {
       return result;
     }
     if (loop.encloses_unmeshed) {
-      unmeshed.join(polygon);
+      unmeshed_polygons.push_back(polygon);
       any_unmeshed = true;
     } else {
-      // Area already covered by an earlier meshed loop is advanced twice.
-      if (any_meshed) {
-        ExactPolygonSet twice(meshed);
-        twice.intersection(polygon);
-        doubly.join(twice);
-      }
-      meshed.join(polygon);
+      meshed_polygons.push_back(polygon);
+      meshed_boxes.push_back(bounding_box(loop.points));
       any_meshed = true;
     }
+  }
+  // Range joins (divide and conquer inside CGAL), not one join per polygon.
+  if (any_unmeshed) unmeshed.join(unmeshed_polygons.begin(), unmeshed_polygons.end());
+  if (any_meshed) meshed.join(meshed_polygons.begin(), meshed_polygons.end());
+  // Area advanced twice by two meshed loops: pairwise intersections, for pairs whose boxes meet
+  // (sweep over boxes sorted by min x, so a group of many holes costs no quadratic set copies).
+  {
+    std::vector<int> order(meshed_boxes.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return meshed_boxes[a].min.x < meshed_boxes[b].min.x; });
+    for (std::size_t i = 0; i < order.size(); ++i)
+      for (std::size_t j = i + 1; j < order.size(); ++j) {
+        const BoundingBox &a = meshed_boxes[order[i]], &b = meshed_boxes[order[j]];
+        if (b.min.x > a.max.x) break;
+        if (b.min.y > a.max.y || a.min.y > b.max.y) continue;
+        ExactPolygonSet twice(meshed_polygons[order[i]]);
+        twice.intersection(meshed_polygons[order[j]]);
+        doubly.join(twice);
+      }
   }
   ExactPolygonSet region;
   if (any_unmeshed) {

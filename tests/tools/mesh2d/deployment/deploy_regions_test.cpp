@@ -174,3 +174,30 @@ TEST(DeploymentRegions, FixedNodesAreKeptWithAClearance) {
 
 }  // namespace
 }  // namespace offsetmesh::mesh2d
+
+namespace offsetmesh::mesh2d {
+namespace {
+
+// Timing, not a check (run with --gtest_also_run_disabled_tests): about 1M nodes deployed in a
+// square at h = 1, and a plate with 64 holes; prints nodes per second of deploy_nodes() alone.
+TEST(DeploymentRegions, DISABLED_TimingMillionNodes) {
+  ConstantSizeFixture size(1.0);
+  const double side = std::sqrt(1.0e6 * std::sqrt(3.0) / 2);
+  std::vector<std::vector<Vec2>> plate{rectangle(0, 0, side, side, 1.0, true)};
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      plate.push_back(circle({side * (i + 0.5) / 8, side * (j + 0.5) / 8}, side / 40, 1.0, false));
+  for (const auto& loops : {std::vector<std::vector<Vec2>>{plate[0]}, plate}) {
+    const BoundaryFile b = make_boundary(loops);
+    DeploymentStats stats;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto nodes = deploy_nodes(b, size.blended, {}, &stats);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "[deploy timing] " << loops.size() - 1 << " holes: " << nodes.size() << " nodes, " << stats.layers
+              << " layers, " << stats.boolean_operations << " Booleans, " << s << " s, " << nodes.size() / s
+              << " nodes/s\n";
+  }
+}
+
+}  // namespace
+}  // namespace offsetmesh::mesh2d
