@@ -5,5 +5,5 @@ offsetmesh_add_test(deployment_steps_test
           self_intersection_test.cpp loop_boolean_test.cpp row_termination_test.cpp laplacian_smoothing_test.cpp
   LIBS mesh2d_lib)
 offsetmesh_add_test(deployment_regions_test
-  SOURCES deploy_regions_test.cpp fig3_test.cpp graded_plate_test.cpp
+  SOURCES deploy_regions_test.cpp fig3_test.cpp graded_plate_test.cpp polygon_archive_test.cpp
   LIBS mesh2d_lib)
