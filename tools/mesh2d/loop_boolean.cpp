@@ -68,15 +68,21 @@ std::vector<std::vector<int>> find_colliding_loops(const std::vector<RowLoop>& l
       segs.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
   }
   const SegmentGrid grid(std::move(segs));
-  const auto crossings = grid.crossings([](const GridSegment& s, const GridSegment& u) { return s.loop == u.loop; });
-  std::vector<int> parent(loops.size());
+  std::vector<std::pair<int, int>> pairs;
+  for (const SegmentCrossing& c : grid.crossings([](const GridSegment& s, const GridSegment& u) { return s.loop == u.loop; }))
+    pairs.emplace_back(grid.segments()[c.first].loop, grid.segments()[c.second].loop);
+  return group_colliding_loops(loops.size(), pairs);
+}
+
+std::vector<std::vector<int>> group_colliding_loops(std::size_t loop_count, const std::vector<std::pair<int, int>>& pairs) {
+  std::vector<int> parent(loop_count);
   std::iota(parent.begin(), parent.end(), 0);
-  for (const SegmentCrossing& c : crossings) {
-    const int a = find_root(parent, grid.segments()[c.first].loop), b = find_root(parent, grid.segments()[c.second].loop);
+  for (const auto& [first, second] : pairs) {
+    const int a = find_root(parent, first), b = find_root(parent, second);
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
   }
-  std::vector<std::vector<int>> groups(loops.size());
-  for (std::size_t k = 0; k < loops.size(); ++k) groups[find_root(parent, static_cast<int>(k))].push_back(static_cast<int>(k));
+  std::vector<std::vector<int>> groups(loop_count);
+  for (std::size_t k = 0; k < loop_count; ++k) groups[find_root(parent, static_cast<int>(k))].push_back(static_cast<int>(k));
   std::vector<std::vector<int>> out;
   for (auto& g : groups)
     if (g.size() >= 2) out.push_back(std::move(g));

@@ -16,6 +16,9 @@ namespace offsetmesh::mesh2d {
 // through one SegmentGrid of all segments. Loops that cross nothing are in no group.
 std::vector<std::vector<int>> find_colliding_loops(const std::vector<RowLoop>& loops);
 
+// The same grouping from known pairs of crossing loops (loop indices < loop_count).
+std::vector<std::vector<int>> group_colliding_loops(std::size_t loop_count, const std::vector<std::pair<int, int>>& pairs);
+
 struct LoopBooleanResult {
   bool ok = true;                            // false: a loop was not simple; nothing changed
   std::vector<RowLoop> loops;                // the new loops replacing the group

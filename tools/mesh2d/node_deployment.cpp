@@ -178,25 +178,36 @@ struct Deployer {
     for (const DeployedNode& n : nodes) node_grid->add(n.position, n.origin == NodeOrigin::fixed ? tag_fixed : tag_boundary);
   }
 
-  void collapse(const std::vector<Vec2>& polygon, int layer, const SegmentGrid& previous, std::vector<Vec2>& secondary) {
+  // The previous row's segments, built on the first collapse of a step (most steps have none).
+  const ActiveRow* previous_row = nullptr;
+  std::unique_ptr<SegmentGrid> previous_grid;
+  const SegmentGrid& previous_segments() {
+    if (!previous_grid) {
+      std::vector<GridSegment> segs;
+      for (std::size_t k = 0; k < previous_row->loops.size(); ++k) {
+        const auto& p = previous_row->loops[k].points;
+        for (std::size_t i = 0; i < p.size(); ++i)
+          segs.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
+      }
+      previous_grid = std::make_unique<SegmentGrid>(std::move(segs));
+    }
+    return *previous_grid;
+  }
+
+  void collapse(const std::vector<Vec2>& polygon, int layer, std::vector<Vec2>& secondary) {
     ++stats.collapsed_regions;
-    const auto pts = collapse_overlap(polygon, size, layer, options, &previous);
+    const auto pts = collapse_overlap(polygon, size, layer, options, &previous_segments());
     secondary.insert(secondary.end(), pts.begin(), pts.end());
   }
 
   // One step: the row `row` (layer - 1) becomes layer `layer`. Returns the new row.
   ActiveRow step(const ActiveRow& row, int layer) {
-    std::vector<GridSegment> parent_segments;
-    for (std::size_t k = 0; k < row.loops.size(); ++k) {
-      const auto& p = row.loops[k].points;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        parent_segments.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
-    }
-    const SegmentGrid previous(std::move(parent_segments));
+    previous_row = &row;
+    previous_grid.reset();
 
     std::vector<Vec2> secondary, final_points;
-    std::vector<RowLoop> loops;
-    // 2.3 - 2.5, 2.7 and 2.6.1, loop by loop.
+    std::vector<RowLoop> advancing;
+    // 2.3 - 2.5 and 2.7, loop by loop.
     for (const RowLoop& parent : row.loops) {
       RowLoop loop = offset_loop(parent, size, layer, options);
       apply_distance_tolerance(loop, size, layer, options);
@@ -209,21 +220,56 @@ struct Deployer {
         case LoopFate::drop:
           continue;
         case LoopFate::collapse:
-          collapse(loop.points, layer, previous, secondary);
+          collapse(loop.points, layer, secondary);
           continue;
         case LoopFate::advance:
+          advancing.push_back(std::move(loop));
           break;
       }
-      SelfIntersectionSplit split = split_self_intersections(loop);
+    }
+    // One grid over the whole new row finds both the self-crossings (2.6.1) and the crossings
+    // between loops (2.6.2).
+    std::size_t segment_count = 0;
+    for (const RowLoop& l : advancing) segment_count += l.size();
+    std::vector<GridSegment> segs;
+    segs.reserve(segment_count);
+    for (std::size_t k = 0; k < advancing.size(); ++k) {
+      const auto& p = advancing[k].points;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        segs.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
+    }
+    const SegmentGrid grid(std::move(segs));
+    std::vector<std::vector<LoopCrossing>> self(advancing.size());
+    std::vector<std::pair<int, int>> pairs;
+    for (const SegmentCrossing& c : grid.crossings([&](const GridSegment& s, const GridSegment& u) {
+           if (s.loop != u.loop) return false;
+           const int d = std::abs(s.index - u.index), n = static_cast<int>(advancing[s.loop].size());
+           return d == 1 || d == n - 1;  // neighbours share a vertex
+         })) {
+      const GridSegment &s = grid.segments()[c.first], &u = grid.segments()[c.second];
+      if (s.loop == u.loop)
+        self[s.loop].push_back({s.index, u.index, c.t_first, c.t_second, c.point});
+      else
+        pairs.emplace_back(s.loop, u.loop);
+    }
+    std::vector<RowLoop> loops;
+    bool any_split = false;
+    for (std::size_t k = 0; k < advancing.size(); ++k) {
+      if (self[k].empty()) {
+        loops.push_back(std::move(advancing[k]));
+        continue;
+      }
+      any_split = true;
+      SelfIntersectionSplit split = split_at_crossings(advancing[k], self[k]);
       stats.crossings += split.crossings;
-      for (const auto& overlap : split.overlaps) collapse(overlap, layer, previous, secondary);
+      for (const auto& overlap : split.overlaps) collapse(overlap, layer, secondary);
       for (RowLoop& piece : split.loops) {
-        if (split.crossings > 0) snap_close_points(piece, size, layer, options);
+        snap_close_points(piece, size, layer, options);
         loops.push_back(std::move(piece));
       }
     }
-    // 2.6.2: colliding loops combined by Booleans.
-    const auto groups = find_colliding_loops(loops);
+    // 2.6.2: colliding loops combined by Booleans (crossings found again if pieces were made).
+    const auto groups = any_split ? find_colliding_loops(loops) : group_colliding_loops(loops.size(), pairs);
     if (!groups.empty()) {
       std::vector<char> replaced(loops.size(), 0);
       std::vector<RowLoop> combined;
@@ -234,7 +280,7 @@ struct Deployer {
         if (!result.ok) continue;  // a non-simple loop: leave the group as it is this step
         ++stats.boolean_operations;
         for (int k : group) replaced[k] = 1;
-        for (const auto& overlap : result.overlaps) collapse(overlap, layer, previous, secondary);
+        for (const auto& overlap : result.overlaps) collapse(overlap, layer, secondary);
         for (RowLoop& l : result.loops) {
           apply_distance_tolerance(l, size, layer, options);
           combined.push_back(std::move(l));

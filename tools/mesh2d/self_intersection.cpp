@@ -45,19 +45,24 @@ int winding_number(Vec2 p, const std::vector<Vec2>& polygon) {
 }
 
 SelfIntersectionSplit split_self_intersections(const RowLoop& loop) {
+  const int n = static_cast<int>(loop.size());
+  std::vector<LoopCrossing> found;
+  if (n >= 4) {  // a triangle cannot cross itself
+    std::vector<GridSegment> segs(n);
+    for (int i = 0; i < n; ++i) segs[i] = {loop.points[i], loop.points[(i + 1) % n], 0, i};
+    const SegmentGrid grid(std::move(segs));
+    for (const SegmentCrossing& c : grid.crossings([n](const GridSegment& s, const GridSegment& u) {
+           const int d = std::abs(s.index - u.index);
+           return d == 1 || d == n - 1;  // neighbours share a vertex
+         }))
+      found.push_back({c.first, c.second, c.t_first, c.t_second, c.point});
+  }
+  return split_at_crossings(loop, found);
+}
+
+SelfIntersectionSplit split_at_crossings(const RowLoop& loop, const std::vector<LoopCrossing>& crossings) {
   SelfIntersectionSplit out;
   const int n = static_cast<int>(loop.size());
-  if (n < 4) {  // a triangle cannot cross itself
-    out.loops.push_back(loop);
-    return out;
-  }
-  std::vector<GridSegment> segs(n);
-  for (int i = 0; i < n; ++i) segs[i] = {loop.points[i], loop.points[(i + 1) % n], 0, i};
-  const SegmentGrid grid(std::move(segs));
-  const auto crossings = grid.crossings([n](const GridSegment& s, const GridSegment& u) {
-    const int d = std::abs(s.index - u.index);
-    return d == 1 || d == n - 1;  // neighbours share a vertex
-  });
   out.crossings = crossings.size();
   if (crossings.empty()) {
     out.loops.push_back(loop);
@@ -74,8 +79,8 @@ SelfIntersectionSplit split_self_intersections(const RowLoop& loop) {
   std::vector<Occurrence> occ;
   occ.reserve(2 * k);
   for (int c = 0; c < k; ++c) {
-    occ.push_back({crossings[c].first, crossings[c].t_first, c});
-    occ.push_back({crossings[c].second, crossings[c].t_second, c});
+    occ.push_back({crossings[c].a, crossings[c].t_a, c});
+    occ.push_back({crossings[c].b, crossings[c].t_b, c});
   }
   std::vector<int> order(occ.size());
   std::iota(order.begin(), order.end(), 0);

@@ -29,6 +29,16 @@ struct SelfIntersectionSplit {
 // size plus the number of crossings (times the number of pieces for the classification).
 SelfIntersectionSplit split_self_intersections(const RowLoop& loop);
 
+// A crossing of segments a < b of one loop (segment i joins points[i] and points[i + 1]).
+struct LoopCrossing {
+  int a = 0, b = 0;
+  double t_a = 0, t_b = 0;
+  Vec2 point;
+};
+
+// The same with the crossings already found (e.g. through one grid of the whole row).
+SelfIntersectionSplit split_at_crossings(const RowLoop& loop, const std::vector<LoopCrossing>& crossings);
+
 // Centre line of a thin closed region (a terminal loop, an overlap lens): the polygon is cut at
 // its two extreme vertices along its principal axis into two chains, and the midpoints of points
 // at equal relative arc length on the two chains are sampled at about the local size h.

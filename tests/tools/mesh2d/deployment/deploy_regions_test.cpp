@@ -194,8 +194,9 @@ TEST(DeploymentRegions, DISABLED_TimingMillionNodes) {
     const auto nodes = deploy_nodes(b, size.blended, {}, &stats);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << "[deploy timing] " << loops.size() - 1 << " holes: " << nodes.size() << " nodes, " << stats.layers
-              << " layers, " << stats.boolean_operations << " Booleans, " << s << " s, " << nodes.size() / s
-              << " nodes/s\n";
+              << " layers, " << stats.boolean_operations << " Booleans, " << stats.crossings << " crossings, "
+              << stats.collapsed_regions << " collapsed, " << stats.rejected_points << " rejected, " << s << " s, "
+              << nodes.size() / s << " nodes/s\n";
   }
 }
 
