@@ -1,5 +1,6 @@
 #include "formats/json_io.hpp"
 
+#include <cctype>
 #include <climits>
 #include <cmath>
 #include <fstream>
@@ -86,118 +87,242 @@ bool bulk_key(const std::string& key) {
   return keys.count(key) > 0;
 }
 
-// nlohmann SAX handler building the lean document. Bulk blocks are stored as binary values (which
-// JSON text cannot contain, so they are unambiguous) with subtype = 2 * width + all_integers.
-class LeanBuilder {
+// A strict recursive-descent JSON parser building the lean document. Bulk blocks are stored as
+// binary values (which JSON text cannot contain, so they are unambiguous) with
+// subtype = 2 * width + all_integers. It gives up (returns false) on anything it does not handle
+// exactly like nlohmann would - strings with escapes or non-ASCII bytes are handed to nlohmann,
+// and numbers follow the JSON grammar, read with std::from_chars (correctly rounded) - and on
+// every error, so that messages always come from the plain path.
+class LeanParser {
  public:
-  using number_integer_t = Json::number_integer_t;
-  using number_unsigned_t = Json::number_unsigned_t;
-  using number_float_t = Json::number_float_t;
-  using string_t = Json::string_t;
-  using binary_t = Json::binary_t;
+  explicit LeanParser(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {}
 
-  Json root;
-
-  bool null() { return capturing_ ? irregular() : add(Json(nullptr)); }
-  bool boolean(bool b) { return capturing_ ? irregular() : add(Json(b)); }
-  bool number_integer(number_integer_t v) { return capturing_ ? capture(double(v), true) : add(Json(v)); }
-  bool number_unsigned(number_unsigned_t v) { return capturing_ ? capture(double(v), true) : add(Json(v)); }
-  bool number_float(number_float_t v, const string_t&) { return capturing_ ? capture(v, false) : add(Json(v)); }
-  bool string(string_t& v) { return capturing_ ? irregular() : add(Json(std::move(v))); }
-  bool binary(binary_t&) { return false; }
-  bool start_object(std::size_t) {
-    if (capturing_) return irregular();
-    return open(Json::object());
+  bool parse(Json& root) {
+    if (!value(root, false)) return false;
+    skip_ws();
+    return p_ == end_;
   }
-  bool key(string_t& k) {
-    key_ = std::move(k);
-    return true;
-  }
-  bool end_object() {
-    stack_.pop_back();
-    return true;
-  }
-  bool start_array(std::size_t) {
-    if (capturing_) {
-      if (depth_ >= 2) return irregular();
-      ++depth_;
-      if (flat_) return irregular();
-      row_length_ = 0;
-      return true;
-    }
-    if (!stack_.empty() && stack_.back()->is_object() && bulk_key(key_)) {
-      capturing_ = true;
-      depth_ = 1;
-      width_ = 0;
-      flat_ = false;
-      all_integers_ = true;
-      bytes_.clear();
-      return true;
-    }
-    return open(Json::array());
-  }
-  bool end_array() {
-    if (!capturing_) {
-      stack_.pop_back();
-      return true;
-    }
-    if (depth_ == 2) {
-      if (row_length_ == 0 || (width_ != 0 && row_length_ != width_)) return irregular();
-      width_ = row_length_;
-      --depth_;
-      return true;
-    }
-    capturing_ = false;
-    return add(Json::binary(std::move(bytes_), std::uint64_t(2 * width_ + (all_integers_ ? 1 : 0))));
-  }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
 
  private:
-  bool irregular() { return false; }  // stop: the caller falls back to the plain document
+  void skip_ws() {
+    while (p_ != end_ && (*p_ == ' ' || *p_ == '\n' || *p_ == '\r' || *p_ == '\t')) ++p_;
+  }
 
-  bool capture(double v, bool integer) {
-    if (depth_ == 1) {
-      if (width_ != 0) return irregular();
-      flat_ = true;
+  bool literal(std::string_view word) {
+    if (std::size_t(end_ - p_) < word.size() || std::string_view(p_, word.size()) != word) return false;
+    p_ += word.size();
+    return true;
+  }
+
+  bool value(Json& out, bool bulk) {
+    skip_ws();
+    if (p_ == end_) return false;
+    switch (*p_) {
+      case '{': return object(out);
+      case '[': return bulk ? bulk_array(out) : array(out);
+      case '"': {
+        std::string s;
+        if (!string(s)) return false;
+        out = std::move(s);
+        return true;
+      }
+      case 't': out = true; return literal("true");
+      case 'f': out = false; return literal("false");
+      case 'n': out = nullptr; return literal("null");
+      default: {
+        double d;
+        long long i;
+        unsigned long long u;
+        switch (number(d, i, u)) {
+          case number_kind::signed_integer: out = i; return true;
+          case number_kind::unsigned_integer: out = u; return true;
+          case number_kind::floating: out = d; return true;
+          default: return false;
+        }
+      }
+    }
+  }
+
+  bool object(Json& out) {
+    out = Json::object();
+    ++p_;
+    skip_ws();
+    if (p_ != end_ && *p_ == '}') { ++p_; return true; }
+    while (true) {
+      skip_ws();
+      std::string key;
+      if (p_ == end_ || *p_ != '"' || !string(key)) return false;
+      skip_ws();
+      if (p_ == end_ || *p_ != ':') return false;
+      ++p_;
+      const bool bulk = bulk_key(key);
+      Json& slot = out[key];
+      if (!value(slot, bulk)) return false;
+      skip_ws();
+      if (p_ == end_) return false;
+      if (*p_ == ',') { ++p_; continue; }
+      if (*p_ == '}') { ++p_; return true; }
+      return false;
+    }
+  }
+
+  bool array(Json& out) {
+    out = Json::array();
+    ++p_;
+    skip_ws();
+    if (p_ != end_ && *p_ == ']') { ++p_; return true; }
+    while (true) {
+      Json item;
+      if (!value(item, false)) return false;
+      out.push_back(std::move(item));
+      skip_ws();
+      if (p_ == end_) return false;
+      if (*p_ == ',') { ++p_; continue; }
+      if (*p_ == ']') { ++p_; return true; }
+      return false;
+    }
+  }
+
+  // [n, n, ...] or [[n, n], [n, n], ...] with equal rows; anything else is not a block.
+  bool bulk_array(Json& out) {
+    ++p_;
+    std::vector<std::uint8_t> bytes;
+    bytes.reserve(std::min<std::size_t>(std::size_t(end_ - p_), std::size_t(1) << 26));
+    std::size_t width = 0;
+    bool all_integers = true;
+    auto push = [&](double v) {
+      unsigned char b[sizeof(double)];
+      std::memcpy(b, &v, sizeof v);
+      bytes.insert(bytes.end(), b, b + sizeof v);
+    };
+    auto one_number = [&]() {
+      skip_ws();
+      double d;
+      long long i;
+      unsigned long long u;
+      switch (number(d, i, u)) {
+        case number_kind::signed_integer: push(double(i)); return true;
+        case number_kind::unsigned_integer: push(double(u)); return true;
+        case number_kind::floating: all_integers = false; push(d); return true;
+        default: return false;
+      }
+    };
+    skip_ws();
+    if (p_ == end_) return false;
+    if (*p_ == ']') {
+      ++p_;
+    } else if (*p_ == '[') {
+      while (true) {
+        skip_ws();
+        if (p_ == end_ || *p_ != '[') return false;
+        ++p_;
+        std::size_t row = 0;
+        while (true) {
+          if (!one_number()) return false;
+          ++row;
+          skip_ws();
+          if (p_ == end_) return false;
+          if (*p_ == ',') { ++p_; continue; }
+          if (*p_ == ']') { ++p_; break; }
+          return false;
+        }
+        if (width != 0 && row != width) return false;
+        width = row;
+        skip_ws();
+        if (p_ == end_) return false;
+        if (*p_ == ',') { ++p_; continue; }
+        if (*p_ == ']') { ++p_; break; }
+        return false;
+      }
     } else {
-      ++row_length_;
+      while (true) {
+        if (!one_number()) return false;
+        skip_ws();
+        if (p_ == end_) return false;
+        if (*p_ == ',') { ++p_; continue; }
+        if (*p_ == ']') { ++p_; break; }
+        return false;
+      }
     }
-    all_integers_ = all_integers_ && integer;
-    unsigned char b[sizeof(double)];
-    std::memcpy(b, &v, sizeof v);
-    bytes_.insert(bytes_.end(), b, b + sizeof v);
+    out = Json::binary(std::move(bytes), std::uint64_t(2 * width + (all_integers ? 1 : 0)));
     return true;
   }
 
-  Json* place(Json&& v) {
-    if (stack_.empty()) {
-      root = std::move(v);
-      return &root;
+  // A string without escapes or non-ASCII bytes is copied; any other goes through nlohmann, which
+  // decodes escapes and validates UTF-8.
+  bool string(std::string& out) {
+    const char* start = p_;
+    ++p_;
+    bool simple = true;
+    while (p_ != end_ && *p_ != '"') {
+      const unsigned char c = static_cast<unsigned char>(*p_);
+      if (c < 0x20) return false;
+      if (c == '\\') {
+        simple = false;
+        ++p_;
+        if (p_ == end_) return false;
+      } else if (c >= 0x80) {
+        simple = false;
+      }
+      ++p_;
     }
-    Json& top = *stack_.back();
-    if (top.is_array()) {
-      top.push_back(std::move(v));
-      return &top.back();
+    if (p_ == end_) return false;
+    ++p_;
+    if (simple) {
+      out.assign(start + 1, p_ - 1);
+      return true;
     }
-    Json& slot = top[key_];
-    slot = std::move(v);
-    return &slot;
-  }
-  bool add(Json&& v) {
-    place(std::move(v));
-    return true;
-  }
-  bool open(Json&& container) {
-    stack_.push_back(place(std::move(container)));
-    return true;
+    try {
+      out = Json::parse(std::string_view(start, std::size_t(p_ - start))).get<std::string>();
+      return true;
+    } catch (const Json::exception&) {
+      return false;
+    }
   }
 
-  std::vector<Json*> stack_;
-  std::string key_;
-  bool capturing_ = false, flat_ = false, all_integers_ = true;
-  int depth_ = 0;
-  std::size_t width_ = 0, row_length_ = 0;
-  std::vector<std::uint8_t> bytes_;
+  enum class number_kind { invalid, signed_integer, unsigned_integer, floating };
+
+  // JSON number grammar: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?. Integers that overflow
+  // 64 bits become doubles, as in nlohmann; a double that overflows is invalid.
+  number_kind number(double& d, long long& i, unsigned long long& u) {
+    const char* start = p_;
+    const char* q = p_;
+    if (q != end_ && *q == '-') ++q;
+    if (q == end_ || !std::isdigit(static_cast<unsigned char>(*q))) return number_kind::invalid;
+    if (*q == '0') {
+      ++q;
+    } else {
+      while (q != end_ && std::isdigit(static_cast<unsigned char>(*q))) ++q;
+    }
+    bool integer = true;
+    if (q != end_ && *q == '.') {
+      integer = false;
+      ++q;
+      if (q == end_ || !std::isdigit(static_cast<unsigned char>(*q))) return number_kind::invalid;
+      while (q != end_ && std::isdigit(static_cast<unsigned char>(*q))) ++q;
+    }
+    if (q != end_ && (*q == 'e' || *q == 'E')) {
+      integer = false;
+      ++q;
+      if (q != end_ && (*q == '+' || *q == '-')) ++q;
+      if (q == end_ || !std::isdigit(static_cast<unsigned char>(*q))) return number_kind::invalid;
+      while (q != end_ && std::isdigit(static_cast<unsigned char>(*q))) ++q;
+    }
+    p_ = q;
+    if (integer) {
+      if (*start == '-') {
+        if (std::from_chars(start, q, i).ec == std::errc()) return number_kind::signed_integer;
+      } else if (std::from_chars(start, q, u).ec == std::errc()) {
+        return number_kind::unsigned_integer;
+      }
+    }
+    const auto r = std::from_chars(start, q, d);
+    if (r.ec != std::errc() || r.ptr != q || !std::isfinite(d)) return number_kind::invalid;
+    return number_kind::floating;
+  }
+
+  const char* p_;
+  const char* end_;
 };
 
 // The whole file in one string, without the stringstream copy.
@@ -217,15 +342,10 @@ std::optional<std::string> slurp(const std::string& path) {
 std::optional<Json> read_lean_document(const std::string& path) {
   const std::optional<std::string> text = slurp(path);
   if (!text) return std::nullopt;
-  LeanBuilder builder;
-  bool ok = false;
-  try {
-    ok = Json::sax_parse(*text, &builder);
-  } catch (const Json::exception&) {
-    ok = false;
-  }
-  if (!ok || !builder.root.is_object()) return std::nullopt;
-  return std::move(builder.root);
+  Json root;
+  LeanParser parser(*text);
+  if (!parser.parse(root) || !root.is_object()) return std::nullopt;
+  return root;
 }
 
 std::optional<BulkShape> bulk_shape(const Json& value) {

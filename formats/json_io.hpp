@@ -26,12 +26,12 @@ namespace offsetmesh::format_io {
 // The parsed document with its header checked ("format": "offsetmesh-<kind>", version <= 1).
 Json read_stage_document(const std::string& path, const std::string& kind);
 
-// The fast path for large files. A SAX parse builds the document except for the bulk arrays
-// (keys "nodes", "triangles", "points", "T", ... holding numbers or equal-length rows of numbers),
-// which become compact binary blocks of doubles that the read_* functions below decode directly:
-// about 4x faster and 5x less memory than a full JSON tree for a million-node grid. Anything
-// unusual (a null, a ragged row, a syntax error) makes it return nothing, and the caller parses
-// the plain way, which produces the precise error message.
+// The fast path for large files. A strict JSON parser builds the document except for the bulk
+// arrays (keys "nodes", "triangles", "points", "T", ... holding numbers or equal-length rows of
+// numbers), which become compact binary blocks of doubles that the read_* functions below decode
+// directly: several times faster and about half the memory of a full nlohmann tree for a
+// million-node grid. Anything unusual (a null, a ragged row, a syntax error) makes it return
+// nothing, and the caller parses the plain way, which produces the precise error message.
 std::optional<Json> read_lean_document(const std::string& path);
 
 // Thrown by a read_* function that finds a bulk block it cannot decode exactly (a float where an

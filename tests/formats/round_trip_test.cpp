@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 
+#include "libcommon/atomic_file.hpp"
+#include "libcommon/error.hpp"
 #include "tests/formats/format_samples.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -295,6 +298,45 @@ TEST(FormatRoundTrip, EveryFileCarriesItsHeader) {
     const Json doc = read_json_file(path);
     EXPECT_EQ(doc.at("format"), "offsetmesh-" + kind);
     EXPECT_EQ(doc.at("version"), 1);
+  }
+}
+
+}  // namespace
+}  // namespace offsetmesh::test
+
+namespace offsetmesh::test {
+namespace {
+
+TEST(FormatReading, HandWrittenTextWithEscapesExponentsAndOddSpacing) {
+  // The fast reader and the plain one must agree on every valid spelling of the same values.
+  const std::string path = scratch_dir("formats_read_spellings") + "/grid.json";
+  write_file_atomic(path, std::string(R"({ "version" : 1 , "format":"offsetmesh-grid",
+    "materials":[{"id":1,"name":"f\u00e4t \"x\"\n"}], "regions":[{"id":1,"name":"r\u00e9gion"}],"groups":[ ],
+    "nodes":[ [0,0] , [1E0,0.0],[ 1 , 1e-0 ],[-0.0,1],	[0.1e1,2.5E+0]],
+    "triangles":[[0,1,2],[0,2,3],[ 2 ,4, 3]],"triangle_material":[1,1,1],"triangle_region":[1,1,1],
+    "boundary_edges":[],"bandwidth_before":3, "ignored_future_key": {"a": [1, 2, null]}})"));
+  const Grid g = read_grid_file(path);
+  ASSERT_EQ(g.nodes.size(), 5u);
+  EXPECT_EQ(g.materials[0].name, "f\xc3\xa4t \"x\"\n");
+  EXPECT_EQ(g.regions[0].name, "r\xc3\xa9gion");
+  EXPECT_EQ(g.nodes[1].x, 1.0);
+  EXPECT_EQ(g.nodes[2].y, 1.0);
+  EXPECT_TRUE(std::signbit(g.nodes[3].x));
+  EXPECT_EQ(g.nodes[4].x, 1.0);
+  EXPECT_EQ(g.nodes[4].y, 2.5);
+  EXPECT_EQ(g.triangles[2], (Triangle{2, 4, 3}));
+  EXPECT_EQ(g.bandwidth_before, 3);
+}
+
+TEST(FormatReading, InvalidJsonIsRejectedLikeThePlainParser) {
+  // Trailing commas, leading zeros, NaN literals: not JSON, whatever a fast path might accept.
+  const std::string dir = scratch_dir("formats_read_invalid");
+  const std::string head = R"({"format":"offsetmesh-density","version":1,"triangles":[[0,1,2]],"h":[1,1,1],"nodes":)";
+  for (const std::string nodes : {"[[0,0],[1,0],[0,1],]", "[[0,0],[01,0],[0,1]]", "[[0,0],[1,0],[0,NaN]]",
+                                  "[[0,0],[1,0],[0,.5]]", "[[0,0],[1,0],[0,1e]]", "[[0,0],[1,0],[0,+1]]"}) {
+    const std::string path = dir + "/density.json";
+    write_file_atomic(path, head + nodes + "}");
+    EXPECT_THROW(read_density_file(path), InputError) << nodes;
   }
 }
 
