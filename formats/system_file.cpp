@@ -3,6 +3,7 @@
 
 #include <muParser.h>
 
+#include <charconv>
 #include <cmath>
 #include <map>
 
@@ -37,6 +38,13 @@ void check_expression(const std::string& file, const std::string& where, const s
 void check_scalar(const std::string& file, const std::string& where, const ScalarExpr& s) {
   if (s.is_constant) {
     if (!std::isfinite(s.constant)) fail(file, where, "value is not finite");
+    // A constant's text is its decimal value; an expression marked constant would be written as
+    // the number and lose the expression, so it is a mistake of the producer.
+    double parsed = 0;
+    const char* end = s.expr.data() + s.expr.size();
+    const auto r = std::from_chars(s.expr.data(), end, parsed);
+    if (!s.expr.empty() && (r.ec != std::errc() || r.ptr != end))
+      fail(file, where, "\"" + s.expr + "\" is marked constant (is_constant) but is an expression; set is_constant = false");
   } else {
     check_expression(file, where, s.expr);
   }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 
@@ -166,7 +167,7 @@ TEST(MeshConformity, HoleMeshAgainstItsBoundaryFile) {
   EXPECT_NEAR(r.mesh_area, 0.75, 1e-12);
 }
 
-double check_seconds(int n, ConformityReport& r) {
+double check_seconds(int n, ConformityReport& r, double& cpu_s) {
   const Mesh m = square_mesh(n);
   std::vector<InputSegment> segments;
   const double step = 1.0 / (n - 1);
@@ -183,13 +184,16 @@ double check_seconds(int n, ConformityReport& r) {
     segments.push_back({{x, double((n - 1) / 10) * step}, {x, double((9 * (n - 1)) / 10) * step}});
   }
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   r = check_conformity(m.nodes, m.triangles, segments);
+  cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 TEST(MeshConformity, QuarterMillionTriangles) {
   ConformityReport r;
-  check_seconds(355, r);  // 250 000 triangles
+  double cpu_s = 0;
+  check_seconds(355, r, cpu_s);  // 250 000 triangles
   EXPECT_TRUE(r.ok()) << summary(r);
   EXPECT_NEAR(r.mesh_area, 1.0, 1e-9);
 }
@@ -197,8 +201,9 @@ TEST(MeshConformity, QuarterMillionTriangles) {
 // build-*/bin/mesh_conformity_test --gtest_also_run_disabled_tests --gtest_filter='*Million*'
 TEST(MeshConformity, DISABLED_MillionTrianglesTiming) {
   ConformityReport r;
-  const double s = check_seconds(708, r);
-  std::printf("check_conformity: %zu triangles, %zu nodes: %.2f s\n", r.triangles, r.nodes, s);
+  double cpu_s = 0;
+  const double s = check_seconds(708, r, cpu_s);
+  std::printf("check_conformity: %zu triangles, %zu nodes: %.2f s (cpu %.2f s)\n", r.triangles, r.nodes, s, cpu_s);
   EXPECT_TRUE(r.ok()) << summary(r);
 }
 

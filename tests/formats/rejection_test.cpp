@@ -188,6 +188,14 @@ TEST(WriterRefuses, InvalidDataLeavesNoFile) {
   EXPECT_TRUE(std::filesystem::is_empty(dir)) << "a refused write left a file behind";
 }
 
+TEST(WriterRefuses, ExpressionMarkedConstant) {
+  SystemFile s = sample_system();
+  s.sources[0].strength = {"1e5 * x", true, 0};  // is_constant left at its default
+  const std::string path = scratch_dir("formats_refuse_expr") + "/system.json";
+  expect_input_error([&] { write_system_file(path, s); }, {path, "sources[0].strength", "is_constant"});
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 TEST(WriterRefuses, FailedWriteKeepsPreviousFileAndLeavesNoTemporary) {
   const std::string dir = scratch_dir("formats_atomic_keep");
   const std::string path = dir + "/solution.json";
