@@ -159,7 +159,8 @@ AssessResult run_assess(const AssessPaths& paths, const AssessOptions& options) 
     draw_contours_png((dir / "contours.png").string(), grid, solution.steps.back().T, result.contour_interval,
                       "temperature, isolines every " + format_number(result.contour_interval));
     draw_density_png((dir / "density.png").string(), grid, result.density.h,
-                     "target edge length (" + criterion_name(options.criterion) + ")");
+                     "log10 of the target edge length (" + criterion_name(options.criterion) + "), h from " +
+                         format_number(result.h_min) + " to " + format_number(result.h_max));
   }
   log_verbose("nodes " + std::to_string(result.nodes) + ", dT mean " + format_number(result.dT.mean) + ", p95 " +
               format_number(result.dT.p95) + ", h " + format_number(result.h_min) + " .. " + format_number(result.h_max));

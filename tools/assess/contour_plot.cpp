@@ -1,5 +1,7 @@
 #include "tools/assess/contour_plot.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "libcommon/error.hpp"
@@ -57,7 +59,10 @@ void draw_density_png(const std::string& path, const Grid& grid, const std::vect
   options.title = title;
   options.fill_scalar = true;
   options.colour_bar = true;
-  draw_mesh_png(path, drawing_of(grid, boundary, h), options);
+  // Sizes span decades (a singular corner against a flat interior): colour by log10 h.
+  std::vector<double> log_h(h.size());
+  for (std::size_t i = 0; i < h.size(); ++i) log_h[i] = std::log10(std::max(h[i], 1e-300));
+  draw_mesh_png(path, drawing_of(grid, boundary, log_h), options);
 }
 
 #else

@@ -19,7 +19,7 @@ inline constexpr double contour_mesh_edge_width_px = 0.3;
 void draw_contours_png(const std::string& path, const Grid& grid, const std::vector<double>& T, double interval,
                        const std::string& title);
 
-// h: #nodes, the target edge length written to density.json.
+// h: #nodes, the target edge length written to density.json, coloured by log10 h.
 void draw_density_png(const std::string& path, const Grid& grid, const std::vector<double>& h,
                       const std::string& title);
 

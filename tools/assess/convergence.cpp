@@ -10,10 +10,18 @@ namespace offsetmesh::assess {
 ChangeNorm parse_change_norm(const std::string& name) {
   if (name == "l2") return ChangeNorm::l2;
   if (name == "linf") return ChangeNorm::linf;
-  throw UsageError("--norm must be l2 or linf (got '" + name + "')");
+  if (name == "nodes") return ChangeNorm::nodes;
+  throw UsageError("--norm must be l2, linf or nodes (got '" + name + "')");
 }
 
-std::string change_norm_name(ChangeNorm norm) { return norm == ChangeNorm::l2 ? "l2" : "linf"; }
+std::string change_norm_name(ChangeNorm norm) {
+  switch (norm) {
+    case ChangeNorm::l2: return "l2";
+    case ChangeNorm::linf: return "linf";
+    case ChangeNorm::nodes: return "nodes";
+  }
+  return "l2";
+}
 
 double relative_size_change(const std::vector<double>& h_new, const std::vector<double>& h_old,
                             const std::vector<double>& node_area, ChangeNorm norm) {
@@ -25,6 +33,17 @@ double relative_size_change(const std::vector<double>& h_new, const std::vector<
     for (std::size_t i = 0; i < h_new.size(); ++i)
       if (h_old[i] > 0) worst = std::max(worst, std::fabs(h_new[i] - h_old[i]) / h_old[i]);
     return worst;
+  }
+  if (norm == ChangeNorm::nodes) {
+    double sum = 0, weight = 0;
+    for (std::size_t i = 0; i < h_new.size(); ++i) {
+      if (!(h_old[i] > 0)) continue;
+      const double w = node_area[i] / (h_old[i] * h_old[i]);
+      const double r = (h_new[i] - h_old[i]) / h_old[i];
+      sum += w * r * r;
+      weight += w;
+    }
+    return weight > 0 ? std::sqrt(sum / weight) : 0.0;
   }
   double diff = 0, base = 0;
   for (std::size_t i = 0; i < h_new.size(); ++i) {

@@ -12,9 +12,14 @@ namespace offsetmesh::assess {
 enum class ChangeNorm {
   l2,    // sqrt( integral (h_new - h_old)^2 ) / sqrt( integral h_old^2 ), lumped nodal areas
   linf,  // max over nodes of |h_new - h_old| / h_old
+  // sqrt( sum w_i r_i^2 / sum w_i ), r_i = (h_new - h_old) / h_old, w_i = area_i / h_old_i^2: the
+  // relative change seen by the nodes of the mesh (w_i is about the node count around i). Unlike
+  // l2, which the large coarse areas dominate, it notices a refinement that is still deepening at
+  // a singular corner; use it with the zz criterion.
+  nodes,
 };
 
-// "l2" or "linf"; throws UsageError otherwise.
+// "l2", "linf" or "nodes"; throws UsageError otherwise.
 ChangeNorm parse_change_norm(const std::string& name);
 std::string change_norm_name(ChangeNorm norm);
 

@@ -8,7 +8,8 @@
 //   or error). Sizes are clamped to [--min-size, --max-size] (defaults extent/1000, extent/4) and
 //   gradation-limited (--gradation, default 0.5: h_j <= h_i + 0.5 |x_i - x_j|).
 //   Converged when the new size differs from --previous (interpolated onto this grid) by less than
-//   --tolerance (default 0.1) in --norm (default l2, area-weighted, relative).
+//   --tolerance (default 0.1) in --norm (default l2, area-weighted, relative; linf; nodes:
+//   weighted by the node count, for zz at a singularity).
 // Reads: W/grid.json (Grid), W/solution.json (Solution, the last time step), W/system.json
 //   (SystemFile: physics_resolution, exact), optionally PREV/density.json (DensityField).
 // Writes: W/density.json (DensityField: h at the current grid's nodes), W/contours.png (mesh,
@@ -68,8 +69,9 @@ int main(int argc, char** argv) {
                             ->check(CLI::NonNegativeNumber);
         app.add_option("--tolerance", options.tolerance, "relative size change below which the loop has converged")
             ->check(CLI::PositiveNumber);
-        app.add_option("--norm", norm, "norm of the size change: l2 (area-weighted) or linf")
-            ->check(CLI::IsMember({"l2", "linf"}));
+        app.add_option("--norm", norm, "norm of the relative size change: l2 (area-weighted), linf, or nodes "
+                                       "(weighted by the node count; notices refinement at a singular corner)")
+            ->check(CLI::IsMember({"l2", "linf", "nodes"}));
         nodes_opt = app.add_option("--target-nodes", target_nodes, "zz: node count of the next mesh")
                         ->check(CLI::PositiveNumber);
         error_opt = app.add_option("--target-error", target_error, "zz: relative energy error of the next mesh")

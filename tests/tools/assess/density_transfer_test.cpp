@@ -90,7 +90,26 @@ TEST(Convergence, DecidesBothWaysAndNeedsAPreviousField) {
   EXPECT_NEAR(*spike.size_change, 0.4, 1e-12);
 
   EXPECT_EQ(parse_change_norm("linf"), ChangeNorm::linf);
+  EXPECT_EQ(parse_change_norm("nodes"), ChangeNorm::nodes);
   EXPECT_THROW(parse_change_norm("h1"), UsageError);
+}
+
+TEST(Convergence, TheNodesNormSeesARefinementDeepeningAtACorner) {
+  // Coarse h = 0.2 everywhere except a small corner patch at h = 0.002 that now halves again:
+  // few square metres, but most of the nodes.
+  const Grid grid = structured_grid(40, 40, 1.0, 1.0);
+  const auto areas = lumped_node_areas(grid, triangle_areas(grid));
+  std::vector<double> h_old(grid.nodes.size(), 0.2), h_new;
+  for (std::size_t i = 0; i < grid.nodes.size(); ++i)
+    if (grid.nodes[i].x < 0.1 && grid.nodes[i].y < 0.1) h_old[i] = 0.002;
+  h_new = h_old;
+  for (double& h : h_new)
+    if (h < 0.01) h *= 0.5;
+  EXPECT_TRUE(decide_convergence(h_new, h_old, areas, ChangeNorm::l2, 0.1).converged);
+  const auto nodes = decide_convergence(h_new, h_old, areas, ChangeNorm::nodes, 0.1);
+  EXPECT_FALSE(nodes.converged);
+  EXPECT_GT(*nodes.size_change, 0.45);  // nearly all nodes are in the patch, each changed by 50 %
+  EXPECT_TRUE(decide_convergence(h_old, h_old, areas, ChangeNorm::nodes, 0.1).converged);
 }
 
 }  // namespace
