@@ -99,23 +99,36 @@ GapQueryInput gap_input(const BoundaryModel& model, const Discrete& d) {
   return in;
 }
 
-// Gap samples: every point and every segment midpoint, located on its piece.
-std::vector<GapSample> gap_samples(const BoundaryModel& model, const Discrete& d) {
+// Gap samples: every point and every segment midpoint, located on its piece, with the length of
+// the segments there (the longer of a point's two; 0 for a free vertex).
+std::vector<GapSample> gap_samples(const BoundaryModel& model, const Discrete& d, std::vector<double>& local_length) {
   std::vector<GapSample> samples;
+  local_length.clear();
   std::vector<BoundaryLocation> vertex_where(model.vertices.size());
+  std::vector<double> vertex_length(model.vertices.size(), 0.0);
   for (std::size_t i = 0; i < model.pieces.size(); ++i) {
     const Piece& piece = model.pieces[i];
     vertex_where[piece.start] = {int(i), 0.0};
     vertex_where[piece.end] = {int(i), piece.curve->length()};
+    const auto& pos = d.piece_positions[i];
+    vertex_length[piece.start] = std::max(vertex_length[piece.start], pos[1] - pos[0]);
+    vertex_length[piece.end] = std::max(vertex_length[piece.end], pos[pos.size() - 1] - pos[pos.size() - 2]);
   }
-  for (std::size_t v = 0; v < model.vertices.size(); ++v) samples.push_back({model.vertices[v], vertex_where[v]});
+  for (std::size_t v = 0; v < model.vertices.size(); ++v) {
+    samples.push_back({model.vertices[v], vertex_where[v]});
+    local_length.push_back(vertex_length[v]);
+  }
   for (std::size_t i = 0; i < model.pieces.size(); ++i) {
     const auto& ids = d.piece_points[i];
     const auto& pos = d.piece_positions[i];
     for (std::size_t k = 0; k + 1 < ids.size(); ++k) {
-      if (k > 0) samples.push_back({d.geometry.points[ids[k]], {int(i), pos[k]}});
+      if (k > 0) {
+        samples.push_back({d.geometry.points[ids[k]], {int(i), pos[k]}});
+        local_length.push_back(std::max(pos[k] - pos[k - 1], pos[k + 1] - pos[k]));
+      }
       const double mid = 0.5 * (pos[k] + pos[k + 1]);
       samples.push_back({model.pieces[i].curve->point_at(mid), {int(i), mid}});
+      local_length.push_back(pos[k + 1] - pos[k]);
     }
   }
   return samples;
@@ -143,23 +156,29 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   const double h_floor_wedge = std::max(h_floor, fs.wedge_min_spacing_ratio * h0);
   // Gaps up to gap_spacings * h0 wide need a spacing below h0.
   const double search_radius = fs.gap_spacings * h0;
-  // Relative margin below which a new gap sample counts as already satisfied.
-  constexpr double converged_ratio = 0.9;
+  // A segment longer than its gap target is shrunk by the ratio, with this margin, next round.
+  constexpr double shrink_margin = 0.98;
+  constexpr double length_tolerance_rel = 1e-9;
 
   SizeFunction h(box, h0, fs.grading);
   Discrete d = build(model, h, options);
   int iterations = 1;
+  std::vector<double> local_length;
   for (; iterations < fs.max_iterations; ++iterations) {
-    const std::vector<GapSample> samples = gap_samples(model, d);
+    const std::vector<GapSample> samples = gap_samples(model, d, local_length);
     const std::vector<GapWidth> widths = gap_widths(gap_input(model, d), samples, search_radius, fs);
     bool changed = false;
     for (std::size_t k = 0; k < samples.size(); ++k) {
       if (!std::isfinite(widths[k].width)) continue;
-      const double target = std::max(widths[k].connected ? h_floor_wedge : h_floor, widths[k].width / fs.gap_spacings);
-      if (target < converged_ratio * h(samples[k].p)) {
-        h.add_sample(samples[k].p, target);
-        changed = true;
-      }
+      const double floor = widths[k].connected ? h_floor_wedge : h_floor;
+      const double target = std::max(floor, widths[k].width / fs.gap_spacings);
+      // A free vertex has no segment: its neighbourhood follows h, so h itself must reach the target.
+      const double actual = local_length[k] > 0 ? local_length[k] : h(samples[k].p);
+      if (actual <= target * (1 + length_tolerance_rel)) continue;
+      const double value =
+          shrink_margin * std::max(floor, std::min(h(samples[k].p), target) * std::min(1.0, target / actual));
+      h.add_sample(samples[k].p, value);
+      changed = true;
     }
     if (!changed) break;
     d = build(model, h, options);

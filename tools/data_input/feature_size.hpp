@@ -27,8 +27,8 @@ struct FeatureSizeOptions {
   // would otherwise ask for ever smaller spacing towards its apex).
   double min_spacing_ratio = 0.01;
   double wedge_min_spacing_ratio = 0.1;
-  // Rounds of measure-gaps / re-discretise; the sizes converge in two or three.
-  int max_iterations = 6;
+  // Rounds of measure-gaps / re-discretise; the sizes usually settle in three or four.
+  int max_iterations = 8;
 };
 
 // The spacing function h(p) = min(h0, min_i (h_i + grading |p - p_i|)) over the reduced samples

@@ -1,0 +1,9 @@
+offsetmesh_add_test(data_input_test
+  SOURCES
+    curve_discretisation_test.cpp
+    feature_size_test.cpp
+    import_test.cpp
+    problem_errors_test.cpp
+    shared_cases_test.cpp
+    data_input_cli_test.cpp
+  LIBS data_input_lib)

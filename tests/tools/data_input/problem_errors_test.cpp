@@ -1,0 +1,132 @@
+// Every invalid-problem error: exit-1 InputErrors whose message names the file, the entity and,
+// for geometry, the coordinates. Plus the system file a valid problem produces.
+#include <gtest/gtest.h>
+
+#include "tests/tools/data_input/test_helpers.hpp"
+
+namespace offsetmesh::data_input::test {
+namespace {
+
+std::string problem(const std::string& entities, const std::string& rest = "") {
+  return R"({"format": "offsetmesh-problem", "version": 1, "entities": [)" + entities + "]" + rest + "}";
+}
+void expect_problem_error(const std::string& text, const std::vector<std::string>& parts) {
+  expect_input_error([&] { geometry_from_text(text); }, parts);
+}
+
+const std::string square = R"({"name": "sq", "type": "rectangle", "min": [0, 0], "max": [10, 10]})";
+
+TEST(ProblemErrors, HeaderAndUnknownEntityType) {
+  expect_problem_error(R"({"format": "offsetmesh-geometry", "version": 1, "entities": []})", {"test-problem.json", "offsetmesh-problem"});
+  expect_problem_error(problem(R"({"name": "tri", "type": "triangle", "points": [[0,0],[1,0],[0,1]]})"),
+                       {"test-problem.json", "entities[0]", "'tri'", "unknown type 'triangle'"});
+  expect_problem_error(problem(R"({"type": "circle", "center": [0,0], "radius": 1})"), {"entities[0]", "name"});
+  expect_problem_error(problem(""), {"no entities"});
+}
+
+TEST(ProblemErrors, LoopsThatDoNotChainGiveTheGapAndCoordinates) {
+  const std::string entities = R"({"name": "a", "type": "polyline", "points": [[0,0],[10,0]]},
+    {"name": "b", "type": "polyline", "points": [[10,0.5],[10,10],[0,10]]},
+    {"name": "c", "type": "polyline", "points": [[0,10],[0,0]]})";
+  expect_problem_error(problem(entities, R"(, "loops": [{"name": "L", "entities": ["a", "b", "c"]}])"),
+                       {"test-problem.json", "loop 'L'", "polyline 'a'", "polyline 'b'", "0.5", "(10, 0)", "(10, 0.5)"});
+  // Chains, but does not close.
+  const std::string open = R"({"name": "a", "type": "polyline", "points": [[0,0],[10,0]]},
+    {"name": "b", "type": "polyline", "points": [[10,0],[10,10],[0,10]]},
+    {"name": "c", "type": "polyline", "points": [[0,10],[0,1]]})";
+  expect_problem_error(problem(open, R"(, "loops": [{"name": "L", "entities": ["a", "b", "c"]}])"),
+                       {"loop 'L' does not close", "gap 1", "(0, 1)", "(0, 0)"});
+  // The third entity does not meet the second.
+  const std::string broken = R"({"name": "a", "type": "polyline", "points": [[0,0],[10,0]]},
+    {"name": "b", "type": "polyline", "points": [[10,0],[10,10]]},
+    {"name": "c", "type": "polyline", "points": [[3,10],[0,0]]})";
+  expect_problem_error(problem(broken, R"(, "loops": [{"name": "L", "entities": ["a", "b", "c"]}])"),
+                       {"loop 'L'", "polyline 'c' does not chain to polyline 'b'", "gap 7", "(10, 10)", "(3, 10)"});
+  // A loop of one open entity; a loop naming an unknown entity.
+  expect_problem_error(problem(R"({"name": "a", "type": "arc", "center": [0,0], "radius": 1, "start_deg": 0, "end_deg": 90})",
+                               R"(, "loops": [{"name": "L", "entities": ["a"]}])"),
+                       {"loop 'L'", "arc 'a' is open"});
+  expect_problem_error(problem(square, R"(, "loops": [{"name": "L", "entities": ["nope"]}])"), {"loop 'L'", "'nope' is not defined"});
+}
+
+TEST(ProblemErrors, DegenerateGeometry) {
+  expect_problem_error(problem(R"({"name": "p", "type": "polyline", "points": [[0,0],[1,0],[1,0],[0,1]], "closed": true})"),
+                       {"polyline 'p'", "zero-length segment", "(1, 0)"});
+  expect_problem_error(problem(R"({"name": "p", "type": "polyline", "points": [[0,0],[2,0],[1,1],[2,0],[0,2]], "closed": true})"),
+                       {"polyline 'p'", "duplicate point (2, 0)"});
+  expect_problem_error(problem(R"({"name": "c", "type": "circle", "center": [0,0], "radius": 0})"), {"circle 'c'", "radius"});
+  expect_problem_error(problem(R"({"name": "r", "type": "rectangle", "min": [0,0], "max": [0,5]})"), {"rectangle 'r'", "width"});
+  expect_problem_error(problem(R"({"name": "a", "type": "arc", "points": [[0,0],[1,1],[2,2]]})"), {"arc 'a'", "collinear", "(1, 1)"});
+  expect_problem_error(problem(R"({"name": "s", "type": "bspline", "degree": 4, "control_points": [[0,0],[1,1],[2,0],[3,1],[4,0]]})"),
+                       {"bspline 's'", "degree 4"});
+  expect_problem_error(problem(R"({"name": "s", "type": "bspline", "degree": 3, "control_points": [[0,0],[1,1],[2,0]]})"),
+                       {"bspline 's'", "too few"});
+}
+
+TEST(ProblemErrors, NamesOfMaterialsGroupsAndExpressions) {
+  expect_problem_error(problem(square, R"(, "regions": [{"name": "plate", "material": "steel", "loop": "sq"}])"),
+                       {"region 'plate'", "material 'steel' is not defined"});
+  expect_problem_error(problem(square, R"(, "materials": {"steel": {}}, "regions": [{"material": "steel", "loop": "nope"}])"),
+                       {"'nope' is not a loop"});
+  expect_problem_error(problem(square, R"(, "boundary_conditions": [{"group": "rim", "type": "dirichlet", "T": 0}])"),
+                       {"group 'rim'", "no such boundary group", "sq"});
+  expect_problem_error(problem(square, R"(, "boundary_conditions": [{"group": "sq", "type": "dirichlet", "T": "sin(x"}])"),
+                       {"boundary_conditions[0].T", "sin(x"});
+  expect_problem_error(problem(square, R"(, "boundary_conditions": [{"group": "sq", "type": "dirichlet", "T": "z*2"}])"),
+                       {"z*2", "variables: x, y, t"});
+  expect_problem_error(problem(square, R"(, "boundary_conditions": [{"group": "sq", "type": "convective", "h": 1}])"),
+                       {"unknown type 'convective'"});
+  expect_problem_error(problem(square, R"(, "materials": {"m": {"k": [[1, 2], [0, 1]]}})"), {"material 'm'", "symmetric"});
+  expect_problem_error(problem(square, R"(, "time": {"mode": "transient", "steps": 3})"), {"dt", "fourier"});
+  expect_problem_error(problem(square, R"(, "sources": [{"type": "area", "material": "lead", "strength": 1}])"),
+                       {"source 'source-1'", "material 'lead'"});
+}
+
+TEST(ProblemSystem, MaterialsGroupsConditionsSourcesTimeAndExact) {
+  const auto imported = problem_from_text(problem(
+      R"({"name": "sq", "type": "rectangle", "min": [0, 0], "max": [10, 10], "group": "outer"},
+         {"name": "hole", "type": "circle", "center": [5, 5], "radius": 1})",
+      R"(, "physics_resolution": 12,
+         "regions": [{"name": "plate", "material": "steel", "loop": "sq"}],
+         "holes": ["hole"],
+         "materials": {"steel": {"c": 2, "k": [[3, 0.5], [0.5, 2]], "omega": 0.1, "Ta": 37}},
+         "boundary_conditions": [{"group": "outer", "type": "dirichlet", "T": "x*y"},
+                                 {"group": "hole", "type": "robin", "h": 10, "Tamb": "2*_pi"}],
+         "sources": [{"type": "disc", "center": [2, 2], "radius": 1, "strength": 5},
+                     {"type": "point", "at": [8, 8], "strength": 1}],
+         "time": {"mode": "transient", "dt": 0.1, "end_time": 2, "theta": 0.5, "initial": 37},
+         "exact": "x + y", "mesh": {"placement": "paper"})"));
+  const SystemFile& s = imported.system;
+  ASSERT_EQ(s.materials.size(), 1u);
+  EXPECT_EQ(s.materials[0].name, "steel");
+  EXPECT_EQ(s.materials[0].k[1], 0.5);
+  EXPECT_EQ(s.materials[0].Ta, 37);
+  ASSERT_EQ(s.groups.size(), 2u);
+  EXPECT_EQ(s.groups[0].name, "outer");
+  EXPECT_EQ(s.groups[1].name, "hole");
+  ASSERT_EQ(s.boundary_conditions.size(), 2u);
+  EXPECT_FALSE(s.boundary_conditions[0].value.is_constant);
+  EXPECT_EQ(s.boundary_conditions[0].value.expr, "x*y");
+  EXPECT_EQ(s.boundary_conditions[1].type, BcType::robin);
+  EXPECT_TRUE(s.boundary_conditions[1].Tamb.is_constant);
+  // muparser 2.3.3 defines _pi to 12 decimals only.
+  EXPECT_NEAR(s.boundary_conditions[1].Tamb.constant, 2 * M_PI, 1e-11);
+  ASSERT_EQ(s.sources.size(), 2u);
+  EXPECT_EQ(s.sources[1].type, SourceType::point);
+  EXPECT_TRUE(s.time.transient);
+  EXPECT_EQ(*s.time.dt, 0.1);
+  EXPECT_EQ(s.physics_resolution, 12);
+  EXPECT_EQ(*s.exact, "x + y");
+  ASSERT_TRUE(imported.mesh.has_value());
+  EXPECT_EQ((*imported.mesh)["placement"], "paper");
+  // The region's seed is inside the square and outside the hole; the hole's seed inside the hole.
+  const GeometryFile g = discretise(imported.model);
+  ASSERT_TRUE(g.regions[0].seed.has_value());
+  EXPECT_GT(distance(*g.regions[0].seed, {5, 5}), 1.0);
+  ASSERT_EQ(g.holes.size(), 1u);
+  EXPECT_LT(distance(g.holes[0], {5, 5}), 1.0);
+  EXPECT_EQ(g.regions[0].loop_entity, 0);
+}
+
+}  // namespace
+}  // namespace offsetmesh::data_input::test
