@@ -587,6 +587,7 @@ std::set<int> check_unique_ids(const std::string& file, const std::string& key, 
 
 namespace {
 constexpr std::size_t writer_flush_bytes = 1 << 20;  // buffer size before handing text to the stream
+constexpr std::size_t scalars_per_line = 16;          // flat arrays: values per line
 }
 
 void append_double(std::string& out, double x) {
@@ -683,12 +684,21 @@ void JsonWriter::points(const std::vector<Vec2>& p) {
   })
 }
 
-void JsonWriter::doubles(const std::vector<double>& v) {
-  OFFSETMESH_WRITE_ARRAY(v, append_double(buffer_, v[i]))
-}
+// Flat arrays of scalars: scalars_per_line to a line.
+#define OFFSETMESH_WRITE_SCALARS(container, emit)                                          \
+  buffer_ += "[";                                                                         \
+  for (std::size_t i = 0; i < (container).size(); ++i) {                                  \
+    buffer_ += i == 0 ? "\n    " : (i % scalars_per_line == 0 ? ",\n    " : ", ");        \
+    emit;                                                                                 \
+    flush_if_full();                                                                      \
+  }                                                                                       \
+  buffer_ += (container).empty() ? "]" : "\n  ]";
 
-void JsonWriter::ints(const std::vector<int>& v) { OFFSETMESH_WRITE_ARRAY(v, append_int(buffer_, v[i])) }
-void JsonWriter::longs(const std::vector<long>& v) { OFFSETMESH_WRITE_ARRAY(v, append_int(buffer_, v[i])) }
+void JsonWriter::doubles(const std::vector<double>& v) { OFFSETMESH_WRITE_SCALARS(v, append_double(buffer_, v[i])) }
+void JsonWriter::ints(const std::vector<int>& v) { OFFSETMESH_WRITE_SCALARS(v, append_int(buffer_, v[i])) }
+void JsonWriter::longs(const std::vector<long>& v) { OFFSETMESH_WRITE_SCALARS(v, append_int(buffer_, v[i])) }
+
+#undef OFFSETMESH_WRITE_SCALARS
 
 void JsonWriter::triangles(const std::vector<Triangle>& t) {
   OFFSETMESH_WRITE_ARRAY(t, {
