@@ -96,6 +96,9 @@ P1SizeField::P1SizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangle
         if (meets) visit(iy * nx_ + ix);
       }
   };
+  // A uniform field (the geometric field of a uniformly split boundary) needs no location.
+  if (std::all_of(values_.begin(), values_.end(), [&](double v) { return v == values_.front(); })) constant_ = values_.front();
+
   // Triangle adjacency by sorting directed edge keys.
   neighbours_.assign(triangles_.size() * 3, -1);
   {
@@ -225,6 +228,7 @@ int P1SizeField::locate(Vec2 p, double l[3]) const {
 }
 
 double P1SizeField::size_at(Vec2 p) const {
+  if (constant_) return *constant_;
   double l[3];
   const int t = locate(p, l);
   const Triangle& tri = triangles_[t];

@@ -92,6 +92,7 @@ class P1SizeField : public SizeField {
   // walk from the previous answer before the bucket grid; long thin background triangles (a CDT
   // of boundary nodes only) make grid cells crowded, the walk avoids scanning them.
   std::vector<int> neighbours_;
+  std::optional<double> constant_;    // all nodal values equal: P1 is that constant everywhere
   mutable std::atomic<int> hint_{0};  // only a hint: relaxed, any value is valid
 };
 
