@@ -13,6 +13,7 @@
 #include <string>
 
 #include "formats/system_file.hpp"
+#include "libcommon/log.hpp"
 #include "tools/fem2d/boundary_conditions.hpp"
 #include "tools/fem2d/heat_model.hpp"
 #include "tools/fem2d/linear_solver.hpp"
@@ -97,11 +98,13 @@ double since(std::chrono::steady_clock::time_point t) {
 
 int main(int argc, char** argv) {
   int cells = 99;
-  std::string solver = "direct", write_dir;
+  std::string solver = "direct", write_dir, ordering = "auto";
+  set_verbosity(Verbosity::verbose);  // phase timings on stderr
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--cells")) cells = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--solver")) solver = argv[i + 1];
     else if (!std::strcmp(argv[i], "--write")) write_dir = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--ordering")) ordering = argv[i + 1];
   }
   const Grid grid = square(cells);
   const SystemFile system = problem();
@@ -126,6 +129,7 @@ int main(int argc, char** argv) {
 
   SolverSettings settings;
   settings.kind = parse_solver_kind(solver);
+  settings.direct_ordering = ordering;
   auto linear = make_linear_solver(settings, A_ff.rows());
   t = std::chrono::steady_clock::now();
   linear->factor(A_ff);

@@ -27,18 +27,30 @@ SolverKind parse_solver_kind(const std::string& text) {
 
 namespace {
 
-// Below this many unknowns CHOLMOD's default AMD ordering is as good as METIS and cheaper to compute.
-constexpr long metis_min_unknowns = 20000;
+// Ordering for direct_ordering = "auto": AMD. Measured on the bench problem (structured P1 square,
+// shared 2-core machine): 250k unknowns AMD 0.4 s ordering + 3.1 s numeric vs METIS 4.3 s + 2.2 s;
+// 1M unknowns AMD 1.9 s + 21 s vs METIS 18.8 s + 9.3 s (CHOLMOD's METIS path spends most of its
+// time in the ordering). METIS stays available as "metis".
 
 class CholmodSolver final : public LinearSolver {
  public:
+  explicit CholmodSolver(const SolverSettings& s) : settings_(s) {
+    if (s.direct_ordering != "auto" && s.direct_ordering != "amd" && s.direct_ordering != "metis")
+      throw UsageError("direct ordering must be auto, amd or metis, not '" + s.direct_ordering + "'");
+  }
   void factor(const SparseMatrix& A) override {
-    if (A.rows() >= metis_min_unknowns) {
-      chol_.cholmod().nmethods = 1;
-      chol_.cholmod().method[0].ordering = CHOLMOD_METIS;
-      chol_.cholmod().postorder = 1;
+    const bool metis = settings_.direct_ordering == "metis";
+    chol_.cholmod().nmethods = 1;
+    chol_.cholmod().method[0].ordering = metis ? CHOLMOD_METIS : CHOLMOD_AMD;
+    chol_.cholmod().postorder = 1;
+    {
+      PhaseTimer timer(std::string("cholmod ordering and symbolic analysis (") + (metis ? "metis" : "amd") + ")");
+      chol_.analyzePattern(A);
     }
-    chol_.compute(A);
+    {
+      PhaseTimer timer("cholmod numeric factorisation");
+      chol_.factorize(A);
+    }
     if (chol_.info() != Eigen::Success)
       throw InputError("the system matrix is not positive definite (CHOLMOD factorisation failed); check that k > 0 "
                        "and that the problem has a Dirichlet or Robin boundary or perfusion");
@@ -51,6 +63,7 @@ class CholmodSolver final : public LinearSolver {
   std::string name() const override { return "cholmod"; }
 
  private:
+  SolverSettings settings_;
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> chol_;
 };
 
@@ -212,7 +225,7 @@ bool amg_available() {
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverSettings& settings, long unknowns) {
   SolverKind kind = settings.kind;
   if (kind == SolverKind::automatic) kind = unknowns <= settings.direct_max_unknowns ? SolverKind::direct : SolverKind::amg;
-  if (kind == SolverKind::direct) return std::make_unique<CholmodSolver>();
+  if (kind == SolverKind::direct) return std::make_unique<CholmodSolver>(settings);
 #ifdef OFFSETMESH_HAVE_HYPRE
   return std::make_unique<HypreAmgSolver>(settings);
 #else

@@ -1,6 +1,6 @@
 // Linear solvers for the symmetric positive definite systems of fem2d:
-//   direct: CHOLMOD supernodal Cholesky (SuiteSparse, through Eigen's CholmodSupport), METIS
-//           nested-dissection ordering on large systems;
+//   direct: CHOLMOD supernodal Cholesky (SuiteSparse, through Eigen's CholmodSupport), AMD
+//           ordering by default, METIS nested dissection on request;
 //   amg:    conjugate gradients preconditioned with hypre's BoomerAMG (serial use of the IJ interface).
 // `auto` picks direct up to `direct_max_unknowns` and amg above (see linear_solver.cpp for the
 // measurement behind the default).
@@ -19,7 +19,8 @@ SolverKind parse_solver_kind(const std::string& text);  // "auto" | "direct" | "
 
 struct SolverSettings {
   SolverKind kind = SolverKind::automatic;
-  long direct_max_unknowns = 400000;
+  long direct_max_unknowns = 200000;
+  std::string direct_ordering = "auto";  // auto (= amd, see linear_solver.cpp), amd, metis
   double amg_relative_tolerance = 1e-12;  // on the residual norm relative to the rhs norm
   int amg_max_iterations = 500;
 };

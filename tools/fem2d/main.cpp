@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
         app.add_option("--solver", solver, "auto | direct (CHOLMOD) | amg (CG + hypre BoomerAMG)")->capture_default_str();
         app.add_option("--direct-max-unknowns", o.solver.direct_max_unknowns, "auto: direct up to this many unknowns")
             ->capture_default_str();
+        app.add_option("--direct-ordering", o.solver.direct_ordering, "direct: fill-reducing ordering auto, amd or metis")
+            ->capture_default_str();
         app.add_option("--amg-tolerance", o.solver.amg_relative_tolerance, "amg: relative residual tolerance")
             ->capture_default_str();
         app.add_flag("--steady", o.time.steady, "solve the steady problem even if the system is transient");
