@@ -45,6 +45,9 @@ class RegionGuard {
       for (std::size_t i = 0; i + 1 < slits[k].size(); ++i)
         segs.push_back({slits[k][i], slits[k][i + 1], loop_count_ + static_cast<int>(k), static_cast<int>(i)});
     grid_ = std::make_unique<SegmentGrid>(std::move(segs));
+    for (const auto& l : loops)
+      for (const Vec2& p : l) box_.add(p);
+    cell_inside_.assign(grid_->cell_count(), -1);
   }
 
   // True when p lies inside the region and at least `clearance` from every boundary and slit segment.
@@ -62,7 +65,7 @@ class RegionGuard {
       }
     });
     if (best < clearance) return false;
-    if (best_seg < 0) return true;  // far from every loop: fronts never get this far outside
+    if (best_seg < 0) return inside_far_from_boundary(p);
     // Side of the nearest loop segment (the region is to its right); at a shared vertex the
     // corner decides: convex -> right of both segments, reflex -> right of either.
     const GridSegment& g = grid_->segments()[best_seg];
@@ -84,7 +87,21 @@ class RegionGuard {
   }
 
  private:
+  // Even-odd ray test through the grid; memoised per segment-free cell (uniformly in or out).
+  bool inside_far_from_boundary(Vec2 p) const {
+    if (!(p.x >= box_.min.x && p.x <= box_.max.x && p.y >= box_.min.y && p.y <= box_.max.y)) return false;
+    const std::size_t c = grid_->cell_of(p);
+    const bool memo = grid_->cell_empty(c);
+    if (memo && cell_inside_[c] >= 0) return cell_inside_[c] == 1;
+    const int crossings = grid_->ray_crossings(p, [&](int s) { return grid_->segments()[s].loop < loop_count_; });
+    const bool inside = crossings % 2 == 1;
+    if (memo) cell_inside_[c] = inside ? 1 : 0;
+    return inside;
+  }
+
   const std::vector<std::vector<Vec2>>& loops_;
+  BoundingBox box_;
+  mutable std::vector<signed char> cell_inside_;  // -1 unknown, 0 outside, 1 inside
   int loop_count_;
   std::unique_ptr<SegmentGrid> grid_;
 };

@@ -53,6 +53,32 @@ class SegmentGrid {
       }
   }
 
+  // Number of segments accepted by use(segment_index) that the ray from p towards +x crosses
+  // (half-open in y, so a vertex on the ray counts once), each counted once: walks the cells of
+  // p's row to the right. Odd for a point inside a region bounded by the accepted segments.
+  template <class Use>
+  int ray_crossings(Vec2 p, Use&& use) const {
+    if (segments_.empty()) return 0;
+    const int y = cell_y(p.y);
+    int count = 0;
+    for (int x = cell_x(p.x); x < nx_; ++x) {
+      const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+      for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        const GridSegment& g = segments_[cell_items_[k]];
+        if ((g.a.y > p.y) == (g.b.y > p.y)) continue;
+        const double xc = g.a.x + (p.y - g.a.y) * (g.b.x - g.a.x) / (g.b.y - g.a.y);
+        if (xc <= p.x || cell_x(xc) != x) continue;  // left of p, or counted in its own cell
+        if (use(static_cast<int>(cell_items_[k]))) ++count;
+      }
+    }
+    return count;
+  }
+
+  // Index of the cell holding p (clamped), and whether a cell holds no segment.
+  std::size_t cell_of(Vec2 p) const { return static_cast<std::size_t>(cell_y(p.y)) * nx_ + cell_x(p.x); }
+  bool cell_empty(std::size_t c) const { return cell_start_[c] == cell_start_[c + 1]; }
+  std::size_t cell_count() const { return static_cast<std::size_t>(nx_) * ny_; }
+
  private:
   int cell_x(double x) const;
   int cell_y(double y) const;

@@ -21,7 +21,6 @@ namespace {
 using deploy_test::ConstantSizeFixture;
 using deploy_test::make_boundary;
 
-constexpr double size_fraction_of_extent = 0.015;
 
 std::vector<Vec2> discretise(const std::vector<Vec2>& corners, double h) {
   std::vector<Vec2> pts;
@@ -33,7 +32,10 @@ std::vector<Vec2> discretise(const std::vector<Vec2>& corners, double h) {
   return pts;
 }
 
-TEST(DeploymentPolygonArchive, EveryPolygonIsFilledInsideWithWellSpacedNodes) {
+// Deploys on every archive polygon at h = size_fraction * extent. With `check_quality` the element
+// quality and spacing are asserted too (at coarse sizes some polygons have features thinner than h
+// and only the invariants hold).
+void run_archive(double size_fraction_of_extent, Placement placement, bool check_quality) {
   const std::string dir = test::shared_cases_dir() + "/polygon-archive";
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
@@ -64,7 +66,9 @@ TEST(DeploymentPolygonArchive, EveryPolygonIsFilledInsideWithWellSpacedNodes) {
     const BoundaryFile b = make_boundary(contours);
     ConstantSizeFixture size(h);
     DeploymentStats stats;
-    const auto nodes = deploy_nodes(b, size.blended, {}, &stats);
+    DeploymentOptions opt;
+    opt.placement = placement;
+    const auto nodes = deploy_nodes(b, size.blended, opt, &stats);
     std::size_t boundary_nodes = 0;
     for (const auto& l : b.loops) boundary_nodes += l.points.size();
     std::size_t outside = 0;
@@ -80,15 +84,32 @@ TEST(DeploymentPolygonArchive, EveryPolygonIsFilledInsideWithWellSpacedNodes) {
     std::size_t short_edges = 0, edges = 0;
     for (const Triangle& t : mesh.triangles)
       for (int e = 0; e < 3; ++e, ++edges) short_edges += distance(mesh.nodes[t[e]], mesh.nodes[t[(e + 1) % 3]]) < 0.4 * h;
-    std::cout << "[archive] " << std::filesystem::path(file).filename().string() << ": " << q.summary()
-              << ", layers " << stats.layers << ", Booleans " << stats.boolean_operations << ", short edges "
-              << short_edges << "\n";
+    if (check_quality && placement == Placement::staggered)
+      std::cout << "[archive] " << std::filesystem::path(file).filename().string() << ": " << q.summary()
+                << ", layers " << stats.layers << ", Booleans " << stats.boolean_operations << ", short edges "
+                << short_edges << "\n";
     EXPECT_NEAR(q.area, b.area, 1e-6 * std::fabs(b.area));
-    EXPECT_GE(q.mean_radius_ratio, 0.85);
-    EXPECT_LT(short_edges, edges / 100 + 3);
+    if (check_quality) {
+      EXPECT_GE(q.mean_radius_ratio, placement == Placement::staggered ? 0.9 : 0.8);
+      EXPECT_LT(short_edges, edges / 100 + 3);
+    }
     worst_mean = std::min(worst_mean, q.mean_radius_ratio);
   }
-  std::cout << "[archive] worst mean radius ratio " << worst_mean << "\n";
+  std::cout << "[archive] h = " << size_fraction_of_extent << " x extent, "
+            << (placement == Placement::paper ? "paper" : "staggered") << ": worst mean radius ratio " << worst_mean
+            << "\n";
+}
+
+TEST(DeploymentPolygonArchive, EveryPolygonIsFilledInsideWithWellSpacedNodes) {
+  run_archive(0.015, Placement::staggered, true);
+  run_archive(0.015, Placement::paper, true);
+}
+
+TEST(DeploymentPolygonArchive, CoarseSizesKeepTheInvariants) {
+  for (double fraction : {0.04, 0.1}) {
+    run_archive(fraction, Placement::staggered, false);
+    run_archive(fraction, Placement::paper, false);
+  }
 }
 
 }  // namespace
