@@ -39,12 +39,17 @@ SystemFile mixed_system(bool with_point_source) {
                      sources);
 }
 
-SolveResult solve(const Grid& grid, const SystemFile& system, double scale = 1, const SolveOptions& so = {}) {
+SolveResult solve(const Grid& grid, const SystemFile& system, double scale, const SolveOptions& so) {
   ModelOptions mo;
   mo.source_scale = scale;
   mo.steady = !so.transient;
   const HeatModel model = build_heat_model(grid, system, mo);
   return solve_heat(model, so);
+}
+
+SolveResult solve(const Grid& grid, const SystemFile& system, double scale = 1) {
+  const SolveOptions steady;
+  return solve(grid, system, scale, steady);
 }
 
 TEST(Fem2dHeatBalance, SteadyBalanceFromResidualIsExact) {
