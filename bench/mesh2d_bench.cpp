@@ -1,7 +1,8 @@
 // mesh2d at 10k, 100k and 1M triangles: the unit square with a square hole [0.4, 0.6]^2 at uniform
 // size, meshed in memory (size field + node deployment + CDT; no file I/O). Counters:
-//   triangles, tri_per_s (whole mesh_region, per CPU second: the machine may be shared), deploy_s / triangulate_s (phase times of the last
-//   iteration), peak_rss_MB and B_per_tri (getrusage ru_maxrss: the process's peak so far, so run
+//   triangles, tri_per_s (whole mesh_region, per CPU second: the machine may be shared),
+//   size_cpu_s / deploy_cpu_s / cdt_cpu_s (CPU seconds per phase, last iteration), cdt_tri_per_s
+//   (triangulation phase alone), peak_rss_MB and B_per_tri (getrusage ru_maxrss: the process's peak so far, so run
 //   the sizes in increasing order, as registered), mean_rr / min_angle (quality).
 // Run:  build/bin/mesh2d_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -42,9 +43,10 @@ void mesh_square_with_hole(benchmark::State& state, Placement placement) {
   last.quality = compute_mesh_quality(last.mesh.nodes, last.mesh.triangles);
   state.counters["triangles"] = tris;
   state.counters["tri_per_s"] = benchmark::Counter(tris, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["size_field_s"] = last.times.size_field_s;
-  state.counters["deploy_s"] = last.times.deploy_s;
-  state.counters["triangulate_s"] = last.times.triangulate_s;
+  state.counters["size_cpu_s"] = last.times.size_field_cpu_s;
+  state.counters["deploy_cpu_s"] = last.times.deploy_cpu_s;
+  state.counters["cdt_cpu_s"] = last.times.triangulate_cpu_s;
+  state.counters["cdt_tri_per_s"] = tris / std::max(last.times.triangulate_cpu_s, 1e-9);
   state.counters["peak_rss_MB"] = peak_rss_bytes() / 1e6;
   state.counters["B_per_tri"] = peak_rss_bytes() / tris;
   state.counters["mean_rr"] = last.quality.mean_radius_ratio;

@@ -1,6 +1,7 @@
 #include "tools/mesh2d/mesh2d_run.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <sstream>
 
@@ -11,6 +12,8 @@
 namespace offsetmesh::mesh2d {
 
 namespace {
+
+double cpu_seconds_since(std::clock_t start) { return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC; }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -31,6 +34,7 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
 
   // 1. Size fields: the geometric background, the optional physics field, their blend.
   auto start = std::chrono::steady_clock::now();
+  std::clock_t cpu_start = std::clock();
   std::unique_ptr<GeometricSizeField> geometric = make_geometric_background(boundary);
   std::unique_ptr<SizeField> physics;
   if (!options.size_expression.empty()) {
@@ -52,15 +56,19 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
                      format_count(result.estimated_triangles) + " triangles), above --max-nodes " +
                      format_count(options.max_nodes) + "; coarsen the size field or raise --max-nodes");
   result.times.size_field_s = seconds_since(start);
+  result.times.size_field_cpu_s = cpu_seconds_since(cpu_start);
   log_verbose(label + ": estimated " + format_count(result.estimated_triangles) + " triangles");
 
   // 2. Node deployment by normal offsetting.
   start = std::chrono::steady_clock::now();
+  cpu_start = std::clock();
   std::vector<DeployedNode> nodes = deploy_nodes(boundary, size, options.deployment, &result.deployment);
   result.times.deploy_s = seconds_since(start);
+  result.times.deploy_cpu_s = cpu_seconds_since(cpu_start);
 
   // 3. Constrained Delaunay triangulation of boundary and deployed nodes.
   start = std::chrono::steady_clock::now();
+  cpu_start = std::clock();
   result.mesh = triangulate_region(boundary, nodes, &result.triangulation);
   // 4. Optional Laplacian smoothing (2.9) over the mesh's own connectivity; boundary and fixed
   //    nodes stay, and a move that would invert a triangle is not made.
@@ -74,6 +82,7 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
     for (std::size_t i = 0; i < mesh_nodes.size(); ++i) result.mesh.nodes[i] = mesh_nodes[i].position;
   }
   result.times.triangulate_s = seconds_since(start);
+  result.times.triangulate_cpu_s = cpu_seconds_since(cpu_start);
   const TriangulationStats& ts = result.triangulation;
   const std::size_t dropped = ts.dropped_outside + ts.dropped_on_constraint + ts.dropped_duplicate;
   if (dropped > 0)
