@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -23,6 +25,12 @@ constexpr double min_edge_width_px = 0.15;
 // At most this many isolines; a smaller interval than that is widened (a picture of solid ink
 // helps nobody).
 constexpr int max_isolines = 200;
+// Colour bands of a filled scalar field: enough that the bands read as a continuous field.
+constexpr int scalar_fill_levels = 96;
+// Edges shorter than this on the picture are not drawn one by one: the mesh would be solid ink.
+constexpr double invisible_edge_px = 0.75;
+// Triangles per cairo path when filling.
+constexpr std::size_t fill_batch = 200000;
 
 using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
 using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
@@ -66,6 +74,10 @@ void draw_isolines(cairo_t* cr, const MeshDrawing& d, const Viewport& vp, double
   if ((hi - lo) / interval > max_isolines) interval = (hi - lo) / max_isolines;
   const long first = static_cast<long>(std::ceil(lo / interval));
   const long last = static_cast<long>(std::floor(hi / interval));
+  cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
+  cairo_set_line_width(cr, 1.0);
+  std::size_t segments = 0;
+  constexpr std::size_t stroke_batch = 20000;  // segments per cairo path
   // One pass over triangles; per triangle only the levels inside its value range (marching triangles).
   for (const auto& tri : d.triangles) {
     const Vec2 p[3] = {d.nodes[tri[0]], d.nodes[tri[1]], d.nodes[tri[2]]};
@@ -86,11 +98,10 @@ void draw_isolines(cairo_t* cr, const MeshDrawing& d, const Viewport& vp, double
       if (cuts == 2) {
         cairo_move_to(cr, vp.px(cut[0]), vp.py(cut[0]));
         cairo_line_to(cr, vp.px(cut[1]), vp.py(cut[1]));
+        if (++segments % stroke_batch == 0) cairo_stroke(cr);
       }
     }
   }
-  cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
-  cairo_set_line_width(cr, 1.0);
   cairo_stroke(cr);
 }
 
@@ -196,24 +207,47 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
     if (!(lo <= hi)) lo = hi = 0;
   }
 
-  // 1. Fill: by material, or by the scalar (flat colour of the triangle's mean value; with meshes
-  //    of thousands of triangles that reads as a smooth field).
-  for (std::size_t t = 0; t < d.triangles.size(); ++t) {
-    const auto& tri = d.triangles[t];
-    if (has_scalar && o.fill_scalar) {
-      const double mean = (d.nodal_scalar[tri[0]] + d.nodal_scalar[tri[1]] + d.nodal_scalar[tri[2]]) / 3.0;
-      set_rgb(cr, scalar_colour(hi > lo ? (mean - lo) / (hi - lo) : 0.5));
-    } else {
-      set_rgb(cr, material_colour(d.triangle_material.empty() ? 0 : d.triangle_material[t]));
+  // 1. Fill: one path per colour (material, or scalar band), filled once with the nonzero rule,
+  //    so neighbouring triangles of one colour show no antialiasing seams and a mesh of millions
+  //    of triangles costs a few fills. The scalar fill uses the triangle's mean value quantised
+  //    to scalar_fill_levels bands.
+  {
+    std::map<int, std::vector<std::size_t>> by_colour;
+    for (std::size_t t = 0; t < d.triangles.size(); ++t) {
+      const auto& tri = d.triangles[t];
+      int key = 0;
+      if (has_scalar && o.fill_scalar) {
+        const double mean = (d.nodal_scalar[tri[0]] + d.nodal_scalar[tri[1]] + d.nodal_scalar[tri[2]]) / 3.0;
+        const double u = hi > lo ? (mean - lo) / (hi - lo) : 0.5;
+        key = std::clamp(static_cast<int>(u * scalar_fill_levels), 0, scalar_fill_levels - 1);
+      } else {
+        key = d.triangle_material.empty() ? 0 : d.triangle_material[t];
+      }
+      by_colour[key].push_back(t);
     }
-    cairo_move_to(cr, vp.px(d.nodes[tri[0]]), vp.py(d.nodes[tri[0]]));
-    cairo_line_to(cr, vp.px(d.nodes[tri[1]]), vp.py(d.nodes[tri[1]]));
-    cairo_line_to(cr, vp.px(d.nodes[tri[2]]), vp.py(d.nodes[tri[2]]));
-    cairo_close_path(cr);
-    // A hairline of the fill colour closes the antialiasing seams between neighbours.
-    cairo_fill_preserve(cr);
-    cairo_set_line_width(cr, 0.5);
-    cairo_stroke(cr);
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+    // A path of millions of triangles exhausts cairo: large meshes are filled in batches, without
+    // antialiasing so that batch borders leave no seams.
+    const bool batched = d.triangles.size() > fill_batch;
+    if (batched) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+    for (const auto& [key, list] : by_colour) {
+      if (has_scalar && o.fill_scalar) set_rgb(cr, scalar_colour((key + 0.5) / scalar_fill_levels));
+      else set_rgb(cr, material_colour(key));
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::size_t t = list[k];
+        const auto& tri = d.triangles[t];
+        // Counter-clockwise or not, every triangle must wind the same way for the union.
+        const bool ccw = orient2d(d.nodes[tri[0]], d.nodes[tri[1]], d.nodes[tri[2]]) >= 0;
+        const int b = ccw ? tri[1] : tri[2], c = ccw ? tri[2] : tri[1];
+        cairo_move_to(cr, vp.px(d.nodes[tri[0]]), vp.py(d.nodes[tri[0]]));
+        cairo_line_to(cr, vp.px(d.nodes[b]), vp.py(d.nodes[b]));
+        cairo_line_to(cr, vp.px(d.nodes[c]), vp.py(d.nodes[c]));
+        cairo_close_path(cr);
+        if ((k + 1) % fill_batch == 0) cairo_fill(cr);
+      }
+      cairo_fill(cr);
+    }
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
   }
 
   // 2. Triangle edges, thinner on dense meshes.
@@ -222,15 +256,31 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
     for (const auto& tri : d.triangles) total_px += distance(d.nodes[tri[0]], d.nodes[tri[1]]) * scale;
     const double mean_edge_px = total_px / double(d.triangles.size());
     const double width_px = std::max(min_edge_width_px, o.edge_width_px * std::min(1.0, mean_edge_px / dense_mesh_edge_px));
-    for (const auto& tri : d.triangles) {
-      cairo_move_to(cr, vp.px(d.nodes[tri[0]]), vp.py(d.nodes[tri[0]]));
-      cairo_line_to(cr, vp.px(d.nodes[tri[1]]), vp.py(d.nodes[tri[1]]));
-      cairo_line_to(cr, vp.px(d.nodes[tri[2]]), vp.py(d.nodes[tri[2]]));
-      cairo_close_path(cr);
+    if (mean_edge_px >= invisible_edge_px) {
+      // Each edge once (an interior edge belongs to two triangles), as separate segments: no
+      // joins to compute, stroked in batches to keep cairo's path small.
+      std::vector<std::uint64_t> edges;
+      edges.reserve(d.triangles.size() * 3);
+      for (const auto& tri : d.triangles)
+        for (int k = 0; k < 3; ++k) {
+          const auto a = static_cast<std::uint64_t>(std::min(tri[k], tri[(k + 1) % 3]));
+          const auto b = static_cast<std::uint64_t>(std::max(tri[k], tri[(k + 1) % 3]));
+          edges.push_back((a << 32) | b);
+        }
+      std::sort(edges.begin(), edges.end());
+      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+      cairo_set_source_rgb(cr, 0.15, 0.15, 0.20);
+      cairo_set_line_width(cr, width_px);
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);  // round caps on a million segments cost seconds
+      constexpr std::size_t stroke_batch = 20000;
+      for (std::size_t i = 0; i < edges.size(); ++i) {
+        const Vec2 a = d.nodes[edges[i] >> 32], b = d.nodes[edges[i] & 0xffffffffu];
+        cairo_move_to(cr, vp.px(a), vp.py(a));
+        cairo_line_to(cr, vp.px(b), vp.py(b));
+        if ((i + 1) % stroke_batch == 0 || i + 1 == edges.size()) cairo_stroke(cr);
+      }
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     }
-    cairo_set_source_rgb(cr, 0.15, 0.15, 0.20);
-    cairo_set_line_width(cr, width_px);
-    cairo_stroke(cr);
   }
 
   // 3. Isolines.
@@ -259,6 +309,8 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
   }
   if (bottom_band > 0) draw_colour_bar(cr, width * 0.2, height - bottom_band + 8.0, width * 0.6, lo, hi);
 
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
+    throw InputError(name + ": drawing failed: " + cairo_status_to_string(cairo_status(cr)));
   cairo_surface_flush(surface.get());
   std::string png;
   if (cairo_surface_write_to_png_stream(surface.get(), append_to_string, &png) != CAIRO_STATUS_SUCCESS)

@@ -8,7 +8,8 @@
 //           lists; optionally W/system.json (--system) for group and material names.
 // Writes:   W/grid.json (formats/grid.md), W/mesh.msh (Gmsh MSH 4.1 ASCII, physical groups named
 //           after materials and boundary groups), W/mesh.vtu (VTK XML, cell data material and
-//           region), W/mesh.mesh (medit, for FreeFem++ readmesh), W/mesh.png (the mesh drawn).
+//           region), W/mesh.mesh (medit, for FreeFem++ readmesh), W/mesh.png (the mesh drawn),
+//           W/mesh-stats.json (counts, quality, bandwidths, areas: what scripts/adapt reports).
 // Sample runs:
 //   post_process out/plate/regions/index.json -o out/plate
 //   post_process out/plate/regions/index.json -o out/plate --system out/plate/system.json -v

@@ -7,7 +7,9 @@
 
 #include "formats/region_mesh_file.hpp"
 #include "formats/system_file.hpp"
+#include "libcommon/atomic_file.hpp"
 #include "libcommon/error.hpp"
+#include "libcommon/json_file.hpp"
 #include "libcommon/log.hpp"
 #include "libcommon/mesh_picture.hpp"
 #include "tools/post_process/medit_export.hpp"
@@ -38,6 +40,28 @@ void attach_system_names(Grid& grid, const std::string& system_path) {
     if (m.name.empty())
       for (const auto& sm : system.materials)
         if (sm.id == m.id) m.name = sm.name;
+}
+
+// W/mesh-stats.json: the figures the driver puts into report.json, so that it need not re-read
+// the grid.
+void write_mesh_stats(const std::string& path, const PostProcessResult& r) {
+  const Json doc = {{"format", "offsetmesh-mesh-stats"},
+                    {"version", 1},
+                    {"nodes", r.grid.nodes.size()},
+                    {"triangles", r.grid.triangles.size()},
+                    {"boundary_edges", r.grid.boundary_edges.size()},
+                    {"regions", r.grid.regions.size()},
+                    {"min_angle_deg", r.quality.min_angle_deg},
+                    {"mean_radius_ratio", r.quality.mean_radius_ratio},
+                    {"min_radius_ratio", r.quality.min_radius_ratio},
+                    {"mesh_area", r.quality.area},
+                    {"domain_area", r.domain_area},
+                    {"bandwidth_before", r.grid.bandwidth_before},
+                    {"bandwidth_after", r.grid.bandwidth_after},
+                    {"coalesced_nodes", r.merge.coalesced_nodes},
+                    {"interface_edges", r.merge.interface_edges},
+                    {"dropped_nodes", r.merge.dropped_nodes}};
+  write_file_atomic(path, doc.dump(2) + "\n");
 }
 
 }  // namespace
@@ -125,15 +149,22 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
 }
 
 void write_outputs(const PostProcessOptions& options, const PostProcessResult& result) {
-  PhaseTimer timer("write outputs");
   const std::filesystem::path dir(options.output_dir);
   std::filesystem::create_directories(dir);
   const Grid& grid = result.grid;
-  write_grid_file((dir / "grid.json").string(), grid);
-  write_msh_file((dir / "mesh.msh").string(), grid);
-  write_vtu_file((dir / "mesh.vtu").string(), grid);
-  write_medit_file((dir / "mesh.mesh").string(), grid);
+  {
+    PhaseTimer timer("write grid.json");
+    write_grid_file((dir / "grid.json").string(), grid);
+  }
+  {
+    PhaseTimer timer("write mesh.msh, mesh.vtu, mesh.mesh");
+    write_msh_file((dir / "mesh.msh").string(), grid);
+    write_vtu_file((dir / "mesh.vtu").string(), grid);
+    write_medit_file((dir / "mesh.mesh").string(), grid);
+  }
+  write_mesh_stats((dir / "mesh-stats.json").string(), result);
   if (options.write_picture) {
+    PhaseTimer timer("draw mesh.png");
     std::vector<std::pair<int, int>> edges;
     edges.reserve(grid.boundary_edges.size());
     for (const auto& e : grid.boundary_edges) edges.emplace_back(e.a, e.b);
