@@ -3,7 +3,8 @@
 nodal values into an offsetmesh solution file (formats/solution_file.hpp layout).
 
   freefem_system.py edp MESH SYSTEM EDP VALUES   write EDP that solves SYSTEM on MESH (medit) into VALUES
-  freefem_system.py solution MESH VALUES OUT     write the solution file OUT (T + recovered gradients)
+  freefem_system.py solution MESH VALUES OUT [VTU]  write the solution file OUT (T + recovered
+                                                  gradients) and optionally a VTU file
 
 The weak form is fem2d's: int k grad T . grad v + int omega (T - Ta) v - int S v
   + int_Neumann q0 v + int_Robin h (T - Tamb) v = 0, T = T0 on Dirichlet groups, with quadrature
@@ -165,7 +166,39 @@ def write_edp(mesh_path, system_path, edp_path, values_path):
         f.write("\n".join(lines) + "\n")
 
 
-def write_solution(mesh_path, values_path, out_path):
+def atomic_write(path, text):
+    tmp = f"{path}.tmp.{os.getpid()}"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def vtu_text(vertices, triangles, T, grad):
+    """ParaView file with fem2d's arrays: temperature, gradient (point data), material (cell data)."""
+    out = ['<?xml version="1.0"?>',
+           '<VTKFile type="UnstructuredGrid" version="0.1" byte_order="LittleEndian">',
+           f'<UnstructuredGrid>\n<Piece NumberOfPoints="{len(vertices)}" NumberOfCells="{len(triangles)}">',
+           '<Points>\n<DataArray type="Float64" NumberOfComponents="3" format="ascii">']
+    out += [f"{x!r} {y!r} 0" for x, y in vertices]
+    out += ['</DataArray>\n</Points>\n<Cells>\n<DataArray type="Int64" Name="connectivity" format="ascii">']
+    out += [f"{a} {b} {c}" for a, b, c, _ in triangles]
+    out += ['</DataArray>\n<DataArray type="Int64" Name="offsets" format="ascii">']
+    out += [str(3 * (k + 1)) for k in range(len(triangles))]
+    out += ['</DataArray>\n<DataArray type="UInt8" Name="types" format="ascii">']
+    out += ["5"] * len(triangles)
+    out += ['</DataArray>\n</Cells>\n<PointData Scalars="temperature" Vectors="gradient">',
+            '<DataArray type="Float64" Name="temperature" format="ascii">']
+    out += [repr(v) for v in T]
+    out += ['</DataArray>\n<DataArray type="Float64" Name="gradient" NumberOfComponents="3" format="ascii">']
+    out += [f"{g[0]!r} {g[1]!r} 0" for g in grad]
+    out += ['</DataArray>\n</PointData>\n<CellData Scalars="material">',
+            '<DataArray type="Int32" Name="material" format="ascii">']
+    out += [str(t[3]) for t in triangles]
+    out += ['</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n']
+    return "\n".join(out)
+
+
+def write_solution(mesh_path, values_path, out_path, vtu_path=None):
     vertices, triangles, _ = read_medit(mesh_path)
     with open(values_path) as f:
         data = f.read().split()
@@ -189,16 +222,15 @@ def write_solution(mesh_path, values_path, out_path):
     doc = {"format": "offsetmesh-solution", "version": 1, "node_count": n,
            "grid": os.path.join(os.path.dirname(mesh_path), "grid.json"), "solver": "freefem",
            "steps": [{"time": 0.0, "T": T, "grad": grad}]}
-    tmp = f"{out_path}.tmp.{os.getpid()}"
-    with open(tmp, "w") as f:
-        json.dump(doc, f)
-    os.replace(tmp, out_path)
+    atomic_write(out_path, json.dumps(doc))
+    if vtu_path:
+        atomic_write(vtu_path, vtu_text(vertices, triangles, T, grad))
 
 
 def main(argv):
     if len(argv) == 6 and argv[1] == "edp":
         write_edp(*argv[2:])
-    elif len(argv) == 5 and argv[1] == "solution":
+    elif len(argv) in (5, 6) and argv[1] == "solution":
         write_solution(*argv[2:])
     else:
         sys.stderr.write(__doc__)

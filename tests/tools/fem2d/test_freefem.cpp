@@ -37,7 +37,8 @@ void write_medit(const std::string& path, const Grid& g) {
   out << "End\n";
 }
 
-void expect_agreement(const std::string& name, const SystemFile& system) {
+// fem2d_convention: call the script as scripts/adapt calls a solver (GRID.json SYSTEM -o OUT --vtu VTU).
+void expect_agreement(const std::string& name, const SystemFile& system, bool fem2d_convention = false) {
   const std::string dir = offsetmesh::test::scratch_dir("fem2d_freefem_" + name);
   // An unstructured-looking grid: the structured square with its interior nodes displaced.
   Grid grid = square_grid({.n = 20, .material = [](Vec2 c) { return c.x + 0.3 * c.y < 0.6 ? 1 : 2; }});
@@ -49,10 +50,11 @@ void expect_agreement(const std::string& name, const SystemFile& system) {
   write_medit(dir + "/mesh.mesh", grid);
   write_system_file(dir + "/system.json", system);
   const std::string script = offsetmesh::test::source_dir() + "/scripts/solvers/freefem.sh";
-  ASSERT_EQ(offsetmesh::test::run_command(script + " " + dir + " " + dir + "/system.json " + dir + "/solution.json",
-                                          dir + "/freefem.log"),
-            0)
-      << read_file_text(dir + "/freefem.log");
+  const std::string args = fem2d_convention ? dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json --vtu " +
+                                                   dir + "/solution.vtu -q"
+                                             : dir + " " + dir + "/system.json " + dir + "/solution.json";
+  ASSERT_EQ(offsetmesh::test::run_command(script + " " + args, dir + "/freefem.log"), 0) << read_file_text(dir + "/freefem.log");
+  if (fem2d_convention) EXPECT_NE(read_file_text(dir + "/solution.vtu").find("Name=\"temperature\""), std::string::npos);
   const Solution ff = read_solution_file(dir + "/solution.json");
   ASSERT_EQ(ff.node_count, grid.nodes.size());
   EXPECT_EQ(ff.solver, "freefem");
@@ -94,7 +96,8 @@ TEST(Fem2dFreeFem, RobinTwoMaterialsWithPerfusion) {
   expect_agreement("robin", system_with({material(1, "a", 1.0, 1, 2.0, 37), material(2, "b", 12.0, 1, 0.5, 30)},
                                         {robin(left, constant(3), constant(20)), robin(bottom, constant(1), constant(25)),
                                          robin(right, constant(10), constant(15)), neumann(top, constant(0.2))},
-                                        piecewise_constant_sources()));
+                                        piecewise_constant_sources()),
+                   true);
 }
 
 }  // namespace
