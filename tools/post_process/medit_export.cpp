@@ -2,12 +2,14 @@
 
 #include <ostream>
 
+#include "tools/post_process/text_writer.hpp"
+
 #include "libcommon/atomic_file.hpp"
 
 namespace offsetmesh::post_process {
 
-void write_medit(std::ostream& out, const Grid& grid) {
-  out.precision(17);
+void write_medit(std::ostream& stream, const Grid& grid) {
+  TextWriter out(stream);
   out << "MeshVersionFormatted 2\n\nDimension 2\n\n";
   out << "Vertices\n" << grid.nodes.size() << "\n";
   for (const auto& p : grid.nodes) out << p.x << ' ' << p.y << " 0\n";

@@ -4,6 +4,8 @@
 #include <map>
 #include <ostream>
 
+#include "tools/post_process/text_writer.hpp"
+
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/error.hpp"
 
@@ -19,7 +21,7 @@ std::string quoted(std::string name) {
 
 struct Extent {
   BoundingBox box;
-  void write(std::ostream& out) const {
+  void write(TextWriter& out) const {
     const Vec2 lo = box.empty() ? Vec2{0, 0} : box.min, hi = box.empty() ? Vec2{0, 0} : box.max;
     out << lo.x << ' ' << lo.y << " 0 " << hi.x << ' ' << hi.y << " 0";
   }
@@ -35,11 +37,11 @@ std::string boundary_group_label(const Grid& grid, int group_id) {
   return "group-" + std::to_string(group_id);
 }
 
-void write_msh(std::ostream& out, const Grid& grid) {
+void write_msh(std::ostream& stream, const Grid& grid) {
   if (grid.triangle_material.size() != grid.triangles.size())
     throw InputError("msh export: the grid has " + std::to_string(grid.triangle_material.size()) +
                      " material ids for " + std::to_string(grid.triangles.size()) + " triangles");
-  out.precision(17);
+  TextWriter out(stream);
 
   // Entities: surface s (1-based) per material id, curve c per boundary group id.
   std::map<int, int> surface_of_material, curve_of_group;

@@ -2,6 +2,8 @@
 
 #include <ostream>
 
+#include "tools/post_process/text_writer.hpp"
+
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/error.hpp"
 
@@ -31,7 +33,7 @@ void check_array(const VtuArray& a, std::size_t entries, const char* kind) {
                      " values; expected " + std::to_string(entries) + " x " + std::to_string(a.components));
 }
 
-void write_float_arrays(std::ostream& out, const std::vector<VtuArray>& arrays) {
+void write_float_arrays(TextWriter& out, const std::vector<VtuArray>& arrays) {
   for (const auto& a : arrays) {
     out << "        <DataArray type=\"Float64\" Name=\"" << xml_escaped(a.name) << "\" NumberOfComponents=\""
         << a.components << "\" format=\"ascii\">\n";
@@ -44,13 +46,13 @@ void write_float_arrays(std::ostream& out, const std::vector<VtuArray>& arrays) 
 
 }  // namespace
 
-void write_vtu(std::ostream& out, const Grid& grid, const std::vector<VtuArray>& point_data,
+void write_vtu(std::ostream& stream, const Grid& grid, const std::vector<VtuArray>& point_data,
                const std::vector<VtuArray>& cell_data) {
   const std::size_t n = grid.nodes.size(), t = grid.triangles.size();
   for (const auto& a : point_data) check_array(a, n, "point");
   for (const auto& a : cell_data) check_array(a, t, "cell");
   auto per_triangle = [&](const std::vector<int>& v, std::size_t k) { return k < v.size() ? v[k] : 0; };
-  out.precision(17);
+  TextWriter out(stream);
   out << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
       << "  <UnstructuredGrid>\n"
