@@ -1,6 +1,12 @@
 // Mesh conformity checks that every mesh test uses (the user's definition of a valid mesh):
 // every input segment present as a mesh edge or a chain of collinear mesh edges, no triangle
 // crossing a constraint, every triangle positively oriented, holes empty, area equal to the domain's.
+// Holes and area: the caller compares mesh_area with the domain's area (a meshed hole or a missing
+// piece shows there); a crack or a T-junction shows as open_edges.
+// Tolerances (mesh_conformity.cpp): a node is on a segment within 1e-9 of the segment's length; a
+// triangle is crossed when a segment runs deeper than 1e-9 of its longest edge inside it; nodes
+// closer than 1e-12 of the bounding-box extent are duplicates. Cost: O(nodes + triangles) plus
+// sorting the 3 T triangle sides; about 0.5 s of CPU for a million triangles.
 #pragma once
 
 #include <string>
