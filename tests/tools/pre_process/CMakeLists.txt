@@ -9,3 +9,9 @@ foreach(stage data_input pre_process)
     add_dependencies(pre_process_shared_cases_test ${stage})
   endif()
 endforeach()
+
+# The executable: exit codes, messages, atomic outputs, determinism.
+offsetmesh_add_test(pre_process_tool_test SOURCES pre_process_tool_test.cpp LIBS pre_process_lib)
+if(TARGET pre_process)
+  add_dependencies(pre_process_tool_test pre_process)
+endif()

@@ -50,6 +50,13 @@ struct GeometryBuilder {
     for (int i = 0; i + 1 < n + (closed ? 1 : 0); ++i) g.segments.push_back({ids[i], ids[(i + 1) % n], group, e});
   }
   void loop(const std::vector<Vec2>& pts, const std::string& name, int group = 1) { chain(pts, name, true, group); }
+  // A closed loop of new points (no search for shared ones: for large loops).
+  void fresh_loop(const std::vector<Vec2>& pts, const std::string& name, int group = 1) {
+    const int e = entity(name);
+    const int first = static_cast<int>(g.points.size()), n = static_cast<int>(pts.size());
+    for (Vec2 p : pts) point(p);
+    for (int i = 0; i < n; ++i) g.segments.push_back({first + i, first + (i + 1) % n, group, e});
+  }
   void square(double x0, double y0, double size, const std::string& name, int group = 1) {
     loop({{x0, y0}, {x0 + size, y0}, {x0 + size, y0 + size}, {x0, y0 + size}}, name, group);
   }
@@ -384,6 +391,37 @@ TEST(PreProcessErrors, NothingEnclosed) {
   b.square(0, 0, 2, "box");
   b.g.holes = {{1, 1}};
   expect_error(b.g, {"enclose no region"});
+}
+
+}  // namespace
+}  // namespace offsetmesh
+
+namespace offsetmesh {
+namespace {
+
+// A large geometry (a 200k-segment circle with 40 000 small square holes): the grid-based checks
+// and the ray-cast nesting keep this well under a second; a pairwise scan would take minutes.
+TEST(PreProcessScaling, ManyHolesAndSegments) {
+  GeometryBuilder b("big.poly");
+  const int n = 200000;
+  const double radius = 1000;
+  std::vector<Vec2> circle;
+  for (int i = 0; i < n; ++i) circle.push_back({radius * std::cos(2 * M_PI * i / n), radius * std::sin(2 * M_PI * i / n)});
+  b.fresh_loop(circle, "circle");
+  double holes_area = 0;
+  for (int i = -100; i < 100; ++i)
+    for (int j = -100; j < 100; ++j) {
+      const double x = 6.0 * i, y = 6.0 * j;
+      if (x * x + y * y > 0.8 * radius * radius) continue;
+      b.fresh_loop({{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}}, "hole", 2);
+      b.g.holes.push_back({x + 0.5, y + 0.5});
+      holes_area += 1;
+    }
+  const auto split = split_regions(b.g, "big.poly");
+  ASSERT_EQ(split.regions.size(), 1u);
+  EXPECT_EQ(split.regions[0].loops.size(), 1 + b.g.holes.size());
+  const double circle_area = -signed_area(split.regions[0].loops[0].points);
+  EXPECT_NEAR(split.regions[0].area, circle_area - holes_area, 1e-9 * circle_area);
 }
 
 }  // namespace

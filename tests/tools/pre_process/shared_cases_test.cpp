@@ -335,7 +335,9 @@ TEST_P(PreProcessSharedCases, RegionsReproduceTheDomain) {
   const double domain = is_poly ? ref.area : contours_area(c.input);
   EXPECT_LE(std::fabs(total - domain), area_tolerance * domain) << "regions " << total << " vs domain " << domain;
   EXPECT_LE(std::fabs(index.domain_area - domain), area_tolerance * domain);
-  if (!is_poly) EXPECT_LE(std::fabs(ref.area - domain), 1e-11 * domain) << "CDT domain vs contours";
+  if (!is_poly) {
+    EXPECT_LE(std::fabs(ref.area - domain), 1e-11 * domain) << "CDT domain vs contours";
+  }
 
   // 3. Gaps at least two spacings wide, within each region.
   const BoundaryPaths paths(g);
