@@ -54,7 +54,9 @@ void expect_agreement(const std::string& name, const SystemFile& system, bool fe
                                                    dir + "/solution.vtu -q"
                                              : dir + " " + dir + "/system.json " + dir + "/solution.json";
   ASSERT_EQ(offsetmesh::test::run_command(script + " " + args, dir + "/freefem.log"), 0) << read_file_text(dir + "/freefem.log");
-  if (fem2d_convention) EXPECT_NE(read_file_text(dir + "/solution.vtu").find("Name=\"temperature\""), std::string::npos);
+  if (fem2d_convention) {
+    EXPECT_NE(read_file_text(dir + "/solution.vtu").find("Name=\"temperature\""), std::string::npos);
+  }
   const Solution ff = read_solution_file(dir + "/solution.json");
   ASSERT_EQ(ff.node_count, grid.nodes.size());
   EXPECT_EQ(ff.solver, "freefem");

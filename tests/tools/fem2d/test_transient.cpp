@@ -90,6 +90,39 @@ TEST(Fem2dTransient, CrankNicolsonIsSecondOrder) { expect_order(0.5, 2.0); }
 
 TEST(Fem2dTransient, ImplicitEulerIsFirstOrder) { expect_order(1.0, 1.0); }
 
+TEST(Fem2dTransient, TimeDependentBoundaryDataAreExactForALinearSolution) {
+  // u = t + x with c = 2, k = 1: c u_t = 2 = div(k grad u) + S gives S = 2. P1 and every theta
+  // reproduce u exactly, so this checks the time levels of Dirichlet (T0 = t + x), of the source,
+  // insulated top (u_y = 0) and a Robin h that depends on t (refactored each step):
+  // on the right -k u_x = -1 = h (u - Tamb) with h = 1 + t, Tamb = u + 1 / h.
+  const Grid grid = square_grid({.n = 6, .material = {}});
+  SystemFile system = system_with({material(1, "a", 1.0, 2.0)},
+                                  {dirichlet(left, expr("t + x")), dirichlet(bottom, expr("t + x")),
+                                   neumann(top, constant(0)), robin(right, expr("1 + t"), expr("t + x + 1/(1 + t)"))},
+                                  {area_source("", constant(2))});
+  system.time.transient = true;
+  system.time.initial = expr("x");
+  ModelOptions mo;
+  mo.steady = false;
+  const HeatModel model = build_heat_model(grid, system, mo);
+  for (double theta : {0.0, 0.5, 1.0}) {
+    TimeOverrides o;
+    o.theta = theta;
+    o.dt = 0.01;
+    o.steps = 7;
+    SolveOptions options;
+    resolve_time_settings(model, system.time, o, "system", options);
+    const SolveResult r = solve_heat(model, options);
+    EXPECT_EQ(r.factorizations, 7) << "h depends on t: one factorisation per step";
+    ASSERT_EQ(r.steps.size(), 8u);
+    double err = 0;
+    for (std::size_t i = 0; i < grid.nodes.size(); ++i)
+      err = std::max(err, std::fabs(r.steps.back().T[i] - (0.07 + grid.nodes[i].x)));
+    EXPECT_LT(err, 1e-10) << "theta " << theta;  // round-off only
+    EXPECT_LT(r.balance.relative_imbalance(), 1e-10);
+  }
+}
+
 TEST(Fem2dTransient, FourierNumberGivesTheStep) {
   const Grid grid = square_grid({.n = 10, .material = {}});
   SystemFile system = sine_system();
