@@ -20,6 +20,7 @@
 #include "formats/geometry_file.hpp"
 #include "formats/system_file.hpp"
 #include "libcommon/cli.hpp"
+#include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "tools/pre_process/region_split.hpp"
 
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
       },
       [&](const offsetmesh::CommonOptions& options) {
         using namespace offsetmesh;
+        if (options.output == "-")
+          throw UsageError("-o names the output folder for the region files; '-' (stdout) cannot hold them");
         GeometryFile geometry;
         std::optional<SystemFile> system;
         {

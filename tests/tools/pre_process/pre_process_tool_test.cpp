@@ -37,6 +37,8 @@ TEST(PreProcessTool, UsageErrorsExitTwo) {
   const std::string w = test::scratch_dir("PreProcessTool.Usage");
   EXPECT_EQ(test::run_command(test::tool("pre_process"), w + "/log"), 2);
   EXPECT_EQ(test::run_command(test::tool("pre_process") + " x.json", w + "/log"), 2);  // no -o
+  EXPECT_EQ(test::run_command(test::tool("pre_process") + " x.json -o -", w + "/log"), 2);
+  EXPECT_EQ(test::run_command(test::tool("pre_process") + " x.json -o " + w + " --bogus", w + "/log"), 2);
   EXPECT_EQ(test::run_command(test::tool("pre_process") + " --help", w + "/log"), 0);
   EXPECT_EQ(test::run_command(test::tool("pre_process") + " --version", w + "/log"), 0);
 }
