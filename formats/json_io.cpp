@@ -186,8 +186,7 @@ class LeanParser {
   // [n, n, ...] or [[n, n], [n, n], ...] with equal rows; anything else is not a block.
   bool bulk_array(Json& out) {
     ++p_;
-    std::vector<std::uint8_t> bytes;
-    bytes.reserve(std::min<std::size_t>(std::size_t(end_ - p_), std::size_t(1) << 26));
+    std::vector<std::uint8_t> bytes;  // grows geometrically; shrunk at the end (many small blocks)
     std::size_t width = 0;
     bool all_integers = true;
     auto push = [&](double v) {
@@ -244,6 +243,7 @@ class LeanParser {
         return false;
       }
     }
+    bytes.shrink_to_fit();
     out = Json::binary(std::move(bytes), std::uint64_t(2 * width + (all_integers ? 1 : 0)));
     return true;
   }
