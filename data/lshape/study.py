@@ -169,7 +169,7 @@ def main():
     series = args.series.split(",")
     table = {}
     if "uniform" in series:
-        sizes = [8, 16, 32, 64] if args.quick else [8, 16, 32, 64, 128, 256, 340]
+        sizes = [8, 16, 32, 64] if args.quick else [8, 16, 32, 64, 128, 256, 384]
         table["uniform"] = [(f"N={n}",) + uniform(args, args.output, n) for n in sizes]
     if "gradient" in series:
         rs = [4, 8, 16] if args.quick else [4, 8, 16, 32, 64]
