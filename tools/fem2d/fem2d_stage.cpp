@@ -59,6 +59,7 @@ nlohmann::json summarise(const HeatModel& model, const SolveResult& result) {
                 {"boundary_outflow", b.boundary_outflow},
                 {"perfusion", b.perfusion},
                 {"storage", b.storage},
+                {"flow_scale", b.flow_scale},
                 {"relative_imbalance", b.relative_imbalance()}}}};
 }
 

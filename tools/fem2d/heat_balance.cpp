@@ -12,7 +12,7 @@
 namespace offsetmesh::fem2d {
 
 double HeatBalance::relative_imbalance() const {
-  const double scale = std::max({std::fabs(sources), std::fabs(boundary_outflow), std::fabs(perfusion), std::fabs(storage)});
+  const double scale = std::max({flow_scale, std::fabs(sources), std::fabs(boundary_outflow), std::fabs(perfusion), std::fabs(storage)});
   const double gap = std::fabs(sources - boundary_outflow - perfusion - storage);
   return scale > 0 ? gap / scale : gap;
 }
@@ -43,13 +43,15 @@ double edge_outflow(const BoundaryModel& b, Vec2 pa, Vec2 pb, double Ta, double 
   return s;
 }
 
-double perfusion_integral(const HeatModel& model, const Vector& T) {
+double perfusion_integral(const HeatModel& model, const Vector& T, double* abs_sum = nullptr) {
   double s = 0;
   for (std::size_t e = 0; e < model.grid->triangles.size(); ++e) {
     const MaterialModel& m = model.materials[model.triangle_material[e]];
     if (m.omega == 0) continue;
     const Triangle& t = model.grid->triangles[e];
-    s += m.omega * model.triangle_area[e] * ((T[t[0]] + T[t[1]] + T[t[2]]) / 3 - m.Ta);
+    const double p = m.omega * model.triangle_area[e] * ((T[t[0]] + T[t[1]] + T[t[2]]) / 3 - m.Ta);
+    s += p;
+    if (abs_sum) *abs_sum += std::fabs(p);
   }
   return s;
 }
@@ -78,7 +80,10 @@ HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& 
     const Vector Fs = assemble_source_load(model, t);
     R += weight * (K * T - Fs - assemble_boundary_load(model, t) - Fp);
     hb.sources += weight * Fs.sum();
-    hb.perfusion += weight * perfusion_integral(model, T);
+    hb.flow_scale += weight * Fs.cwiseAbs().sum();
+    double perfusion_abs = 0;
+    hb.perfusion += weight * perfusion_integral(model, T, &perfusion_abs);
+    hb.flow_scale += weight * perfusion_abs;
   };
   add_part(theta, step.t1, T1);
   if (!steady) {
@@ -86,6 +91,7 @@ HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& 
     const Vector storage = (*M) * (T1 - *step.T0) / step.dt;
     R += storage;
     hb.storage = storage.sum();
+    hb.flow_scale += storage.cwiseAbs().sum();
   }
   const Vector T_theta = steady ? T1 : Vector(theta * T1 + (1 - theta) * *step.T0);
 
@@ -110,6 +116,7 @@ HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& 
     double total = 0;
     for (const auto& s : shares) total += s.second;
     for (const auto& s : shares) hb.groups[s.first].outflow += -R[node] * s.second / total;
+    hb.flow_scale += std::fabs(R[node]);
   }
 
   // Neumann and Robin groups from their assembled terms; recovered-gradient flows for every group.
@@ -133,8 +140,10 @@ HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& 
       const GroupedEdge& e = grid.boundary_edges[ei];
       const Vec2 pa = grid.nodes[e.a], pb = grid.nodes[e.b];
       if (b.type != BcType::dirichlet) {
-        flow.outflow += theta * edge_outflow(b, pa, pb, T1[e.a], T1[e.b], step.t1);
-        if (!steady && theta < 1) flow.outflow += (1 - theta) * edge_outflow(b, pa, pb, (*step.T0)[e.a], (*step.T0)[e.b], step.t0);
+        double f = theta * edge_outflow(b, pa, pb, T1[e.a], T1[e.b], step.t1);
+        if (!steady && theta < 1) f += (1 - theta) * edge_outflow(b, pa, pb, (*step.T0)[e.a], (*step.T0)[e.b], step.t0);
+        flow.outflow += f;
+        hb.flow_scale += std::fabs(f);
       }
       const int tri = triangle_of_edge[edge_key(e.a, e.b)];
       if (tri < 0) continue;

@@ -28,7 +28,11 @@ struct HeatBalance {
   double perfusion = 0;          // int omega (T - Ta)
   double storage = 0;            // int c (T1 - T0) / dt, transient only
   std::vector<GroupFlow> groups;
-  // |sources - outflow - perfusion - storage| / max(|sources|, |outflow|, |perfusion|, |storage|)
+  // The size of the flows the balance sums: sum of |nodal source loads| + |Dirichlet reactions| +
+  // |edge flows| + |element perfusion| + |nodal storage|; a problem without sources, whose heat
+  // enters and leaves through the boundary, still has a meaningful scale.
+  double flow_scale = 0;
+  // |sources - outflow - perfusion - storage| / flow_scale
   double relative_imbalance() const;
 };
 
