@@ -132,8 +132,11 @@ struct Deployer {
   Deployer(const BoundaryFile& b, const BlendedSize& s, const DeploymentOptions& o, DeploymentStats& st)
       : boundary(b), size(s), options(o), stats(st) {}
 
+  // Nodes keep apart by the placement's snap distance (2.4): the same rule along a row and across
+  // rows or loops, which is what keeps the CDT well shaped where fronts collide.
   double clearance_of_tag(int tag, double h) const {
-    return (tag == tag_fixed ? std::max(options.fixed_node_clearance, options.snap_fraction) : options.snap_fraction) * h;
+    const double snap = row_snap_fraction(options);
+    return (tag == tag_fixed ? std::max(options.fixed_node_clearance, snap) : snap) * h;
   }
 
   // Places p as a node of `layer` when it is inside the region and clear of every node.
@@ -141,7 +144,7 @@ struct Deployer {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
     const double h = size.at(p, layer);
     if (!guard->accepts(p, options.boundary_clearance * h, boundary_search_radius * h)) return false;
-    const double max_r = std::max(options.fixed_node_clearance, options.snap_fraction) * h;
+    const double max_r = std::max(options.fixed_node_clearance, row_snap_fraction(options)) * h;
     if (node_grid->any_within(p, max_r, [&](int tag) { return clearance_of_tag(tag, h); })) return false;
     node_grid->add(p, tag_deployed);
     nodes.push_back({p, origin, layer, -1});

@@ -24,11 +24,12 @@ struct DeploymentOptions {
   double offset_convergence = 0.05;        // 2.3: re-evaluate h until it changes by < 5%
   int offset_max_iterations = 10;          // 2.3: at most 10 re-evaluations
   double snap_fraction = 0.5;              // 2.4: neighbours closer than 0.5 h are merged (paper
-                                           // placement); also no node within 0.5 h of another
-  double staggered_snap_fraction = 0.7;    // 2.4 with staggered placement: one point per edge
-                                           // compresses a converging row, so its neighbours merge
-                                           // below 0.7 h (disk, uniform h: mean 2r/R 0.93 -> 0.96,
-                                           // triangles 1.29 -> 1.06 x area/(sqrt(3)/4 h^2))
+                                           // placement), and no new node within 0.5 h of a node
+  double staggered_snap_fraction = 0.7;    // the same with staggered placement: one point per edge
+                                           // compresses a converging row, so neighbours merge below
+                                           // 0.7 h (disk, uniform h: mean 2r/R 0.93 -> 0.96,
+                                           // triangles 1.29 -> 1.06 x area/(sqrt(3)/4 h^2)); as the
+                                           // node clearance it lifts the plate's min angle 19 -> 25 deg
   double insert_fraction = 1.5;            // 2.4: a gap wider than 1.5 h gets a midpoint
   double secondary_angle_deg = 60.0;       // 2.5: vertex angle < 60 deg leaves the row
   double snap_angle_deg = 45.0;            // 2.5: < 45 deg also snaps the two neighbours
@@ -40,7 +41,8 @@ struct DeploymentOptions {
   int max_layers = 100000;                 // safety bound on the number of steps
 };
 
-// The tangential snapping threshold of 2.4 for the chosen placement (in units of h).
+// The snapping threshold of 2.4 for the chosen placement (in units of h): along a row, and as the
+// clearance a new node keeps from every existing one.
 inline double row_snap_fraction(const DeploymentOptions& o) {
   return o.placement == Placement::staggered ? o.staggered_snap_fraction : o.snap_fraction;
 }

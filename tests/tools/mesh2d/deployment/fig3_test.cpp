@@ -30,9 +30,9 @@ std::vector<Vec2> discretise(const std::vector<Vec2>& corners, double h) {
 
 BoundaryFile fig3_boundary(double h) {
   // Two U-shaped holes facing each other, tips 1.2 h apart around a 3 h high cavity; the left hole
-  // bulges 2 h towards the left wall at mid height.
+  // bulges 2.5 h towards the left wall at mid height.
   const std::vector<Vec2> left{{8, 5},  {14, 5}, {14, 6.5}, {10, 6.5}, {10, 9.5}, {14, 9.5},
-                               {14, 11}, {8, 11}, {8, 9},    {6, 9},    {6, 7},    {8, 7}};
+                               {14, 11}, {8, 11}, {8, 9},    {5.5, 9},  {5.5, 7},  {8, 7}};
   const std::vector<Vec2> right{{15.2, 5}, {21, 5}, {21, 11}, {15.2, 11}, {15.2, 9.5}, {19, 9.5}, {19, 6.5}, {15.2, 6.5}};
   return make_boundary({rectangle(-4, -1.5, 33, 17.5, h, true), discretise(left, h), discretise(right, h)});
 }
