@@ -159,6 +159,28 @@ BoundaryCdt build_boundary_cdt(const BoundaryFile& boundary) {
       throw InputError(label + ": boundary segments intersect at " + format_point({v->point().x(), v->point().y()}) +
                        "; the region's loops and slits must not cross (check the geometry for self-intersections)");
 
+  // Every segment must be one CDT edge: a boundary node (of another loop, a slit or a fixed node)
+  // lying exactly on a segment splits it, and the mesh could not carry the segment as one edge.
+  base = 0;
+  auto check_edge = [&](Vertex_handle a, Vertex_handle b, const std::string& what, std::size_t i) {
+    if (!cdt.is_edge(a, b))
+      throw InputError(label + ": a boundary node lies on " + what + " segment " + std::to_string(i) + " from " +
+                       format_point({a->point().x(), a->point().y()}) + " to " + format_point({b->point().x(), b->point().y()}) +
+                       "; split the segment at that node in the geometry");
+  };
+  for (std::size_t li = 0; li < boundary.loops.size(); ++li) {
+    const std::size_t m = boundary.loops[li].points.size();
+    for (std::size_t i = 0; i < m; ++i)
+      check_edge(result.handles[base + i], result.handles[base + (i + 1) % m], "loop " + std::to_string(li), i);
+    base += m;
+  }
+  for (std::size_t si = 0; si < boundary.slits.size(); ++si) {
+    const std::size_t m = boundary.slits[si].points.size();
+    for (std::size_t i = 0; i + 1 < m; ++i)
+      check_edge(result.handles[base + i], result.handles[base + i + 1], "slit " + std::to_string(si), i);
+    base += m;
+  }
+
   // After the constraints: the loop edge keys use the representative vertices' inputs, which are
   // final now (coincident nodes were merged on insertion).
   mark_nesting(cdt, loop_edges);

@@ -180,6 +180,20 @@ TEST(Triangulate, CrossingBoundaryIsAnInputErrorNamingTheRegion) {
   }
 }
 
+TEST(Triangulate, BoundaryNodeOnASegmentIsAnInputError) {
+  // A fixed node exactly on the square's bottom side (the side runs along y = 0 from x = 0 to 1,
+  // split at multiples of 0.25): it would split the segment.
+  BoundaryFile b = test::square_region(0.25);
+  b.fixed_nodes = {{0.6, 0.0}};
+  b.fixed_ids = {7};
+  try {
+    triangulate_region(b, test::lattice_nodes(b, 0.25));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lies on loop 0"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Triangulate, FixedNodeOutsideIsAnInputError) {
   BoundaryFile b = test::square_region(0.25);
   b.fixed_nodes = {{2, 2}};
