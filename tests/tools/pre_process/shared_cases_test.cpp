@@ -14,7 +14,7 @@
 //    path_ratio * d (a gap, not the same feature bending) satisfy d >= 2 * min(spacing of p and
 //    of the segment's ends), unless that spacing sits at data_input's floor (0.1 h0 across a sharp
 //    wedge, whose sides meet within the path cutoff; 0.01 h0 otherwise), where no spacing fits;
-//    see gap_fraction_required for the tolerance and why.
+//    the count of such floor gaps goes into the test log.
 #include <gtest/gtest.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -50,10 +50,9 @@ constexpr double path_ratio = 2.5;        // data_input FeatureSizeOptions::path
 constexpr double wedge_floor_ratio = 0.1;  // data_input FeatureSizeOptions::wedge_min_spacing_ratio
 constexpr double floor_ratio = 0.01;       // data_input FeatureSizeOptions::min_spacing_ratio
 constexpr double floor_tolerance = 1.05;   // a spacing within 5% of the floor counts as at the floor
-// data_input stops its measure-gaps / re-discretise rounds after max_iterations (6); on la.poly and
-// matisse-blue the last round leaves gaps up to 7% short of two spacings (measured 0.93 and 0.99).
-// Gaps must reach this fraction of two spacings; the measured minimum goes into the test log.
-constexpr double gap_fraction_required = 0.9;
+// Gaps must reach this fraction of two spacings (rounding only); the narrowest gap that falls
+// short of two spacings, if any, goes into the test log as narrowest_gap_in_spacings.
+constexpr double gap_fraction_required = 1.0 - 1e-9;
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using FaceBase = CGAL::Constrained_triangulation_face_base_2<Kernel, CGAL::Triangulation_face_base_with_info_2<int, Kernel>>;
