@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "libcommon/error.hpp"
+#include "libcommon/log.hpp"
 #include "tools/mesh2d/active_row.hpp"
 #include "tools/mesh2d/angle_tolerance.hpp"
 #include "tools/mesh2d/distance_tolerance.hpp"
@@ -363,6 +364,10 @@ std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const Blend
     stats.meshed_loops_per_layer.push_back(meshed);
     stats.loops_after_layer.push_back(std::move(summary));
   }
+  if (!row.loops.empty())
+    log_warning("region " + std::to_string(boundary.region_id) + ": node deployment stopped after " +
+                std::to_string(options.max_layers) + " layers with " + std::to_string(row.loops.size()) +
+                " loops still active (raise max_layers, or check the size field)");
   if (stats_out) *stats_out = std::move(stats);
   return std::move(d.nodes);
 }

@@ -41,14 +41,18 @@ bool inside_region(const BoundaryFile& b, Vec2 p) {
   return true;
 }
 
-// Smallest distance between two nodes, through a grid (cells of h).
+// Smallest distance from a deployed node to any other node, through a grid (cells of h). Pairs of
+// input nodes are not counted (a slit may start on a loop's node).
 double min_node_distance(const std::vector<DeployedNode>& nodes) {
   BoundingBox box;
   for (const auto& n : nodes) box.add(n.position);
   PointGrid grid(box, h);
   double best = INFINITY;
   for (const auto& n : nodes) {
-    // Bisect the distance with any_within queries would be slow; scan instead at radius h.
+    if (n.origin == NodeOrigin::boundary || n.origin == NodeOrigin::fixed) {
+      grid.add(n.position);
+      continue;
+    }
     for (double r = 0.05 * h; r <= h; r += 0.05 * h)
       if (grid.any_within(n.position, r)) {
         best = std::min(best, r);
@@ -153,6 +157,39 @@ TEST(DeploymentRegions, SlitIsOffsetOnBothSides) {
     // The mesh respects the slit.
     const RegionMesh mesh = triangulate_region(b, nodes);
     EXPECT_GT(mesh.triangles.size(), 0.8 * b.area / equilateral_area);
+  }
+}
+
+TEST(DeploymentRegions, SlitFromTheOuterBoundaryIsMeshedOnBothSides) {
+  // An edge crack: the slit starts on the outer loop's bottom side and runs up to the middle.
+  ConstantSizeFixture size(h);
+  BoundaryFile b = make_boundary({rectangle(0, 0, 10, 10, h, true)});
+  BoundarySlit slit;
+  for (int i = 0; i <= 10; ++i) {
+    slit.points.push_back({5, 0.5 * i});
+    slit.point_ids.push_back(2000 + i);
+    if (i < 10) slit.groups.push_back(3);
+  }
+  b.slits.push_back(slit);
+  for (Placement placement : {Placement::staggered, Placement::paper}) {
+    DeploymentOptions opt;
+    opt.placement = placement;
+    DeploymentStats stats;
+    const auto nodes = deploy_nodes(b, size.blended, opt, &stats);
+    int left = 0, right = 0;
+    for (const auto& n : nodes) {
+      if (n.origin == NodeOrigin::boundary) continue;
+      EXPECT_TRUE(inside_region(b, n.position));
+      const Vec2 p = n.position;
+      if (p.y > 0.5 && p.y < 4.5 && std::fabs(p.x - 5) < 1.2 * h) (p.x < 5 ? left : right)++;
+    }
+    EXPECT_GE(left, 5);
+    EXPECT_GE(right, 5);
+    EXPECT_GE(min_node_distance(nodes), 0.4 * h);
+    const RegionMesh mesh = triangulate_region(b, nodes);
+    const MeshQuality q = compute_mesh_quality(mesh.nodes, mesh.triangles);
+    EXPECT_NEAR(q.area, 100, 1e-6);
+    EXPECT_GE(q.min_angle_deg, 15.0);
   }
 }
 
