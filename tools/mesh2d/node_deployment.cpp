@@ -30,6 +30,11 @@ constexpr double boundary_search_radius = 3.0;
 // Size-field samples per side of the region's bounding box used to size the node grid's cells.
 constexpr int size_samples_per_side = 48;
 
+// Area per node of an equilateral mesh of edge h, over h^2 (two triangles of sqrt(3)/4 h^2 each).
+const double node_area_per_h2 = std::sqrt(3.0) / 2.0;
+// Reservation cap (the vectors still grow beyond it when needed).
+constexpr double max_reserved_nodes = 2.0e7;
+
 // Node tags in the node grid: which clearance applies.
 enum NodeTag : int { tag_deployed = 0, tag_boundary = 1, tag_fixed = 2 };
 
@@ -160,6 +165,9 @@ struct Deployer {
                                            std::to_string(k) + " has fewer than 3 points");
       for (std::size_t i = 0; i < loop.points.size(); ++i) {
         const long id = i < loop.point_ids.size() ? loop.point_ids[i] : -1;
+        require(std::isfinite(loop.points[i].x) && std::isfinite(loop.points[i].y),
+                "boundary of region " + std::to_string(boundary.region_id) + ": loop " + std::to_string(k) +
+                    ", point " + std::to_string(i) + " has a non-finite coordinate");
         nodes.push_back({loop.points[i], NodeOrigin::boundary, 0, id});
         box.add(loop.points[i]);
       }
@@ -183,19 +191,24 @@ struct Deployer {
     }
     guard = std::make_unique<RegionGuard>(region_loops, region_slits);
 
-    // Node grid cells of about half the smallest size met on a lattice over the region.
-    double h_min = INFINITY;
+    // Node grid cells of about half the smallest size met on a lattice over the region; the
+    // expected node count (for reserving) from the lattice mean of 1 / (node area at h).
+    double h_min = INFINITY, nodes_per_area = 0;
     for (const DeployedNode& n : nodes) h_min = std::min(h_min, size.at(n.position, 1));
     for (int iy = 0; iy <= size_samples_per_side; ++iy)
       for (int ix = 0; ix <= size_samples_per_side; ++ix) {
         const Vec2 p{box.min.x + box.width() * ix / size_samples_per_side,
                      box.min.y + box.height() * iy / size_samples_per_side};
-        h_min = std::min({h_min, size.at(p, 1), size.at(p, 2)});
+        const double h1 = size.at(p, 1), h2 = size.at(p, 2);
+        h_min = std::min({h_min, h1, h2});
+        nodes_per_area += 1.0 / (node_area_per_h2 * h2 * h2);
       }
     require(std::isfinite(h_min) && h_min > 0,
             "region " + std::to_string(boundary.region_id) + ": the size field gives no positive size");
-    const double expected = std::max(1.0, std::fabs(boundary.area)) / (0.43 * h_min * h_min);
-    node_grid = std::make_unique<PointGrid>(box, 0.5 * h_min, static_cast<std::size_t>(std::min(expected, 1e7)));
+    nodes_per_area /= (size_samples_per_side + 1) * (size_samples_per_side + 1);
+    const double expected = std::min(nodes_per_area * std::fabs(boundary.area), max_reserved_nodes);
+    nodes.reserve(nodes.size() + static_cast<std::size_t>(expected));
+    node_grid = std::make_unique<PointGrid>(box, 0.5 * h_min, static_cast<std::size_t>(expected));
     for (const DeployedNode& n : nodes) node_grid->add(n.position, n.origin == NodeOrigin::fixed ? tag_fixed : tag_boundary);
   }
 
