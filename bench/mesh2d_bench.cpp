@@ -5,10 +5,17 @@
 //   (triangulation phase alone), peak_rss_MB and B_per_tri (getrusage ru_maxrss: the process's peak so far, so run
 //   the sizes in increasing order, as registered), mean_rr / min_angle (quality).
 // Run:  build/bin/mesh2d_bench --benchmark_counters_tabular=true
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <cmath>
+#include <list>
+#include <map>
 
 #include "tests/tools/mesh2d/test_regions.hpp"
 #include "tools/mesh2d/mesh2d_run.hpp"
@@ -53,11 +60,57 @@ void mesh_square_with_hole(benchmark::State& state, Placement placement) {
   state.counters["min_angle"] = last.quality.min_angle_deg;
 }
 
+// Reference in the same run: CGAL 5.5 Mesh_2 (Delaunay refinement, Ruppert/Shewchuk) on the same
+// boundary, shape bound 0.125 (min angle about 20.7 deg), edge bound sqrt(3)/2 * 1.6 h chosen so that
+// its triangle count is close to ours. Counters as above (quality from the same function).
+void BM_cgal_mesh2(benchmark::State& state) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vb = CGAL::Triangulation_vertex_base_2<K>;
+  using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds>;
+  using Criteria = CGAL::Delaunay_mesh_size_criteria_2<Cdt>;
+  const double h = size_for(static_cast<double>(state.range(0)));
+  const BoundaryFile boundary = test::square_with_hole_region(h);
+  std::vector<Vec2> nodes;
+  std::vector<Triangle> triangles;
+  for (auto _ : state) {
+    Cdt cdt;
+    for (const BoundaryLoop& loop : boundary.loops) {
+      std::vector<Cdt::Vertex_handle> v;
+      for (Vec2 p : loop.points) v.push_back(cdt.insert(K::Point_2(p.x, p.y)));
+      for (std::size_t i = 0; i < v.size(); ++i) cdt.insert_constraint(v[i], v[(i + 1) % v.size()]);
+    }
+    std::list<K::Point_2> seeds{K::Point_2(0.5, 0.5)};  // inside the hole
+    CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), Criteria(0.125, std::sqrt(3.0) / 2 * 1.6 * h));
+    state.PauseTiming();
+    nodes.clear();
+    triangles.clear();
+    std::map<Cdt::Vertex_handle, int> index;
+    for (auto v : cdt.finite_vertex_handles()) {
+      index[v] = static_cast<int>(nodes.size());
+      nodes.push_back({v->point().x(), v->point().y()});
+    }
+    for (auto f : cdt.finite_face_handles())
+      if (f->is_in_domain()) triangles.push_back({index[f->vertex(0)], index[f->vertex(1)], index[f->vertex(2)]});
+    state.ResumeTiming();
+  }
+  const double tris = static_cast<double>(triangles.size());
+  const MeshQuality q = compute_mesh_quality(nodes, triangles);
+  state.counters["triangles"] = tris;
+  state.counters["tri_per_s"] = benchmark::Counter(tris, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["peak_rss_MB"] = peak_rss_bytes() / 1e6;
+  state.counters["mean_rr"] = q.mean_radius_ratio;
+  state.counters["min_angle"] = q.min_angle_deg;
+}
+
 void BM_mesh2d_staggered(benchmark::State& state) { mesh_square_with_hole(state, Placement::staggered); }
 void BM_mesh2d_paper(benchmark::State& state) { mesh_square_with_hole(state, Placement::paper); }
 
 BENCHMARK(BM_mesh2d_staggered)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mesh2d_paper)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
+// Registered last: its peak RSS does not disturb ours.
+BENCHMARK(BM_cgal_mesh2)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
