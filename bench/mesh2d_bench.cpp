@@ -104,11 +104,39 @@ void BM_cgal_mesh2(benchmark::State& state) {
   state.counters["min_angle"] = q.min_angle_deg;
 }
 
+// The plate with two holes under a 20x-graded analytic size field h = a (1 + 9.5 x) (--size-expr),
+// a chosen for about N triangles: exercises the P1 geometric field's location and the expression.
+void BM_mesh2d_graded_plate(benchmark::State& state) {
+  const double a = 0.004 * std::sqrt(14000.0 / static_cast<double>(state.range(0)));
+  const BoundaryFile boundary = test::plate_region([a](Vec2 p) { return a * (1 + 9.5 * p.x); });
+  Mesh2dOptions options;
+  options.size_expression = std::to_string(a) + " * (1 + 9.5 * x)";
+  options.compute_quality = false;
+  Mesh2dResult last;
+  for (auto _ : state) {
+    Mesh2dResult r = mesh_region(boundary, options);
+    benchmark::DoNotOptimize(r.mesh.triangles.data());
+    last = std::move(r);
+  }
+  const auto field = make_expression_size_field(options.size_expression);
+  last.quality = compute_mesh_quality(last.mesh.nodes, last.mesh.triangles, [&](Vec2 p) { return field->size_at(p); });
+  const double tris = static_cast<double>(last.mesh.triangles.size());
+  state.counters["triangles"] = tris;
+  state.counters["tri_per_s"] = benchmark::Counter(tris, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["size_cpu_s"] = last.times.size_field_cpu_s;
+  state.counters["deploy_cpu_s"] = last.times.deploy_cpu_s;
+  state.counters["cdt_cpu_s"] = last.times.triangulate_cpu_s;
+  state.counters["mean_rr"] = last.quality.mean_radius_ratio;
+  state.counters["min_angle"] = last.quality.min_angle_deg;
+  state.counters["edges_in_band"] = last.quality.edge_share_in_band;
+}
+
 void BM_mesh2d_staggered(benchmark::State& state) { mesh_square_with_hole(state, Placement::staggered); }
 void BM_mesh2d_paper(benchmark::State& state) { mesh_square_with_hole(state, Placement::paper); }
 
 BENCHMARK(BM_mesh2d_staggered)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mesh2d_paper)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_mesh2d_graded_plate)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 // Registered last: its peak RSS does not disturb ours.
 BENCHMARK(BM_cgal_mesh2)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 

@@ -428,10 +428,15 @@ std::unique_ptr<SizeField> make_clamped_size_field(std::unique_ptr<SizeField> in
 // Blend and estimate.
 
 double BlendedSize::at(Vec2 p, int layer) const {
-  double h = geometric->size_at(p);
-  if (physics != nullptr) {
+  double h;
+  if (physics == nullptr) {
+    h = geometric->size_at(p);
+  } else {
+    // Only the fields with a nonzero weight are evaluated (Wg = 0 after layer 1 by default).
     const double wg = layer <= 1 ? geometry_weight_first_layer : geometry_weight_later;
-    if (wg < 1.0) h = wg * h + (1.0 - wg) * physics->size_at(p);
+    h = wg >= 1.0 ? geometric->size_at(p)
+        : wg <= 0.0 ? physics->size_at(p)
+                    : wg * geometric->size_at(p) + (1.0 - wg) * physics->size_at(p);
   }
   if (max_size && *max_size > 0) h = std::min(h, *max_size);
   return h;
