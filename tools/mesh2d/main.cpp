@@ -14,7 +14,7 @@
 //          --density out/plate/density.json --gradation 1.3
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --size-expr "0.005 + 0.1*x" --placement paper
 #include <cstdio>
-#include <map>
+#include <string>
 
 #include "libcommon/cli.hpp"
 #include "libcommon/log.hpp"
@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   using namespace offsetmesh::mesh2d;
   Mesh2dOptions options;
   DeploymentOptions& d = options.deployment;
+  std::string placement_name = d.placement == Placement::staggered ? "staggered" : "paper";
   return offsetmesh::run_tool(
       argc, argv, "mesh2d", "Mesh one region: normal-offsetting node deployment + constrained Delaunay triangulation.",
       true,
@@ -34,9 +35,8 @@ int main(int argc, char** argv) {
         app.add_option("--density", options.density_path, "density file: target edge length h on a background mesh")
             ->check(CLI::ExistingFile);
         app.add_option("--size-expr", options.size_expression, "target edge length h(x, y) as a muparser expression");
-        const std::map<std::string, Placement> placements{{"staggered", Placement::staggered}, {"paper", Placement::paper}};
-        app.add_option("--placement", d.placement, "new points: staggered (above edge midpoints) or paper (along node normals)")
-            ->transform(CLI::CheckedTransformer(placements, CLI::ignore_case))
+        app.add_option("--placement", placement_name, "new points: staggered (above edge midpoints at sqrt(3)/2 h) or paper (along node normals)")
+            ->check(CLI::IsMember({"staggered", "paper"}))
             ->capture_default_str();
         app.add_option("--geometry-weight-first", options.geometry_weight_first, "Wg on offset layer 1 (h = Wg hg + (1-Wg) hp)")
             ->check(CLI::Range(0.0, 1.0))->capture_default_str();
@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
       },
       [&](const offsetmesh::CommonOptions& common) {
         options.output_path = common.output;
+        d.placement = placement_name == "paper" ? Placement::paper : Placement::staggered;
         options.compute_quality = common.verbose;
         const Mesh2dResult r = run_mesh2d(options);
         const Mesh2dTimes& t = r.times;

@@ -34,7 +34,9 @@ std::unique_ptr<SizeField> make_geometric_size_field(const BoundaryFile& boundar
 // P1 interpolation of a density file's nodal h on its background triangulation.
 std::unique_ptr<SizeField> make_density_size_field(const DensityField& density);
 
-// A muparser expression of x and y giving h directly. Throws InputError on a bad expression.
+// A muparser expression of x and y giving h directly. Throws InputError on a bad expression, and
+// from size_at() where the value is not positive and finite. One field must not be queried from
+// two threads at once (muparser evaluates in place); make one per thread.
 std::unique_ptr<SizeField> make_expression_size_field(const std::string& expression);
 
 // Wraps a field so that h <= max_size and h >= min_size.
