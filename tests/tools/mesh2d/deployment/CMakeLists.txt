@@ -1,5 +1,7 @@
-# Node deployment by normal offsetting (section 2 of the paper): one suite per step, the Fig. 3
-# fixture, and whole-region invariants (inside, spacing, count) on a square, a disk and an annulus.
+# Node deployment by normal offsetting (section 2 of the paper): one suite per step (steps test);
+# the Fig. 3 fixture, whole-region invariants (inside, spacing, count, quality) on a square, a disk,
+# an annulus, slits and fixed nodes, a plate under a 20x graded size field, and the 28 polygons of
+# ../shared/cases/polygon-archive (regions test). About 1 s together in Release.
 offsetmesh_add_test(deployment_steps_test
   SOURCES segment_grid_test.cpp offset_layer_test.cpp distance_tolerance_test.cpp angle_tolerance_test.cpp
           self_intersection_test.cpp loop_boolean_test.cpp row_termination_test.cpp laplacian_smoothing_test.cpp
