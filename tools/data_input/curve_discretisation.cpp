@@ -99,8 +99,11 @@ GapQueryInput gap_input(const BoundaryModel& model, const Discrete& d) {
   return in;
 }
 
-// Gap samples: every point and every segment midpoint, located on its piece, with the length of
-// the segments there (the longer of a point's two; 0 for a free vertex).
+// Gap samples: every point and points inside every segment, located on their piece, with the
+// length of the segments there (the longer of a point's two; 0 for a free vertex). Three samples per
+// segment, the middle one included, find a gap that narrows along the segment (a wedge) sooner.
+constexpr int samples_per_segment = 3;
+
 std::vector<GapSample> gap_samples(const BoundaryModel& model, const Discrete& d, std::vector<double>& local_length) {
   std::vector<GapSample> samples;
   local_length.clear();
@@ -126,9 +129,11 @@ std::vector<GapSample> gap_samples(const BoundaryModel& model, const Discrete& d
         samples.push_back({d.geometry.points[ids[k]], {int(i), pos[k]}});
         local_length.push_back(std::max(pos[k] - pos[k - 1], pos[k + 1] - pos[k]));
       }
-      const double mid = 0.5 * (pos[k] + pos[k + 1]);
-      samples.push_back({model.pieces[i].curve->point_at(mid), {int(i), mid}});
-      local_length.push_back(pos[k + 1] - pos[k]);
+      for (int j = 0; j < samples_per_segment; ++j) {
+        const double at = pos[k] + (pos[k + 1] - pos[k]) * (j + 0.5) / samples_per_segment;
+        samples.push_back({model.pieces[i].curve->point_at(at), {int(i), at}});
+        local_length.push_back(pos[k + 1] - pos[k]);
+      }
     }
   }
   return samples;
@@ -165,9 +170,14 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   int iterations = 1;
   std::vector<double> local_length;
   for (; iterations < fs.max_iterations; ++iterations) {
-    const std::vector<GapSample> samples = gap_samples(model, d, local_length);
+    std::vector<GapSample> samples = gap_samples(model, d, local_length);
+    // Only a gap narrower than gap_spacings times the local segment length asks for a change.
+    constexpr double radius_margin = 1.01;
+    for (std::size_t k = 0; k < samples.size(); ++k)
+      samples[k].radius = fs.gap_spacings * radius_margin * (local_length[k] > 0 ? local_length[k] : h(samples[k].p));
     const std::vector<GapWidth> widths = gap_widths(gap_input(model, d), samples, search_radius, fs);
-    bool changed = false;
+    // Decide every sample against this round's h, then add them all.
+    std::vector<std::pair<Vec2, double>> additions;
     for (std::size_t k = 0; k < samples.size(); ++k) {
       if (!std::isfinite(widths[k].width)) continue;
       const double floor = widths[k].connected ? h_floor_wedge : h_floor;
@@ -175,14 +185,18 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
       // A free vertex has no segment: its neighbourhood follows h, so h itself must reach the target.
       const double actual = local_length[k] > 0 ? local_length[k] : h(samples[k].p);
       if (actual <= target * (1 + length_tolerance_rel)) continue;
-      const double value =
-          shrink_margin * std::max(floor, std::min(h(samples[k].p), target) * std::min(1.0, target / actual));
-      h.add_sample(samples[k].p, value);
-      changed = true;
+      // At the floor h cannot go lower: the segment there is as short as allowed.
+      if (h(samples[k].p) <= shrink_margin * floor * (1 + length_tolerance_rel)) continue;
+      // Scale h here by the ratio the segment is too long (segments follow h only on average).
+      const double value = shrink_margin * std::max(floor, std::min(target, h(samples[k].p) * target / actual));
+      additions.push_back({samples[k].p, value});
     }
+    for (const auto& [p, value] : additions) h.add_sample(p, value);
+    const std::size_t changes = additions.size();
+    const bool changed = changes > 0;
     if (!changed) break;
     d = build(model, h, options);
-    log_verbose("feature size round " + std::to_string(iterations) + ": " + std::to_string(h.sample_count()) +
+    log_verbose("feature size round " + std::to_string(iterations) + ": " + std::to_string(changes) + " changes, " + std::to_string(h.sample_count()) +
                 " reduced samples, smallest spacing " + std::to_string(h.min_value()));
   }
 

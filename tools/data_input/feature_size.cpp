@@ -36,6 +36,7 @@ SizeFunction::SizeFunction(BoundingBox box, double h0, double grading)
   nx_ = grid.nx;
   ny_ = grid.ny;
   cells_.resize(std::size_t(nx_) * ny_);
+  cell_min_.assign(cells_.size(), h0_);
 }
 
 std::size_t SizeFunction::cell_of(Vec2 p) const {
@@ -46,7 +47,9 @@ std::size_t SizeFunction::cell_of(Vec2 p) const {
 void SizeFunction::add_sample(Vec2 p, double h) {
   if (!(h < h0_)) return;
   min_h_ = std::min(min_h_, h);
-  cells_[cell_of(p)].push_back(int(samples_.size()));
+  const std::size_t cell = cell_of(p);
+  cells_[cell].push_back(int(samples_.size()));
+  cell_min_[cell] = std::min(cell_min_[cell], h);
   samples_.push_back({p, h});
 }
 
@@ -59,11 +62,23 @@ double SizeFunction::operator()(Vec2 p) const {
   const int r = int(std::ceil(reach / grid.cell));
   const int cx = grid.ix(p.x), cy = grid.iy(p.y);
   for (int y = std::max(0, cy - r); y <= std::min(ny_ - 1, cy + r); ++y)
-    for (int x = std::max(0, cx - r); x <= std::min(nx_ - 1, cx + r); ++x)
-      for (const int i : cells_[std::size_t(y) * nx_ + x]) {
+    for (int x = std::max(0, cx - r); x <= std::min(nx_ - 1, cx + r); ++x) {
+      const std::size_t cell = std::size_t(y) * nx_ + x;
+      if (cells_[cell].empty()) continue;
+      // No sample of the cell can beat h when even its smallest value, at the cell's nearest
+      // point, does not.
+      const double gx = std::max({0.0, box_.min.x + x * grid.cell - p.x, p.x - (box_.min.x + (x + 1) * grid.cell)});
+      const double gy = std::max({0.0, box_.min.y + y * grid.cell - p.y, p.y - (box_.min.y + (y + 1) * grid.cell)});
+      if (cell_min_[cell] + grading_ * std::hypot(gx, gy) >= h) continue;
+      for (const int i : cells_[cell]) {
         const Sample& s = samples_[i];
-        h = std::min(h, s.h + grading_ * distance(p, s.p));
+        if (s.h >= h) continue;
+        const Vec2 d = p - s.p;
+        const double d2 = dot(d, d), reach = (h - s.h) / grading_;
+        if (d2 >= reach * reach) continue;
+        h = s.h + grading_ * std::sqrt(d2);
       }
+    }
   return h;
 }
 
@@ -148,7 +163,8 @@ std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vecto
   if (boundary.segments.empty()) return widths;
   BoundingBox box = bounding_box(boundary.points);
   for (const GapSample& s : samples) box.add(s.p);
-  const UniformGrid grid(box, search_radius);
+  // Cells of a quarter of the search radius: dense boundaries put few segments in each.
+  const UniformGrid grid(box, 0.25 * search_radius);
   std::vector<std::vector<int>> cells(std::size_t(grid.nx) * grid.ny);
   for (std::size_t i = 0; i < boundary.segments.size(); ++i) {
     const Vec2 a = boundary.points[boundary.segments[i][0]], b = boundary.points[boundary.segments[i][1]];
@@ -165,11 +181,13 @@ std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vecto
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const GapSample& sample = samples[k];
     ++stamp;
+    const double radius = std::min(search_radius, sample.radius);
     const int cx = grid.ix(sample.p.x), cy = grid.iy(sample.p.y);
-    double best = infinity;
+    const int r = std::max(1, int(std::ceil(radius / grid.cell)));
+    double best = infinity, best2 = radius * radius;
     bool connected = false;
-    for (int y = std::max(0, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y)
-      for (int x = std::max(0, cx - 1); x <= std::min(grid.nx - 1, cx + 1); ++x)
+    for (int y = std::max(0, cy - r); y <= std::min(grid.ny - 1, cy + r); ++y)
+      for (int x = std::max(0, cx - r); x <= std::min(grid.nx - 1, cx + r); ++x)
         for (const int i : cells[std::size_t(y) * grid.nx + x]) {
           if (seen[i] == stamp) continue;
           seen[i] = stamp;
@@ -177,16 +195,18 @@ std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vecto
           const Vec2 ab = b - a;
           const double len2 = dot(ab, ab);
           const double t = len2 > 0 ? std::clamp(dot(sample.p - a, ab) / len2, 0.0, 1.0) : 0.0;
-          const Vec2 q = a + ab * t;
-          const double d = distance(sample.p, q);
-          if (!(d < search_radius) || !(d < best)) continue;
+          const Vec2 pq = a + ab * t - sample.p;
+          const double d2 = dot(pq, pq);
+          if (!(d2 < best2)) continue;
+          const double d = std::sqrt(d2);
           const BoundaryLocation qa = boundary.segment_start[i], qb = boundary.segment_end[i];
           const BoundaryLocation where_q{qa.piece, qa.s + (qb.s - qa.s) * t};
           // Rounding makes the sample's own segment sit a hair away: allow contact_tolerance.
           const double path = paths.between(sample.where, where_q);
           if (path <= options.path_ratio * d + contact) continue;
           best = d;
-          connected = std::isfinite(path);
+          best2 = d2;
+          connected = path <= options.path_ratio * search_radius;
         }
     widths[k] = {best, connected};
   }

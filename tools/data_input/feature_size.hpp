@@ -27,8 +27,9 @@ struct FeatureSizeOptions {
   // would otherwise ask for ever smaller spacing towards its apex).
   double min_spacing_ratio = 0.01;
   double wedge_min_spacing_ratio = 0.1;
-  // Rounds of measure-gaps / re-discretise; the sizes usually settle in three or four.
-  int max_iterations = 8;
+  // Rounds of measure-gaps / re-discretise; the sizes usually settle in four to eight (a wedge
+  // refines one layer of segments toward its apex per round).
+  int max_iterations = 30;
 };
 
 // The spacing function h(p) = min(h0, min_i (h_i + grading |p - p_i|)) over the reduced samples
@@ -51,6 +52,7 @@ class SizeFunction {
   struct Sample { Vec2 p; double h; };
   std::vector<Sample> samples_;
   std::vector<std::vector<int>> cells_;
+  std::vector<double> cell_min_;  // smallest sample value per cell, for pruning
 };
 
 // Where a boundary point is: on piece `piece` at arc length s, or a free vertex (piece -1).
@@ -74,6 +76,7 @@ struct GapQueryInput {
 struct GapSample {
   Vec2 p;
   BoundaryLocation where;
+  double radius = INFINITY;  // only gaps narrower than this matter here (capped by search_radius)
 };
 
 struct GapWidth {

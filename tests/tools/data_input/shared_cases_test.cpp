@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "tests/support/test_paths.hpp"
+#include "tests/tools/data_input/gap_check.hpp"
 #include "tests/tools/data_input/test_helpers.hpp"
 #include "tools/data_input/data_input.hpp"
 #include "tools/data_input/poly_import.hpp"
@@ -60,6 +61,10 @@ TEST(SharedCases, TrianglePolyFilesImportAt50And85) {
       ASSERT_NO_THROW(result = run_data_input(options)) << name;
       EXPECT_EQ(result.kind, InputKind::poly);
       expect_valid_geometry(result.geometry, name);
+      const auto violations = find_gap_violations(result.geometry);
+      EXPECT_TRUE(violations.empty()) << name << ": " << violations.size() << " gaps narrower than two spacings, e.g. segment "
+                                      << violations.front().segment << " of length " << violations.front().length
+                                      << " faces a gap of " << violations.front().gap;
       PolyImport imported = import_poly_file(file);
       imported.model.boundary_resolution = resolution;
       expect_segments_reproduced(imported.model, result.geometry, name);
@@ -84,6 +89,10 @@ TEST(SharedCases, PolygonArchiveContoursImportAt50And85) {
       EXPECT_EQ(result.kind, InputKind::contours);
       const GeometryFile& g = result.geometry;
       expect_valid_geometry(g, name);
+      const auto violations = find_gap_violations(g);
+      EXPECT_TRUE(violations.empty()) << name << ": " << violations.size() << " gaps narrower than two spacings, e.g. segment "
+                                      << violations.front().segment << " of length " << violations.front().length
+                                      << " faces a gap of " << violations.front().gap;
       // The contours, y flipped: total perimeter kept, one hole seed inside each hole contour,
       // the domain seed inside the outer contour and outside every hole.
       const Json doc = read_json_file(file);

@@ -1,0 +1,92 @@
+// An independent, brute-force check of the local feature size of a discretised boundary (test
+// only, O(segments^2)): for every segment s of length L, every segment t whose closest point q is
+// nearer than 2 L to s's midpoint m must be reachable from m along the boundary within
+// path_ratio * |m q| (the same feature bending); otherwise the gap m-q is less than two spacings
+// wide. Segments at the spacing floor (wedges: 0.1 h0, separate features: 0.01 h0) are exempt.
+#pragma once
+
+#include <algorithm>
+#include <queue>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "formats/geometry_file.hpp"
+
+namespace offsetmesh::data_input::test {
+
+struct GapViolation {
+  int segment = 0;
+  double length = 0, gap = 0;
+};
+
+inline std::vector<GapViolation> find_gap_violations(const GeometryFile& g, double path_ratio = 2.5) {
+  const std::size_t n = g.points.size();
+  std::vector<std::vector<std::pair<int, double>>> adjacency(n);
+  for (const auto& s : g.segments) {
+    const double len = distance(g.points[s.a], g.points[s.b]);
+    adjacency[s.a].push_back({s.b, len});
+    adjacency[s.b].push_back({s.a, len});
+  }
+  auto dijkstra = [&](int source, double cutoff) {
+    std::unordered_map<int, double> dist{{source, 0.0}};
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    queue.push({0, source});
+    while (!queue.empty()) {
+      const auto [d, u] = queue.top();
+      queue.pop();
+      if (d > dist[u]) continue;
+      for (const auto& [w, len] : adjacency[u]) {
+        const double nd = d + len;
+        if (nd > cutoff) continue;
+        const auto it = dist.find(w);
+        if (it == dist.end() || nd < it->second) {
+          dist[w] = nd;
+          queue.push({nd, w});
+        }
+      }
+    }
+    return dist;
+  };
+  std::vector<GapViolation> violations;
+  for (std::size_t i = 0; i < g.segments.size(); ++i) {
+    const auto& s = g.segments[i];
+    const Vec2 a = g.points[s.a], b = g.points[s.b], m = (a + b) * 0.5;
+    const double len = distance(a, b);
+    const double wedge_floor = 0.1 * g.h0 * 1.05, gap_floor = 0.01 * g.h0 * 1.05;
+    if (len <= gap_floor) continue;
+    std::unordered_map<int, double> from_a, from_b;
+    bool searched = false;
+    for (std::size_t j = 0; j < g.segments.size(); ++j) {
+      if (j == i) continue;
+      const auto& t = g.segments[j];
+      const Vec2 c = g.points[t.a], d = g.points[t.b];
+      const double gap = point_segment_distance(m, c, d);
+      if (!(gap < 2 * len * (1 - 1e-6))) continue;
+      if (!searched) {
+        // As data_input: sides joined within path_ratio * 2 h0 are one feature (the wedge floor).
+        const double cutoff = path_ratio * 2 * g.h0;
+        from_a = dijkstra(s.a, cutoff);
+        from_b = dijkstra(s.b, cutoff);
+        searched = true;
+      }
+      // The closest point q on t and the path m -> q through the ends of s and t.
+      const Vec2 cd = d - c;
+      const double tq = std::clamp(dot(m - c, cd) / dot(cd, cd), 0.0, 1.0);
+      const Vec2 q = c + cd * tq;
+      double path = INFINITY;
+      for (const auto* from : {&from_a, &from_b})
+        for (const int e : {t.a, t.b}) {
+          const auto it = from->find(e);
+          if (it != from->end()) path = std::min(path, 0.5 * len + it->second + distance(g.points[e], q));
+        }
+      if (path <= path_ratio * gap * (1 + 1e-9)) continue;
+      if (path <= path_ratio * 2 * g.h0 && len <= wedge_floor) continue;
+      violations.push_back({int(i), len, gap});
+    }
+  }
+  return violations;
+}
+
+}  // namespace offsetmesh::data_input::test
