@@ -99,12 +99,16 @@ double since(std::chrono::steady_clock::time_point t) {
 int main(int argc, char** argv) {
   int cells = 99;
   std::string solver = "direct", write_dir, ordering = "auto";
+  double amg_tolerance = SolverSettings{}.amg_relative_tolerance;
+  int amg_aggressive = SolverSettings{}.amg_aggressive_levels;
   set_verbosity(Verbosity::verbose);  // phase timings on stderr
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--cells")) cells = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--solver")) solver = argv[i + 1];
     else if (!std::strcmp(argv[i], "--write")) write_dir = argv[i + 1];
     else if (!std::strcmp(argv[i], "--ordering")) ordering = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--amg-tolerance")) amg_tolerance = std::stod(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-aggressive-levels")) amg_aggressive = std::stoi(argv[i + 1]);
   }
   const Grid grid = square(cells);
   const SystemFile system = problem();
@@ -130,6 +134,8 @@ int main(int argc, char** argv) {
   SolverSettings settings;
   settings.kind = parse_solver_kind(solver);
   settings.direct_ordering = ordering;
+  settings.amg_relative_tolerance = amg_tolerance;
+  settings.amg_aggressive_levels = amg_aggressive;
   auto linear = make_linear_solver(settings, A_ff.rows());
   t = std::chrono::steady_clock::now();
   linear->factor(A_ff);

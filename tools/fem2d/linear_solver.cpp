@@ -131,7 +131,7 @@ class HypreAmgSolver final : public LinearSolver {
     HYPRE_BoomerAMGSetCoarsenType(amg_, 10);   // HMIS
     HYPRE_BoomerAMGSetInterpType(amg_, 6);     // extended+i
     HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
-    HYPRE_BoomerAMGSetAggNumLevels(amg_, 0);
+    HYPRE_BoomerAMGSetAggNumLevels(amg_, settings_.amg_aggressive_levels);
     HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.25);
     HYPRE_BoomerAMGSetRelaxType(amg_, 6);      // symmetric hybrid Gauss-Seidel: keeps PCG's preconditioner SPD
     HYPRE_BoomerAMGSetNumSweeps(amg_, 1);

@@ -23,6 +23,7 @@ struct SolverSettings {
   std::string direct_ordering = "auto";  // auto (= amd, see linear_solver.cpp), amd, metis
   double amg_relative_tolerance = 1e-12;  // on the residual norm relative to the rhs norm
   int amg_max_iterations = 500;
+  int amg_aggressive_levels = 0;         // BoomerAMG levels with aggressive coarsening (cheaper setup and cycles)
 };
 
 class LinearSolver {

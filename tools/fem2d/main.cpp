@@ -16,6 +16,7 @@
 #include <iostream>
 
 #include "libcommon/cli.hpp"
+#include "libcommon/error.hpp"
 #include "tools/fem2d/fem2d_stage.hpp"
 
 int main(int argc, char** argv) {
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
       },
       [&](const CommonOptions& common) {
         o.output_path = common.output;
+        if (json && o.output_path == "-") throw UsageError("--json and -o - would both write to stdout; give -o a file");
         o.solver.kind = fem2d::parse_solver_kind(solver);
         if (*theta_opt) o.time.theta = theta;
         if (*dt_opt) o.time.dt = dt;
