@@ -64,7 +64,11 @@ def ff_expr(value, where):
         fail(f"{where}: expected a number or an expression")
     if re.search(r"\bt\b", value):
         fail(f"{where}: expression '{value}' depends on t; freefem.sh solves steady problems only")
-    return "(" + value.replace("_pi", "pi").replace("_e", "exp(1.0)") + ")"
+    text = value.replace("_pi", "pi").replace("_e", "exp(1.0)")
+    # muparser's numbers are all real; FreeFem's 1/3 is integer division: write integers as reals.
+    text = re.sub(r"(?<![\w.])\d+(?:\.\d*)?(?:[eE][+-]?\d+)?",
+                  lambda m: m.group(0) if re.search(r"[.eE]", m.group(0)) else m.group(0) + ".0", text)
+    return "(" + text + ")"
 
 
 def write_edp(mesh_path, system_path, edp_path, values_path):
