@@ -107,6 +107,15 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
     }
   }
   result.domain_area = index.domain_area;
+  // Sources: fem2d applies them from the system file; pre_process located each point and disc
+  // source in its region, and one outside every region would heat nothing.
+  for (std::size_t i = 0; i < index.sources.size(); ++i) {
+    const Json& src = index.sources[i];
+    if (src.is_object() && src.contains("region") && src["region"].is_number_integer() && src["region"].get<int>() == 0)
+      log_warning(options.index_path + ": source " + std::to_string(i) + " (" + src.value("name", std::string("unnamed")) +
+                  ") lies outside every region and heats nothing");
+  }
+  if (!index.sources.empty()) log_verbose(std::to_string(index.sources.size()) + " located source(s) in the index");
 
   // 2. Merge, coalescing interface nodes.
   {
