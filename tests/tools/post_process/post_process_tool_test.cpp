@@ -53,6 +53,12 @@ TEST(PostProcessTool, WritesConsistentOutputs) {
   EXPECT_GT(g.bandwidth_before, 0);
   EXPECT_LE(g.bandwidth_after, g.bandwidth_before);
   EXPECT_NE(read_file_text(log).find("bandwidth before RCM"), std::string::npos);
+  // mesh.vtu is well-formed XML with one cell per triangle (Python's XML parser as the judge).
+  const std::string check_vtu =
+      "python3 -c \"import sys, xml.etree.ElementTree as E; p = E.parse(sys.argv[1]).getroot().find('UnstructuredGrid/Piece'); "
+      "print(p.get('NumberOfPoints'), p.get('NumberOfCells'))\" '" + w + "/mesh.vtu'";
+  ASSERT_EQ(test::run_command(check_vtu, w + "/vtu.txt"), 0) << read_file_text(w + "/vtu.txt");
+  EXPECT_EQ(read_file_text(w + "/vtu.txt"), std::to_string(g.nodes.size()) + " " + std::to_string(g.triangles.size()) + "\n");
   const auto counts = test::gmsh_reload(w + "/mesh.msh", w);
   ASSERT_TRUE(counts.ok) << counts.log;
   EXPECT_EQ(counts.nodes, g.nodes.size());
