@@ -174,7 +174,6 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
   const double bottom_band = (has_scalar && o.fill_scalar && o.colour_bar) ? colour_bar_band_px : 0.0;
   double draw_w = o.width_px - 2 * margin;
   double scale = draw_w / extent_x;
-  if (box.height() <= 0) scale = draw_w / extent_x;
   double draw_h = extent_y * scale;
   const double max_draw_h = o.max_height_px - 2 * margin - top_band - bottom_band;
   if (draw_h > max_draw_h) {
