@@ -104,7 +104,8 @@ GapQueryInput gap_input(const BoundaryModel& model, const Discrete& d) {
 // segment, the middle one included, find a gap that narrows along the segment (a wedge) sooner.
 constexpr int samples_per_segment = 3;
 
-std::vector<GapSample> gap_samples(const BoundaryModel& model, const Discrete& d, std::vector<double>& local_length) {
+std::vector<GapSample> gap_samples(const BoundaryModel& model, const Discrete& d, const std::vector<bool>& changed,
+                                   std::vector<double>& local_length) {
   std::vector<GapSample> samples;
   local_length.clear();
   std::vector<BoundaryLocation> vertex_where(model.vertices.size());
@@ -122,6 +123,7 @@ std::vector<GapSample> gap_samples(const BoundaryModel& model, const Discrete& d
     local_length.push_back(vertex_length[v]);
   }
   for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    if (!changed[i]) continue;
     const auto& ids = d.piece_points[i];
     const auto& pos = d.piece_positions[i];
     for (std::size_t k = 0; k + 1 < ids.size(); ++k) {
@@ -169,8 +171,11 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   Discrete d = build(model, h, options);
   int iterations = 1;
   std::vector<double> local_length;
+  // Pieces whose points moved in the last round; the others' samples were satisfied and their
+  // gaps (between the same exact curves) are unchanged, so they are not measured again.
+  std::vector<bool> changed_pieces(model.pieces.size(), true);
   for (; iterations < fs.max_iterations; ++iterations) {
-    std::vector<GapSample> samples = gap_samples(model, d, local_length);
+    std::vector<GapSample> samples = gap_samples(model, d, changed_pieces, local_length);
     // Only a gap narrower than gap_spacings times the local segment length asks for a change.
     constexpr double radius_margin = 1.01;
     for (std::size_t k = 0; k < samples.size(); ++k)
@@ -195,7 +200,9 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
     const std::size_t changes = additions.size();
     const bool changed = changes > 0;
     if (!changed) break;
-    d = build(model, h, options);
+    Discrete next = build(model, h, options);
+    for (std::size_t i = 0; i < model.pieces.size(); ++i) changed_pieces[i] = next.piece_positions[i] != d.piece_positions[i];
+    d = std::move(next);
     log_verbose("feature size round " + std::to_string(iterations) + ": " + std::to_string(changes) + " changes, " + std::to_string(h.sample_count()) +
                 " reduced samples, smallest spacing " + std::to_string(h.min_value()));
   }

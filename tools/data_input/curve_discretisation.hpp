@@ -17,7 +17,7 @@ struct DiscretisationOptions {
   int min_segments_curve = 2;
   int min_segments_closed = 3;
   // Marching step along a piece when integrating 1/h, as a fraction of the local spacing.
-  double march_fraction = 0.125;
+  double march_fraction = 0.25;
 };
 
 struct DiscretisationReport {

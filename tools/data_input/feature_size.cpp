@@ -35,8 +35,6 @@ SizeFunction::SizeFunction(BoundingBox box, double h0, double grading)
   box_ = grid.box;
   nx_ = grid.nx;
   ny_ = grid.ny;
-  cells_.resize(std::size_t(nx_) * ny_);
-  cell_min_.assign(cells_.size(), h0_);
 }
 
 std::size_t SizeFunction::cell_of(Vec2 p) const {
@@ -47,9 +45,9 @@ std::size_t SizeFunction::cell_of(Vec2 p) const {
 void SizeFunction::add_sample(Vec2 p, double h) {
   if (!(h < h0_)) return;
   min_h_ = std::min(min_h_, h);
-  const std::size_t cell = cell_of(p);
-  cells_[cell].push_back(int(samples_.size()));
-  cell_min_[cell] = std::min(cell_min_[cell], h);
+  Cell& cell = cells_[cell_of(p)];
+  cell.samples.push_back(int(samples_.size()));
+  cell.min_h = std::min(cell.min_h, h);
   samples_.push_back({p, h});
 }
 
@@ -61,24 +59,32 @@ double SizeFunction::operator()(Vec2 p) const {
   const double reach = (h0_ - min_h_) / grading_;
   const int r = int(std::ceil(reach / grid.cell));
   const int cx = grid.ix(p.x), cy = grid.iy(p.y);
-  for (int y = std::max(0, cy - r); y <= std::min(ny_ - 1, cy + r); ++y)
-    for (int x = std::max(0, cx - r); x <= std::min(nx_ - 1, cx + r); ++x) {
-      const std::size_t cell = std::size_t(y) * nx_ + x;
-      if (cells_[cell].empty()) continue;
-      // No sample of the cell can beat h when even its smallest value, at the cell's nearest
-      // point, does not.
-      const double gx = std::max({0.0, box_.min.x + x * grid.cell - p.x, p.x - (box_.min.x + (x + 1) * grid.cell)});
-      const double gy = std::max({0.0, box_.min.y + y * grid.cell - p.y, p.y - (box_.min.y + (y + 1) * grid.cell)});
-      if (cell_min_[cell] + grading_ * std::hypot(gx, gy) >= h) continue;
-      for (const int i : cells_[cell]) {
-        const Sample& s = samples_[i];
-        if (s.h >= h) continue;
-        const Vec2 d = p - s.p;
-        const double d2 = dot(d, d), reach = (h - s.h) / grading_;
-        if (d2 >= reach * reach) continue;
-        h = s.h + grading_ * std::sqrt(d2);
-      }
+  auto visit = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return;
+    const auto found = cells_.find(std::size_t(y) * nx_ + x);
+    if (found == cells_.end()) return;
+    const Cell& cell = found->second;
+    // No sample of the cell can beat h when even its smallest value, at the cell's nearest point,
+    // does not.
+    const double gx = std::max({0.0, box_.min.x + x * grid.cell - p.x, p.x - (box_.min.x + (x + 1) * grid.cell)});
+    const double gy = std::max({0.0, box_.min.y + y * grid.cell - p.y, p.y - (box_.min.y + (y + 1) * grid.cell)});
+    if (cell.min_h + grading_ * std::sqrt(gx * gx + gy * gy) >= h) return;
+    for (const int i : cell.samples) {
+      const Sample& s = samples_[i];
+      if (s.h >= h) continue;
+      const Vec2 d = p - s.p;
+      const double d2 = dot(d, d), reach_i = (h - s.h) / grading_;
+      if (d2 >= reach_i * reach_i) continue;
+      h = s.h + grading_ * std::sqrt(d2);
     }
+  };
+  // Rings of cells outward; ring k+1 lies at least k cells away, so stop once that cannot beat h.
+  for (int k = 0; k <= r; ++k) {
+    if (k >= 2 && min_h_ + grading_ * (k - 1) * grid.cell >= h) break;
+    if (k == 0) { visit(cx, cy); continue; }
+    for (int x = cx - k; x <= cx + k; ++x) { visit(x, cy - k); visit(x, cy + k); }
+    for (int y = cy - k + 1; y <= cy + k - 1; ++y) { visit(cx - k, y); visit(cx + k, y); }
+  }
   return h;
 }
 
@@ -165,13 +171,19 @@ std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vecto
   for (const GapSample& s : samples) box.add(s.p);
   // Cells of a quarter of the search radius: dense boundaries put few segments in each.
   const UniformGrid grid(box, 0.25 * search_radius);
-  std::vector<std::vector<int>> cells(std::size_t(grid.nx) * grid.ny);
+  // Only cells that hold segments exist: memory follows the boundary, not its bounding box.
+  std::unordered_map<std::size_t, std::vector<int>> cells;
   for (std::size_t i = 0; i < boundary.segments.size(); ++i) {
     const Vec2 a = boundary.points[boundary.segments[i][0]], b = boundary.points[boundary.segments[i][1]];
     for (int y = grid.iy(std::min(a.y, b.y)); y <= grid.iy(std::max(a.y, b.y)); ++y)
       for (int x = grid.ix(std::min(a.x, b.x)); x <= grid.ix(std::max(a.x, b.x)); ++x)
         cells[std::size_t(y) * grid.nx + x].push_back(int(i));
   }
+  const std::vector<int> no_segments;
+  auto cell_segments = [&](std::size_t key) -> const std::vector<int>& {
+    const auto it = cells.find(key);
+    return it == cells.end() ? no_segments : it->second;
+  };
   BoundaryPaths paths(boundary, options.path_ratio * search_radius);
   // Points this close along the boundary are the same point.
   constexpr double contact_tolerance_rel = 1e-9;
@@ -188,7 +200,7 @@ std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vecto
     bool connected = false;
     for (int y = std::max(0, cy - r); y <= std::min(grid.ny - 1, cy + r); ++y)
       for (int x = std::max(0, cx - r); x <= std::min(grid.nx - 1, cx + r); ++x)
-        for (const int i : cells[std::size_t(y) * grid.nx + x]) {
+        for (const int i : cell_segments(std::size_t(y) * grid.nx + x)) {
           if (seen[i] == stamp) continue;
           seen[i] = stamp;
           const Vec2 a = boundary.points[boundary.segments[i][0]], b = boundary.points[boundary.segments[i][1]];

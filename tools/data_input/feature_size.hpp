@@ -5,6 +5,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <unordered_map>
 #include <vector>
 
 #include "libcommon/geometry.hpp"
@@ -51,8 +53,12 @@ class SizeFunction {
   int nx_ = 1, ny_ = 1;
   struct Sample { Vec2 p; double h; };
   std::vector<Sample> samples_;
-  std::vector<std::vector<int>> cells_;
-  std::vector<double> cell_min_;  // smallest sample value per cell, for pruning
+  // Only cells that hold samples exist: memory follows the boundary, not its bounding box.
+  struct Cell {
+    std::vector<int> samples;
+    double min_h = INFINITY;  // smallest sample value in the cell, for pruning
+  };
+  std::unordered_map<std::size_t, Cell> cells_;
 };
 
 // Where a boundary point is: on piece `piece` at arc length s, or a free vertex (piece -1).
