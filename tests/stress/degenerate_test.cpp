@@ -1,0 +1,196 @@
+// Degenerate geometry: each case gets either a valid mesh (conformity, holes empty, area exact to
+// 1e-9) or a clear error (exit 1, the message naming the file and the entity), never a crash or a
+// silently wrong mesh. Boundary resolution 20 on a 10 x 10 square: target size h0 = 0.5.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "formats/geometry_file.hpp"
+#include "formats/grid_file.hpp"
+#include "libcommon/atomic_file.hpp"
+#include "libcommon/json_file.hpp"
+#include "tests/stress/stress_check.hpp"
+#include "tests/support/mesh_conformity.hpp"
+#include "tests/support/test_paths.hpp"
+
+using namespace offsetmesh;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double k_area_tol = 1e-9;  // relative
+
+Json points_json(const std::vector<Vec2>& pts) {
+  Json a = Json::array();
+  for (const Vec2& p : pts) a.push_back({p.x, p.y});
+  return a;
+}
+Json polyline(const std::string& name, const std::vector<Vec2>& pts) {
+  return {{"name", name}, {"type", "polyline"}, {"closed", true}, {"points", points_json(pts)}};
+}
+std::vector<Vec2> rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+Json problem(Json entities, Json holes = Json::array(), int resolution = 20) {
+  return {{"format", "offsetmesh-problem"}, {"version", 1}, {"boundary_resolution", resolution},
+          {"entities", entities},           {"holes", holes}};
+}
+
+struct Outcome {
+  stress::StageRun run;
+  std::string work;
+};
+
+Outcome mesh(const std::string& name, const Json& doc) {
+  Outcome o;
+  o.work = test::scratch_dir("StressDegenerate." + name);
+  write_file_atomic(o.work + "/problem.json", doc.dump() + "\n");
+  o.run = stress::run_stages(o.work + "/problem.json", o.work, test::bin_dir());
+  return o;
+}
+
+Outcome mesh_file(const std::string& name, const std::string& problem_path) {
+  Outcome o;
+  o.work = test::scratch_dir("StressDegenerate." + name);
+  o.run = stress::run_stages(problem_path, o.work, test::bin_dir());
+  return o;
+}
+
+// The grid is valid and covers `area`.
+void expect_valid(const Outcome& o, double area) {
+  ASSERT_TRUE(o.run.ok) << o.run.failed_stage << " exit " << o.run.exit_status << ": " << o.run.message;
+  const GeometryFile g = read_geometry_file(o.work + "/geometry.json");
+  const Grid grid = read_grid_file(o.work + "/grid.json");
+  const auto r = test::check_conformity(grid.nodes, grid.triangles, test::segments_of(g));
+  EXPECT_TRUE(r.ok()) << test::summary(r);
+  EXPECT_NEAR(r.mesh_area, area, k_area_tol * area) << test::summary(r);
+  EXPECT_GT(r.min_angle_deg, 0);
+}
+
+void expect_clear_error(const Outcome& o, const std::string& stage, const std::vector<std::string>& words) {
+  ASSERT_FALSE(o.run.ok) << "expected " << stage << " to refuse the input";
+  EXPECT_EQ(o.run.failed_stage, stage) << o.run.message;
+  EXPECT_EQ(o.run.exit_status, 1) << o.run.message;
+  for (const auto& w : words) EXPECT_NE(o.run.message.find(w), std::string::npos) << "'" << w << "' not in: " << o.run.message;
+  EXPECT_FALSE(fs::exists(o.work + "/grid.json"));
+}
+
+Grid grid_of(const Outcome& o) { return read_grid_file(o.work + "/grid.json"); }
+
+}  // namespace
+
+TEST(StressDegenerate, CollinearVerticesAreMeshed) {
+  const auto o = mesh("Collinear", problem({polyline("outer", {{0, 0}, {2, 0}, {5, 0}, {7, 0}, {10, 0}, {10, 10}, {5, 10}, {0, 10}, {0, 5}})}));
+  expect_valid(o, 100);
+}
+
+TEST(StressDegenerate, DuplicatedVertexIsAClearError) {
+  const auto o = mesh("Duplicated", problem({polyline("outer", {{0, 0}, {10, 0}, {10, 10}, {10, 10}, {0, 10}})}));
+  expect_clear_error(o, "data_input", {"problem.json", "polyline 'outer'", "zero-length"});
+}
+
+TEST(StressDegenerate, HolesCloserToEachOtherThanTheTargetSize) {
+  // gap 0.05 = h0 / 10 between the two holes
+  const auto o = mesh("CloseHoles", problem({polyline("outer", rect(0, 0, 10, 10)), polyline("h1", rect(2, 2, 4.975, 8)),
+                                             polyline("h2", rect(5.025, 2, 8, 8))},
+                                            {"h1", "h2"}));
+  expect_valid(o, 100 - 2 * 2.975 * 6);
+}
+
+TEST(StressDegenerate, HoleCloserToTheOuterBoundaryThanTheTargetSize) {
+  const auto o = mesh("HoleNearOuter", problem({polyline("outer", rect(0, 0, 10, 10)), polyline("h", rect(4, 0.04, 6, 2))}, {"h"}));
+  expect_valid(o, 100 - 2 * 1.96);
+}
+
+TEST(StressDegenerate, InputAnglesOfOneToFiveDegrees) {
+  for (const double deg : {1.0, 2.0, 3.0, 5.0}) {
+    SCOPED_TRACE(deg);
+    const double half = std::tan(deg / 2 * std::numbers::pi / 180) * 8;
+    const std::vector<Vec2> pts{{0, 0}, {10, 0}, {10, 5 - half}, {18, 5}, {10, 5 + half}, {10, 10}, {0, 10}};
+    const auto o = mesh("Angle" + std::to_string(int(deg)), problem({polyline("outer", pts)}));
+    expect_valid(o, signed_area(pts));
+  }
+}
+
+TEST(StressDegenerate, FeaturesSmallerThanTheSizeField) {
+  // holes of side h0/500 and a notch of depth h0/100
+  const auto o = mesh("TinyFeatures",
+                      problem({polyline("outer", {{0, 0}, {10, 0}, {10, 10}, {5.005, 10}, {5.005, 9.995}, {5, 9.995}, {5, 10}, {0, 10}}),
+                               polyline("h1", rect(3, 3, 3.001, 3.001)), polyline("h2", rect(7, 7, 7.001, 7.001))},
+                              {"h1", "h2"}));
+  expect_valid(o, 100 - 0.005 * 0.005 - 2e-6);
+}
+
+TEST(StressDegenerate, SlenderChannelOneElementWide) {
+  // extent 22 at resolution 20: h0 = 1.1 = the channel's width
+  const auto o = mesh("Channel", problem({polyline("outer", {{0, 0}, {6, 0}, {6, 2.45}, {16, 2.45}, {16, 0}, {22, 0}, {22, 6},
+                                                              {16, 6}, {16, 3.55}, {6, 3.55}, {6, 6}, {0, 6}})}));
+  expect_valid(o, 2 * 36 + 10 * 1.1);
+  // The channel is meshed across: triangles with centroids inside it.
+  const Grid g = grid_of(o);
+  int in_channel = 0;
+  for (const auto& t : g.triangles) {
+    const Vec2 c = (g.nodes[t[0]] + g.nodes[t[1]] + g.nodes[t[2]]) * (1.0 / 3);
+    in_channel += c.x > 7 && c.x < 15 && c.y > 2.45 && c.y < 3.55;
+  }
+  EXPECT_GE(in_channel, 8);
+}
+
+TEST(StressDegenerate, AllHoleDomainIsAClearError) {
+  Json doc = problem({polyline("outer", rect(0, 0, 10, 10))}, Json::array({Json{{"seed", {5, 5}}}}));
+  const auto o = mesh("AllHole", doc);
+  expect_clear_error(o, "pre_process", {"geometry.json", "hole"});
+}
+
+TEST(StressDegenerate, HolePointOutsideTheDomain) {
+  // Triangle ignores such a hole; so do we today (a warning or an error naming holes[0] would be kinder).
+  Json doc = problem({polyline("outer", rect(0, 0, 10, 10))}, Json::array({Json{{"seed", {50, 5}}}}));
+  const auto o = mesh("HoleOutside", doc);
+  if (o.run.ok)
+    expect_valid(o, 100);
+  else
+    expect_clear_error(o, o.run.failed_stage, {"hole", "(50, 5)"});
+}
+
+// Scale and translation invariance: the unit square with a square hole, scaled by 1e-9 and
+// translated by 1e9, gives the same mesh (same counts, same triangles).
+namespace {
+void expect_same_topology(const std::string& name, const std::string& variant) {
+  const std::string dir = test::source_dir() + "/tests/stress/regressions/";
+  const auto unit = mesh_file(name + "Unit", dir + "square-hole-unit.json");
+  const auto other = mesh_file(name, dir + variant);
+  ASSERT_TRUE(unit.run.ok) << unit.run.message;
+  ASSERT_TRUE(other.run.ok) << other.run.message;
+  const GeometryFile gu = read_geometry_file(unit.work + "/geometry.json"), go = read_geometry_file(other.work + "/geometry.json");
+  EXPECT_EQ(gu.points.size(), go.points.size()) << "boundary discretisation differs";
+  const Grid a = grid_of(unit), b = grid_of(other);
+  EXPECT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_EQ(a.triangles.size(), b.triangles.size());
+  EXPECT_TRUE(a.triangles == b.triangles) << "same counts, different triangles";
+  const auto r = test::check_conformity(b.nodes, b.triangles, test::segments_of(go));
+  EXPECT_TRUE(r.ok()) << test::summary(r);
+}
+}  // namespace
+
+TEST(StressDegenerate, CoordinatesNear1eMinus9GiveTheUnitMesh) { expect_same_topology("Small", "square-hole-1e-9.json"); }
+
+// Regression (open): data_input's boundary discretisation is not translation invariant; at 1e9 the
+// square with a hole gets 335 boundary points instead of 107 (tests/stress/README.md).
+TEST(StressDegenerate, CoordinatesNear1e9GiveTheUnitMesh) { expect_same_topology("Big", "square-hole-1e9.json"); }
+
+// A circle loop of 10^6 vertices (run by scripts/stress --million, or --gtest_also_run_disabled_tests).
+TEST(StressDegenerate, DISABLED_MillionVertexLoop) {
+  constexpr int n = 1'000'000;
+  std::vector<Vec2> pts(n);
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * std::numbers::pi * i / n;
+    pts[i] = {50 + 50 * std::cos(t), 50 + 50 * std::sin(t)};
+  }
+  Json doc = problem({polyline("outer", pts)}, Json::array(), 50);
+  const auto start = std::chrono::steady_clock::now();
+  const auto o = mesh("Million", doc);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "[stress] 10^6-vertex loop: " << s << " s wall for data_input .. post_process\n";
+  expect_valid(o, signed_area(pts));
+}
