@@ -70,6 +70,7 @@ DataInputResult run_data_input(const DataInputOptions& options) {
 
 void write_data_input_outputs(const std::string& dir, const DataInputResult& result) {
   PhaseTimer timer("write outputs");
+  if (dir.empty() || dir == "-") throw UsageError("-o names the output folder (it gets geometry.json and system.json), not '" + dir + "'");
   std::filesystem::create_directories(dir);
   write_geometry_file(dir + "/geometry.json", result.geometry);
   write_system_file(dir + "/system.json", result.system);

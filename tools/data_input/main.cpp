@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "libcommon/cli.hpp"
+#include "libcommon/error.hpp"
 #include "tools/data_input/data_input.hpp"
 
 int main(int argc, char** argv) {
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
         app.add_flag("--convex-hull", options.convex_hull, "the convex hull closes the domain (Triangle's -c)");
       },
       [&](const CommonOptions& common) {
+        if (common.output == "-") throw UsageError("-o names the output folder (geometry.json, system.json), not '-'");
         if (br->count()) options.boundary_resolution = boundary_resolution;
         if (pr->count()) options.physics_resolution = physics_resolution;
         const auto result = data_input::run_data_input(options);
