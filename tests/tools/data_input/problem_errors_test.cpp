@@ -2,6 +2,8 @@
 // for geometry, the coordinates. Plus the system file a valid problem produces.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/tools/data_input/test_helpers.hpp"
 
 namespace offsetmesh::data_input::test {
@@ -126,6 +128,43 @@ TEST(ProblemSystem, MaterialsGroupsConditionsSourcesTimeAndExact) {
   ASSERT_EQ(g.holes.size(), 1u);
   EXPECT_LT(distance(g.holes[0], {5, 5}), 1.0);
   EXPECT_EQ(g.regions[0].loop_entity, 0);
+}
+
+}  // namespace
+}  // namespace offsetmesh::data_input::test
+
+namespace offsetmesh::data_input::test {
+namespace {
+
+TEST(ProblemRegions, RegionsSharingAnInterfaceAndANestedInclusion) {
+  // Two regions split by a shared arc, an inclusion inside the west one; each region's seed lies
+  // in the face its loop bounds directly, and the shared arc is discretised once.
+  const auto g = geometry_from_text(R"({"format": "offsetmesh-problem", "version": 1, "boundary_resolution": 40,
+    "entities": [
+      {"name": "left", "type": "polyline", "points": [[5, 0], [0, 0], [0, 10], [5, 10]]},
+      {"name": "right", "type": "polyline", "points": [[5, 0], [10, 0], [10, 10], [5, 10]]},
+      {"name": "divider", "type": "arc", "points": [[5, 0], [6, 5], [5, 10]]},
+      {"name": "inclusion", "type": "circle", "center": [2.5, 5], "radius": 1}],
+    "loops": [{"name": "L", "entities": ["left", "divider"]}, {"name": "R", "entities": ["divider", "right"]}],
+    "materials": {"a": {}, "b": {}, "c": {}},
+    "regions": [{"name": "west", "material": "a", "loop": "L"}, {"name": "east", "material": "b", "loop": "R"},
+                {"name": "core", "material": "c", "loop": "inclusion"}]})");
+  ASSERT_EQ(g.regions.size(), 3u);
+  const Vec2 west = *g.regions[0].seed, east = *g.regions[1].seed, core = *g.regions[2].seed;
+  // The divider runs from (5, 0) through (6, 5) to (5, 10): west of it is x < 5, east x > 6.
+  EXPECT_LT(west.x, 5.0);
+  EXPECT_GT(distance(west, {2.5, 5}), 1.0);
+  EXPECT_GT(east.x, 6.0);
+  EXPECT_LT(distance(core, {2.5, 5}), 1.0);
+  // The divider is discretised once: ceil(length / h0) segments, not twice that.
+  int divider_points = 0;
+  for (const auto& s : g.segments) divider_points += s.entity == 2;
+  const double arc_length = [&] {
+    double sum = 0;
+    for (const auto& s : entity_segments(g, 2)) sum += segment_length(g, s);
+    return sum;
+  }();
+  EXPECT_EQ(divider_points, int(std::ceil(arc_length / g.h0 - 1e-6)));
 }
 
 }  // namespace
