@@ -1,6 +1,7 @@
 // End to end: every external case (../shared/cases: 7 Triangle .poly files and 28 archive polygons,
 // at boundary resolutions 50 and 85) and every example in data/ goes through scripts/adapt, and the
-// final mesh is checked as a user would: every input segment an edge or a chain of edges, no
+// final mesh is checked as a user would: every input segment (the file's own, and every segment
+// of the region boundary files pre_process wrote) an edge or a chain of edges, no
 // triangle crossing a boundary or interface, all triangles positive, no duplicate nodes, holes
 // empty (mesh area equals the domain area to 1e-9 relative), and gmsh reloads mesh.msh with the
 // same node and element counts. Quality per case (mean radius ratio 2r/R, minimum angle excluding
@@ -17,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "formats/boundary_file.hpp"
@@ -92,6 +94,47 @@ std::vector<test::InputSegment> boundary_segments(const std::string& regions_dir
         segments.push_back({loop.points[i], loop.points[(i + 1) % loop.points.size()]});
     for (const auto& slit : b.slits)
       for (std::size_t i = 0; i + 1 < slit.points.size(); ++i) segments.push_back({slit.points[i], slit.points[i + 1]});
+  }
+  return segments;
+}
+
+// The input's own segments, in the coordinates data_input gives them: contours JSON (y pointing
+// down in the file, up in the geometry) and Triangle .poly (vertex and segment sections; a .poly
+// without inline vertices gives none). Zero-length segments (repeated vertices) are skipped.
+std::vector<test::InputSegment> input_segments(const std::string& path) {
+  std::vector<test::InputSegment> segments;
+  auto add = [&](Vec2 a, Vec2 b) {
+    if (!(a == b)) segments.push_back({a, b});
+  };
+  if (fs::path(path).extension() == ".json") {
+    const Json doc = read_json_file(path);
+    if (!doc.is_array()) return segments;  // a native problem: its entities are curves, checked via the boundary files
+    for (const auto& contour : doc) {
+      std::vector<Vec2> p;
+      for (const auto& xy : contour) p.push_back({xy.at(0).get<double>(), -xy.at(1).get<double>()});
+      for (std::size_t i = 0; i < p.size(); ++i) add(p[i], p[(i + 1) % p.size()]);
+    }
+  } else if (fs::path(path).extension() == ".poly") {
+    std::istringstream text(read_file_text(path));
+    std::vector<std::vector<double>> rows;  // non-empty lines without comments, as numbers
+    std::string line;
+    while (std::getline(text, line)) {
+      line = line.substr(0, line.find('#'));
+      std::istringstream fields(line);
+      std::vector<double> row;
+      double v;
+      while (fields >> v) row.push_back(v);
+      if (!row.empty()) rows.push_back(row);
+    }
+    if (rows.empty() || rows[0][0] <= 0) return segments;
+    const auto vertex_count = std::size_t(rows[0][0]);
+    std::map<long, Vec2> vertex;
+    for (std::size_t i = 1; i <= vertex_count && i < rows.size(); ++i) vertex[long(rows[i][0])] = {rows[i][1], rows[i][2]};
+    const std::size_t header = vertex_count + 1;
+    if (header >= rows.size()) return segments;
+    const auto segment_count = std::size_t(rows[header][0]);
+    for (std::size_t i = header + 1; i <= header + segment_count && i < rows.size(); ++i)
+      add(vertex.at(long(rows[i][1])), vertex.at(long(rows[i][2])));
   }
   return segments;
 }
@@ -176,7 +219,10 @@ TEST_P(Pipeline, MeshIsConformingAndReloads) {
   const std::string regions_dir = out + "/iter-1/regions";
   const Json index = read_json_file(regions_dir + "/index.json");
   const double domain_area = index.at("domain_area").get<double>();
-  const auto segments = boundary_segments(regions_dir, index);
+  auto segments = boundary_segments(regions_dir, index);
+  const auto original = input_segments(c.input);
+  if (c.boundary_resolution > 0) EXPECT_FALSE(original.empty()) << "could not read the segments of " << c.input;
+  segments.insert(segments.end(), original.begin(), original.end());
 
   const test::ConformityReport r = test::check_conformity(g.nodes, g.triangles, segments);
   std::string problems;
