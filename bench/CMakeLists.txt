@@ -10,3 +10,8 @@ if(TARGET fem2d_lib)
   add_executable(fem2d_bench fem2d_bench.cpp)
   target_link_libraries(fem2d_bench PRIVATE fem2d_lib)
 endif()
+
+# CGAL Mesh_2 on a Triangle .poly domain: bench/compare_meshers.py runs it beside mesh2d and gmsh.
+find_package(CGAL REQUIRED)
+add_executable(cgal_mesh2_poly cgal_mesh2_poly.cpp)
+target_link_libraries(cgal_mesh2_poly PRIVATE CGAL::CGAL)
