@@ -45,6 +45,8 @@ std::size_t SizeFunction::cell_of(Vec2 p) const {
 void SizeFunction::add_sample(Vec2 p, double h) {
   if (!(h < h0_)) return;
   min_h_ = std::min(min_h_, h);
+  ++coarse_[coarse_key((long long)std::floor((p.x - box_.min.x) / coarse_cell()),
+                        (long long)std::floor((p.y - box_.min.y) / coarse_cell()))];
   Cell& cell = cells_[cell_of(p)];
   cell.samples.push_back(int(samples_.size()));
   cell.min_h = std::min(cell.min_h, h);
@@ -54,6 +56,14 @@ void SizeFunction::add_sample(Vec2 p, double h) {
 double SizeFunction::operator()(Vec2 p) const {
   double h = h0_;
   if (samples_.empty()) return h;
+  {
+    const long long qx = (long long)std::floor((p.x - box_.min.x) / coarse_cell());
+    const long long qy = (long long)std::floor((p.y - box_.min.y) / coarse_cell());
+    bool near = false;
+    for (long long y = qy - 1; y <= qy + 1 && !near; ++y)
+      for (long long x = qx - 1; x <= qx + 1 && !near; ++x) near = coarse_.count(coarse_key(x, y)) > 0;
+    if (!near) return h;
+  }
   // A sample can lower h only within (h0 - h_i) / grading of itself.
   const UniformGrid grid(box_, h0_);
   const double reach = (h0_ - min_h_) / grading_;

@@ -59,6 +59,11 @@ class SizeFunction {
     double min_h = INFINITY;  // smallest sample value in the cell, for pruning
   };
   std::unordered_map<std::size_t, Cell> cells_;
+  // Coarse cells of size h0 / grading (no sample reaches farther): most queries far from every
+  // sample end after looking at 9 of them.
+  std::unordered_map<long long, int> coarse_;
+  long long coarse_key(long long x, long long y) const { return x * 2654435761LL + y; }
+  double coarse_cell() const { return h0_ / grading_; }
 };
 
 // Where a boundary point is: on piece `piece` at arc length s, or a free vertex (piece -1).
