@@ -53,6 +53,8 @@ int main(int argc, char** argv) {
       argc, argv, "assess", "Mesh assessment: the physics size field for the next mesh, convergence, contours",
       true,
       [&](CLI::App& app) {
+        app.footer("Exit status: 0 converged, 3 not converged (also the first iteration, without --previous), "
+                   "1 bad input, 2 usage. stdout: one JSON line (converged, size_change, dT_mean, dT_p95, ...).");
         app.add_option("grid", paths.grid, "grid file (W/grid.json)")->required();
         app.add_option("solution", paths.solution, "solution file (W/solution.json)")->required();
         app.add_option("system", paths.system, "system file (W/system.json)")->required();
