@@ -50,3 +50,8 @@ endif()
 install(DIRECTORY scripts/ DESTINATION share/offsetmesh/scripts USE_SOURCE_PERMISSIONS)
 install(DIRECTORY docs/ DESTINATION share/doc/offsetmesh OPTIONAL)
 install(DIRECTORY formats/ DESTINATION share/doc/offsetmesh/formats FILES_MATCHING PATTERN "*.md" PATTERN "*.json")
+
+option(OFFSETMESH_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see fuzz/README.md)" OFF)
+if(OFFSETMESH_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

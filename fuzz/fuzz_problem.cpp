@@ -1,0 +1,9 @@
+// libFuzzer target: problem reader. Any input -> success or offsetmesh::InputError.
+#include "fuzz/fuzz_input_file.hpp"
+#include "libcommon/json_file.hpp"
+#include "tools/data_input/problem_reader.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  return offsetmesh::fuzz::run_one_input(data, size, ".json",
+      [](const std::string& path, const std::string& text) { (void)path; (void)text; offsetmesh::data_input::read_problem(path, offsetmesh::read_json_file(path)); });
+}

@@ -1,0 +1,88 @@
+// Every file in tests/fuzz_regressions/inputs/<reader>/ is fed to <reader>: it must return or throw
+// offsetmesh::InputError (the exit-1 path of run_tool), never another exception or a crash. Under
+// scripts/test-sanitize the same files are also checked for memory errors and UB.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "formats/boundary_file.hpp"
+#include "formats/density_file.hpp"
+#include "formats/geometry_file.hpp"
+#include "formats/grid_file.hpp"
+#include "formats/region_mesh_file.hpp"
+#include "formats/solution_file.hpp"
+#include "formats/system_file.hpp"
+#include "libcommon/error.hpp"
+#include "libcommon/json_file.hpp"
+#include "tests/support/test_paths.hpp"
+#include "tools/data_input/contours_import.hpp"
+#include "tools/data_input/poly_import.hpp"
+#include "tools/data_input/problem_reader.hpp"
+#include "tools/post_process/region_index.hpp"
+#include "tools/pre_process/region_index.hpp"
+
+namespace fs = std::filesystem;
+using namespace offsetmesh;
+
+namespace {
+
+using Reader = std::function<void(const std::string& path)>;
+
+const std::map<std::string, Reader>& readers() {
+  static const std::map<std::string, Reader> table = {
+      {"geometry", [](const std::string& p) { read_geometry_file(p); }},
+      {"boundary", [](const std::string& p) { read_boundary_file(p); }},
+      {"region_mesh", [](const std::string& p) { read_region_mesh_file(p); }},
+      {"grid", [](const std::string& p) { read_grid_file(p); }},
+      {"density", [](const std::string& p) { read_density_file(p); }},
+      {"system", [](const std::string& p) { read_system_file(p); }},
+      {"solution", [](const std::string& p) { read_solution_file(p); }},
+      {"region_index_pre", [](const std::string& p) { pre_process::read_region_index(p); }},
+      {"region_index_post", [](const std::string& p) { post_process::read_region_index(p); }},
+      {"poly",
+       [](const std::string& p) {
+         std::ifstream in(p, std::ios::binary);
+         std::stringstream text;
+         text << in.rdbuf();
+         data_input::import_poly(p, text.str());
+       }},
+      {"problem", [](const std::string& p) { data_input::read_problem(p, read_json_file(p)); }},
+      {"contours", [](const std::string& p) { data_input::import_contours(p, read_json_file(p)); }},
+  };
+  return table;
+}
+
+fs::path inputs_dir() { return fs::path(offsetmesh::test::source_dir()) / "tests/fuzz_regressions/inputs"; }
+
+}  // namespace
+
+TEST(FuzzRegressions, EveryReaderHasAnInputFolder) {
+  for (const auto& [name, reader] : readers()) EXPECT_TRUE(fs::is_directory(inputs_dir() / name)) << name;
+}
+
+TEST(FuzzRegressions, EachInputGivesSuccessOrInputError) {
+  int files = 0;
+  for (const auto& [name, reader] : readers()) {
+    if (!fs::is_directory(inputs_dir() / name)) continue;
+    for (const auto& entry : fs::directory_iterator(inputs_dir() / name)) {
+      if (!entry.is_regular_file()) continue;
+      ++files;
+      const std::string path = entry.path().string();
+      try {
+        reader(path);
+      } catch (const InputError& e) {
+        // The message must name the file so the user can find it.
+        EXPECT_NE(std::string(e.what()).find(entry.path().filename().string()), std::string::npos)
+            << name << ": " << path << ": InputError does not name the file: " << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << name << ": " << path << ": threw a non-InputError exception: " << e.what();
+      }
+    }
+  }
+  EXPECT_GE(files, static_cast<int>(readers().size()));
+}
