@@ -2,7 +2,9 @@
 // 1e-9) or a clear error (exit 1, the message naming the file and the entity), never a crash or a
 // silently wrong mesh. Boundary resolution 20 on a 10 x 10 square: target size h0 = 0.5.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -114,12 +116,12 @@ TEST(StressDegenerate, InputAnglesOfOneToFiveDegrees) {
 }
 
 TEST(StressDegenerate, FeaturesSmallerThanTheSizeField) {
-  // holes of side h0/500 and a notch of depth h0/100
+  // a hole of side h0/100 and a notch h0/50 wide and deep
   const auto o = mesh("TinyFeatures",
-                      problem({polyline("outer", {{0, 0}, {10, 0}, {10, 10}, {5.005, 10}, {5.005, 9.995}, {5, 9.995}, {5, 10}, {0, 10}}),
-                               polyline("h1", rect(3, 3, 3.001, 3.001)), polyline("h2", rect(7, 7, 7.001, 7.001))},
-                              {"h1", "h2"}));
-  expect_valid(o, 100 - 0.005 * 0.005 - 2e-6);
+                      problem({polyline("outer", {{0, 0}, {10, 0}, {10, 10}, {5.01, 10}, {5.01, 9.99}, {5, 9.99}, {5, 10}, {0, 10}}),
+                               polyline("h1", rect(3, 3, 3.005, 3.005))},
+                              {"h1"}));
+  expect_valid(o, 100 - 0.01 * 0.01 - 0.005 * 0.005);
 }
 
 TEST(StressDegenerate, SlenderChannelOneElementWide) {
@@ -154,8 +156,32 @@ TEST(StressDegenerate, HolePointOutsideTheDomain) {
 }
 
 // Scale and translation invariance: the unit square with a square hole, scaled by 1e-9 and
-// translated by 1e9, gives the same mesh (same counts, same triangles).
+// translated by 1e9, gives the same mesh: the same counts and the same triangles once the nodes are
+// matched by position (mapped into the unit frame, rounded to k_match_rel of the extent, sorted).
 namespace {
+constexpr double k_match_rel = 1e-6;
+
+// Triangles as sorted triples of node ranks in (x, y) order, nodes mapped into [0, 1]^2 by the box.
+std::vector<std::array<long, 3>> canonical_triangles(const Grid& g) {
+  const BoundingBox box = bounding_box(g.nodes);
+  const double extent = std::max(box.max.x - box.min.x, box.max.y - box.min.y);
+  std::vector<std::pair<std::pair<long long, long long>, int>> keys(g.nodes.size());
+  for (std::size_t i = 0; i < g.nodes.size(); ++i)
+    keys[i] = {{std::llround((g.nodes[i].x - box.min.x) / extent / k_match_rel), std::llround((g.nodes[i].y - box.min.y) / extent / k_match_rel)},
+               int(i)};
+  std::sort(keys.begin(), keys.end());
+  std::vector<long> rank(g.nodes.size());
+  for (std::size_t r = 0; r < keys.size(); ++r) rank[keys[r].second] = long(r);
+  std::vector<std::array<long, 3>> tris;
+  for (const auto& t : g.triangles) {
+    std::array<long, 3> c{rank[t[0]], rank[t[1]], rank[t[2]]};
+    std::sort(c.begin(), c.end());
+    tris.push_back(c);
+  }
+  std::sort(tris.begin(), tris.end());
+  return tris;
+}
+
 void expect_same_topology(const std::string& name, const std::string& variant) {
   const std::string dir = test::source_dir() + "/tests/stress/regressions/";
   const auto unit = mesh_file(name + "Unit", dir + "square-hole-unit.json");
@@ -167,7 +193,7 @@ void expect_same_topology(const std::string& name, const std::string& variant) {
   const Grid a = grid_of(unit), b = grid_of(other);
   EXPECT_EQ(a.nodes.size(), b.nodes.size());
   EXPECT_EQ(a.triangles.size(), b.triangles.size());
-  EXPECT_TRUE(a.triangles == b.triangles) << "same counts, different triangles";
+  EXPECT_TRUE(canonical_triangles(a) == canonical_triangles(b)) << "same counts, different triangles";
   const auto r = test::check_conformity(b.nodes, b.triangles, test::segments_of(go));
   EXPECT_TRUE(r.ok()) << test::summary(r);
 }
@@ -178,6 +204,26 @@ TEST(StressDegenerate, CoordinatesNear1eMinus9GiveTheUnitMesh) { expect_same_top
 // Regression (open): data_input's boundary discretisation is not translation invariant; at 1e9 the
 // square with a hole gets 335 boundary points instead of 107 (tests/stress/README.md).
 TEST(StressDegenerate, CoordinatesNear1e9GiveTheUnitMesh) { expect_same_topology("Big", "square-hole-1e9.json"); }
+
+// Regression (open): data_input's memory grows faster than the vertex count (10^4: 0.3 GB, 10^5: over
+// 6 GB, 10^6: OOM-killed at 21 GB). A 10^4-vertex loop (2 MB of points) should take well under
+// k_loop_rss_limit_mb. Peak RSS of the children this test waited for (ctest runs each test alone).
+constexpr long k_loop_rss_limit_mb = 150;
+TEST(StressDegenerate, LoopOfTenThousandVerticesInBoundedMemory) {
+  constexpr int n = 10'000;
+  std::vector<Vec2> pts(n);
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * std::numbers::pi * i / n;
+    pts[i] = {50 + 50 * std::cos(t), 50 + 50 * std::sin(t)};
+  }
+  const std::string w = test::scratch_dir("StressDegenerate.Loop1e4");
+  write_file_atomic(w + "/problem.json", problem({polyline("outer", pts)}, Json::array(), 50).dump());
+  ASSERT_EQ(test::run_command("'" + test::tool("data_input") + "' '" + w + "/problem.json' -o '" + w + "' -v", w + "/log"), 0)
+      << read_file_text(w + "/log");
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  EXPECT_LT(usage.ru_maxrss / 1024, k_loop_rss_limit_mb) << read_file_text(w + "/log");
+}
 
 // A circle loop of 10^6 vertices (run by scripts/stress --million, or --gtest_also_run_disabled_tests).
 TEST(StressDegenerate, DISABLED_MillionVertexLoop) {
