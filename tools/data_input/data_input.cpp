@@ -6,6 +6,9 @@
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "tools/data_input/contours_import.hpp"
+#include "tools/data_input/gmsh_import.hpp"
+#include "tools/data_input/iges_import.hpp"
+#include "tools/data_input/svg_import.hpp"
 #include "tools/data_input/poly_import.hpp"
 #include "tools/data_input/problem_reader.hpp"
 
@@ -15,6 +18,9 @@ InputKind detect_input_kind(const std::string& path, const std::string& text) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".poly") return InputKind::poly;
+  if (ext == ".igs" || ext == ".iges") return InputKind::iges;
+  if (ext == ".svg") return InputKind::svg;
+  if (ext == ".msh") return InputKind::gmsh;
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '[') return InputKind::contours;
   if (first != std::string::npos && text[first] == '{') return InputKind::problem;
@@ -28,7 +34,13 @@ DataInputResult run_data_input(const DataInputOptions& options) {
     PhaseTimer timer("read input");
     const std::string text = read_file_text(options.input);
     result.kind = detect_input_kind(options.input, text);
-    if (result.kind == InputKind::poly) {
+    if (result.kind == InputKind::iges || result.kind == InputKind::svg || result.kind == InputKind::gmsh) {
+      auto imported = result.kind == InputKind::iges  ? import_iges(options.input)
+                      : result.kind == InputKind::svg ? import_svg(options.input, text)
+                                                      : import_gmsh(options.input, text);
+      model = std::move(imported.model);
+      result.system = std::move(imported.system);
+    } else if (result.kind == InputKind::poly) {
       PolyImport imported = import_poly(options.input, text);
       model = std::move(imported.model);
       result.system = std::move(imported.system);

@@ -13,7 +13,7 @@
 
 namespace offsetmesh::data_input {
 
-enum class InputKind { problem, poly, contours };
+enum class InputKind { problem, poly, contours, iges, svg, gmsh };
 
 struct DataInputOptions {
   std::string input;
@@ -31,7 +31,7 @@ struct DataInputResult {
   DiscretisationReport report;
 };
 
-// .poly by extension; otherwise JSON: an array is a contours file, an object a problem.
+// .poly, .igs/.iges, .svg, .msh by extension; otherwise JSON: an array is a contours file, an object a problem.
 InputKind detect_input_kind(const std::string& path, const std::string& text);
 
 DataInputResult run_data_input(const DataInputOptions& options);

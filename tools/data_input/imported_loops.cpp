@@ -205,4 +205,12 @@ BoundaryModel build_loop_model(const std::string& path, const std::vector<Import
   return m;
 }
 
+LoopImport loop_import(BoundaryModel model) {
+  LoopImport result;
+  result.system.groups = model.groups;
+  result.system.materials.push_back({1, "default"});
+  result.model = std::move(model);
+  return result;
+}
+
 }  // namespace offsetmesh::data_input

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/system_file.hpp"
 #include "tools/data_input/boundary_model.hpp"
 
 namespace offsetmesh::data_input {
@@ -60,5 +61,13 @@ std::vector<ImportedLoop> chain_loops(const std::string& path, std::vector<Impor
 // (nonzero) or nesting depth (evenodd) says filled; loops are oriented material-on-the-left; each
 // material face becomes a region "region-K" of material "default", each enclosed empty face a hole.
 BoundaryModel build_loop_model(const std::string& path, const std::vector<ImportedLoop>& loops, FillRule rule);
+
+// What each of the IGES, SVG and Gmsh imports produces: the model and a system file naming its
+// groups and the one material "default".
+struct LoopImport {
+  BoundaryModel model;
+  SystemFile system;
+};
+LoopImport loop_import(BoundaryModel model);
 
 }  // namespace offsetmesh::data_input

@@ -1,0 +1,100 @@
+#include "tools/data_input/iges_import.hpp"
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepBndLib.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <IGESControl_Reader.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "libcommon/error.hpp"
+#include "libcommon/log.hpp"
+#include "tools/data_input/imported_loops.hpp"
+
+namespace offsetmesh::data_input {
+
+namespace {
+
+const char* curve_type_name(GeomAbs_CurveType type) {
+  switch (type) {
+    case GeomAbs_Line: return "line";
+    case GeomAbs_Circle: return "circular arc";
+    case GeomAbs_Ellipse: return "elliptical arc";
+    case GeomAbs_Hyperbola: return "hyperbolic arc";
+    case GeomAbs_Parabola: return "parabolic arc";
+    case GeomAbs_BezierCurve: return "Bezier curve";
+    case GeomAbs_BSplineCurve: return "B-spline curve";
+    default: return "curve";
+  }
+}
+
+// Samples along each curve checked against the plane z = z0.
+constexpr int planarity_samples = 16;
+
+}  // namespace
+
+LoopImport import_iges(const std::string& path) {
+  require(std::filesystem::exists(path), path + ": no such file");
+  TopoDS_Shape shape;
+  try {
+    IGESControl_Reader reader;
+    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+      throw InputError(path + ": OpenCASCADE cannot read this file as IGES");
+    reader.TransferRoots();
+    require(reader.NbShapes() > 0, path + ": the IGES file holds no curves or surfaces OpenCASCADE can transfer");
+    shape = reader.OneShape();
+  } catch (const Standard_Failure& failure) {
+    throw InputError(path + ": OpenCASCADE failed reading the IGES file: " + failure.GetMessageString());
+  }
+  Bnd_Box box;
+  BRepBndLib::Add(shape, box);
+  require(!box.IsVoid(), path + ": the IGES model is empty");
+  double x0, y0, z0, x1, y1, z1;
+  box.Get(x0, y0, z0, x1, y1, z1);
+  const double diagonal = std::hypot(x1 - x0, y1 - y0);
+  require(diagonal > 0, path + ": the IGES model has no extent in the x-y plane");
+  const double tolerance = iges_relative_tolerance * diagonal;
+
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  std::vector<ImportedPiece> pieces;
+  double plane_z = 0;
+  bool have_plane = false;
+  for (int k = 1; k <= edges.Extent(); ++k) {
+    const TopoDS_Edge edge = TopoDS::Edge(edges(k));
+    if (BRep_Tool::Degenerated(edge)) continue;
+    auto adaptor = std::make_shared<BRepAdaptor_Curve>(edge);
+    const std::string name = "IGES edge " + std::to_string(k) + " (" + curve_type_name(adaptor->GetType()) + ")";
+    const double t0 = adaptor->FirstParameter(), t1 = adaptor->LastParameter();
+    for (int i = 0; i <= planarity_samples; ++i) {
+      const double z = adaptor->Value(t0 + (t1 - t0) * i / planarity_samples).Z();
+      if (!have_plane) {
+        plane_z = z;
+        have_plane = true;
+      }
+      if (std::fabs(z - plane_z) > tolerance * 1e3 + tolerance)
+        throw InputError(path + ": " + name + " leaves the plane z = " + std::to_string(plane_z) + " (z = " +
+                         std::to_string(z) + "): only planar geometry in a plane z = const can be meshed");
+    }
+    auto eval = [adaptor](double t) {
+      const gp_Pnt p = adaptor->Value(t);
+      return Vec2{p.X(), p.Y()};
+    };
+    const int samples = adaptor->GetType() == GeomAbs_Line ? 2 : ParametricCurve::default_samples;
+    std::shared_ptr<const Curve> curve = std::make_shared<ParametricCurve>(eval, t0, t1, samples);
+    if (adaptor->GetType() == GeomAbs_Line) curve = std::make_shared<LineCurve>(eval(t0), eval(t1));
+    pieces.push_back({curve, name, ""});
+  }
+  log_verbose(path + ": " + std::to_string(pieces.size()) + " IGES edges");
+  return loop_import(build_loop_model(path, chain_loops(path, std::move(pieces), tolerance), FillRule::evenodd));
+}
+
+}  // namespace offsetmesh::data_input
