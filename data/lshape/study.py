@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Energy-norm error against the exact solution versus nodes on the L-shape: uniform meshes (boundary
-resolution N, geometry only) and the adaptive loop with each assess criterion, boundary adaptive
-(the boundary spacing follows the size field: between the polygon's corners the boundary nodes are
-re-placed each iteration at the density's h, by equal steps of the integral of 1/h along the edge).
+resolution N, one solve) and the adaptive loop with each assess criterion, boundary adaptive
+(scripts/adapt --boundary adaptive: between the polygon's corners the boundary nodes are re-placed
+each iteration at the density's h, by equal steps of the integral of 1/h along the edge). Every run
+is one scripts/adapt call with the tools of --bin (OFFSETMESH_BIN).
 
     data/lshape/study.py --bin build/bin -o out/lshape-study            # table on stdout
     data/lshape/study.py --bin build/bin -o out/q --quick                # smaller sizes
 
-Each run lives in OUT/<series>-<parameter>/iter-K; the table gives the last iteration of each run
+Each run lives in OUT/<series>-<parameter>/ (report.json, iter-K); the table gives the last iteration of each run
 (its nodes and relative energy error ||grad(u - u_h)|| / ||grad u|| from assess's exact_error) and
 the least-squares slope of log(error) against log(nodes) per series."""
 import argparse
@@ -28,127 +29,26 @@ MAX_ITERATIONS = 8
 NORM = ["--norm", "nodes"]
 
 
-def run(argv, ok=(0,)):
-    p = subprocess.run(argv, capture_output=True, text=True)
-    if p.returncode not in ok:
-        sys.exit(f"study: {' '.join(argv)} failed ({p.returncode}):\n{p.stderr}")
-    return p.returncode, p.stdout
+ADAPT = os.path.join(HERE, "..", "..", "scripts", "adapt")
+def adapt(args, name, extra):
+    """One scripts/adapt run into OUT/name; returns (the last iteration's entry, iterations)."""
+    out = os.path.join(args.output, name)
+    env = dict(os.environ, OFFSETMESH_BIN=os.path.abspath(args.bin))
+    p = subprocess.run([ADAPT, PROBLEM, "-o", out, "-q"] + extra, capture_output=True, text=True, env=env)
+    if p.returncode != 0:
+        sys.exit(f"study: scripts/adapt {name} failed ({p.returncode}):\n{p.stderr}")
+    report = json.load(open(os.path.join(out, "report.json")))
+    return report["iterations"][-1], len(report["iterations"])
 
 
-def tool(args, name):
-    return os.path.join(args.bin, name)
+def uniform(args, n):
+    # One iteration: mesh at boundary resolution n, solve, assess (for exact_error); no remeshing.
+    return adapt(args, f"uniform-{n}", ["--boundary-resolution", str(n), "--max-iterations", "1"])
 
 
-def mesh_and_solve(args, w, density=None):
-    """mesh2d on the one region, post_process, fem2d: W/grid.json, W/solution.json."""
-    regions = os.path.join(w, "regions")
-    argv = [tool(args, "mesh2d"), os.path.join(regions, "region-1.boundary.json"), "-o",
-            os.path.join(regions, "region-1.mesh.json"), "-q"]
-    if density:
-        argv += ["--density", density]
-    run(argv)
-    run([tool(args, "post_process"), os.path.join(regions, "index.json"), "-o", w, "--system",
-         os.path.join(w, "system.json"), "-q"])
-    run([tool(args, "fem2d"), os.path.join(w, "grid.json"), os.path.join(w, "system.json"), "-o",
-         os.path.join(w, "solution.json"), "-q"])
-
-
-def assess(args, w, extra, previous=None):
-    argv = [tool(args, "assess"), os.path.join(w, "grid.json"), os.path.join(w, "solution.json"),
-            os.path.join(w, "system.json"), "-o", w, "-q"] + extra
-    if previous:
-        argv += ["--previous", previous]
-    status, out = run(argv, ok=(0, 3))
-    return json.loads(out.strip().splitlines()[-1])
-
-
-def first_iteration(args, w, boundary_resolution):
-    os.makedirs(w, exist_ok=True)
-    run([tool(args, "data_input"), PROBLEM, "-o", w, "--boundary-resolution", str(boundary_resolution), "-q"])
-    run([tool(args, "pre_process"), os.path.join(w, "geometry.json"), "-o", os.path.join(w, "regions"),
-         "--system", os.path.join(w, "system.json"), "-q"])
-
-
-def refit_boundary(prev_w, w):
-    """Boundary adaptivity: the previous boundary's corners stay, the points between them follow h."""
-    grid = json.load(open(os.path.join(prev_w, "grid.json")))
-    density = json.load(open(os.path.join(prev_w, "density.json")))
-    h_at = {}
-    for p, h in zip(density["nodes"], density["h"]):
-        h_at[(round(p[0], 9), round(p[1], 9))] = h
-    boundary = json.load(open(os.path.join(prev_w, "regions", "region-1.boundary.json")))
-    next_id = 1 + max(i for loop in boundary["loops"] for i in loop["point_ids"])
-    for loop in boundary["loops"]:
-        pts, ids, groups = loop["points"], loop["point_ids"], loop["groups"]
-        n = len(pts)
-        hs = [h_at.get((round(p[0], 9), round(p[1], 9))) for p in pts]
-        if any(h is None for h in hs):
-            sys.exit(f"study: a boundary point of {prev_w} is not a grid node")
-
-        def turn(i):
-            a, b, c = pts[i - 1], pts[i], pts[(i + 1) % n]
-            cr = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])
-            return abs(cr) > 1e-12 * (1 + abs(b[0]) + abs(b[1])) or groups[i - 1] != groups[i]
-
-        corners = [i for i in range(n) if turn(i)]
-        new_pts, new_ids, new_h, new_groups = [], [], [], []
-        for c_index, c in enumerate(corners):
-            d = corners[(c_index + 1) % len(corners)]
-            chain = [c]
-            i = c
-            while i != d:
-                i = (i + 1) % n
-                chain.append(i)
-            # Cumulative arc length and integral of 1/h along the chain (h linear per segment).
-            s, q = [0.0], [0.0]
-            for a, b in zip(chain, chain[1:]):
-                length = math.dist(pts[a], pts[b])
-                ha, hb = hs[a], hs[b]
-                integral = length / ha if abs(ha - hb) < 1e-14 * ha else length * math.log(hb / ha) / (hb - ha)
-                s.append(s[-1] + length)
-                q.append(q[-1] + integral)
-            m = max(1, round(q[-1]))
-            new_pts.append(pts[c]); new_ids.append(ids[c]); new_h.append(hs[c]); new_groups.append(groups[c])
-            seg = 0
-            for k in range(1, m):
-                target = q[-1] * k / m
-                while q[seg + 1] < target:
-                    seg += 1
-                t = (target - q[seg]) / (q[seg + 1] - q[seg])
-                a, b = chain[seg], chain[seg + 1]
-                p = [pts[a][0] + t * (pts[b][0] - pts[a][0]), pts[a][1] + t * (pts[b][1] - pts[a][1])]
-                new_pts.append(p); new_ids.append(next_id); next_id += 1
-                new_h.append(hs[a] + t * (hs[b] - hs[a])); new_groups.append(groups[c])
-        loop["points"], loop["point_ids"], loop["spacing"], loop["groups"] = new_pts, new_ids, new_h, new_groups
-    os.makedirs(os.path.join(w, "regions"), exist_ok=True)
-    shutil.copy2(os.path.join(prev_w, "regions", "index.json"), os.path.join(w, "regions", "index.json"))
-    shutil.copy2(os.path.join(prev_w, "system.json"), os.path.join(w, "system.json"))
-    with open(os.path.join(w, "regions", "region-1.boundary.json"), "w") as f:
-        json.dump(boundary, f)
-
-
-def uniform(args, out, n):
-    w = os.path.join(out, f"uniform-{n}", "iter-1")
-    first_iteration(args, w, n)
-    mesh_and_solve(args, w)
-    return assess(args, w, []), 1
-
-
-def adaptive(args, out, name, extra):
-    base = os.path.join(out, name)
-    w = os.path.join(base, "iter-1")
-    first_iteration(args, w, COARSE_BOUNDARY_RESOLUTION)
-    mesh_and_solve(args, w)
-    extra = extra + NORM
-    line = assess(args, w, extra)
-    for k in range(2, MAX_ITERATIONS + 1):
-        prev, w = w, os.path.join(base, f"iter-{k}")
-        refit_boundary(prev, w)
-        mesh_and_solve(args, w, os.path.join(prev, "density.json"))
-        line = assess(args, w, extra, os.path.join(prev, "density.json"))
-        if line["converged"]:
-            return line, k
-    return line, MAX_ITERATIONS
+def adaptive(args, name, extra):
+    return adapt(args, name, ["--boundary-resolution", str(COARSE_BOUNDARY_RESOLUTION), "--boundary", "adaptive",
+                              "--max-iterations", str(MAX_ITERATIONS), "--min-size", str(MIN_SIZE)] + NORM + extra)
 
 
 def slope(rows):
@@ -170,16 +70,14 @@ def main():
     table = {}
     if "uniform" in series:
         sizes = [8, 16, 32, 64] if args.quick else [8, 16, 32, 64, 128, 256, 384]
-        table["uniform"] = [(f"N={n}",) + uniform(args, args.output, n) for n in sizes]
+        table["uniform"] = [(f"N={n}",) + uniform(args, n) for n in sizes]
     if "gradient" in series:
         rs = [4, 8, 16] if args.quick else [4, 8, 16, 32, 64]
-        table["gradient"] = [(f"R={r}",) + adaptive(args, args.output, f"gradient-{r}",
-                                                    ["--physics-resolution", str(r), "--min-size", str(MIN_SIZE)])
+        table["gradient"] = [(f"R={r}",) + adaptive(args, f"gradient-{r}", ["--physics-resolution", str(r)])
                              for r in rs]
     if "zz" in series:
         ns = [500, 1000, 2000] if args.quick else [500, 1000, 2000, 4000, 8000, 16000]
-        table["zz"] = [(f"N*={n}",) + adaptive(args, args.output, f"zz-{n}",
-                                               ["--criterion", "zz", "--target-nodes", str(n), "--min-size", str(MIN_SIZE)])
+        table["zz"] = [(f"N*={n}",) + adaptive(args, f"zz-{n}", ["--criterion", "zz", "--target-nodes", str(n)])
                        for n in ns]
     print("| series | parameter | iterations | nodes | relative energy error | dT p95/mean |")
     print("|---|---|---|---|---|---|")
