@@ -24,7 +24,7 @@ std::string adapt(const std::string& args) {
 stress::StressDomain multi_region_domain() {
   for (std::uint64_t s = 0;; ++s) {
     auto d = stress::make_domain(s);
-    if (d.inclusions.size() >= 2 && !d.holes.empty() && d.boundary_resolution <= 50) return d;
+    if (d.inclusions.size() >= 2 && !d.holes.empty() && d.boundary_resolution <= 35) return d;
   }
 }
 

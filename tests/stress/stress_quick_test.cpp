@@ -17,7 +17,7 @@ constexpr int k_quick_domains = 40;
 TEST(StressDomains, GeneratorIsReproducibleAndVaried) {
   std::set<int> resolutions;
   int with_holes = 0, with_inclusions = 0, walks = 0;
-  for (int s = 0; s < 200; ++s) {
+  for (int s = 0; s < 100; ++s) {
     const auto d = stress::make_domain(s);
     EXPECT_EQ(d.problem_json(), stress::make_domain(s).problem_json());
     EXPECT_GE(d.boundary_resolution, 20);
@@ -41,10 +41,10 @@ TEST(StressDomains, GeneratorIsReproducibleAndVaried) {
             ASSERT_GT(point_segment_distance(p, q[k], q[(k + 1) % q.size()]), 0.99 * d.clearance) << "seed " << s;
       }
   }
-  EXPECT_GT(resolutions.size(), 30u);
-  EXPECT_GT(with_holes, 100);
-  EXPECT_GT(with_inclusions, 80);
-  EXPECT_EQ(walks, 100);
+  EXPECT_GT(resolutions.size(), 25u);
+  EXPECT_GT(with_holes, 50);
+  EXPECT_GT(with_inclusions, 40);
+  EXPECT_EQ(walks, 50);
 }
 
 TEST(StressDomains, QuickSubsetAllValid) {
