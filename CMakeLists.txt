@@ -55,3 +55,19 @@ option(OFFSETMESH_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; 
 if(OFFSETMESH_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Install: the six tools and the driver in PREFIX/bin (cmake --install build --prefix P); a Debian
+# package with CPack (cd build && cpack -G DEB).
+install(TARGETS data_input pre_process mesh2d post_process fem2d assess RUNTIME DESTINATION bin)
+install(PROGRAMS scripts/adapt DESTINATION bin)
+install(DIRECTORY scripts/solvers DESTINATION bin USE_SOURCE_PERMISSIONS)
+install(DIRECTORY data/ DESTINATION share/offsetmesh/data)
+set(CPACK_PACKAGE_NAME offsetmesh)
+set(CPACK_PACKAGE_VENDOR "offsetmesh")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Adaptive 2D finite-element meshing by normal offsetting (Sullivan & Zhang 1997)")
+set(CPACK_PACKAGE_CONTACT "offsetmesh maintainers")
+set(CPACK_GENERATOR "DEB;TGZ")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)
