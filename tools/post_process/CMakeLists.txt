@@ -8,6 +8,7 @@ add_library(post_process_lib
   post_process.cpp
   rcm_ordering.cpp
   region_index.cpp
+  triangle_export.cpp
   vtu_export.cpp
 )
 target_link_libraries(post_process_lib PUBLIC offsetmesh_formats offsetmesh_draw Boost::headers)

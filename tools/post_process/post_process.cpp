@@ -13,6 +13,7 @@
 #include "libcommon/log.hpp"
 #include "libcommon/mesh_picture.hpp"
 #include "tools/post_process/medit_export.hpp"
+#include "tools/post_process/triangle_export.hpp"
 #include "tools/post_process/msh_export.hpp"
 #include "tools/post_process/rcm_ordering.hpp"
 #include "tools/post_process/vtu_export.hpp"
@@ -170,6 +171,7 @@ void write_outputs(const PostProcessOptions& options, const PostProcessResult& r
     write_msh_file((dir / "mesh.msh").string(), grid);
     write_vtu_file((dir / "mesh.vtu").string(), grid);
     write_medit_file((dir / "mesh.mesh").string(), grid);
+    write_triangle_files((dir / "mesh").string(), grid);  // mesh.node, mesh.ele, mesh.poly
   }
   write_mesh_stats((dir / "mesh-stats.json").string(), result);
   if (options.write_picture) {
