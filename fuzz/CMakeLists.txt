@@ -6,23 +6,28 @@ endif()
 
 set(_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 
-# offsetmesh_add_fuzzer(NAME LIBS...): fuzz/fuzz_NAME.cpp -> bin/fuzz_NAME
+# offsetmesh_add_fuzzer(NAME [SOURCES reader sources...] LIBS ...): fuzz/fuzz_NAME.cpp -> bin/fuzz_NAME.
+# A reader that is one self-contained source in a tool folder is compiled in directly (SOURCES), so
+# that fuzzing it does not wait for the whole stage library to build.
 function(offsetmesh_add_fuzzer name)
-  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(fuzz_${name} fuzz_${name}.cpp ${F_SOURCES})
   target_compile_options(fuzz_${name} PRIVATE ${_fuzz_flags})
   target_link_options(fuzz_${name} PRIVATE ${_fuzz_flags})
-  target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
+  target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS})
   set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endfunction()
 
 foreach(reader geometry boundary region_mesh grid density system solution)
-  offsetmesh_add_fuzzer(${reader} offsetmesh_formats)
+  offsetmesh_add_fuzzer(${reader} LIBS offsetmesh_formats)
 endforeach()
-offsetmesh_add_fuzzer(region_index_pre pre_process_lib)
-offsetmesh_add_fuzzer(region_index_post post_process_lib)
-foreach(reader poly problem contours)
-  offsetmesh_add_fuzzer(${reader} data_input_lib)
-endforeach()
+offsetmesh_add_fuzzer(region_index_pre SOURCES ${PROJECT_SOURCE_DIR}/tools/pre_process/region_index.cpp LIBS offsetmesh_formats)
+offsetmesh_add_fuzzer(region_index_post SOURCES ${PROJECT_SOURCE_DIR}/tools/post_process/region_index.cpp LIBS offsetmesh_formats)
+set(_curve_sources ${PROJECT_SOURCE_DIR}/tools/data_input/curves.cpp ${PROJECT_SOURCE_DIR}/tools/data_input/bspline.cpp)
+offsetmesh_add_fuzzer(poly SOURCES ${PROJECT_SOURCE_DIR}/tools/data_input/poly_import.cpp ${_curve_sources} LIBS offsetmesh_formats)
+offsetmesh_add_fuzzer(contours SOURCES ${PROJECT_SOURCE_DIR}/tools/data_input/contours_import.cpp ${_curve_sources} LIBS offsetmesh_formats)
+# The problem reader needs the curve code and muparser: the whole data_input library.
+offsetmesh_add_fuzzer(problem LIBS data_input_lib)
 
 # Coverage feedback and sanitizers inside the reader libraries too, not only in the harness.
 foreach(lib offsetmesh_common offsetmesh_formats pre_process_lib post_process_lib data_input_lib)
