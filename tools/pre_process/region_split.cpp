@@ -286,6 +286,14 @@ RegionSplit split_regions(const GeometryFile& geometry, const std::string& path,
   std::map<int, std::string> group_name;
   for (const BoundaryGroup& g : graph.groups) group_name[g.id] = g.name;
   std::vector<int> region_of_face(n_faces, 0);
+  // A segment with a meshed region on both sides is an interface: group 0, whatever group the
+  // entity had (the paper's interfaces carry continuity, not boundary conditions).
+  auto group_of_half_edge = [&](int h) {
+    const int other = faces.face_of_half_edge(h ^ 1);
+    const int here = faces.face_of_half_edge(h);
+    if (other >= 0 && other != here && in_domain[other]) return 0;
+    return graph.edges[h >> 1].group;
+  };
   std::set<std::string> used_names;
   RegionSplit split;
   split.index.geometry = path;
@@ -317,7 +325,7 @@ RegionSplit split_regions(const GeometryFile& geometry, const std::string& path,
         loop.points.push_back(graph.points[id]);
         loop.point_ids.push_back(id);
         loop.spacing.push_back(spacing_of(id));
-        loop.groups.push_back(graph.edges[*it >> 1].group);
+        loop.groups.push_back(group_of_half_edge(*it));
         groups_used.insert(loop.groups.back());
       }
       return loop;
