@@ -1,4 +1,5 @@
 add_library(data_input_lib STATIC
+  boundary_resampling.cpp
   bspline.cpp
   contours_import.cpp
   curve_discretisation.cpp

@@ -168,6 +168,8 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   constexpr double length_tolerance_rel = 1e-9;
 
   SizeFunction h(box, h0, fs.grading);
+  for (const auto& [p, value] : options.spacing_samples)
+    if (value < h0) h.add_sample(p, std::max(h_floor, value));
   Discrete d = build(model, h, options);
   int iterations = 1;
   std::vector<double> local_length;

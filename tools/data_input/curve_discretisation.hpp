@@ -5,6 +5,9 @@
 // the spacing is uniform; straight pieces keep their ends and are split evenly.
 #pragma once
 
+#include <utility>
+#include <vector>
+
 #include "tools/data_input/boundary_model.hpp"
 #include "tools/data_input/feature_size.hpp"
 
@@ -18,6 +21,9 @@ struct DiscretisationOptions {
   int min_segments_closed = 3;
   // Marching step along a piece when integrating 1/h, as a fraction of the local spacing.
   double march_fraction = 0.25;
+  // Extra samples (p, h) of the spacing function, e.g. the previous iteration's size field along
+  // the boundary (--density, boundary_resampling.hpp); graded like the feature-size samples.
+  std::vector<std::pair<Vec2, double>> spacing_samples;
 };
 
 struct DiscretisationReport {

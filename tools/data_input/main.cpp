@@ -10,10 +10,12 @@
 //   data_input ../shared/cases/triangle-poly/la.poly -o work/la --boundary-resolution 85
 //   data_input ../shared/cases/polygon-archive/held-1.json -o work/held-1 -v
 //   data_input ../shared/cases/triangle-poly/face.poly -o work/face --convex-hull
+//   data_input data/lshape/problem.json -o work/ls-2 --density work/ls-1/density.json
 #include <optional>
 
 #include "libcommon/cli.hpp"
 #include "libcommon/error.hpp"
+#include "tools/data_input/boundary_resampling.hpp"
 #include "tools/data_input/data_input.hpp"
 
 int main(int argc, char** argv) {
@@ -22,6 +24,7 @@ int main(int argc, char** argv) {
   int boundary_resolution = 0, physics_resolution = -1;
   CLI::Option* br = nullptr;
   CLI::Option* pr = nullptr;
+  std::string density_path;
   return run_tool(
       argc, argv, "data_input", "Reads a 2D problem and writes its discretised boundary and system definition.",
       true,
@@ -31,11 +34,15 @@ int main(int argc, char** argv) {
                             "h0 = largest bounding-box extent / N (overrides the problem's)");
         pr = app.add_option("--physics-resolution", physics_resolution, "physics resolution (overrides the problem's)");
         app.add_flag("--convex-hull", options.convex_hull, "the convex hull closes the domain (Triangle's -c)");
+        app.add_option("--density", density_path,
+                       "a previous density.json: the boundary spacing is also at most its h (boundary adaptive)");
       },
       [&](const CommonOptions& common) {
         if (common.output == "-") throw UsageError("-o names the output folder (geometry.json, system.json), not '-'");
         if (br->count()) options.boundary_resolution = boundary_resolution;
         if (pr->count()) options.physics_resolution = physics_resolution;
+        if (!density_path.empty())
+          options.discretisation.spacing_samples = data_input::density_boundary_samples(density_path);
         const auto result = data_input::run_data_input(options);
         data_input::write_data_input_outputs(common.output, result);
       });
