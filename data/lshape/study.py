@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Energy-norm error against the exact solution versus nodes on the L-shape: uniform meshes (boundary
 resolution N, one solve) and the adaptive loop with each assess criterion, boundary adaptive
-(scripts/adapt --boundary adaptive: between the polygon's corners the boundary nodes are re-placed
-each iteration at the density's h, by equal steps of the integral of 1/h along the edge). Every run
+(scripts/adapt --boundary adaptive: each iteration re-discretises the polygon's edges with data_input
+--density, the spacing at most the previous density's h there). Every run
 is one scripts/adapt call with the tools of --bin (OFFSETMESH_BIN).
 
     data/lshape/study.py --bin build/bin -o out/lshape-study            # table on stdout
