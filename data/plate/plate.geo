@@ -5,11 +5,14 @@ SetFactory("OpenCASCADE");
 Disk(1) = {0, 0, 0, 50};
 Disk(2) = {-25, 15, 0, 8};
 Disk(3) = {20, 25, 0, 6};
-// crescent: between two three-point arcs through (-12,-20), (0,-34)/(0,-27), (12,-20)
+// crescent: between two three-point arcs through (-12,-20), (0,-34)/(0,-27), (12,-20); Gmsh's
+// Circle is {start, centre, end} below pi, so each arc is two halves about its centre on x = 0:
+// outer centre (0, -306/14), radius 170/14; inner centre (0, -185/14), radius 193/14.
 Point(101) = {-12, -20, 0}; Point(102) = {0, -34, 0}; Point(103) = {12, -20, 0}; Point(104) = {0, -27, 0};
-Circle(101) = {101, 102, 103};
-Circle(102) = {103, 104, 101};
-Curve Loop(101) = {101, 102};
+Point(105) = {0, -306/14, 0}; Point(106) = {0, -185/14, 0};
+Circle(101) = {101, 105, 102}; Circle(102) = {102, 105, 103};
+Circle(103) = {103, 106, 104}; Circle(104) = {104, 106, 101};
+Curve Loop(101) = {101, 102, 103, 104};
 Plane Surface(4) = {101};
 // ell
 Point(111) = {24, -12, 0}; Point(112) = {36, -12, 0}; Point(113) = {36, -6, 0};

@@ -10,6 +10,8 @@
 namespace offsetmesh::post_process::test {
 namespace {
 
+using offsetmesh::test::scratch_dir;
+
 TEST(TriangleExport, ReadBackKeepsNodesTrianglesMaterialsAndGroups) {
   Grid grid;  // a unit square split in two materials, boundary groups 1 (bottom) and 2 (others)
   grid.nodes = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
