@@ -15,15 +15,16 @@ mkdir -p "$w"
 stage() {  # name, command...
   local name=$1
   shift
-  /usr/bin/time -v "$@" > "$w/$name.out" 2> "$w/$name.log"
+  local rc=0
+  /usr/bin/time -v "$@" > "$w/$name.out" 2> "$w/$name.log" || rc=$?
   local wall cpu rss
   wall=$(grep "Elapsed (wall" "$w/$name.log" | awk '{print $NF}')
   cpu=$(awk -F: '/User time|System time/ {s += $2} END {printf "%.2f", s}' "$w/$name.log")
   rss=$(awk -F: '/Maximum resident/ {printf "%.0f", $2 / 1024}' "$w/$name.log")
-  printf '| %s | %s | %s | %s MB |\n' "$name" "$wall" "$cpu" "$rss" >> "$w/summary.md"
+  printf "| %s | %s | %s | %s MB | %s |\n" "$name" "$wall" "$cpu" "$rss" "$rc" >> "$w/summary.md"
 }
-echo "| stage | wall | CPU s | peak RSS |" > "$w/summary.md"
-echo "|---|---|---|---|" >> "$w/summary.md"
+echo "| stage | wall | CPU s | peak RSS | exit |" > "$w/summary.md"
+echo "|---|---|---|---|---|" >> "$w/summary.md"
 stage data_input "$bin/data_input" "$problem" -o "$w" --boundary-resolution "$res" -v
 stage pre_process "$bin/pre_process" "$w/geometry.json" -o "$w/regions" --system "$w/system.json" -v
 for b in "$w"/regions/region-*.boundary.json; do
