@@ -2,7 +2,8 @@
 //   boundary, discretised at the boundary resolution h0 = (largest bounding-box extent) /
 //   boundary_resolution with the spacing reduced in narrow gaps, and the system definition.
 // Reads: INPUT, one of: a native problem JSON (formats/problem.md), a Triangle .poly file (with its
-//   .node file when the .poly has no vertices), a polygon-archive contours JSON array.
+//   .node file when the .poly has no vertices), a polygon-archive contours JSON array, an IGES file,
+//   an SVG drawing or a Gmsh 1D mesh (docs/imports.md).
 // Writes: DIR/geometry.json (formats/geometry.md), DIR/system.json (formats/system.md), and
 //   DIR/mesh.json when the problem has a "mesh" parameters object.
 // Sample runs:
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
       argc, argv, "data_input", "Reads a 2D problem and writes its discretised boundary and system definition.",
       true,
       [&](CLI::App& app) {
-        app.add_option("INPUT", options.input, "problem JSON, Triangle .poly or contours JSON")->required();
+        app.add_option("INPUT", options.input, "problem JSON, Triangle .poly, contours JSON, IGES .igs/.iges, SVG .svg or Gmsh 1D .msh")->required();
         br = app.add_option("--boundary-resolution", boundary_resolution,
                             "h0 = largest bounding-box extent / N (overrides the problem's)");
         pr = app.add_option("--physics-resolution", physics_resolution, "physics resolution (overrides the problem's)");
