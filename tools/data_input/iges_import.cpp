@@ -5,6 +5,9 @@
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <IGESControl_Reader.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -43,6 +46,8 @@ constexpr int planarity_samples = 16;
 
 LoopImport import_iges(const std::string& path) {
   require(std::filesystem::exists(path), path + ": no such file");
+  // OCCT's default printer writes progress to stdout, which carries data only; our errors say enough.
+  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
   TopoDS_Shape shape;
   try {
     IGESControl_Reader reader;
