@@ -96,6 +96,7 @@ bool bulk_key(const std::string& key) {
 class LeanParser {
  public:
   explicit LeanParser(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {}
+  static constexpr int max_nesting_depth = 512;
 
   bool parse(Json& root) {
     if (!value(root, false)) return false;
@@ -118,8 +119,16 @@ class LeanParser {
     skip_ws();
     if (p_ == end_) return false;
     switch (*p_) {
-      case '{': return object(out);
-      case '[': return bulk ? bulk_array(out) : array(out);
+      case '{':
+      case '[': {
+        // Recursion depth is bounded: a deeper document goes to the plain parser (which copes),
+        // instead of overflowing the stack here.
+        if (depth_ >= max_nesting_depth) return false;
+        ++depth_;
+        const bool ok = *p_ == '{' ? object(out) : bulk ? bulk_array(out) : array(out);
+        --depth_;
+        return ok;
+      }
       case '"': {
         std::string s;
         if (!string(s)) return false;
@@ -323,6 +332,7 @@ class LeanParser {
 
   const char* p_;
   const char* end_;
+  int depth_ = 0;
 };
 
 // The whole file in one string, without the stringstream copy.

@@ -18,6 +18,8 @@ Json read_json_file(const std::string& path) {
       if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
     }
     throw InputError(path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": invalid JSON: " + e.what());
+  } catch (const Json::exception& e) {  // e.g. a number out of range such as 1e999
+    throw InputError(path + ": invalid JSON: " + e.what());
   }
 }
 

@@ -140,8 +140,15 @@ class BoundaryPaths {
 
  private:
   const std::unordered_map<int, double>& distances_from(int source) {
+    if (cache_[source]) return *cache_[source];
+    // Bounded memory: on a finely divided boundary every vertex reaches hundreds of others within
+    // the cutoff. Samples are visited along the boundary, so dropping the whole cache when it is
+    // full costs little recomputation. (No caller holds a reference across calls.)
+    if (cached_entries_ > max_cached_entries) {
+      for (auto& c : cache_) c.reset();
+      cached_entries_ = 0;
+    }
     auto& cached = cache_[source];
-    if (cached) return *cached;
     cached = std::make_unique<std::unordered_map<int, double>>();
     auto& dist = *cached;
     using Item = std::pair<double, int>;
@@ -162,10 +169,13 @@ class BoundaryPaths {
         }
       }
     }
+    cached_entries_ += dist.size();
     return dist;
   }
 
+  static constexpr std::size_t max_cached_entries = 1'000'000;  // about 50 MB of map nodes
   const GapQueryInput& b_;
+  std::size_t cached_entries_ = 0;
   double cutoff_;
   std::vector<std::vector<std::pair<int, double>>> adjacency_;
   std::vector<std::unique_ptr<std::unordered_map<int, double>>> cache_;
@@ -197,7 +207,12 @@ std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vecto
   BoundaryPaths paths(boundary, options.path_ratio * search_radius);
   // Points this close along the boundary are the same point.
   constexpr double contact_tolerance_rel = 1e-9;
-  const double contact = contact_tolerance_rel * search_radius;
+  // Far from the origin the rounding of the coordinates themselves sets the floor (at 1e9 a sample
+  // on a segment sits ~1e-7 off it), so the tolerance is also relative to the largest coordinate.
+  double max_abs_coordinate = 0;
+  for (const Vec2& p : boundary.points) max_abs_coordinate = std::max({max_abs_coordinate, std::fabs(p.x), std::fabs(p.y)});
+  const double contact = std::max(contact_tolerance_rel * search_radius,
+                                  64 * std::numeric_limits<double>::epsilon() * max_abs_coordinate);
   std::vector<std::size_t> seen(boundary.segments.size(), 0);
   std::size_t stamp = 0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
