@@ -7,6 +7,7 @@
 // ids) and edge labels (boundary groups). Every count is compared with grid.json as our own reader
 // gives it. gmsh's reload of mesh.msh is checked by the pipeline and post_process tool tests.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <set>
@@ -36,7 +37,8 @@ std::set<int> int_set(const Json& array) {
 class Consumers : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    work_ = new std::string(test::scratch_dir("consumers"));
+    // One folder per process: ctest runs each test of this suite as its own process, in parallel.
+    work_ = new std::string(test::scratch_dir("consumers-" + std::to_string(getpid())));
     const std::string w = *work_, src = test::source_dir();
     const std::string command =
         "set -e; '" + test::tool("data_input") + "' '" + src + "/data/lshape/problem.json' -o '" + w + "' -q; '" +
