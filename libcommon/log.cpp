@@ -29,6 +29,10 @@ void log_progress(const std::string& message) {
   if (progress_enabled()) std::cerr << "\r[" << g_tool << "] " << message << "\033[K" << std::flush;
 }
 
+void log_progress_end() {
+  if (progress_enabled()) std::cerr << "\n" << std::flush;
+}
+
 PhaseTimer::PhaseTimer(std::string phase) : phase_(std::move(phase)), start_(std::chrono::steady_clock::now()) {}
 PhaseTimer::~PhaseTimer() {
   if (g_verbosity >= Verbosity::verbose) {

@@ -18,6 +18,7 @@ void log_info(const std::string& message);     // shown unless -q
 void log_verbose(const std::string& message);  // shown with -v
 void log_warning(const std::string& message);  // shown unless -q
 void log_progress(const std::string& message); // overwritten line, only on a terminal
+void log_progress_end();                       // ends a progress line (newline), only on a terminal
 
 // Prints "[tool] phase: 0.123 s" on stderr with -v when it goes out of scope.
 class PhaseTimer {

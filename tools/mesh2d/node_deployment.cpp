@@ -363,8 +363,13 @@ std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const Blend
   Deployer d(boundary, size, options, stats);
   ActiveRow row;
   d.add_boundary_nodes(row);
+  const bool show_progress = progress_enabled();  // layers offset, on a terminal only
   for (int layer = 1; layer <= options.max_layers && !row.loops.empty(); ++layer) {
     row = d.step(row, layer);
+    if (show_progress)
+      log_progress("region " + std::to_string(boundary.region_id) + ": layer " + std::to_string(layer) + ", " +
+                   std::to_string(d.nodes.size()) + " nodes deployed, " + std::to_string(row.loops.size()) +
+                   " active loops");
     stats.layers = layer;
     stats.loops_per_layer.push_back(static_cast<int>(row.loops.size()));
     int meshed = 0;
@@ -377,6 +382,7 @@ std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const Blend
     stats.meshed_loops_per_layer.push_back(meshed);
     stats.loops_after_layer.push_back(std::move(summary));
   }
+  if (show_progress) log_progress_end();
   if (!row.loops.empty())
     log_warning("region " + std::to_string(boundary.region_id) + ": node deployment stopped after " +
                 std::to_string(options.max_layers) + " layers with " + std::to_string(row.loops.size()) +
