@@ -1,5 +1,6 @@
 add_library(offsetmesh_formats
   json_io.cpp
+  encoding.cpp
   boundary_file.cpp
   density_file.cpp
   geometry_file.cpp

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "formats/common_types.hpp"
+#include "formats/encoding.hpp"
 
 namespace offsetmesh {
 
@@ -42,6 +43,8 @@ struct BoundaryFile {
 };
 
 BoundaryFile read_boundary_file(const std::string& path);
-void write_boundary_file(const std::string& path, const BoundaryFile& boundary);
+// Encoding: text, binary (raw-le blocks) or automatic by size; the default follows
+// OFFSETMESH_ENCODING (formats/encoding.hpp). Readers accept either.
+void write_boundary_file(const std::string& path, const BoundaryFile& boundary, Encoding encoding = Encoding::from_environment);
 
 }  // namespace offsetmesh

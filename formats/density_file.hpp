@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "formats/common_types.hpp"
+#include "formats/encoding.hpp"
 
 namespace offsetmesh {
 
@@ -17,6 +18,8 @@ struct DensityField {
 };
 
 DensityField read_density_file(const std::string& path);
-void write_density_file(const std::string& path, const DensityField& density);
+// Encoding: text, binary (raw-le blocks) or automatic by size; the default follows
+// OFFSETMESH_ENCODING (formats/encoding.hpp). Readers accept either.
+void write_density_file(const std::string& path, const DensityField& density, Encoding encoding = Encoding::from_environment);
 
 }  // namespace offsetmesh

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "formats/common_types.hpp"
+#include "formats/encoding.hpp"
 
 namespace offsetmesh {
 
@@ -46,6 +47,8 @@ struct GeometryFile {
 };
 
 GeometryFile read_geometry_file(const std::string& path);
-void write_geometry_file(const std::string& path, const GeometryFile& geometry);
+// Encoding: text, binary (raw-le blocks) or automatic by size; the default follows
+// OFFSETMESH_ENCODING (formats/encoding.hpp). Readers accept either.
+void write_geometry_file(const std::string& path, const GeometryFile& geometry, Encoding encoding = Encoding::from_environment);
 
 }  // namespace offsetmesh

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "formats/common_types.hpp"
+#include "formats/encoding.hpp"
 
 namespace offsetmesh {
 
@@ -23,6 +24,8 @@ struct Grid {
 };
 
 Grid read_grid_file(const std::string& path);
-void write_grid_file(const std::string& path, const Grid& grid);
+// Encoding: text, binary (raw-le blocks) or automatic by size; the default follows
+// OFFSETMESH_ENCODING (formats/encoding.hpp). Readers accept either.
+void write_grid_file(const std::string& path, const Grid& grid, Encoding encoding = Encoding::from_environment);
 
 }  // namespace offsetmesh

@@ -1,9 +1,12 @@
 #include "formats/json_io.hpp"
 
+#include <bit>
 #include <cctype>
 #include <climits>
 #include <cmath>
 #include <fstream>
+
+#include "libcommon/atomic_file.hpp"
 
 namespace offsetmesh::format_io {
 
@@ -64,12 +67,12 @@ inline const Json::array_t& row_at(const JsonCursor& parent, std::size_t i, cons
 
 }  // namespace
 
-Json read_stage_document(const std::string& path, const std::string& kind) {
+Json read_stage_document(const StageText& text, const std::string& path, const std::string& kind) {
   Json doc;
   try {
-    doc = read_json_file(path);
+    doc = parse_json_text(text.json(), path);
   } catch (const Json::exception& e) {
-    // Syntax errors come back from read_json_file as InputError; this is the rest (a number
+    // Syntax errors come back from parse_json_text as InputError; this is the rest (a number
     // literal that overflows a double, invalid UTF-8).
     throw InputError(path + ": unreadable JSON: " + e.what());
   }
@@ -77,7 +80,18 @@ Json read_stage_document(const std::string& path, const std::string& kind) {
   return doc;
 }
 
+Json read_stage_document(const std::string& path, const std::string& kind) {
+  return read_stage_document(read_stage_text(path), path, kind);
+}
+
 namespace {
+
+// A bulk block's Json::binary subtype: width, storage type and (text blocks) all-integers.
+std::uint64_t bulk_subtype(std::size_t width, BulkType type, bool all_integers) {
+  return std::uint64_t(width) * 8 + std::uint64_t(type) * 2 + (all_integers ? 1 : 0);
+}
+
+std::size_t bulk_type_size(BulkType type) { return type == BulkType::i32 ? 4 : 8; }
 
 // The keys whose arrays may be bulk blocks (see read_lean_document).
 bool bulk_key(const std::string& key) {
@@ -253,7 +267,7 @@ class LeanParser {
       }
     }
     bytes.shrink_to_fit();
-    out = Json::binary(std::move(bytes), std::uint64_t(2 * width + (all_integers ? 1 : 0)));
+    out = Json::binary(std::move(bytes), bulk_subtype(width, BulkType::text_f64, all_integers));
     return true;
   }
 
@@ -349,33 +363,178 @@ std::optional<std::string> slurp(const std::string& path) {
 
 }  // namespace
 
+std::optional<Json> parse_lean_document(std::string_view json_text) {
+  Json root;
+  LeanParser parser(json_text);
+  if (!parser.parse(root) || !root.is_object()) return std::nullopt;
+  return root;
+}
+
 std::optional<Json> read_lean_document(const std::string& path) {
   const std::optional<std::string> text = slurp(path);
   if (!text) return std::nullopt;
-  Json root;
-  LeanParser parser(*text);
-  if (!parser.parse(root) || !root.is_object()) return std::nullopt;
-  return root;
+  return parse_lean_document(*text);
+}
+
+StageText read_stage_text(const std::string& path) {
+  StageText t;
+  if (std::optional<std::string> bytes = slurp(path)) {
+    t.bytes = std::move(*bytes);
+  } else {
+    t.bytes = read_file_text(path);  // throws the usual "cannot open" InputError
+  }
+  const void* nul = std::memchr(t.bytes.data(), '\0', t.bytes.size());
+  if (nul == nullptr) {
+    t.json_size = t.bytes.size();
+    return t;
+  }
+  const std::size_t at = std::size_t(static_cast<const char*>(nul) - t.bytes.data());
+  if (t.bytes.compare(at, binary_marker.size(), binary_marker) != 0)
+    throw InputError(path + ": byte " + std::to_string(at) +
+                     ": a NUL byte that does not start the raw-le marker (neither JSON text nor JSON + binary block; damaged file?)");
+  t.json_size = at;
+  t.block_offset = at + binary_marker.size();
+  t.has_block = true;
+  return t;
 }
 
 std::optional<BulkShape> bulk_shape(const Json& value) {
   if (!value.is_binary()) return std::nullopt;
   const Json::binary_t& b = value.get_binary();
   BulkShape shape;
-  shape.width = std::size_t(b.subtype() / 2);
+  shape.width = std::size_t(b.subtype() / 8);
+  shape.type = BulkType((b.subtype() / 2) % 4);
   shape.all_integers = b.subtype() % 2 == 1;
-  shape.count = b.size() / sizeof(double);
+  shape.count = b.size() / bulk_type_size(shape.type);
   shape.bytes = b.data();
   return shape;
 }
 
 namespace {
 
-// A bulk block of `width`-wide rows (0: flat), or nullopt for a plain array; a block of another
-// width sends the caller to the plain document. An empty block fits every width.
-std::optional<BulkShape> block(const JsonCursor& c, std::size_t width, bool integers) {
+constexpr int max_reference_depth = 8;  // steps[k].T, loops[i].points: references sit near the top
+constexpr std::uint64_t max_reference_count = std::uint64_t(1) << 40;  // per dimension: no overflow below
+
+bool is_reference(const Json& v) { return v.is_object() && v.contains("encoding"); }
+
+std::string dtype_name(BulkType t) {
+  switch (t) {
+    case BulkType::f64: return "f64";
+    case BulkType::i32: return "i32";
+    case BulkType::i64: return "i64";
+    default: return "text";
+  }
+}
+
+std::string shape_text(std::size_t width) { return width == 0 ? "[n]" : "[n, " + std::to_string(width) + "]"; }
+
+std::uint64_t reference_integer(const JsonCursor& ref, const std::string& key) {
+  const JsonCursor c = ref.at(key);
+  if (!c.value().is_number_integer() || (c.value().is_number_integer() && !c.value().is_number_unsigned() &&
+                                         c.value().get<long long>() < 0))
+    c.fail("expected an integer >= 0");
+  return c.value().get<std::uint64_t>();
+}
+
+// One reference resolved into a bulk block (see attach_binary_blocks).
+void resolve_reference(Json& v, const JsonCursor& ref, std::string_view block) {
+  const std::string encoding = ref.at("encoding").string();
+  if (encoding != "raw-le") ref.at("encoding").fail("encoding \"" + encoding + "\" is not supported (expected \"raw-le\")");
+  const std::string dtype = ref.at("dtype").string();
+  BulkType type;
+  if (dtype == "f64") type = BulkType::f64;
+  else if (dtype == "i32") type = BulkType::i32;
+  else if (dtype == "i64") type = BulkType::i64;
+  else ref.at("dtype").fail("dtype \"" + dtype + "\" is not one of f64, i32, i64");
+  const JsonCursor shape = ref.at("shape");
+  const std::size_t dims = shape.size();
+  if (dims != 1 && dims != 2) shape.fail("expected [n] or [n, width], got " + std::to_string(dims) + " dimensions");
+  std::uint64_t extent[2] = {0, 1};
+  for (std::size_t d = 0; d < dims; ++d) {
+    const JsonCursor e = shape.at(d);
+    if (!e.value().is_number_unsigned() || e.value().get<std::uint64_t>() > max_reference_count)
+      e.fail("expected an integer between 0 and 2^40");
+    extent[d] = e.value().get<std::uint64_t>();
+  }
+  if (dims == 2 && extent[1] == 0) shape.at(1).fail("a row width must be >= 1");
+  const std::uint64_t offset = reference_integer(ref, "offset");
+  const std::uint64_t bytes = reference_integer(ref, "bytes");
+  // extent[1] is a row width (small) in practice; the product is checked against overflow anyway.
+  if (extent[1] > max_reference_count / (extent[0] == 0 ? 1 : extent[0])) shape.fail("too many entries");
+  const std::uint64_t expected = extent[0] * extent[1] * bulk_type_size(type);
+  if (bytes != expected)
+    ref.at("bytes").fail(std::to_string(bytes) + " bytes do not match shape and dtype (" + std::to_string(expected) + " bytes of " + dtype + ")");
+  if (offset > block.size() || bytes > block.size() - offset)
+    ref.at("offset").fail("offset " + std::to_string(offset) + " + " + std::to_string(bytes) +
+                          " bytes run past the end of the binary block (" + std::to_string(block.size()) + " bytes)");
+  const auto* first = reinterpret_cast<const std::uint8_t*>(block.data() + offset);
+  v = Json::binary(std::vector<std::uint8_t>(first, first + bytes),
+                   bulk_subtype(dims == 2 ? std::size_t(extent[1]) : 0, type, true));
+}
+
+void resolve_references(Json& v, const JsonCursor& at, std::string_view block, int depth) {
+  if (depth > max_reference_depth) return;
+  if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      if (depth == 0 && it.key() == "binary_block") continue;  // the block's own record
+      if (is_reference(*it)) {
+        resolve_reference(*it, at.at(it.key()), block);
+      } else if (it->is_object() || it->is_array()) {
+        resolve_references(*it, at.at(it.key()), block, depth + 1);
+      }
+    }
+  } else if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      Json& e = v[i];
+      if (is_reference(e)) {
+        resolve_reference(e, at.at(i), block);
+      } else if (e.is_object() || e.is_array()) {
+        resolve_references(e, at.at(i), block, depth + 1);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void attach_binary_blocks(Json& doc, const StageText& text, const std::string& path) {
+  const JsonCursor root(doc, path);
+  if (!text.has_block) {
+    // A text file: references, if any, are reported by the read_* functions (no walk over a
+    // text document's large arrays here).
+    if (root.has("binary_block"))
+      root.at("binary_block").fail("the file has no raw-le block after its JSON text (truncated file?)");
+    return;
+  }
+  if (!root.has("binary_block"))
+    root.fail("a raw-le block follows the JSON text, but there is no \"binary_block\" record");
+  const JsonCursor record = root.at("binary_block");
+  const std::string encoding = record.at("encoding").string();
+  if (encoding != "raw-le") record.at("encoding").fail("encoding \"" + encoding + "\" is not supported (expected \"raw-le\")");
+  const std::uint64_t bytes = reference_integer(record, "bytes");
+  const std::string_view block = text.block();
+  if (bytes != block.size())
+    record.at("bytes").fail("says " + std::to_string(bytes) + " bytes, the block after the JSON text has " +
+                            std::to_string(block.size()) + " (truncated or damaged file)");
+  resolve_references(doc, root, block, 0);
+}
+
+namespace {
+
+// A bulk block of `width`-wide rows (0: flat), or nullopt for a plain array. A text block of
+// another width sends the caller to the plain document (an empty one fits every width); a raw-le
+// block must have exactly `binary_type` and `width`, else the reader fails naming the key.
+std::optional<BulkShape> block(const JsonCursor& c, std::size_t width, bool integers, BulkType binary_type) {
+  if (is_reference(c.value()))
+    c.fail("a raw-le reference that the file's binary block does not resolve (no block after the JSON text)");
   std::optional<BulkShape> shape = bulk_shape(c.value());
   if (!shape) return std::nullopt;
+  if (shape->type != BulkType::text_f64) {
+    if (shape->type != binary_type || shape->width != width)
+      c.fail("expected a raw-le block of dtype " + dtype_name(binary_type) + " and shape " + shape_text(width) +
+             ", got dtype " + dtype_name(shape->type) + " and shape " + shape_text(shape->width));
+    return shape;
+  }
   if (shape->count == 0) return shape;
   if (shape->width != width || (integers && !shape->all_integers)) throw NeedPlainDocument{};
   return shape;
@@ -386,6 +545,18 @@ inline int block_int(const BulkShape& b, std::size_t i) {
   if (!(v >= double(INT_MIN) && v <= double(INT_MAX))) throw NeedPlainDocument{};
   return int(v);
 }
+
+// A raw-le block copied into a vector of T (whose layout is the block's rows).
+template <class T>
+std::vector<T> copy_block(const BulkShape& b, std::size_t numbers_per_item) {
+  std::vector<T> out(b.count / numbers_per_item);
+  if (!out.empty()) std::memcpy(out.data(), b.bytes, out.size() * sizeof(T));
+  return out;
+}
+
+static_assert(std::endian::native == std::endian::little, "the raw-le blocks are read and written by memcpy");
+static_assert(sizeof(Vec2) == 16 && sizeof(Triangle) == 12 && sizeof(GroupedEdge) == 12 && sizeof(long) == 8,
+              "the raw-le rows map onto these types");
 
 }  // namespace
 
@@ -402,7 +573,14 @@ int read_int(const JsonCursor& value) {
 }
 
 std::vector<Vec2> read_points(const JsonCursor& array) {
-  if (const auto b = block(array, 2, false)) {
+  if (const auto b = block(array, 2, false, BulkType::f64)) {
+    if (b->type == BulkType::f64) {
+      std::vector<Vec2> out = copy_block<Vec2>(*b, 2);
+      for (std::size_t i = 0; i < out.size(); ++i)
+        if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y))
+          array.fail("entry " + std::to_string(i) + ": coordinate is not finite");
+      return out;
+    }
     std::vector<Vec2> out(b->count / 2);
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = {b->value(2 * i), b->value(2 * i + 1)};
     for (std::size_t i = 0; i < out.size(); ++i)
@@ -426,7 +604,13 @@ std::vector<Vec2> read_points(const JsonCursor& array) {
 }
 
 std::vector<double> read_doubles(const JsonCursor& array) {
-  if (const auto b = block(array, 0, false)) {
+  if (const auto b = block(array, 0, false, BulkType::f64)) {
+    if (b->type == BulkType::f64) {
+      std::vector<double> out = copy_block<double>(*b, 1);
+      for (std::size_t i = 0; i < out.size(); ++i)
+        if (!std::isfinite(out[i])) array.fail("entry " + std::to_string(i) + ": value is not finite");
+      return out;
+    }
     std::vector<double> out(b->count);
     for (std::size_t i = 0; i < out.size(); ++i)
       if (!std::isfinite(out[i] = b->value(i))) throw NeedPlainDocument{};
@@ -439,7 +623,8 @@ std::vector<double> read_doubles(const JsonCursor& array) {
 }
 
 std::vector<int> read_ints(const JsonCursor& array) {
-  if (const auto b = block(array, 0, true)) {
+  if (const auto b = block(array, 0, true, BulkType::i32)) {
+    if (b->type == BulkType::i32) return copy_block<int>(*b, 1);
     std::vector<int> out(b->count);
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = block_int(*b, i);
     return out;
@@ -451,7 +636,8 @@ std::vector<int> read_ints(const JsonCursor& array) {
 }
 
 std::vector<long> read_longs(const JsonCursor& array) {
-  if (const auto b = block(array, 0, true)) {
+  if (const auto b = block(array, 0, true, BulkType::i64)) {
+    if (b->type == BulkType::i64) return copy_block<long>(*b, 1);
     std::vector<long> out(b->count);
     for (std::size_t i = 0; i < out.size(); ++i) {
       const double v = b->value(i);
@@ -467,7 +653,8 @@ std::vector<long> read_longs(const JsonCursor& array) {
 }
 
 std::vector<Triangle> read_triangles(const JsonCursor& array) {
-  if (const auto b = block(array, 3, true)) {
+  if (const auto b = block(array, 3, true, BulkType::i32)) {
+    if (b->type == BulkType::i32) return copy_block<Triangle>(*b, 3);
     std::vector<Triangle> out(b->count / 3);
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = {block_int(*b, 3 * i), block_int(*b, 3 * i + 1), block_int(*b, 3 * i + 2)};
     return out;
@@ -490,7 +677,8 @@ std::vector<Triangle> read_triangles(const JsonCursor& array) {
 }
 
 std::vector<GroupedEdge> read_edges(const JsonCursor& array) {
-  if (const auto b = block(array, 3, true)) {
+  if (const auto b = block(array, 3, true, BulkType::i32)) {
+    if (b->type == BulkType::i32) return copy_block<GroupedEdge>(*b, 3);
     std::vector<GroupedEdge> out(b->count / 3);
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = {block_int(*b, 3 * i), block_int(*b, 3 * i + 1), block_int(*b, 3 * i + 2)};
     return out;
@@ -625,13 +813,16 @@ inline void append_int(std::string& out, long long i) {
 }
 }  // namespace
 
-JsonWriter::JsonWriter(std::ostream& out) : out_(out) { buffer_.reserve(writer_flush_bytes + 4096); }
+JsonWriter::JsonWriter(std::ostream& out, bool binary) : out_(out), binary_(binary) {
+  buffer_.reserve(writer_flush_bytes + 4096);
+}
 
 JsonWriter::~JsonWriter() = default;
 
 void JsonWriter::flush_if_full() {
   if (buffer_.size() >= writer_flush_bytes) {
     out_.write(buffer_.data(), std::streamsize(buffer_.size()));
+    written_ += buffer_.size();
     buffer_.clear();
   }
 }
@@ -684,7 +875,27 @@ void JsonWriter::raw(std::string_view text) {
   }                                                       \
   buffer_ += (container).empty() ? "]" : "\n  ]";
 
+void JsonWriter::reference(const char* dtype, std::size_t rows, std::size_t width, const void* data,
+                           std::size_t bytes) {
+  buffer_ += "{\"encoding\": \"raw-le\", \"dtype\": \"";
+  buffer_ += dtype;
+  buffer_ += "\", \"shape\": [";
+  append_int(buffer_, (long long)rows);
+  if (width != 0) {
+    buffer_ += ", ";
+    append_int(buffer_, (long long)width);
+  }
+  buffer_ += "], \"offset\": ";
+  append_int(buffer_, (long long)block_bytes_);
+  buffer_ += ", \"bytes\": ";
+  append_int(buffer_, (long long)bytes);
+  buffer_ += "}";
+  blocks_.push_back({data, bytes});
+  block_bytes_ += (bytes + binary_alignment - 1) / binary_alignment * binary_alignment;
+}
+
 void JsonWriter::points(const std::vector<Vec2>& p) {
+  if (binary_) return reference("f64", p.size(), 2, p.data(), p.size() * sizeof(Vec2));
   OFFSETMESH_WRITE_ARRAY(p, {
     buffer_ += '[';
     append_double(buffer_, p[i].x);
@@ -704,13 +915,23 @@ void JsonWriter::points(const std::vector<Vec2>& p) {
   }                                                                                       \
   buffer_ += (container).empty() ? "]" : "\n  ]";
 
-void JsonWriter::doubles(const std::vector<double>& v) { OFFSETMESH_WRITE_SCALARS(v, append_double(buffer_, v[i])) }
-void JsonWriter::ints(const std::vector<int>& v) { OFFSETMESH_WRITE_SCALARS(v, append_int(buffer_, v[i])) }
-void JsonWriter::longs(const std::vector<long>& v) { OFFSETMESH_WRITE_SCALARS(v, append_int(buffer_, v[i])) }
+void JsonWriter::doubles(const std::vector<double>& v) {
+  if (binary_) return reference("f64", v.size(), 0, v.data(), v.size() * sizeof(double));
+  OFFSETMESH_WRITE_SCALARS(v, append_double(buffer_, v[i]))
+}
+void JsonWriter::ints(const std::vector<int>& v) {
+  if (binary_) return reference("i32", v.size(), 0, v.data(), v.size() * sizeof(int));
+  OFFSETMESH_WRITE_SCALARS(v, append_int(buffer_, v[i]))
+}
+void JsonWriter::longs(const std::vector<long>& v) {
+  if (binary_) return reference("i64", v.size(), 0, v.data(), v.size() * sizeof(long));
+  OFFSETMESH_WRITE_SCALARS(v, append_int(buffer_, v[i]))
+}
 
 #undef OFFSETMESH_WRITE_SCALARS
 
 void JsonWriter::triangles(const std::vector<Triangle>& t) {
+  if (binary_) return reference("i32", t.size(), 3, t.data(), t.size() * sizeof(Triangle));
   OFFSETMESH_WRITE_ARRAY(t, {
     buffer_ += '[';
     append_int(buffer_, t[i][0]);
@@ -723,6 +944,7 @@ void JsonWriter::triangles(const std::vector<Triangle>& t) {
 }
 
 void JsonWriter::edges(const std::vector<GroupedEdge>& e) {
+  if (binary_) return reference("i32", e.size(), 3, e.data(), e.size() * sizeof(GroupedEdge));
   OFFSETMESH_WRITE_ARRAY(e, {
     buffer_ += '[';
     append_int(buffer_, e[i].a);
@@ -739,9 +961,31 @@ void JsonWriter::edges(const std::vector<GroupedEdge>& e) {
 void JsonWriter::groups(const std::vector<BoundaryGroup>& g) { value(groups_json(g)); }
 
 void JsonWriter::finish() {
-  buffer_ += "\n}\n";
+  if (!binary_) {
+    buffer_ += "\n}\n";
+    out_.write(buffer_.data(), std::streamsize(buffer_.size()));
+    buffer_.clear();
+    out_.flush();
+    return;
+  }
+  // The record of the block, the JSON text padded with spaces to the alignment, the marker, then
+  // every array at its offset with zero padding: the same bytes for the same data, every run.
+  key("binary_block");
+  buffer_ += "{\"encoding\": \"raw-le\", \"bytes\": ";
+  append_int(buffer_, (long long)block_bytes_);
+  buffer_ += "}\n}";
+  while ((written_ + buffer_.size() + 1) % binary_alignment != 0) buffer_ += ' ';
+  buffer_ += '\n';
+  buffer_ += binary_marker;
   out_.write(buffer_.data(), std::streamsize(buffer_.size()));
   buffer_.clear();
+  static constexpr char zeros[binary_alignment] = {};
+  for (const PendingBlock& b : blocks_) {
+    if (b.bytes != 0) out_.write(static_cast<const char*>(b.data), std::streamsize(b.bytes));
+    const std::size_t pad = (binary_alignment - b.bytes % binary_alignment) % binary_alignment;
+    out_.write(zeros, std::streamsize(pad));
+  }
+  blocks_.clear();
   out_.flush();
 }
 

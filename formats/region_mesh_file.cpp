@@ -52,13 +52,14 @@ RegionMesh read_region_mesh_file(const std::string& path) {
   });
 }
 
-void write_region_mesh_file(const std::string& path, const RegionMesh& mesh) {
+void write_region_mesh_file(const std::string& path, const RegionMesh& mesh, Encoding encoding) {
   validate_region_mesh(mesh, path + ": not written");
   std::vector<int> origin;
   origin.reserve(mesh.origin.size());
   for (NodeOrigin o : mesh.origin) origin.push_back(int(o));
   write_file_atomic(path, [&](std::ostream& out) {
-    JsonWriter w(out);
+    JsonWriter w(out, writes_binary(encoding, numbers_in(mesh.nodes) + 3 * mesh.nodes.size() +
+                                                     numbers_in(mesh.triangles) + numbers_in(mesh.boundary_edges)));
     w.header("region-mesh");
     w.key("region_id"); w.integer(mesh.region_id);
     w.key("region_name"); w.string(mesh.region_name);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "formats/common_types.hpp"
+#include "formats/encoding.hpp"
 
 namespace offsetmesh {
 
@@ -26,6 +27,8 @@ struct RegionMesh {
 };
 
 RegionMesh read_region_mesh_file(const std::string& path);
-void write_region_mesh_file(const std::string& path, const RegionMesh& mesh);
+// Encoding: text, binary (raw-le blocks) or automatic by size; the default follows
+// OFFSETMESH_ENCODING (formats/encoding.hpp). Readers accept either.
+void write_region_mesh_file(const std::string& path, const RegionMesh& mesh, Encoding encoding = Encoding::from_environment);
 
 }  // namespace offsetmesh

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "formats/common_types.hpp"
+#include "formats/encoding.hpp"
 
 namespace offsetmesh {
 
@@ -23,6 +24,8 @@ struct Solution {
 };
 
 Solution read_solution_file(const std::string& path);
-void write_solution_file(const std::string& path, const Solution& solution);
+// Encoding: text, binary (raw-le blocks) or automatic by size; the default follows
+// OFFSETMESH_ENCODING (formats/encoding.hpp). Readers accept either.
+void write_solution_file(const std::string& path, const Solution& solution, Encoding encoding = Encoding::from_environment);
 
 }  // namespace offsetmesh

@@ -7,8 +7,9 @@
 
 namespace offsetmesh {
 
-Json read_json_file(const std::string& path) {
-  const std::string text = read_file_text(path);
+Json read_json_file(const std::string& path) { return parse_json_text(read_file_text(path), path); }
+
+Json parse_json_text(std::string_view text, const std::string& path) {
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {

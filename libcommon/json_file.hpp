@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace offsetmesh {
 
@@ -10,6 +11,9 @@ using Json = nlohmann::json;
 
 // Parses a JSON file; a syntax error names the file, line and column.
 Json read_json_file(const std::string& path);
+
+// Parses JSON text read from `path` (named in messages, with line and column of a syntax error).
+Json parse_json_text(std::string_view text, const std::string& path);
 
 // Checks the "format" and "version" header of a stage file: format must equal `format`, version
 // must be an integer <= max_version. Throws InputError naming the file otherwise.

@@ -1,0 +1,31 @@
+#include "formats/encoding.hpp"
+
+#include <cstdlib>
+
+#include "libcommon/error.hpp"
+
+namespace offsetmesh {
+
+Encoding parse_encoding(std::string_view value, const std::string& source) {
+  if (value == "text") return Encoding::text;
+  if (value == "binary") return Encoding::binary;
+  if (value == "auto" || value == "automatic") return Encoding::automatic;
+  throw UsageError(source + "=" + std::string(value) + ": expected text, binary or auto");
+}
+
+Encoding resolve_encoding(Encoding requested) {
+  if (requested != Encoding::from_environment) return requested;
+  const char* v = std::getenv(encoding_environment_variable);
+  if (v == nullptr || *v == '\0') return Encoding::automatic;
+  return parse_encoding(v, encoding_environment_variable);
+}
+
+bool writes_binary(Encoding requested, std::size_t numbers) {
+  switch (resolve_encoding(requested)) {
+    case Encoding::text: return false;
+    case Encoding::binary: return true;
+    default: return numbers >= binary_threshold_numbers;
+  }
+}
+
+}  // namespace offsetmesh

@@ -1,0 +1,36 @@
+// How a stage file's large arrays are stored: JSON text, or raw little-endian blocks appended after
+// the JSON text (formats/README.md, "Binary encoding"). Readers accept both without being told;
+// writers choose by the Encoding they are given.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace offsetmesh {
+
+enum class Encoding {
+  from_environment,  // OFFSETMESH_ENCODING=text|binary|auto if set, else automatic (the default)
+  automatic,         // binary when the file's bulk arrays hold >= binary_threshold_numbers numbers
+  text,              // JSON text throughout
+  binary,            // every bulk array as a raw-le block
+};
+
+// The size (numbers in the bulk arrays of one file) from which `automatic` writes binary: below
+// it, text costs little and stays readable by any JSON tool.
+inline constexpr std::size_t binary_threshold_numbers = 100000;
+
+// The environment variable that sets the encoding of every writer given Encoding::from_environment.
+inline constexpr const char* encoding_environment_variable = "OFFSETMESH_ENCODING";
+
+// "text", "binary", "auto" (also "automatic"); anything else throws UsageError naming `source`
+// (the flag or the environment variable) and the value.
+Encoding parse_encoding(std::string_view value, const std::string& source = "--encoding");
+
+// Encoding::from_environment resolved: the variable's value, or automatic when it is unset or empty.
+Encoding resolve_encoding(Encoding requested);
+
+// Whether a file whose bulk arrays hold `numbers` numbers is written binary under `requested`.
+bool writes_binary(Encoding requested, std::size_t numbers);
+
+}  // namespace offsetmesh
