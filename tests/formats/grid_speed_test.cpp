@@ -1,4 +1,5 @@
-// A large grid survives the round trip; the DISABLED_ case measures the 1M-node write and read:
+// A large grid survives the round trip in both encodings; the DISABLED_ case measures the 1M-node
+// write and read, text and binary:
 //   build-*/bin/formats_test --gtest_also_run_disabled_tests --gtest_filter='*MillionNode*'
 #include <gtest/gtest.h>
 
@@ -39,12 +40,13 @@ Grid structured_grid(int n) {
   return g;
 }
 
-void round_trip(int n, bool report) {
+void round_trip(int n, bool report, Encoding encoding) {
   const Grid a = structured_grid(n);
-  const std::string path = scratch_dir("formats_grid_large_" + std::to_string(n)) + "/grid.json";
+  const char* name = encoding == Encoding::binary ? "binary" : "text";
+  const std::string path = scratch_dir("formats_grid_large_" + std::to_string(n) + "_" + name) + "/grid.json";
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
-  write_grid_file(path, a);
+  write_grid_file(path, a, encoding);
   const auto t1 = std::chrono::steady_clock::now();
   const std::clock_t c1 = std::clock();
   const Grid b = read_grid_file(path);
@@ -55,20 +57,26 @@ void round_trip(int n, bool report) {
   EXPECT_TRUE(a.triangles == b.triangles);
   EXPECT_TRUE(a.triangle_material == b.triangle_material);
   if (report) {
-    std::printf("grid %zu nodes, %zu triangles, %.1f MB: write %.2f s (cpu %.2f s), read %.2f s (cpu %.2f s)\n", a.nodes.size(),
+    std::printf("%s: grid %zu nodes, %zu triangles, %.1f MB: write %.2f s (cpu %.2f s), read %.2f s (cpu %.2f s)\n", name, a.nodes.size(),
                 a.triangles.size(), double(std::filesystem::file_size(path)) / 1e6, std::chrono::duration<double>(t1 - t0).count(),
                 double(c1 - c0) / CLOCKS_PER_SEC, std::chrono::duration<double>(t2 - t1).count(), double(c2 - c1) / CLOCKS_PER_SEC);
-    // For comparison: the plain nlohmann tree of the same file (what the reader falls back to).
-    const std::clock_t c3 = std::clock();
-    const Json plain = read_json_file(path);
-    std::printf("plain nlohmann parse of the same file: cpu %.2f s\n", double(std::clock() - c3) / CLOCKS_PER_SEC);
+    if (encoding == Encoding::text) {
+      // For comparison: the plain nlohmann tree of the same file (what the reader falls back to).
+      const std::clock_t c3 = std::clock();
+      const Json plain = read_json_file(path);
+      std::printf("plain nlohmann parse of the same file: cpu %.2f s\n", double(std::clock() - c3) / CLOCKS_PER_SEC);
+    }
   }
   std::filesystem::remove(path);
 }
 
-TEST(GridFile, LargeRoundTripIsExact) { round_trip(150, false); }
+TEST(GridFile, LargeRoundTripIsExact) { round_trip(150, false, Encoding::text); }
+TEST(GridFile, LargeBinaryRoundTripIsExact) { round_trip(150, false, Encoding::binary); }
 
-TEST(GridFile, DISABLED_MillionNodeWriteAndRead) { round_trip(1000, true); }
+TEST(GridFile, DISABLED_MillionNodeWriteAndRead) {
+  round_trip(1000, true, Encoding::text);
+  round_trip(1000, true, Encoding::binary);
+}
 
 }  // namespace
 }  // namespace offsetmesh::test
