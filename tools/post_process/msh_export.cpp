@@ -52,8 +52,18 @@ void write_msh(std::ostream& stream, const Grid& grid) {
   tag = 0;
   for (auto& [g, c] : curve_of_group) c = ++tag;
   std::map<int, Extent> surface_extent, curve_extent;
-  for (std::size_t t = 0; t < grid.triangles.size(); ++t)
-    for (int v : grid.triangles[t]) surface_extent[surface_of_material[grid.triangle_material[t]]].box.add(grid.nodes[std::size_t(v)]);
+  {
+    // One map lookup per run of triangles of one material (not per vertex).
+    int last_material = 0;
+    Extent* extent = nullptr;
+    for (std::size_t t = 0; t < grid.triangles.size(); ++t) {
+      if (!extent || grid.triangle_material[t] != last_material) {
+        last_material = grid.triangle_material[t];
+        extent = &surface_extent[surface_of_material[last_material]];
+      }
+      for (int v : grid.triangles[t]) extent->box.add(grid.nodes[std::size_t(v)]);
+    }
+  }
   for (const auto& e : grid.boundary_edges) {
     auto& ext = curve_extent[curve_of_group[e.group]];
     ext.box.add(grid.nodes[std::size_t(e.a)]);
@@ -99,7 +109,17 @@ void write_msh(std::ostream& stream, const Grid& grid) {
   // Elements, one block per entity.
   std::map<int, std::vector<std::size_t>> edges_of_curve, triangles_of_surface;
   for (std::size_t e = 0; e < grid.boundary_edges.size(); ++e) edges_of_curve[curve_of_group[grid.boundary_edges[e].group]].push_back(e);
-  for (std::size_t t = 0; t < grid.triangles.size(); ++t) triangles_of_surface[surface_of_material[grid.triangle_material[t]]].push_back(t);
+  {
+    int last_material = 0;
+    std::vector<std::size_t>* list = nullptr;
+    for (std::size_t t = 0; t < grid.triangles.size(); ++t) {
+      if (!list || grid.triangle_material[t] != last_material) {
+        last_material = grid.triangle_material[t];
+        list = &triangles_of_surface[surface_of_material[last_material]];
+      }
+      list->push_back(t);
+    }
+  }
   const std::size_t total = grid.boundary_edges.size() + grid.triangles.size();
   out << "$Elements\n" << edges_of_curve.size() + triangles_of_surface.size() << ' ' << total << ' ' << (total ? 1 : 0)
       << ' ' << total << "\n";

@@ -1,9 +1,12 @@
 // Fast text output for the mesh exports: numbers formatted with std::to_chars (the shortest text
-// that reads back to the same double, so exports round-trip exactly) into a buffer written to the
-// stream in large blocks. A million-triangle mesh is written in well under a second.
+// that reads back to the same double, so exports round-trip exactly) straight into a fixed buffer
+// that is written to the stream in large blocks. A million-triangle mesh is written in well under
+// a second.
 #pragma once
 
 #include <charconv>
+#include <cstring>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -12,44 +15,58 @@ namespace offsetmesh::post_process {
 
 class TextWriter {
  public:
-  explicit TextWriter(std::ostream& out) : out_(out) { buffer_.reserve(block_size + 256); }
+  explicit TextWriter(std::ostream& out) : out_(out), buffer_(new char[block_size + slack]), pos_(buffer_.get()) {}
   ~TextWriter() { flush(); }
   TextWriter(const TextWriter&) = delete;
   TextWriter& operator=(const TextWriter&) = delete;
 
   TextWriter& operator<<(double v) {
     if (v == 0) v = 0;  // no "-0"
-    char tmp[32];
-    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
-    return append({tmp, std::size_t(r.ptr - tmp)});
+    pos_ = std::to_chars(pos_, pos_ + slack, v).ptr;
+    return after_write();
   }
   TextWriter& operator<<(long long v) {
-    char tmp[24];
-    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
-    return append({tmp, std::size_t(r.ptr - tmp)});
+    pos_ = std::to_chars(pos_, pos_ + slack, v).ptr;
+    return after_write();
   }
   TextWriter& operator<<(int v) { return *this << static_cast<long long>(v); }
   TextWriter& operator<<(long v) { return *this << static_cast<long long>(v); }
   TextWriter& operator<<(unsigned long v) { return *this << static_cast<long long>(v); }
-  TextWriter& operator<<(char c) { return append({&c, 1}); }
+  TextWriter& operator<<(char c) {
+    *pos_++ = c;
+    return after_write();
+  }
   TextWriter& operator<<(std::string_view s) { return append(s); }
   TextWriter& operator<<(const char* s) { return append(s); }
   TextWriter& operator<<(const std::string& s) { return append(s); }
 
   void flush() {
-    out_.write(buffer_.data(), std::streamsize(buffer_.size()));
-    buffer_.clear();
+    out_.write(buffer_.get(), std::streamsize(pos_ - buffer_.get()));
+    pos_ = buffer_.get();
   }
 
  private:
+  // The buffer holds block_size bytes plus room for one number (at most 24 characters for a
+  // double or a 64-bit integer); a write that reaches block_size flushes.
   static constexpr std::size_t block_size = 1 << 20;
+  static constexpr std::size_t slack = 64;
+  TextWriter& after_write() {
+    if (std::size_t(pos_ - buffer_.get()) >= block_size) flush();
+    return *this;
+  }
   TextWriter& append(std::string_view s) {
-    buffer_.append(s);
-    if (buffer_.size() >= block_size) flush();
+    if (s.size() <= slack) {
+      std::memcpy(pos_, s.data(), s.size());
+      pos_ += s.size();
+      return after_write();
+    }
+    flush();
+    out_.write(s.data(), std::streamsize(s.size()));
     return *this;
   }
   std::ostream& out_;
-  std::string buffer_;
+  std::unique_ptr<char[]> buffer_;
+  char* pos_;
 };
 
 }  // namespace offsetmesh::post_process
