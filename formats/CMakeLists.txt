@@ -1,10 +1,12 @@
 add_library(offsetmesh_formats
   json_io.cpp
   encoding.cpp
+  vtu_writer.cpp
   boundary_file.cpp
   density_file.cpp
   geometry_file.cpp
   grid_file.cpp
+  region_index_file.cpp
   region_mesh_file.cpp
   solution_file.cpp
   system_file.cpp

@@ -1,0 +1,245 @@
+#include "formats/vtu_writer.hpp"
+
+#include <bit>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <ostream>
+
+#include "libcommon/atomic_file.hpp"
+#include "libcommon/error.hpp"
+
+namespace offsetmesh {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "the appended blocks are written by memcpy");
+
+constexpr int vtk_triangle = 5;
+constexpr std::size_t ascii_values_per_line = 16;  // flat integer arrays
+constexpr std::size_t flush_bytes = 1 << 20;
+
+// Buffered text with exact numbers: the shortest text that reads back as the same double, "-0"
+// written as "0" (VTK readers and older tools parse both; the ASCII output has always done so).
+class Out {
+ public:
+  explicit Out(std::ostream& out) : out_(out) { buffer_.reserve(flush_bytes + 256); }
+  ~Out() { flush(); }
+  Out& operator<<(std::string_view s) { buffer_.append(s); return maybe_flush(); }
+  Out& operator<<(char c) { buffer_ += c; return maybe_flush(); }
+  Out& operator<<(double v) {
+    if (v == 0) v = 0;
+    char tmp[32];
+    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
+    buffer_.append(tmp, r.ptr);
+    return maybe_flush();
+  }
+  Out& operator<<(long long v) {
+    char tmp[24];
+    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
+    buffer_.append(tmp, r.ptr);
+    return maybe_flush();
+  }
+  Out& operator<<(int v) { return *this << (long long)v; }
+  Out& operator<<(std::size_t v) { return *this << (long long)v; }
+  void bytes(const void* data, std::size_t n) {
+    flush();
+    if (n) out_.write(static_cast<const char*>(data), std::streamsize(n));
+  }
+  void flush() {
+    out_.write(buffer_.data(), std::streamsize(buffer_.size()));
+    buffer_.clear();
+  }
+
+ private:
+  Out& maybe_flush() {
+    if (buffer_.size() >= flush_bytes) flush();
+    return *this;
+  }
+  std::ostream& out_;
+  std::string buffer_;
+};
+
+// XML attribute values: the few characters that would end or break the attribute.
+std::string xml_escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+void check_array(const VtuArray& a, std::size_t entries, const char* kind) {
+  if (a.components < 1 || a.values.size() != entries * std::size_t(a.components))
+    throw InputError(std::string("vtu export: ") + kind + " array \"" + a.name + "\" has " + std::to_string(a.values.size()) +
+                     " values; expected " + std::to_string(entries) + " x " + std::to_string(a.components));
+}
+
+// The arrays in file order. ASCII: written in place. Binary: each DataArray gets an offset into
+// the appended block, and the bytes are written after the XML.
+class Arrays {
+ public:
+  Arrays(Out& out, bool binary) : out_(out), binary_(binary) {}
+
+  void floats(const std::string& indent, const std::string& attributes, const double* v, std::size_t n,
+              std::size_t components) {
+    open(indent, "Float64", attributes, n * sizeof(double));
+    if (binary_) return queue_copy(v, n * sizeof(double));
+    for (std::size_t i = 0; i < n; ++i)
+      out_ << (i % components == 0 ? std::string_view("          ") : std::string_view(" ")) << v[i]
+           << ((i + 1) % components == 0 ? std::string_view("\n") : std::string_view());
+    close(indent);
+  }
+
+  // Flat integers, 16 to a line in ASCII; `type` names the VTK type of the binary form (Int32,
+  // UInt8); ASCII keeps `ascii_type` (Int64 for the cell arrays, as written since the start).
+  template <class T, class Get>
+  void integers(const std::string& indent, const char* ascii_type, const char* binary_type, const std::string& attributes,
+                std::size_t n, Get get) {
+    if (binary_) {
+      std::vector<unsigned char> bytes(n * sizeof(T));
+      for (std::size_t k = 0; k < n; ++k) {
+        const T v = T(get(k));
+        std::memcpy(bytes.data() + k * sizeof(T), &v, sizeof(T));
+      }
+      open(indent, binary_type, attributes, bytes.size());
+      return queue(std::move(bytes));
+    }
+    open(indent, ascii_type, attributes, 0);
+    for (std::size_t k = 0; k < n; ++k)
+      out_ << (k % ascii_values_per_line == 0 ? std::string_view("          ") : std::string_view(" ")) << (long long)get(k)
+           << (k % ascii_values_per_line == ascii_values_per_line - 1 || k + 1 == n ? std::string_view("\n") : std::string_view());
+    close(indent);
+  }
+
+  // Rows of three integers, one per line in ASCII (connectivity).
+  void triangles(const std::string& indent, const std::vector<Triangle>& t) {
+    if (binary_) {
+      open(indent, "Int32", " Name=\"connectivity\"", t.size() * sizeof(Triangle));
+      return queue_copy(t.data(), t.size() * sizeof(Triangle));
+    }
+    open(indent, "Int64", " Name=\"connectivity\"", 0);
+    for (const auto& tri : t) out_ << "          " << tri[0] << ' ' << tri[1] << ' ' << tri[2] << "\n";
+    close(indent);
+  }
+
+  void points(const std::string& indent, const std::vector<Vec2>& p) {
+    if (binary_) {
+      std::vector<unsigned char> bytes(p.size() * 3 * sizeof(double));
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const double xyz[3] = {p[i].x, p[i].y, 0.0};
+        std::memcpy(bytes.data() + i * sizeof xyz, xyz, sizeof xyz);
+      }
+      open(indent, "Float64", " NumberOfComponents=\"3\"", bytes.size());
+      return queue(std::move(bytes));
+    }
+    open(indent, "Float64", " NumberOfComponents=\"3\"", 0);
+    for (const auto& q : p) out_ << "          " << q.x << ' ' << q.y << " 0\n";
+    close(indent);
+  }
+
+  // <AppendedData encoding="raw">_<UInt64 length><bytes>...</AppendedData>
+  void appended() {
+    if (!binary_) return;
+    out_ << "  <AppendedData encoding=\"raw\">\n   _";
+    for (const Block& b : blocks_) {
+      const std::uint64_t n = b.bytes;
+      out_.bytes(&n, sizeof n);
+      out_.bytes(b.data ? b.data : b.owned.data(), b.bytes);
+    }
+    out_ << "\n  </AppendedData>\n";
+  }
+
+ private:
+  struct Block {
+    const void* data = nullptr;  // borrowed, or
+    std::vector<unsigned char> owned;
+    std::size_t bytes = 0;
+  };
+  void open(const std::string& indent, const char* type, const std::string& attributes, std::size_t bytes) {
+    out_ << indent << "<DataArray type=\"" << std::string_view(type) << '"' << std::string_view(attributes);
+    if (binary_) {
+      out_ << " format=\"appended\" offset=\"" << (long long)offset_ << "\"/>\n";
+      offset_ += sizeof(std::uint64_t) + bytes;
+    } else {
+      out_ << " format=\"ascii\">\n";
+    }
+  }
+  void close(const std::string& indent) { out_ << indent << "</DataArray>\n"; }
+  void queue_copy(const void* data, std::size_t bytes) { blocks_.push_back({data, {}, bytes}); }
+  void queue(std::vector<unsigned char> bytes) {
+    const std::size_t n = bytes.size();
+    blocks_.push_back({nullptr, std::move(bytes), n});
+  }
+
+  Out& out_;
+  bool binary_;
+  std::size_t offset_ = 0;
+  std::vector<Block> blocks_;
+};
+
+void float_arrays(Arrays& a, const std::vector<VtuArray>& arrays, std::size_t entries) {
+  for (const auto& v : arrays)
+    a.floats("        ", " Name=\"" + xml_escaped(v.name) + "\" NumberOfComponents=\"" + std::to_string(v.components) + "\"",
+             v.values.data(), v.values.size(), std::size_t(v.components));
+  (void)entries;
+}
+
+std::size_t numbers_in(const Grid& g, const VtuContent& c) {
+  std::size_t n = 3 * g.nodes.size() + 6 * g.triangles.size();
+  for (const auto& a : c.point_data) n += a.values.size();
+  for (const auto& a : c.cell_data) n += a.values.size();
+  return n;
+}
+
+}  // namespace
+
+void write_vtu(std::ostream& stream, const Grid& grid, const VtuContent& content, Encoding encoding) {
+  const std::size_t n = grid.nodes.size(), t = grid.triangles.size();
+  for (const auto& a : content.point_data) check_array(a, n, "point");
+  for (const auto& a : content.cell_data) check_array(a, t, "cell");
+  const bool binary = writes_binary(encoding, numbers_in(grid, content));
+  auto per_triangle = [](const std::vector<int>& v) {
+    return [&v](std::size_t k) { return k < v.size() ? v[k] : 0; };
+  };
+  Out out(stream);
+  Arrays arrays(out, binary);
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      << "  <UnstructuredGrid>\n"
+      << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << t << "\">\n";
+  out << "      <PointData";
+  if (!content.point_scalars.empty()) out << " Scalars=\"" << xml_escaped(content.point_scalars) << '"';
+  if (!content.point_vectors.empty()) out << " Vectors=\"" << xml_escaped(content.point_vectors) << '"';
+  out << ">\n";
+  float_arrays(arrays, content.point_data, n);
+  out << "      </PointData>\n";
+  out << "      <CellData Scalars=\"material\">\n";
+  arrays.integers<std::int32_t>("        ", "Int32", "Int32", " Name=\"material\"", t, per_triangle(grid.triangle_material));
+  if (content.region_array)
+    arrays.integers<std::int32_t>("        ", "Int32", "Int32", " Name=\"region\"", t, per_triangle(grid.triangle_region));
+  float_arrays(arrays, content.cell_data, t);
+  out << "      </CellData>\n";
+  out << "      <Points>\n";
+  arrays.points("        ", grid.nodes);
+  out << "      </Points>\n";
+  out << "      <Cells>\n";
+  arrays.triangles("        ", grid.triangles);
+  arrays.integers<std::int32_t>("        ", "Int64", "Int32", " Name=\"offsets\"", t, [](std::size_t k) { return 3 * (k + 1); });
+  arrays.integers<std::uint8_t>("        ", "UInt8", "UInt8", " Name=\"types\"", t, [](std::size_t) { return vtk_triangle; });
+  out << "      </Cells>\n";
+  out << "    </Piece>\n  </UnstructuredGrid>\n";
+  arrays.appended();
+  out << "</VTKFile>\n";
+}
+
+void write_vtu_file(const std::string& path, const Grid& grid, const VtuContent& content, Encoding encoding) {
+  write_file_atomic(path, [&](std::ostream& out) { write_vtu(out, grid, content, encoding); });
+}
+
+}  // namespace offsetmesh
