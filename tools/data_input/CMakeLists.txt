@@ -15,6 +15,9 @@ add_library(data_input_lib STATIC
   svg_import.cpp
 )
 target_link_libraries(data_input_lib PUBLIC offsetmesh_formats PRIVATE PkgConfig::MUPARSER)
+# The gap search's R-tree (feature_size.cpp) is header-only Boost.Geometry.
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(data_input_lib PRIVATE Boost::headers)
 find_package(OpenCASCADE REQUIRED)
 target_include_directories(data_input_lib SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(data_input_lib PRIVATE TKIGES TKXSBase TKBRep TKG3d TKG2d TKGeomBase TKGeomAlgo TKTopAlgo TKShHealing TKMath TKernel)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
@@ -10,6 +12,14 @@
 namespace offsetmesh::data_input {
 
 namespace {
+
+// A number for a message: integers in full, others to six significant digits.
+std::string format_number(double v) {
+  char text[64];
+  if (v == std::round(v) && std::fabs(v) < 1e15) std::snprintf(text, sizeof text, "%.0f", v);
+  else std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
 
 // Arc positions in [0, L] of the points of one piece (both ends included) for spacing h(p).
 // Equidistributes the integral of 1/h along the piece, so the segments follow h and are exactly
@@ -167,11 +177,37 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   constexpr double shrink_margin = 0.98;
   constexpr double length_tolerance_rel = 1e-9;
 
+  // Resource guard, before any point is made: at spacing h0 (the largest there is) the boundary
+  // gets about sum(length / h0) points; feature-size rounds only add to that, and are checked
+  // after each round.
+  {
+    double total_length = 0, estimate = double(model.vertices.size());
+    for (const Piece& piece : model.pieces) {
+      const double length = piece.curve->length();
+      total_length += length;
+      estimate += std::max(double(options.min_segments_curve), length / h0);
+    }
+    if (estimate > options.max_boundary_nodes)
+      throw InputError(model.source + ": boundary resolution " + std::to_string(model.boundary_resolution) + " gives h0 = " +
+                       format_number(h0) + " on " + format_number(total_length) + " of boundary: about " +
+                       format_number(std::round(estimate)) + " boundary points, more than the limit of " +
+                       format_number(options.max_boundary_nodes) +
+                       "; lower the boundary resolution, or raise the limit with --max-boundary-nodes N");
+  }
+  auto check_point_count = [&](std::size_t points, int round) {
+    if (double(points) > options.max_boundary_nodes)
+      throw InputError(model.source + ": the feature-size refinement (round " + std::to_string(round) + ") gives " +
+                       std::to_string(points) + " boundary points, more than the limit of " +
+                       format_number(options.max_boundary_nodes) +
+                       "; lower the boundary resolution, or raise the limit with --max-boundary-nodes N");
+  };
+
   SizeFunction h(box, h0, fs.grading);
   for (const auto& [p, value] : options.spacing_samples)
     if (value < h0) h.add_sample(p, std::max(h_floor, value));
   Discrete d = build(model, h, options);
   int iterations = 1;
+  check_point_count(d.geometry.points.size(), iterations);
   std::vector<double> local_length;
   // Pieces whose points moved in the last round; the others' samples were satisfied and their
   // gaps (between the same exact curves) are unchanged, so they are not measured again.
@@ -203,6 +239,7 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
     const bool changed = changes > 0;
     if (!changed) break;
     Discrete next = build(model, h, options);
+    check_point_count(next.geometry.points.size(), iterations + 1);
     for (std::size_t i = 0; i < model.pieces.size(); ++i) changed_pieces[i] = next.piece_positions[i] != d.piece_positions[i];
     d = std::move(next);
     log_verbose("feature size round " + std::to_string(iterations) + ": " + std::to_string(changes) + " changes, " + std::to_string(h.sample_count()) +

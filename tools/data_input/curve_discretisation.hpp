@@ -13,7 +13,13 @@
 
 namespace offsetmesh::data_input {
 
+// Resource guard: a boundary resolution (or a size field) that would put more points on the
+// boundary than this is refused with the estimate, unless the user raises the limit
+// (data_input --max-boundary-nodes). 10^7 points is a geometry.json of about 1 GB.
+inline constexpr double default_max_boundary_nodes = 10e6;
+
 struct DiscretisationOptions {
+  double max_boundary_nodes = default_max_boundary_nodes;
   FeatureSizeOptions feature;
   // A curved open piece gets at least this many segments (two arcs between the same two corners
   // must not collapse onto one chord); a closed piece at least min_segments_closed.

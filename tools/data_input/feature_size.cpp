@@ -6,6 +6,10 @@
 #include <queue>
 #include <unordered_map>
 
+#include <boost/function_output_iterator.hpp>
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
 namespace offsetmesh::data_input {
 
 namespace {
@@ -100,16 +104,129 @@ double SizeFunction::operator()(Vec2 p) const {
 
 namespace {
 
-// Bounded Dijkstra over the corner-vertex graph (pieces are its edges), cached per source vertex.
+// Shortest paths along the boundary. Pieces that meet at a vertex of degree 2 (a polyline's
+// vertices, a chain of arcs) are fused into chains with a running arc length, so a path inside one
+// chain is a subtraction; Dijkstra (bounded by the cutoff, cached per source) runs only over the
+// junctions, the vertices where the boundary branches or ends. A loop of 10^6 polyline vertices is
+// then one closed chain with no junction, instead of a graph in which every source reaches the
+// 10^4..10^5 vertices within the cutoff.
 class BoundaryPaths {
  public:
   BoundaryPaths(const GapQueryInput& b, double cutoff) : b_(b), cutoff_(cutoff), adjacency_(b.vertex_count),
                                                          cache_(b.vertex_count) {
-    for (std::size_t i = 0; i < b.piece_vertices.size(); ++i) {
-      const auto [u, w] = b.piece_vertices[i];
-      if (u == w) continue;
-      adjacency_[u].push_back({w, b.piece_length[i]});
-      adjacency_[w].push_back({u, b.piece_length[i]});
+    build_chains();
+    for (std::size_t c = 0; c < chains_.size(); ++c) {
+      const Chain& chain = chains_[c];
+      if (chain.closed || chain.start == chain.end) continue;
+      adjacency_[chain.start].push_back({chain.end, chain.length});
+      adjacency_[chain.end].push_back({chain.start, chain.length});
+    }
+  }
+
+  // Shortest path along the boundary between two located points (infinity beyond the cutoff).
+  double between(BoundaryLocation p, BoundaryLocation q) {
+    if (p.piece < 0 || q.piece < 0) return infinity;
+    const ChainLocation cp = locate(p), cq = locate(q);
+    const Chain& chain_p = chains_[cp.chain];
+    const Chain& chain_q = chains_[cq.chain];
+    double best = infinity;
+    if (cp.chain == cq.chain) {
+      const double d = std::fabs(cp.s - cq.s);
+      best = chain_p.closed ? std::min(d, chain_p.length - d) : d;
+      if (chain_p.closed) return best;  // a closed chain touches nothing else
+    }
+    if (chain_p.closed || chain_q.closed) return best;
+    const std::array<std::pair<int, double>, 2> ends_p{{{chain_p.start, cp.s}, {chain_p.end, chain_p.length - cp.s}}};
+    const std::array<std::pair<int, double>, 2> ends_q{{{chain_q.start, cq.s}, {chain_q.end, chain_q.length - cq.s}}};
+    for (const auto& [u, du] : ends_p) {
+      if (du >= best) continue;
+      for (const auto& [w, dw] : ends_q) best = std::min(best, du + between_vertices(u, w) + dw);
+    }
+    return best;
+  }
+
+ private:
+  struct Chain {
+    int start = -1, end = -1;  // junction vertices (equal for a loop through one junction)
+    double length = 0;
+    bool closed = false;       // a loop with no junction: touches no other chain
+  };
+  struct PieceInChain {
+    int chain = -1;
+    double offset = 0;  // arc length of the piece's start (reversed: of its end) along the chain
+    bool reversed = false;
+  };
+  struct ChainLocation {
+    int chain;
+    double s;
+  };
+
+  ChainLocation locate(BoundaryLocation p) const {
+    const PieceInChain& pc = piece_chain_[p.piece];
+    const double s = pc.reversed ? b_.piece_length[p.piece] - p.s : p.s;
+    return {pc.chain, pc.offset + s};
+  }
+
+  void build_chains() {
+    const std::size_t n_pieces = b_.piece_vertices.size();
+    piece_chain_.assign(n_pieces, {});
+    std::vector<int> degree(b_.vertex_count, 0);
+    std::vector<std::vector<int>> incident(b_.vertex_count);
+    for (std::size_t i = 0; i < n_pieces; ++i) {
+      const auto [u, w] = b_.piece_vertices[i];
+      if (u == w) {  // a closed piece counts twice at its vertex: anything else there makes a junction
+        degree[u] += 2;
+        continue;
+      }
+      ++degree[u];
+      ++degree[w];
+      incident[u].push_back(int(i));
+      incident[w].push_back(int(i));
+    }
+    auto other_piece = [&](int v, int piece) {
+      return incident[v][0] == piece ? incident[v][1] : incident[v][0];
+    };
+    for (std::size_t first = 0; first < n_pieces; ++first) {
+      if (piece_chain_[first].chain >= 0) continue;
+      const int id = int(chains_.size());
+      chains_.push_back({});
+      Chain& chain = chains_.back();
+      const auto [u0, w0] = b_.piece_vertices[first];
+      if (u0 == w0) {  // a closed piece (circle, closed spline) is a chain of its own
+        chain = {u0, u0, b_.piece_length[first], degree[u0] == 2};
+        piece_chain_[first] = {id, 0.0, false};
+        continue;
+      }
+      // Walk back from the first piece's start to the chain's start (a junction, or all the way
+      // round a loop of degree-2 vertices), then forwards laying out the offsets.
+      int piece = int(first), at = u0;  // `at`: the vertex behind `piece` in the walking direction
+      bool loop = false;
+      while (degree[at] == 2) {
+        const int prev = other_piece(at, piece);
+        const auto [a, c] = b_.piece_vertices[prev];
+        const int behind = a == at ? c : a;
+        piece = prev;
+        at = behind;
+        if (piece == int(first)) { loop = true; break; }
+      }
+      // Now walk forwards from vertex `at` through `piece`.
+      if (loop) { piece = int(first); at = u0; }
+      chain.start = at;
+      chain.closed = loop;
+      double offset = 0;
+      for (;;) {
+        const auto [a, c] = b_.piece_vertices[piece];
+        const bool reversed = a != at;
+        piece_chain_[piece] = {id, offset, reversed};
+        offset += b_.piece_length[piece];
+        at = reversed ? a : c;
+        if (degree[at] != 2) break;
+        const int next = other_piece(at, piece);
+        if (piece_chain_[next].chain >= 0) break;  // back at the start of a loop
+        piece = next;
+      }
+      chain.end = loop ? chain.start : at;
+      chain.length = offset;
     }
   }
 
@@ -120,30 +237,10 @@ class BoundaryPaths {
     return it == from_u.end() ? infinity : it->second;
   }
 
-  // Shortest path along the boundary between two located points (infinity beyond the cutoff).
-  double between(BoundaryLocation p, BoundaryLocation q) {
-    if (p.piece < 0 || q.piece < 0) return infinity;
-    double best = infinity;
-    if (p.piece == q.piece) {
-      const double d = std::fabs(p.s - q.s);
-      best = b_.piece_closed[p.piece] ? std::min(d, b_.piece_length[p.piece] - d) : d;
-    }
-    const double lp = b_.piece_length[p.piece], lq = b_.piece_length[q.piece];
-    const std::array<std::pair<int, double>, 2> ends_p{{{b_.piece_vertices[p.piece][0], p.s},
-                                                        {b_.piece_vertices[p.piece][1], lp - p.s}}};
-    const std::array<std::pair<int, double>, 2> ends_q{{{b_.piece_vertices[q.piece][0], q.s},
-                                                        {b_.piece_vertices[q.piece][1], lq - q.s}}};
-    for (const auto& [u, du] : ends_p)
-      for (const auto& [w, dw] : ends_q) best = std::min(best, du + between_vertices(u, w) + dw);
-    return best;
-  }
-
- private:
   const std::unordered_map<int, double>& distances_from(int source) {
     if (cache_[source]) return *cache_[source];
-    // Bounded memory: on a finely divided boundary every vertex reaches hundreds of others within
-    // the cutoff. Samples are visited along the boundary, so dropping the whole cache when it is
-    // full costs little recomputation. (No caller holds a reference across calls.)
+    // Bounded memory: dropping the whole cache when it is full costs little recomputation, since
+    // samples are visited along the boundary. (No caller holds a reference across calls.)
     if (cached_entries_ > max_cached_entries) {
       for (auto& c : cache_) c.reset();
       cached_entries_ = 0;
@@ -177,9 +274,17 @@ class BoundaryPaths {
   const GapQueryInput& b_;
   std::size_t cached_entries_ = 0;
   double cutoff_;
-  std::vector<std::vector<std::pair<int, double>>> adjacency_;
+  std::vector<Chain> chains_;
+  std::vector<PieceInChain> piece_chain_;
+  std::vector<std::vector<std::pair<int, double>>> adjacency_;  // junction graph: chains as edges
   std::vector<std::unique_ptr<std::unordered_map<int, double>>> cache_;
 };
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using RPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using RBox = bg::model::box<RPoint>;
+using SegmentTree = bgi::rtree<std::pair<RBox, int>, bgi::rstar<16>>;
 
 }  // namespace
 
@@ -187,23 +292,18 @@ std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vecto
                                  double search_radius, const FeatureSizeOptions& options) {
   std::vector<GapWidth> widths(samples.size(), GapWidth{infinity, false});
   if (boundary.segments.empty()) return widths;
-  BoundingBox box = bounding_box(boundary.points);
-  for (const GapSample& s : samples) box.add(s.p);
-  // Cells of a quarter of the search radius: dense boundaries put few segments in each.
-  const UniformGrid grid(box, 0.25 * search_radius);
-  // Only cells that hold segments exist: memory follows the boundary, not its bounding box.
-  std::unordered_map<std::size_t, std::vector<int>> cells;
+  // An R-tree of segment boxes (bulk-loaded): a query costs O(log n + hits) whatever the ratio of
+  // the query radius to the segment lengths. (A uniform grid of a quarter of the search radius put
+  // 3,000 segments in each cell of a 10^6-vertex loop.)
+  std::vector<std::pair<RBox, int>> boxes;
+  boxes.reserve(boundary.segments.size());
   for (std::size_t i = 0; i < boundary.segments.size(); ++i) {
     const Vec2 a = boundary.points[boundary.segments[i][0]], b = boundary.points[boundary.segments[i][1]];
-    for (int y = grid.iy(std::min(a.y, b.y)); y <= grid.iy(std::max(a.y, b.y)); ++y)
-      for (int x = grid.ix(std::min(a.x, b.x)); x <= grid.ix(std::max(a.x, b.x)); ++x)
-        cells[std::size_t(y) * grid.nx + x].push_back(int(i));
+    boxes.push_back({RBox(RPoint(std::min(a.x, b.x), std::min(a.y, b.y)), RPoint(std::max(a.x, b.x), std::max(a.y, b.y))), int(i)});
   }
-  const std::vector<int> no_segments;
-  auto cell_segments = [&](std::size_t key) -> const std::vector<int>& {
-    const auto it = cells.find(key);
-    return it == cells.end() ? no_segments : it->second;
-  };
+  const SegmentTree tree(boxes.begin(), boxes.end());
+  boxes.clear();
+  boxes.shrink_to_fit();
   BoundaryPaths paths(boundary, options.path_ratio * search_radius);
   // Points this close along the boundary are the same point.
   constexpr double contact_tolerance_rel = 1e-9;
@@ -213,38 +313,36 @@ std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vecto
   for (const Vec2& p : boundary.points) max_abs_coordinate = std::max({max_abs_coordinate, std::fabs(p.x), std::fabs(p.y)});
   const double contact = std::max(contact_tolerance_rel * search_radius,
                                   64 * std::numeric_limits<double>::epsilon() * max_abs_coordinate);
-  std::vector<std::size_t> seen(boundary.segments.size(), 0);
-  std::size_t stamp = 0;
+  std::vector<int> candidates;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const GapSample& sample = samples[k];
-    ++stamp;
     const double radius = std::min(search_radius, sample.radius);
-    const int cx = grid.ix(sample.p.x), cy = grid.iy(sample.p.y);
-    const int r = std::max(1, int(std::ceil(radius / grid.cell)));
+    candidates.clear();
+    const RBox query(RPoint(sample.p.x - radius, sample.p.y - radius), RPoint(sample.p.x + radius, sample.p.y + radius));
+    tree.query(bgi::intersects(query), boost::make_function_output_iterator(
+                                           [&](const std::pair<RBox, int>& v) { candidates.push_back(v.second); }));
+    // Segment order, so that ties between equally near segments go the same way on every machine.
+    std::sort(candidates.begin(), candidates.end());
     double best = infinity, best2 = radius * radius;
     bool connected = false;
-    for (int y = std::max(0, cy - r); y <= std::min(grid.ny - 1, cy + r); ++y)
-      for (int x = std::max(0, cx - r); x <= std::min(grid.nx - 1, cx + r); ++x)
-        for (const int i : cell_segments(std::size_t(y) * grid.nx + x)) {
-          if (seen[i] == stamp) continue;
-          seen[i] = stamp;
-          const Vec2 a = boundary.points[boundary.segments[i][0]], b = boundary.points[boundary.segments[i][1]];
-          const Vec2 ab = b - a;
-          const double len2 = dot(ab, ab);
-          const double t = len2 > 0 ? std::clamp(dot(sample.p - a, ab) / len2, 0.0, 1.0) : 0.0;
-          const Vec2 pq = a + ab * t - sample.p;
-          const double d2 = dot(pq, pq);
-          if (!(d2 < best2)) continue;
-          const double d = std::sqrt(d2);
-          const BoundaryLocation qa = boundary.segment_start[i], qb = boundary.segment_end[i];
-          const BoundaryLocation where_q{qa.piece, qa.s + (qb.s - qa.s) * t};
-          // Rounding makes the sample's own segment sit a hair away: allow contact_tolerance.
-          const double path = paths.between(sample.where, where_q);
-          if (path <= options.path_ratio * d + contact) continue;
-          best = d;
-          best2 = d2;
-          connected = path <= options.path_ratio * search_radius;
-        }
+    for (const int i : candidates) {
+      const Vec2 a = boundary.points[boundary.segments[i][0]], b = boundary.points[boundary.segments[i][1]];
+      const Vec2 ab = b - a;
+      const double len2 = dot(ab, ab);
+      const double t = len2 > 0 ? std::clamp(dot(sample.p - a, ab) / len2, 0.0, 1.0) : 0.0;
+      const Vec2 pq = a + ab * t - sample.p;
+      const double d2 = dot(pq, pq);
+      if (!(d2 < best2)) continue;
+      const double d = std::sqrt(d2);
+      const BoundaryLocation qa = boundary.segment_start[i], qb = boundary.segment_end[i];
+      const BoundaryLocation where_q{qa.piece, qa.s + (qb.s - qa.s) * t};
+      // Rounding makes the sample's own segment sit a hair away: allow contact_tolerance.
+      const double path = paths.between(sample.where, where_q);
+      if (path <= options.path_ratio * d + contact) continue;
+      best = d;
+      best2 = d2;
+      connected = path <= options.path_ratio * search_radius;
+    }
     widths[k] = {best, connected};
   }
   return widths;

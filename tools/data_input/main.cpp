@@ -12,6 +12,7 @@
 //   data_input ../shared/cases/polygon-archive/held-1.json -o work/held-1 -v
 //   data_input ../shared/cases/triangle-poly/face.poly -o work/face --convex-hull
 //   data_input data/lshape/problem.json -o work/ls-2 --density work/ls-1/density.json
+//   data_input big.json -o work/big --max-boundary-nodes 2e7   (the guard's limit raised)
 #include <optional>
 
 #include "libcommon/cli.hpp"
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
                             "h0 = largest bounding-box extent / N (overrides the problem's)");
         pr = app.add_option("--physics-resolution", physics_resolution, "physics resolution (overrides the problem's)");
         app.add_flag("--convex-hull", options.convex_hull, "the convex hull closes the domain (Triangle's -c)");
+        app.add_option("--max-boundary-nodes", options.discretisation.max_boundary_nodes,
+                       "refuse a boundary resolution that would make more boundary points than this (default 1e7)")
+            ->check(CLI::PositiveNumber);
         app.add_option("--density", density_path,
                        "a previous density.json: the boundary spacing is also at most its h (boundary adaptive)");
       },
