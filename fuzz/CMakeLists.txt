@@ -18,7 +18,7 @@ function(offsetmesh_add_fuzzer name)
   set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endfunction()
 
-foreach(reader geometry boundary region_mesh grid density system solution)
+foreach(reader geometry boundary region_mesh grid density system solution region_index)
   offsetmesh_add_fuzzer(${reader} LIBS offsetmesh_formats)
 endforeach()
 offsetmesh_add_fuzzer(region_index_pre SOURCES ${PROJECT_SOURCE_DIR}/tools/pre_process/region_index.cpp LIBS offsetmesh_formats)
@@ -26,8 +26,15 @@ offsetmesh_add_fuzzer(region_index_post SOURCES ${PROJECT_SOURCE_DIR}/tools/post
 set(_curve_sources ${PROJECT_SOURCE_DIR}/tools/data_input/curves.cpp ${PROJECT_SOURCE_DIR}/tools/data_input/bspline.cpp)
 offsetmesh_add_fuzzer(poly SOURCES ${PROJECT_SOURCE_DIR}/tools/data_input/poly_import.cpp ${_curve_sources} LIBS offsetmesh_formats)
 offsetmesh_add_fuzzer(contours SOURCES ${PROJECT_SOURCE_DIR}/tools/data_input/contours_import.cpp ${_curve_sources} LIBS offsetmesh_formats)
+# The .node file beside a .poly whose vertex section is empty.
+offsetmesh_add_fuzzer(node SOURCES ${PROJECT_SOURCE_DIR}/tools/data_input/poly_import.cpp ${_curve_sources} LIBS offsetmesh_formats)
 # The problem reader needs the curve code and muparser: the whole data_input library.
 offsetmesh_add_fuzzer(problem LIBS data_input_lib)
+# The CAD and drawing imports share imported_loops.cpp; IGES goes through OpenCASCADE (linked by
+# data_input_lib, not instrumented itself).
+foreach(reader iges svg gmsh)
+  offsetmesh_add_fuzzer(${reader} LIBS data_input_lib)
+endforeach()
 
 # Coverage feedback and sanitizers inside the reader libraries too, not only in the harness.
 foreach(lib offsetmesh_common offsetmesh_formats pre_process_lib post_process_lib data_input_lib)
