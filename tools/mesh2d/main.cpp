@@ -10,8 +10,8 @@
 // Writes:   W/regions/region-K.mesh.json (formats/region_mesh.md), atomically.
 // Sample runs:
 //   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json
-//   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v \
-//          --density out/plate/density.json --gradation 1.3
+//   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v
+//   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v --density out/plate/density.json --gradation 1.3
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --size-expr "0.005 + 0.1*x" --placement paper
 #include <cstdio>
 #include <string>
@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   Mesh2dOptions options;
   DeploymentOptions& d = options.deployment;
   std::string placement_name = d.placement == Placement::staggered ? "staggered" : "paper";
+  std::string quality_name = options.quality.improve ? "improve" : "paper";
   return offsetmesh::run_tool(
       argc, argv, "mesh2d", "Mesh one region: normal-offsetting node deployment + constrained Delaunay triangulation.",
       true,
@@ -38,6 +39,11 @@ int main(int argc, char** argv) {
         app.add_option("--placement", placement_name, "new points: staggered (above edge midpoints at sqrt(3)/2 h) or paper (along node normals)")
             ->check(CLI::IsMember({"staggered", "paper"}))
             ->capture_default_str();
+        app.add_option("--quality", quality_name, "after the CDT: improve (off-centres inside, smoothing; no boundary node added or moved) or paper (the CDT alone)")
+            ->check(CLI::IsMember({"improve", "paper"}))
+            ->capture_default_str();
+        app.add_option("--quality-angle", options.quality.target_angle_deg, "quality pass: triangles with a smaller angle (deg) are improved")
+            ->check(CLI::Range(1.0, 34.0))->capture_default_str();
         app.add_option("--geometry-weight-first", options.geometry_weight_first, "Wg on offset layer 1 (h = Wg hg + (1-Wg) hp)")
             ->check(CLI::Range(0.0, 1.0))->capture_default_str();
         app.add_option("--geometry-weight-later", options.geometry_weight_later, "Wg after offset layer 1")
@@ -75,6 +81,7 @@ int main(int argc, char** argv) {
       [&](const offsetmesh::CommonOptions& common) {
         options.output_path = common.output;
         d.placement = placement_name == "paper" ? Placement::paper : Placement::staggered;
+        options.quality.improve = quality_name == "improve";
         options.compute_quality = common.verbose;
         const Mesh2dResult r = run_mesh2d(options);
         const Mesh2dTimes& t = r.times;

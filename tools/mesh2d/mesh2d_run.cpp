@@ -69,7 +69,7 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
   // 3. Constrained Delaunay triangulation of boundary and deployed nodes.
   start = std::chrono::steady_clock::now();
   cpu_start = std::clock();
-  result.mesh = triangulate_region(boundary, nodes, &result.triangulation);
+  result.mesh = triangulate_region(boundary, nodes, &result.triangulation, options.quality);
   // 4. Optional Laplacian smoothing (2.9) over the mesh's own connectivity; boundary and fixed
   //    nodes stay, and a move that would invert a triangle is not made.
   if (options.smooth_iterations > 0) {
@@ -85,6 +85,11 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
   result.times.triangulate_cpu_s = cpu_seconds_since(cpu_start);
   const TriangulationStats& ts = result.triangulation;
   const std::size_t dropped = ts.dropped_outside + ts.dropped_on_constraint + ts.dropped_duplicate;
+  if (options.quality.improve)
+    log_verbose(label + ": quality pass: " + std::to_string(ts.quality_bad_before) + " -> " + std::to_string(ts.quality_bad_after) +
+                " triangles below " + format_count(options.quality.target_angle_deg) + " deg; " + std::to_string(ts.quality_inserted) +
+                " off-centres inserted, " + std::to_string(ts.quality_rejected) + " rejected, " + std::to_string(ts.quality_removed) +
+                " interior nodes removed, " + std::to_string(ts.quality_moved) + " node moves");
   if (dropped > 0)
     log_verbose(label + ": dropped " + std::to_string(dropped) + " deployed nodes (" + std::to_string(ts.dropped_outside) +
                 " outside, " + std::to_string(ts.dropped_on_constraint) + " on a segment, " +

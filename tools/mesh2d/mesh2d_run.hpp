@@ -17,6 +17,13 @@ namespace offsetmesh::mesh2d {
 // Default resource guard: refuse regions whose estimated node count is above this.
 inline constexpr double default_max_nodes = 20e6;
 
+// mesh2d's default quality pass: on, with QualityOptions' tolerances.
+inline QualityOptions default_quality_options() {
+  QualityOptions q;
+  q.improve = true;
+  return q;
+}
+
 struct Mesh2dOptions {
   std::string boundary_path;          // region-K.boundary.json
   std::string output_path;            // region-K.mesh.json ("-" for stdout)
@@ -27,6 +34,9 @@ struct Mesh2dOptions {
   double geometry_weight_later = 0.0;   // Wg after layer 1 (the paper)
   double gradation = default_gradation; // applied to the density file's nodal h
   int smooth_iterations = 0;            // Laplacian smoothing sweeps (2.9), off by default
+  // The quality pass after the CDT (triangulate.hpp): on by default (--quality improve); off
+  // (--quality paper) gives the paper's mesh, the CDT of the deployed nodes alone.
+  QualityOptions quality = default_quality_options();
   double max_nodes = default_max_nodes; // resource guard on the estimated node count
   bool compute_quality = true;          // fill Mesh2dResult::quality (costs about 15% of the run)
 };

@@ -20,14 +20,44 @@ struct TriangulationStats {
   std::size_t dropped_outside = 0;         // deployed nodes outside the region (or in a hole)
   std::size_t dropped_on_constraint = 0;   // deployed nodes exactly on a boundary or slit segment
   std::size_t dropped_duplicate = 0;       // deployed nodes at the coordinates of an earlier node
+  // The quality pass (QualityOptions::improve), when it ran:
+  std::size_t quality_bad_before = 0;      // improvable region triangles below the target angle, before
+  std::size_t quality_bad_after = 0;       // and after the pass
+  std::size_t quality_inserted = 0;        // interior off-centres inserted (origin secondary)
+  std::size_t quality_rejected = 0;        // off-centres not inserted: outside, or encroaching a segment
+  std::size_t quality_moved = 0;           // interior node moves made by the smoothing
+  std::size_t quality_removed = 0;         // interior nodes removed (a bad triangle against a segment)
+};
+
+// The quality pass after the CDT (off by default here; mesh2d turns it on, see docs/tools/mesh2d.md).
+// Triangles whose smallest angle is below target_angle_deg get, in order of badness, an interior
+// off-centre (Ungor 2004: on the bisector of the shortest edge, where that edge would see the apex
+// under offcentre_angle_deg; the circumcentre when nearer), inserted only when it lies inside the
+// region, not on a segment and encroaches no boundary, interface or slit segment (it is not inside
+// a segment's diametral circle): segments are never split, boundary and fixed nodes never move.
+// Where the off-centre is refused, an interior node of the triangle is removed instead when the
+// faces filling its hole have a larger smallest angle than its star had.
+// Around the new and old bad triangles, interior nodes are smoothed: each moves to the best of a
+// few candidate positions when that raises the smallest angle of its star, and Delaunay flips
+// restore the CDT. Work is proportional to the number of bad triangles, after one scan of all.
+struct QualityOptions {
+  bool improve = false;
+  double target_angle_deg = 28.0;          // triangles below this are improved (the 25, with margin)
+  double offcentre_angle_deg = 30.0;       // apex angle the shortest edge sees from the off-centre
+  double corner_angle_deg = 56.0;          // a smallest angle at a boundary node whose region angle is
+                                           // below this (2 x target) is the input's: not improvable
+  int smoothing_sweeps = 3;                // smoothing sweeps before and after the insertions
+  double max_inserted_fraction = 0.25;     // at most this many off-centres per node of the mesh
 };
 
 // `nodes` starts with the boundary nodes in boundary-file order (loops, slits, fixed nodes), as
 // deploy_nodes() returns them; the rest are deployed nodes. Deployed nodes outside the region, on a
 // constraint or duplicated are dropped and counted in stats. Throws InputError naming the region
 // when boundary segments intersect (CGAL would need a Steiner point) or a fixed node is outside.
+// With quality.improve, the quality pass runs on the CDT before the output is built: inserted
+// nodes come after the kept input nodes, with origin secondary.
 RegionMesh triangulate_region(const BoundaryFile& boundary, const std::vector<DeployedNode>& nodes,
-                              TriangulationStats* stats = nullptr);
+                              TriangulationStats* stats = nullptr, const QualityOptions& quality = {});
 
 // The CDT of a region's boundary nodes alone (loops, slits, fixed nodes), with every loop and slit
 // segment a constraint: the paper's background mesh. nodes are the unique boundary nodes;
