@@ -7,7 +7,9 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -90,6 +92,13 @@ void write_medit(const std::string& path, const Grid& g) {
   out << "End\n";
 }
 
+// Process CPU seconds (all threads): the machine is shared, so phases are compared on CPU time.
+double cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -101,6 +110,8 @@ int main(int argc, char** argv) {
   std::string solver = "direct", write_dir, ordering = "auto";
   double amg_tolerance = SolverSettings{}.amg_relative_tolerance;
   int amg_aggressive = SolverSettings{}.amg_aggressive_levels;
+  SolverSettings amg;  // the BoomerAMG knobs given on the command line
+  bool compare_direct = false;
   set_verbosity(Verbosity::verbose);  // phase timings on stderr
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--cells")) cells = std::stoi(argv[i + 1]);
@@ -109,6 +120,13 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--ordering")) ordering = argv[i + 1];
     else if (!std::strcmp(argv[i], "--amg-tolerance")) amg_tolerance = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--amg-aggressive-levels")) amg_aggressive = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-strong-threshold")) amg.amg_strong_threshold = std::stod(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-coarsen-type")) amg.amg_coarsen_type = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-interp-type")) amg.amg_interp_type = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-pmax")) amg.amg_max_interp_elements = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads")) set_assembly_thread_limit(std::stoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--compare-direct")) compare_direct = std::stoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--amg-relax-type")) amg.amg_relax_type = std::stoi(argv[i + 1]);
   }
   const Grid grid = square(cells);
   const SystemFile system = problem();
@@ -116,8 +134,11 @@ int main(int argc, char** argv) {
     write_medit(write_dir + "/mesh.mesh", grid);
     write_system_file(write_dir + "/system.json", system);
   }
+  double c = cpu_now();
   const HeatModel model = build_heat_model(grid, system, ModelOptions{});
+  const double model_cpu_s = cpu_now() - c;
 
+  c = cpu_now();
   auto t = std::chrono::steady_clock::now();
   const SparsityPattern pattern = build_sparsity_pattern(grid);
   const double pattern_s = since(t);
@@ -129,29 +150,52 @@ int main(int argc, char** argv) {
   apply_dirichlet_values(model, d, 0, T);
   const SparseMatrix A_ff = eliminate_dirichlet(A, d);
   const Vector b = reduced_rhs(A, F, T, d);
-  const double assemble_s = since(t);
+  const double assemble_s = since(t), assemble_cpu_s = cpu_now() - c;
 
-  SolverSettings settings;
+  SolverSettings settings = amg;
   settings.kind = parse_solver_kind(solver);
   settings.direct_ordering = ordering;
   settings.amg_relative_tolerance = amg_tolerance;
   settings.amg_aggressive_levels = amg_aggressive;
   auto linear = make_linear_solver(settings, A_ff.rows());
   t = std::chrono::steady_clock::now();
+  c = cpu_now();
   linear->factor(A_ff);
-  const double factor_s = since(t);
+  const double factor_s = since(t), factor_cpu_s = cpu_now() - c;
   t = std::chrono::steady_clock::now();
+  c = cpu_now();
   const Vector x = linear->solve(b);
-  const double solve_s = since(t);
+  const double solve_s = since(t), solve_cpu_s = cpu_now() - c;
   scatter_free(x, d, T);
   const double residual = (A_ff * x - b).norm() / b.norm();
+  // FNV-1a of the reduced matrix's value bits: equal across --threads means a bitwise-equal assembly.
+  std::uint64_t matrix_hash = 1469598103934665603ull;
+  for (Eigen::Index k = 0; k < A_ff.nonZeros(); ++k) {
+    std::uint64_t bits;
+    std::memcpy(&bits, A_ff.valuePtr() + k, sizeof bits);
+    matrix_hash = (matrix_hash ^ bits) * 1099511628211ull;
+  }
+  // --compare-direct 1: the CHOLMOD solution of the same system, max |x - x_direct| / max |x_direct|.
+  double difference_to_direct = -1;
+  if (compare_direct) {
+    SolverSettings direct = settings;
+    direct.kind = SolverKind::direct;
+    auto cholmod = make_linear_solver(direct, A_ff.rows());
+    cholmod->factor(A_ff);
+    const Vector xd = cholmod->solve(b);
+    difference_to_direct = (x - xd).lpNorm<Eigen::Infinity>() / xd.lpNorm<Eigen::Infinity>();
+  }
 
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("{\"nodes\": %zu, \"solver\": \"%s\", \"assemble_s\": %.3f, \"factor_s\": %.3f, \"solve_s\": %.3f, "
-              "\"total_s\": %.3f, \"cpu_s\": %.3f, \"pattern_s\": %.3f, \"operator_and_load_s\": %.3f, \"peak_rss_mb\": %.1f, \"relative_residual\": %.2e, \"iterations\": %d, \"T_max\": %.10g}\n",
+              "\"total_s\": %.3f, \"cpu_s\": %.3f, \"model_cpu_s\": %.3f, \"assemble_cpu_s\": %.3f, \"factor_cpu_s\": %.3f, "
+              "\"solve_cpu_s\": %.3f, \"pattern_s\": %.3f, \"operator_and_load_s\": %.3f, \"peak_rss_mb\": %.1f, "
+              "\"relative_residual\": %.2e, \"iterations\": %d, \"difference_to_direct\": %.2e, \"matrix_hash\": \"%016llx\", \"assembly_threads\": %d, \"T_max\": %.10g}\n",
               grid.nodes.size(), linear->name().c_str(), assemble_s, factor_s, solve_s, assemble_s + factor_s + solve_s,
               usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec),
-              pattern_s, operator_s, usage.ru_maxrss / 1024.0, residual, linear->last_iterations, T.maxCoeff());
+              model_cpu_s, assemble_cpu_s, factor_cpu_s, solve_cpu_s, pattern_s, operator_s, usage.ru_maxrss / 1024.0,
+              residual, linear->last_iterations, difference_to_direct, static_cast<unsigned long long>(matrix_hash),
+              assembly_threads(grid.triangles.size()), T.maxCoeff());
   return 0;
 }

@@ -22,6 +22,15 @@ struct SparsityPattern {
   std::vector<int> triangle_slots;   // 9 per triangle: value index of local entry (row a, column b) at [9e+3b+a]
 };
 
+// Threads for the element loops (pattern, K, M): one below parallel_assembly_min_triangles
+// triangles (a thread start costs more than the loop), else the hardware's threads up to
+// max_assembly_threads. Results do not depend on it: see assembly.cpp.
+constexpr std::size_t parallel_assembly_min_triangles = 20000;
+constexpr int max_assembly_threads = 8;
+int assembly_threads(std::size_t triangles);
+// Caps the assembly threads (0: the hardware's; 1: serial), e.g. to measure the second core's gain.
+void set_assembly_thread_limit(int limit);
+
 SparsityPattern build_sparsity_pattern(const Grid& grid);
 
 // Value index of entry (row, col) of the pattern; the entry must exist.

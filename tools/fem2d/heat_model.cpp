@@ -26,9 +26,11 @@ void check_grid(const Grid& grid, const std::string& path, std::vector<double>& 
   const std::size_t n = grid.nodes.size();
   require(n >= 3, path + ": the grid has " + std::to_string(n) + " nodes; a mesh needs at least 3");
   require(!grid.triangles.empty(), path + ": the grid has no triangles");
+  // The per-node and per-triangle checks build their message only on failure (a message built
+  // for every one of a million triangles cost more than the assembly).
   for (std::size_t i = 0; i < n; ++i)
-    require(std::isfinite(grid.nodes[i].x) && std::isfinite(grid.nodes[i].y),
-            path + ": node " + std::to_string(i) + " has a coordinate that is not a finite number");
+    if (!(std::isfinite(grid.nodes[i].x) && std::isfinite(grid.nodes[i].y)))
+      throw InputError(path + ": node " + std::to_string(i) + " has a coordinate that is not a finite number");
   require(grid.triangle_material.size() == grid.triangles.size(),
           path + ": " + std::to_string(grid.triangle_material.size()) + " triangle materials for " +
               std::to_string(grid.triangles.size()) + " triangles");
@@ -38,20 +40,21 @@ void check_grid(const Grid& grid, const std::string& path, std::vector<double>& 
   for (std::size_t e = 0; e < grid.triangles.size(); ++e) {
     const Triangle& t = grid.triangles[e];
     for (int v : t)
-      require(v >= 0 && static_cast<std::size_t>(v) < n,
-              path + ": triangle " + std::to_string(e) + " refers to node " + std::to_string(v) +
-                  ", which does not exist (" + std::to_string(n) + " nodes)");
+      if (!(v >= 0 && static_cast<std::size_t>(v) < n))
+        throw InputError(path + ": triangle " + std::to_string(e) + " refers to node " + std::to_string(v) +
+                         ", which does not exist (" + std::to_string(n) + " nodes)");
     const double a2 = orient2d(grid.nodes[t[0]], grid.nodes[t[1]], grid.nodes[t[2]]);
-    require(a2 > 2 * min_area, path + ": triangle " + std::to_string(e) + " (nodes " + std::to_string(t[0]) + ", " +
-                                   std::to_string(t[1]) + ", " + std::to_string(t[2]) + ") is " +
-                                   (a2 < 0 ? "inverted (clockwise)" : "degenerate (zero area)") +
-                                   "; triangles must be counter-clockwise with positive area");
+    if (!(a2 > 2 * min_area))
+      throw InputError(path + ": triangle " + std::to_string(e) + " (nodes " + std::to_string(t[0]) + ", " +
+                       std::to_string(t[1]) + ", " + std::to_string(t[2]) + ") is " +
+                       (a2 < 0 ? "inverted (clockwise)" : "degenerate (zero area)") +
+                       "; triangles must be counter-clockwise with positive area");
     area[e] = 0.5 * a2;
   }
   for (std::size_t i = 0; i < grid.boundary_edges.size(); ++i) {
     const GroupedEdge& g = grid.boundary_edges[i];
-    require(g.a >= 0 && g.b >= 0 && static_cast<std::size_t>(g.a) < n && static_cast<std::size_t>(g.b) < n && g.a != g.b,
-            path + ": boundary edge " + std::to_string(i) + " refers to nodes that do not exist");
+    if (!(g.a >= 0 && g.b >= 0 && static_cast<std::size_t>(g.a) < n && static_cast<std::size_t>(g.b) < n && g.a != g.b))
+      throw InputError(path + ": boundary edge " + std::to_string(i) + " refers to nodes that do not exist");
   }
 }
 

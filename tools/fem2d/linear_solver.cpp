@@ -69,6 +69,15 @@ class CholmodSolver final : public LinearSolver {
 
 #ifdef OFFSETMESH_HAVE_HYPRE
 
+// BoomerAMG defaults (SolverSettings), measured with bench/fem2d_bench --cells 999 (1M unknowns,
+// two materials k = 1 / 10, CPU seconds on the shared 2-core machine, tolerance 1e-12):
+//   HMIS + ext+i, P max 4, theta 0.25, hybrid sym. GS:  setup 1.37, 10 its 2.47, 862 MB
+//   + one level of aggressive coarsening (default):     setup 0.83, 19 its 2.37, 720 MB
+//   PMIS: setup 1.68, 11 its 2.20; theta 0.5: 15 its 4.05; P max 3: 14 its 3.07;
+//   two aggressive levels: 29 its 3.9; l1-GS (relax 8): as GS.
+// Accuracy is kept: the same 1e-12 relative residual (against CHOLMOD at 250k unknowns the AMG
+// solution differs by 8e-12 relative at 1e-12, 3e-11 at 1e-10, 8e-10 at 1e-9).
+
 // hypre is built with MPI; fem2d runs it on one process (MPI_COMM_WORLD of a singleton).
 void ensure_hypre_initialised() {
   static bool done = false;
@@ -128,12 +137,12 @@ class HypreAmgSolver final : public LinearSolver {
     HYPRE_PCGSetPrintLevel(pcg_, 0);
     HYPRE_BoomerAMGCreate(&amg_);
     HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
-    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);   // HMIS
-    HYPRE_BoomerAMGSetInterpType(amg_, 6);     // extended+i
-    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
+    HYPRE_BoomerAMGSetCoarsenType(amg_, settings_.amg_coarsen_type);
+    HYPRE_BoomerAMGSetInterpType(amg_, settings_.amg_interp_type);
+    HYPRE_BoomerAMGSetPMaxElmts(amg_, settings_.amg_max_interp_elements);
     HYPRE_BoomerAMGSetAggNumLevels(amg_, settings_.amg_aggressive_levels);
-    HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.25);
-    HYPRE_BoomerAMGSetRelaxType(amg_, 6);      // symmetric hybrid Gauss-Seidel: keeps PCG's preconditioner SPD
+    HYPRE_BoomerAMGSetStrongThreshold(amg_, settings_.amg_strong_threshold);
+    HYPRE_BoomerAMGSetRelaxType(amg_, settings_.amg_relax_type);
     HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
     HYPRE_BoomerAMGSetTol(amg_, 0.0);
     HYPRE_BoomerAMGSetMaxIter(amg_, 1);

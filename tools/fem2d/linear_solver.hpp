@@ -23,7 +23,13 @@ struct SolverSettings {
   std::string direct_ordering = "auto";  // auto (= amd, see linear_solver.cpp), amd, metis
   double amg_relative_tolerance = 1e-12;  // on the residual norm relative to the rhs norm
   int amg_max_iterations = 500;
-  int amg_aggressive_levels = 0;         // BoomerAMG levels with aggressive coarsening (cheaper setup and cycles)
+  int amg_aggressive_levels = 1;         // BoomerAMG levels with aggressive coarsening (cheaper setup, less memory)
+  // BoomerAMG knobs (hypre's numbering; see linear_solver.cpp for the measurements behind the defaults).
+  double amg_strong_threshold = 0.25;    // strength of connection
+  int amg_coarsen_type = 10;             // 10 HMIS, 8 PMIS, 6 Falgout
+  int amg_interp_type = 6;               // 6 extended+i
+  int amg_max_interp_elements = 4;       // P max elements per row
+  int amg_relax_type = 6;                // 6 symmetric hybrid Gauss-Seidel (keeps PCG's preconditioner SPD)
 };
 
 class LinearSolver {

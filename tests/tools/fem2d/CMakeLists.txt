@@ -8,3 +8,4 @@ offsetmesh_add_test(fem2d_stage_test SOURCES test_stage.cpp LIBS fem2d_test_grid
 add_dependencies(fem2d_stage_test fem2d)
 offsetmesh_add_test(fem2d_freefem_test SOURCES test_freefem.cpp LIBS fem2d_test_grids)
 offsetmesh_add_test(fem2d_linear_solver_test SOURCES test_linear_solver.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_assembly_test SOURCES test_assembly.cpp LIBS fem2d_test_grids)
