@@ -1,14 +1,13 @@
 // System file reader and writer. Layout and constraints: formats/system.md.
 #include "formats/system_file.hpp"
 
-#include <muParser.h>
-
 #include <charconv>
 #include <cmath>
 #include <map>
 
 #include "formats/json_io.hpp"
 #include "libcommon/atomic_file.hpp"
+#include "libcommon/expression.hpp"
 
 namespace offsetmesh {
 
@@ -19,20 +18,9 @@ using namespace format_io;
 // A conductivity tensor is symmetric when |kxy - kyx| <= this * max |k_ij|.
 constexpr double conductivity_symmetry_tolerance = 1e-12;
 
-// Parses `expr` with muparser over the variables x, y, t only; throws naming `where` otherwise.
+// Compiles `expr` (libcommon/expression.hpp: variables x, y, t); throws naming `where` otherwise.
 void check_expression(const std::string& file, const std::string& where, const std::string& expr) {
-  if (expr.empty()) fail(file, where, "empty expression (write a number, or an expression of x, y, t)");
-  try {
-    mu::Parser parser;
-    double x = 0.5, y = 0.5, t = 0;
-    parser.DefineVar("x", &x);
-    parser.DefineVar("y", &y);
-    parser.DefineVar("t", &t);
-    parser.SetExpr(expr);
-    parser.Eval();
-  } catch (const mu::Parser::exception_type& e) {
-    fail(file, where, "invalid expression \"" + expr + "\": " + e.GetMsg() + " (allowed variables: x, y, t)");
-  }
+  (void)Expression(expr, file + ": " + where);
 }
 
 void check_scalar(const std::string& file, const std::string& where, const ScalarExpr& s) {

@@ -1,12 +1,15 @@
 add_library(offsetmesh_common
   atomic_file.cpp
   cli.cpp
+  expression.cpp
   geometry.cpp
   json_file.cpp
   log.cpp
 )
 target_include_directories(offsetmesh_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offsetmesh_common PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen CLI11::CLI11)
+# The expression type (expression.cpp) compiles muparser expressions.
+target_link_libraries(offsetmesh_common PRIVATE PkgConfig::MUPARSER)
 
 # Headless drawing of meshes and contours (cairo), shared by post_process and assess.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mesh_picture.cpp)

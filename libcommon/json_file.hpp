@@ -25,6 +25,9 @@ class JsonCursor {
   JsonCursor(const Json& value, std::string file, std::string where = "");
   const Json& value() const { return *value_; }
   const std::string& where() const { return where_; }
+  const std::string& file() const { return file_; }
+  // "<file>: <where>" (or "<file>: top level"), the prefix of this cursor's messages.
+  std::string context() const { return file_ + ": " + (where_.empty() ? std::string("top level") : where_); }
 
   bool has(const std::string& key) const;
   JsonCursor at(const std::string& key) const;      // required key; error names it

@@ -1,10 +1,9 @@
 #include "tools/assess/exact_error.hpp"
 
-#include <muParser.h>
-
 #include <cmath>
 
 #include "libcommon/error.hpp"
+#include "libcommon/expression.hpp"
 #include "tools/assess/grid_fields.hpp"
 
 namespace offsetmesh::assess {
@@ -24,22 +23,8 @@ constexpr QuadPoint dunavant4[6] = {{a1, b1, b1, w1}, {b1, a1, b1, w1}, {b1, b1,
 
 ExactError exact_energy_error(const Grid& grid, const std::vector<double>& T, const std::string& expression,
                               double time, const std::string& where) {
-  double x = 0, y = 0, t = time;
-  mu::Parser parser;
-  try {
-    parser.DefineVar("x", &x);
-    parser.DefineVar("y", &y);
-    parser.DefineVar("t", &t);
-    parser.SetExpr(expression);
-    parser.Eval();
-  } catch (const mu::Parser::exception_type& e) {
-    throw InputError(where + ": exact solution '" + expression + "': " + e.GetMsg());
-  }
-  auto eval = [&](Vec2 p) {
-    x = p.x;
-    y = p.y;
-    return parser.Eval();
-  };
+  const Expression exact(expression, where + ": exact solution");
+  auto eval = [&](Vec2 p) { return exact(p.x, p.y, time); };
   const double step = exact_gradient_step_fraction * std::max(grid_extent(grid), 1e-300);
   const auto grad_h = element_gradients(grid, T);
   const auto areas = triangle_areas(grid);

@@ -1,7 +1,5 @@
 #include "tools/data_input/problem_reader.hpp"
 
-#include <muParser.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <unordered_map>
 
 #include "libcommon/error.hpp"
+#include "libcommon/expression.hpp"
 #include "tools/data_input/bspline.hpp"
 
 namespace offsetmesh::data_input {
@@ -206,21 +205,11 @@ ScalarExpr parse_scalar(const JsonCursor& value) {
   }
   if (!value.value().is_string()) value.fail("expected a number or an expression string of x, y, t");
   const std::string text = value.string();
-  try {
-    mu::Parser parser;
-    double x = 0.1, y = 0.2, t = 0.3;
-    parser.DefineVar("x", &x);
-    parser.DefineVar("y", &y);
-    parser.DefineVar("t", &t);
-    parser.SetExpr(text);
-    const double v = parser.Eval();
-    if (parser.GetUsedVar().empty()) {
-      s.constant = v;
-      s.expr = number_text(v);
-      return s;
-    }
-  } catch (const mu::Parser::exception_type& e) {
-    value.fail("expression \"" + text + "\" is not valid: " + e.GetMsg() + " (variables: x, y, t)");
+  const Expression e(text, value.context());
+  if (e.is_constant()) {
+    s.constant = e.constant();
+    s.expr = number_text(s.constant);
+    return s;
   }
   s.expr = text;
   s.is_constant = false;

@@ -1,18 +1,22 @@
 // VTK output of a solution for ParaView: solution.vtu (temperature and recovered gradient as point
-// data, material id as cell data) and, for transient runs, one .vtu per kept step with a .pvd
-// collection. fem2d's own small ASCII writer (post_process's vtu_export was not available).
+// data, material and region ids as cell data) and, for transient runs, one .vtu per kept step with
+// a .pvd collection. Written by the shared writer formats/vtu_writer.hpp (ASCII for small meshes,
+// appended raw binary for large ones, by Encoding / OFFSETMESH_ENCODING).
 #pragma once
 
 #include <string>
 
+#include "formats/encoding.hpp"
 #include "formats/grid_file.hpp"
 #include "formats/solution_file.hpp"
 
 namespace offsetmesh::fem2d {
 
-void write_solution_vtu(const std::string& path, const Grid& grid, const SolutionStep& step);
+void write_solution_vtu(const std::string& path, const Grid& grid, const SolutionStep& step,
+                        Encoding encoding = Encoding::from_environment);
 
 // Writes <stem>-NNNN.vtu for every step and <stem>.pvd next to `vtu_path`, and the last step as vtu_path.
-void write_solution_vtu_series(const std::string& vtu_path, const Grid& grid, const Solution& solution);
+void write_solution_vtu_series(const std::string& vtu_path, const Grid& grid, const Solution& solution,
+                               Encoding encoding = Encoding::from_environment);
 
 }  // namespace offsetmesh::fem2d

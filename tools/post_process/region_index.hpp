@@ -1,18 +1,13 @@
-// The region index (pre_process -> post_process, the driver, the tests): the list of material
-// regions of one geometry, with their boundary and mesh file names, areas, groups and sources.
-//
-//   {"format":"offsetmesh-region-index","version":1,
-//    "regions":[{"id":K,"name":..,"material":..,"boundary":"region-K.boundary.json",
-//                "mesh":"region-K.mesh.json","area":..}],
-//    "domain_area":..,"groups":[{"id":..,"name":..}],"sources":[...]}
-//
-// File names inside are relative to the index file; the reader resolves them.
+// The region index as post_process uses it: read by the shared reader of
+// formats/region_index_file.hpp (spec formats/region_index.md), with the boundary and mesh file
+// names resolved against the index's folder and the sources passed on as JSON.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "formats/common_types.hpp"
+#include "formats/region_index_file.hpp"
 #include "libcommon/json_file.hpp"
 
 namespace offsetmesh::post_process {
@@ -20,7 +15,7 @@ namespace offsetmesh::post_process {
 struct RegionIndexEntry {
   int id = 0;
   std::string name;
-  std::string material;        // material name (or its id as text when the index gives a number)
+  std::string material;        // the system file's material name
   std::string boundary_path;   // resolved against the index's folder
   std::string mesh_path;       // resolved against the index's folder
   double area = 0;
@@ -31,9 +26,10 @@ struct RegionIndex {
   std::vector<RegionIndexEntry> regions;
   double domain_area = 0;
   std::vector<BoundaryGroup> groups;
-  Json sources = Json::array();  // passed through as written by pre_process
+  Json sources = Json::array();  // [{"name", "type", "center", "region"(, "radius")}, ...]
 };
 
+// The shared reader, plus: an index without regions is rejected (nothing to merge).
 RegionIndex read_region_index(const std::string& path);
 
 }  // namespace offsetmesh::post_process
