@@ -1,6 +1,8 @@
 // scripts/adapt and Makefile.pipeline as a user meets them: a geometry-only run publishes the
 // results and a report.json as formats/report.md says; a failing stage exits 1 with the stage's
-// message and leaves no mesh.msh; usage errors exit 2; make rebuilds only what changed.
+// message and leaves no mesh.msh; usage errors exit 2; make rebuilds only what changed; a rerun
+// resumes from the last good stage (stage stamps by content) and gives the clean run's bytes; the
+// resource guards' options are forwarded.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -21,6 +23,8 @@ std::string small_case() { return test::shared_cases_dir() + "/polygon-archive/m
 std::string adapt(const std::string& args) {
   return "OFFSETMESH_BIN='" + test::bin_dir() + "' python3 '" + test::source_dir() + "/scripts/adapt' " + args;
 }
+
+bool contains(const std::string& text, const std::string& word) { return text.find(word) != std::string::npos; }
 
 }  // namespace
 
@@ -78,6 +82,82 @@ TEST(AdaptDriver, UsageErrorsExitTwo) {
   EXPECT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + out + "' --no-such-option"), out + "/3.log"), 2);
   EXPECT_EQ(test::run_command(adapt("--help"), out + "/4.log"), 0);
   EXPECT_EQ(test::run_command(adapt("'" + out + "/missing.poly' -o '" + out + "/x'"), out + "/5.log"), 1);
+}
+
+// Make semantics by content: run; a broken option of a later stage (mesh2d's size expression)
+// fails at mesh2d with its message after skipping the good geometry stages, and leaves nothing of
+// mesh2d or after it; fixed, the rerun skips data_input and pre_process and gives the bytes of a
+// clean run; a third run skips everything; a tampered intermediate file is rebuilt by its stage
+// only (what follows sees the same content and stays skipped); --force redoes everything.
+TEST(AdaptDriver, RerunAfterAFixResumesFromTheLastGoodStage) {
+  const std::string out = test::scratch_dir("AdaptDriver.Resume");
+  const std::string clean = test::scratch_dir("AdaptDriver.ResumeClean");
+  const std::string base = "'" + small_case() + "' --boundary-resolution 30 -o ";
+  ASSERT_EQ(test::run_command(adapt(base + "'" + out + "'"), out + ".1.log"), 0) << read_file_text(out + ".1.log");
+  const auto geometry_time = fs::last_write_time(out + "/iter-1/geometry.json");
+  const auto boundary_time = fs::last_write_time(out + "/iter-1/regions/region-1.boundary.json");
+
+  EXPECT_EQ(test::run_command(adapt(base + "'" + out + "' --size-expr '1*'"), out + ".2.log"), 1);
+  std::string log = read_file_text(out + ".2.log");
+  EXPECT_TRUE(contains(log, "data_input: up to date, skipped")) << log;
+  EXPECT_TRUE(contains(log, "pre_process: up to date, skipped")) << log;
+  EXPECT_TRUE(contains(log, "mesh2d (region 1")) << log;
+  EXPECT_TRUE(contains(log, "size expression")) << log;
+  EXPECT_FALSE(contains(log, "post_process")) << "the driver went past the failing stage: " << log;
+  for (const char* f : {"mesh.msh", "report.json", "iter-1/regions/region-1.mesh.json", "iter-1/grid.json", "iter-1/mesh.msh"})
+    EXPECT_FALSE(fs::exists(out + "/" + f)) << f << " left behind by the failed run";
+
+  ASSERT_EQ(test::run_command(adapt(base + "'" + out + "' --size-expr 1"), out + ".3.log"), 0) << read_file_text(out + ".3.log");
+  log = read_file_text(out + ".3.log");
+  EXPECT_TRUE(contains(log, "data_input: up to date, skipped")) << log;
+  EXPECT_TRUE(contains(log, "pre_process: up to date, skipped")) << log;
+  EXPECT_FALSE(contains(log, "mesh2d (region 1, domain): up to date")) << log;
+  EXPECT_EQ(fs::last_write_time(out + "/iter-1/geometry.json"), geometry_time) << "data_input was rerun";
+  EXPECT_EQ(fs::last_write_time(out + "/iter-1/regions/region-1.boundary.json"), boundary_time) << "pre_process was rerun";
+  const Json report = read_json_file(out + "/report.json");
+  EXPECT_EQ(report.at("iterations").at(0).at("skipped"), Json::array({"data_input", "pre_process"}));
+
+  ASSERT_EQ(test::run_command(adapt(base + "'" + clean + "' --size-expr 1"), clean + ".log"), 0);
+  for (const char* f : {"grid.json", "mesh.msh", "mesh.vtu", "mesh.mesh", "mesh.node", "mesh.ele", "mesh.png"})
+    EXPECT_TRUE(read_file_text(out + "/" + f) == read_file_text(clean + "/" + f)) << f << " differs from a clean run's";
+
+  const auto grid_time = fs::last_write_time(out + "/iter-1/grid.json");
+  ASSERT_EQ(test::run_command(adapt(base + "'" + out + "' --size-expr 1 -v"), out + ".4.log"), 0);
+  log = read_file_text(out + ".4.log");
+  for (const char* stage : {"data_input: up to date", "pre_process: up to date", "mesh2d (region 1, domain): up to date",
+                            "post_process: up to date"})
+    EXPECT_TRUE(contains(log, stage)) << stage << " in: " << log;
+  EXPECT_EQ(fs::last_write_time(out + "/iter-1/grid.json"), grid_time);
+  EXPECT_TRUE(read_file_text(out + "/mesh.msh") == read_file_text(clean + "/mesh.msh"));
+
+  write_file_atomic(out + "/iter-1/regions/region-1.boundary.json", "tampered\n");
+  ASSERT_EQ(test::run_command(adapt(base + "'" + out + "' --size-expr 1"), out + ".5.log"), 0) << read_file_text(out + ".5.log");
+  log = read_file_text(out + ".5.log");
+  EXPECT_TRUE(contains(log, "data_input: up to date")) << log;
+  EXPECT_FALSE(contains(log, "pre_process: up to date")) << "a changed output must be rebuilt: " << log;
+  EXPECT_TRUE(contains(log, "mesh2d (region 1, domain): up to date")) << log;
+  EXPECT_TRUE(read_file_text(out + "/mesh.msh") == read_file_text(clean + "/mesh.msh"));
+
+  ASSERT_EQ(test::run_command(adapt(base + "'" + out + "' --size-expr 1 --force"), out + ".6.log"), 0);
+  EXPECT_FALSE(contains(read_file_text(out + ".6.log"), "up to date")) << read_file_text(out + ".6.log");
+  EXPECT_TRUE(read_file_text(out + "/mesh.msh") == read_file_text(clean + "/mesh.msh"));
+}
+
+// Resource guards through the driver: --max-boundary-nodes reaches data_input, --max-nodes
+// mesh2d; each refusal names the estimate and the option, and leaves no mesh.
+TEST(AdaptDriver, ResourceGuardsAreForwarded) {
+  const std::string out = test::scratch_dir("AdaptDriver.Guards");
+  EXPECT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + out + "/a' --max-boundary-nodes 20"), out + "/a.log"), 1);
+  std::string log = read_file_text(out + "/a.log");
+  EXPECT_TRUE(contains(log, "data_input failed")) << log;
+  EXPECT_TRUE(contains(log, "boundary points, more than the limit of 20")) << log;
+  EXPECT_TRUE(contains(log, "--max-boundary-nodes")) << log;
+  EXPECT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + out + "/b' --max-nodes 50"), out + "/b.log"), 1);
+  log = read_file_text(out + "/b.log");
+  EXPECT_TRUE(contains(log, "mesh2d (region 1")) << log;
+  EXPECT_TRUE(contains(log, "above --max-nodes 50")) << log;
+  EXPECT_FALSE(fs::exists(out + "/b/mesh.msh"));
+  EXPECT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + out + "/c' --max-nodes 0"), out + "/c.log"), 2);
 }
 
 TEST(MakefilePipeline, BuildsTheGridAndRebuildsOnlyWhatChanged) {

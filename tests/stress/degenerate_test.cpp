@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iterator>
 #include <numbers>
@@ -140,20 +141,62 @@ TEST(StressDegenerate, SlenderChannelOneElementWide) {
   EXPECT_GE(in_channel, 8);
 }
 
-TEST(StressDegenerate, AllHoleDomainIsAClearError) {
+TEST(StressDegenerate, AllHoleDomainIsAClearErrorNamingTheHole) {
   Json doc = problem({polyline("outer", rect(0, 0, 10, 10))}, Json::array({Json{{"seed", {5, 5}}}}));
   const auto o = mesh("AllHole", doc);
-  expect_clear_error(o, "pre_process", {"geometry.json", "hole"});
+  expect_clear_error(o, "pre_process",
+                     {"geometry.json", "every face is a hole", "hole point 1 of 1 at (5, 5)", "polyline 'outer'", "problem.json"});
 }
 
-TEST(StressDegenerate, HolePointOutsideTheDomain) {
-  // Triangle ignores such a hole; so do we today (a warning or an error naming holes[0] would be kinder).
-  Json doc = problem({polyline("outer", rect(0, 0, 10, 10))}, Json::array({Json{{"seed", {50, 5}}}}));
+// A hole point outside every loop: a typo in a native problem, refused; Triangle's convention
+// (ignored) for a .poly, with a warning (docs/imports.md).
+TEST(StressDegenerate, HolePointOutsideTheDomainIsAClearError) {
+  const Json doc = problem({polyline("outer", rect(0, 0, 10, 10))}, Json::array({Json{{"seed", {50, 5}}}}));
   const auto o = mesh("HoleOutside", doc);
-  if (o.run.ok)
-    expect_valid(o, 100);
-  else
-    expect_clear_error(o, o.run.failed_stage, {"hole", "(50, 5)"});
+  expect_clear_error(o, "pre_process", {"geometry.json", "hole point 1 of 1 at (50, 5)", "outside every loop", "problem.json"});
+}
+
+TEST(StressDegenerate, HolePointOutsideAPolyDomainIsIgnoredWithAWarning) {
+  const std::string w = test::scratch_dir("StressDegenerate.HoleOutsidePoly");
+  write_file_atomic(w + "/square.poly",
+                    "4 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n1\n1 50 5\n");
+  Outcome o;
+  o.work = w;
+  o.run = stress::run_stages(w + "/square.poly", w, test::bin_dir());
+  expect_valid(o, 100);
+  ASSERT_EQ(test::run_command("'" + test::tool("pre_process") + "' '" + w + "/geometry.json' -o '" + w + "/regions2'", w + "/warn.log"), 0);
+  const std::string log = read_file_text(w + "/warn.log");
+  EXPECT_NE(log.find("hole point 1 of 1 at (50, 5) lies outside every loop"), std::string::npos) << log;
+}
+
+// Resource guard: a boundary resolution of 10^8 on a circle of radius 1 (h0 = 2e-8) would make 3.1e8 boundary
+// points; data_input refuses before making any, with the estimate and the option that raises the
+// limit; raising it lets a resolution through.
+TEST(StressDegenerate, HugeBoundaryResolutionIsRefusedWithTheEstimate) {
+  const std::string w = test::scratch_dir("StressDegenerate.HugeResolution");
+  const Json doc = {{"format", "offsetmesh-problem"},
+                    {"version", 1},
+                    {"boundary_resolution", 100'000'000},
+                    {"entities", {{{"name", "disc"}, {"type", "circle"}, {"center", {0, 0}}, {"radius", 1}}}}};
+  write_file_atomic(w + "/problem.json", doc.dump());
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = test::run_command("'" + test::tool("data_input") + "' '" + w + "/problem.json' -o '" + w + "/out'", w + "/1.log");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string log = read_file_text(w + "/1.log");
+  EXPECT_EQ(rc, 1) << log;
+  for (const char* word : {"problem.json", "boundary resolution 100000000", "about 314159", "boundary points",
+                           "limit of 10000000", "--max-boundary-nodes"})
+    EXPECT_NE(log.find(word), std::string::npos) << "'" << word << "' not in: " << log;
+  EXPECT_LT(seconds, 10) << "the guard must refuse before discretising";
+  EXPECT_FALSE(fs::exists(w + "/out/geometry.json"));
+  // At resolution 1000 (h0 = 2/1000) the circle gets about 3142 points: under a limit of 5000, over one of 1000.
+  const std::string base = "'" + test::tool("data_input") + "' '" + w + "/problem.json' -o '" + w + "/out' --boundary-resolution 1000";
+  EXPECT_EQ(test::run_command(base + " --max-boundary-nodes 1000", w + "/2.log"), 1) << read_file_text(w + "/2.log");
+  EXPECT_NE(read_file_text(w + "/2.log").find("limit of 1000;"), std::string::npos) << read_file_text(w + "/2.log");
+  ASSERT_EQ(test::run_command(base + " --max-boundary-nodes 5000", w + "/3.log"), 0) << read_file_text(w + "/3.log");
+  const GeometryFile g = read_geometry_file(w + "/out/geometry.json");
+  EXPECT_GT(g.points.size(), 3000u);
+  EXPECT_LT(g.points.size(), 3300u);
 }
 
 // Scale and translation invariance: the unit square with a square hole, scaled by 1e-9 and
@@ -213,9 +256,9 @@ TEST(StressDegenerate, CoordinatesNear1eMinus9GiveTheUnitMesh) { expect_same_top
 // square with a hole gets 335 boundary points instead of 107 (tests/stress/README.md).
 TEST(StressDegenerate, CoordinatesNear1e9GiveTheUnitMesh) { expect_same_topology("Big", "square-hole-1e9.json"); }
 
-// Regression (open): data_input's memory grows faster than the vertex count (10^4: 0.3 GB, 10^5: over
-// 6 GB, 10^6: OOM-killed at 21 GB). A 10^4-vertex loop (2 MB of points) should take well under
-// k_loop_rss_limit_mb. Peak RSS of the children this test waited for (ctest runs each test alone).
+// A 10^4-vertex loop (2 MB of points) takes well under k_loop_rss_limit_mb in data_input (it took
+// 290 MB before the gap search became an R-tree over chains; now about 30 MB). Peak RSS of the
+// children this test waited for (ctest runs each test alone).
 constexpr long k_loop_rss_limit_mb = 150;
 TEST(StressDegenerate, LoopOfTenThousandVerticesInBoundedMemory) {
   constexpr int n = 10'000;
@@ -233,18 +276,48 @@ TEST(StressDegenerate, LoopOfTenThousandVerticesInBoundedMemory) {
   EXPECT_LT(usage.ru_maxrss / 1024, k_loop_rss_limit_mb) << read_file_text(w + "/log");
 }
 
-// A circle loop of 10^6 vertices (run by scripts/stress --million, or --gtest_also_run_disabled_tests).
-TEST(StressDegenerate, DISABLED_MillionVertexLoop) {
+// A circle loop of 10^6 polyline vertices at boundary resolution 50 (h0 = 2, the vertices 3.1e-4
+// apart). data_input keeps every vertex (they are the input's corners) and pre_process splits the
+// one region, each in a few seconds and under k_million_rss_limit_mb; mesh2d's size field is the
+// boundary spacing interpolated inwards (the paper's geometric background), 3.1e-4 everywhere:
+// about 9e10 nodes, which its resource guard refuses with the estimate instead of trying.
+constexpr long k_million_rss_limit_mb = 1500;
+TEST(StressDegenerate, MillionVertexLoop) {
   constexpr int n = 1'000'000;
-  std::vector<Vec2> pts(n);
-  for (int i = 0; i < n; ++i) {
-    const double t = 2 * std::numbers::pi * i / n;
-    pts[i] = {50 + 50 * std::cos(t), 50 + 50 * std::sin(t)};
+  const std::string w = test::scratch_dir("StressDegenerate.Million");
+  {
+    std::string text = R"({"format": "offsetmesh-problem", "version": 1, "boundary_resolution": 50, "holes": [],
+      "entities": [{"name": "outer", "type": "polyline", "closed": true, "points": [)";
+    char buffer[64];
+    for (int i = 0; i < n; ++i) {
+      const double t = 2 * std::numbers::pi * i / n;
+      std::snprintf(buffer, sizeof buffer, "%s[%.17g,%.17g]", i ? "," : "", 50 + 50 * std::cos(t), 50 + 50 * std::sin(t));
+      text += buffer;
+    }
+    write_file_atomic(w + "/problem.json", text + "]}]}\n");
   }
-  Json doc = problem({polyline("outer", pts)}, Json::array(), 50);
   const auto start = std::chrono::steady_clock::now();
-  const auto o = mesh("Million", doc);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "[stress] 10^6-vertex loop: " << s << " s wall for data_input .. post_process\n";
-  expect_valid(o, signed_area(pts));
+  ASSERT_EQ(test::run_command("'" + test::tool("data_input") + "' '" + w + "/problem.json' -o '" + w + "' -v", w + "/di.log"), 0)
+      << read_file_text(w + "/di.log");
+  ASSERT_EQ(test::run_command("'" + test::tool("pre_process") + "' '" + w + "/geometry.json' -o '" + w + "/regions' -v", w + "/pp.log"), 0)
+      << read_file_text(w + "/pp.log");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  std::cout << "[stress] 10^6-vertex loop: data_input + pre_process " << seconds << " s wall, "
+            << usage.ru_utime.tv_sec + usage.ru_stime.tv_sec << " s CPU, peak RSS " << usage.ru_maxrss / 1024 << " MB\n";
+  EXPECT_LT(usage.ru_maxrss / 1024, k_million_rss_limit_mb);
+  const GeometryFile g = read_geometry_file(w + "/geometry.json");
+  EXPECT_EQ(g.points.size(), std::size_t(n));
+  EXPECT_EQ(g.segments.size(), std::size_t(n));
+  const Json index = read_json_file(w + "/regions/index.json");
+  ASSERT_EQ(index.at("regions").size(), 1u);
+  EXPECT_NEAR(index.at("domain_area").get<double>(), 0.5 * n * 50 * 50 * std::sin(2 * std::numbers::pi / n), 1e-6);
+  const int rc = test::run_command("'" + test::tool("mesh2d") + "' '" + w + "/regions/region-1.boundary.json' -o '" + w +
+                                       "/regions/region-1.mesh.json'",
+                                   w + "/m2.log");
+  const std::string log = read_file_text(w + "/m2.log");
+  EXPECT_EQ(rc, 1) << log;
+  EXPECT_NE(log.find("above --max-nodes"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(w + "/regions/region-1.mesh.json"));
 }

@@ -1,6 +1,7 @@
 #include "tools/data_input/data_input.hpp"
 
 #include <filesystem>
+#include <vector>
 
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/error.hpp"
@@ -84,9 +85,20 @@ void write_data_input_outputs(const std::string& dir, const DataInputResult& res
   PhaseTimer timer("write outputs");
   if (dir.empty() || dir == "-") throw UsageError("-o names the output folder (it gets geometry.json and system.json), not '" + dir + "'");
   std::filesystem::create_directories(dir);
-  write_geometry_file(dir + "/geometry.json", result.geometry);
-  write_system_file(dir + "/system.json", result.system);
-  if (result.mesh) write_file_atomic(dir + "/mesh.json", result.mesh->dump(2) + "\n");
+  // Failure safety: each file is atomic, and the set is too: when one write fails, all of the
+  // stage's outputs go, so geometry.json and system.json never come from different runs.
+  const std::vector<std::string> outputs{dir + "/geometry.json", dir + "/system.json", dir + "/mesh.json"};
+  try {
+    write_geometry_file(outputs[0], result.geometry);
+    write_system_file(outputs[1], result.system);
+    std::error_code ec;
+    if (result.mesh) write_file_atomic(outputs[2], result.mesh->dump(2) + "\n");
+    else std::filesystem::remove(outputs[2], ec);  // an earlier run's parameters do not apply
+  } catch (...) {
+    std::error_code ec;
+    for (const std::string& p : outputs) std::filesystem::remove(p, ec);
+    throw;
+  }
 }
 
 }  // namespace offsetmesh::data_input

@@ -20,6 +20,9 @@ namespace offsetmesh::pre_process {
 
 namespace {
 
+// An all-hole domain's message lists at most this many hole points.
+constexpr std::size_t max_holes_in_message = 5;
+
 // Offset of the probe point used to tell on which side of a loop entity a face lies, as a fraction
 // of the probing segment's length: far below any feature data_input keeps (>= 2 spacings), far
 // above rounding.
@@ -184,15 +187,36 @@ RegionSplit split_regions(const GeometryFile& geometry, const std::string& path,
   PhaseTimer timer("regions");
   const int n_faces = faces.face_count();
 
-  // 1. Hole seeds remove their face.
+  // 1. Hole seeds remove their face. A hole point outside every loop removes nothing: Triangle
+  // ignores it silently, and so does a .poly here (with a warning, for Triangle's files); in a
+  // native problem it is refused as the likely typo it is (docs/imports.md, the .poly section).
   std::vector<char> in_domain(n_faces, 1);
-  for (const Vec2& hole : geometry.holes) {
+  const bool triangle_conventions = rules_for_source(geometry.source).allow_dangling;
+  // "the face inside entity outer" for messages: the entity of the face's outer loop.
+  auto face_label = [&](int f) {
+    const std::vector<int>& cycle = faces.cycle(faces.face_outer_cycle(f));
+    return cycle.empty() ? std::string("a face") : "the face inside " + graph.entity_label(graph.edges[cycle[0] >> 1].entity);
+  };
+  auto hole_label = [&](std::size_t i) {
+    return "hole point " + std::to_string(i + 1) + " of " + std::to_string(geometry.holes.size()) + " at " +
+           format_point(geometry.holes[i]);
+  };
+  std::vector<std::string> removed_by_holes;  // for the all-hole message
+  for (std::size_t i = 0; i < geometry.holes.size(); ++i) {
+    const Vec2 hole = geometry.holes[i];
     const int f = faces.locate(hole);
-    if (f >= 0) in_domain[f] = 0;
-    else if (f == on_segment)
-      log_warning(path + ": hole point " + format_point(hole) + " lies on a segment and removes nothing");
-    else
-      log_verbose(path + ": hole point " + format_point(hole) + " lies outside every loop");
+    if (f >= 0) {
+      if (in_domain[f]) removed_by_holes.push_back(hole_label(i) + " removes " + face_label(f));
+      in_domain[f] = 0;
+    } else if (f == on_segment) {
+      log_warning(path + ": " + hole_label(i) + " lies on a segment and removes nothing");
+    } else if (triangle_conventions) {
+      log_warning(path + ": " + hole_label(i) + " lies outside every loop and removes nothing (ignored, as Triangle does)");
+    } else {
+      throw InputError(path + ": " + hole_label(i) + " lies outside every loop, so it cuts nothing out of the domain" +
+                       (geometry.source.empty() ? std::string() : " (from " + geometry.source + ")") +
+                       "; move it inside the loop it should make a hole of, or remove it");
+    }
   }
 
   // 2. Region definitions name faces.
@@ -275,8 +299,18 @@ RegionSplit split_regions(const GeometryFile& geometry, const std::string& path,
   }
   if (dropped_slits > 0)
     log_verbose(path + ": " + std::to_string(dropped_slits) + " segment(s) outside the domain dropped");
-  require(!candidates.empty(), path + ": the segments enclose no region (every face is outside or a hole); " +
-                                   "check the hole points and that the loops are closed");
+  if (candidates.empty()) {
+    std::string holes_text;
+    for (std::size_t i = 0; i < removed_by_holes.size() && i < max_holes_in_message; ++i)
+      holes_text += (i ? "; " : "") + removed_by_holes[i];
+    if (removed_by_holes.size() > max_holes_in_message)
+      holes_text += "; and " + std::to_string(removed_by_holes.size() - max_holes_in_message) + " more";
+    if (removed_by_holes.empty())
+      throw InputError(path + ": the segments enclose no region (no closed loop); check that the loops are closed");
+    throw InputError(path + ": the segments enclose no region: every face is a hole (" + holes_text + ")" +
+                     (geometry.source.empty() ? std::string() : ", from " + geometry.source) +
+                     "; remove the hole point of the face that should be meshed, or check that the loops are closed");
+  }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
     return a.area != b.area ? a.area > b.area : a.min_id < b.min_id;
   });
@@ -401,9 +435,21 @@ void write_region_split(const RegionSplit& split, const std::string& folder) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (ec) throw InputError(folder + ": cannot create the output folder: " + ec.message());
-  for (const BoundaryFile& bf : split.regions)
-    write_boundary_file(folder + "/region-" + std::to_string(bf.region_id) + ".boundary.json", bf);
-  write_region_index(folder + "/index.json", split.index);
+  // Failure safety: the index goes first and comes back last, so that no index ever lists a mix
+  // of this run's and an earlier run's boundary files; a failed write removes what this run wrote.
+  const std::string index_path = folder + "/index.json";
+  std::filesystem::remove(index_path, ec);
+  std::vector<std::string> written;
+  try {
+    for (const BoundaryFile& bf : split.regions) {
+      written.push_back(folder + "/region-" + std::to_string(bf.region_id) + ".boundary.json");
+      write_boundary_file(written.back(), bf);
+    }
+    write_region_index(index_path, split.index);
+  } catch (...) {
+    for (const std::string& p : written) std::filesystem::remove(p, ec);
+    throw;
+  }
   // Boundary files of a previous, larger split would be mistaken for regions: remove them.
   const std::regex region_file(R"(region-([0-9]+)\.boundary\.json)");
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
