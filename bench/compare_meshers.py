@@ -68,7 +68,7 @@ def domain_polyline(problem, work, bin_dir):
     best = None
     for name in sorted(os.listdir(os.path.join(work, "regions"))):
         if name.endswith(".boundary.json"):
-            b = json.load(open(os.path.join(work, "regions", name)))
+            b = read_stage_json(os.path.join(work, "regions", name))
             if best is None or b["area"] > best["area"]:
                 best = b
     return best
@@ -231,8 +231,31 @@ def write_poly(loops, path):
 
 # ---------------------------------------------------------------- readers and quality
 
+def read_stage_json(path):
+    """A stage file in either encoding (formats/README.md): JSON text, or JSON text + a NUL
+    marker + raw little-endian blocks that the bulk arrays reference."""
+    raw = open(path, "rb").read()
+    marker = b"\0raw-le\n"
+    cut = raw.find(marker)
+    if cut < 0:
+        return json.loads(raw)
+    doc, block = json.loads(raw[:cut]), raw[cut + len(marker):]
+    dtypes = {"f64": "<f8", "i32": "<i4", "i64": "<i8", "u8": "u1"}
+
+    def resolve(v):
+        if isinstance(v, dict) and v.get("encoding") == "raw-le" and "offset" in v:
+            a = np.frombuffer(block, dtype=dtypes[v["dtype"]], count=int(np.prod(v["shape"])), offset=v["offset"])
+            return a.reshape(v["shape"])
+        if isinstance(v, dict):
+            return {k: resolve(x) for k, x in v.items()}
+        if isinstance(v, list):
+            return [resolve(x) for x in v]
+        return v
+    return resolve(doc)
+
+
 def read_region_mesh(path):
-    d = json.load(open(path))
+    d = read_stage_json(path)
     return np.asarray(d["nodes"], dtype=float), np.asarray(d["triangles"], dtype=np.int64)
 
 
