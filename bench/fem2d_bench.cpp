@@ -1,7 +1,13 @@
 // fem2d benchmark: assemble + factor + solve a steady two-material problem (Dirichlet, Robin,
 // Neumann, area sources) on a structured unit-square grid of (N+1)^2 nodes, one size per process
 // so that the peak memory (getrusage) belongs to that size. Prints one JSON line.
-//   fem2d_bench --cells N [--solver direct|amg] [--write DIR]
+//   fem2d_bench --cells N [--solver direct|amg] [--write DIR] [--ordering auto|amd|metis]
+//               [--amg-tolerance T] [--amg-aggressive-levels L] [--amg-strong-threshold S]
+//               [--amg-coarsen-type C] [--amg-interp-type I] [--amg-pmax P] [--amg-relax-type R]
+//               [--threads K (assembly threads; 1 = serial)] [--compare-direct 1]
+// Prints wall and CPU seconds per phase (model, assemble, factor, solve), the peak RSS, the
+// relative residual, the PCG iterations, with --compare-direct the max relative difference to the
+// CHOLMOD solution, and a hash of the assembled matrix (equal across --threads: bitwise equal).
 // --write also writes DIR/mesh.mesh (medit) and DIR/system.json for the FreeFem++ comparison in
 // bench/fem2d_vs_freefem.sh. Not a Google Benchmark: one cold run is what a pipeline stage costs.
 #include <sys/resource.h>
