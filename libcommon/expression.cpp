@@ -48,7 +48,7 @@ Expression::Expression(const std::string& text, const std::string& where) : text
     p->parser.Eval();
   } catch (const mu::Parser::exception_type& e) {
     throw InputError(where + ": invalid expression \"" + text + "\": " + e.GetMsg() +
-                     " (variables x, y, t; constant pi; muparser functions such as sin, exp, sqrt)");
+                     " (variables: x, y, t; constants: pi, _e; muparser functions such as sin, exp, sqrt)");
   }
   parser_ = std::move(p);
 }
