@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <random>
 #include <sstream>
 
 #include "libcommon/atomic_file.hpp"
@@ -45,10 +46,8 @@ bool is_binary(const std::string& path) {
   return bytes.find(std::string_view("\0raw-le\n", 8)) != std::string::npos;
 }
 
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << bytes;
-}
+// Atomic replace (rename), not truncate-and-write: ext4 flushes a truncated file on close.
+void write_bytes(const std::string& path, const std::string& bytes) { write_file_atomic(path, bytes); }
 
 class BinaryEncoding : public ::testing::TestWithParam<const char*> {};
 
@@ -225,6 +224,40 @@ TEST(BinaryRejects, NonFiniteCoordinate) {
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+  }
+}
+
+// Random damage to binary files of every kind (truncation, a changed byte in the JSON text or in
+// the block, an inserted byte): a reader reads the file or throws InputError naming it; never
+// another exception, never a crash.
+TEST(BinaryMutations, ReadersFailOnlyWithInputError) {
+  std::mt19937 rng(20261215);
+  const std::string dir = scratch_dir("binary_mutations");
+  const std::string alphabet = std::string("[]{},:\"-.0123456789eE+ntrufals \\", 31) + std::string("\0\x01\xff\x7f", 4);
+  for (const std::string kind : bulk_kinds) {
+    const std::string good = dir + "/good-" + kind + ".json";
+    write_as(kind, good, Encoding::binary);
+    const std::string bytes = read_file_text(good);
+    for (int m = 0; m < 200; ++m) {
+      std::string damaged = bytes;
+      const std::size_t at = std::uniform_int_distribution<std::size_t>(0, damaged.size() - 1)(rng);
+      const char c = alphabet[std::uniform_int_distribution<std::size_t>(0, alphabet.size() - 1)(rng)];
+      switch (m % 4) {
+        case 0: damaged.resize(at); break;
+        case 1: damaged[at] = c; break;
+        case 2: damaged.insert(damaged.begin() + std::ptrdiff_t(at), c); break;
+        default: damaged[at] = char(std::uniform_int_distribution<int>(0, 255)(rng)); break;
+      }
+      const std::string path = dir + "/" + kind + ".json";
+      write_bytes(path, damaged);
+      try {
+        read_with(kind, path);
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << kind << " mutation " << m << " at byte " << at << ": " << e.what();
+      }
+    }
   }
 }
 
