@@ -160,6 +160,26 @@ TEST(AdaptDriver, ResourceGuardsAreForwarded) {
   EXPECT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + out + "/c' --max-nodes 0"), out + "/c.log"), 2);
 }
 
+// A physics resolution that asks for a huge density: assess clamps h to --min-size (default
+// extent/1000); with the floor lowered to 1e-7 the next iteration's mesh2d refuses the density
+// with its estimate (about 1.3e12 nodes on the L-shape). The good first iteration stays, nothing is
+// published.
+TEST(AdaptDriver, HugePhysicsDensityIsRefusedWithTheEstimate) {
+  const std::string out = test::scratch_dir("AdaptDriver.HugeDensity");
+  const std::string problem = test::source_dir() + "/data/lshape/problem.json";
+  EXPECT_EQ(test::run_command(adapt("'" + problem + "' -o '" + out + "' --physics-resolution 1000000 --min-size 1e-7 --max-iterations 3"),
+                              out + ".log"),
+            1);
+  const std::string log = read_file_text(out + ".log");
+  EXPECT_TRUE(contains(log, "iteration 1: assess says not converged")) << log;
+  EXPECT_TRUE(contains(log, "mesh2d (region 1")) << log;
+  EXPECT_TRUE(contains(log, "the size field asks for about")) << log;
+  EXPECT_TRUE(contains(log, "above --max-nodes 2e+07")) << log;
+  EXPECT_TRUE(fs::exists(out + "/iter-1/grid.json"));
+  EXPECT_FALSE(fs::exists(out + "/iter-2/regions/region-1.mesh.json"));
+  EXPECT_FALSE(fs::exists(out + "/mesh.msh"));
+}
+
 TEST(MakefilePipeline, BuildsTheGridAndRebuildsOnlyWhatChanged) {
   const std::string w = test::scratch_dir("MakefilePipeline.Rebuild");
   const std::string make = "make --no-print-directory -f '" + test::source_dir() + "/Makefile.pipeline' BIN='" + test::bin_dir() +
