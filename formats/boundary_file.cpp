@@ -110,10 +110,10 @@ BoundaryFile read_boundary_file(const std::string& path) {
 void write_boundary_file(const std::string& path, const BoundaryFile& boundary, Encoding encoding) {
   validate_boundary(boundary, path + ": not written");
   write_file_atomic(path, [&](std::ostream& out) {
-    std::size_t numbers = numbers_in(boundary.fixed_nodes);
-    for (const BoundaryLoop& loop : boundary.loops) numbers += numbers_in(loop.points) + numbers_in(loop.spacing);
-    for (const BoundarySlit& slit : boundary.slits) numbers += numbers_in(slit.points);
-    JsonWriter w(out, writes_binary(encoding, numbers));
+    std::size_t entries = entries_in(boundary.fixed_nodes);
+    for (const BoundaryLoop& loop : boundary.loops) entries += entries_in(loop.points) + entries_in(loop.spacing);
+    for (const BoundarySlit& slit : boundary.slits) entries += entries_in(slit.points);
+    JsonWriter w(out, writes_binary(encoding, entries));
     w.header("boundary");
     w.key("region_id"); w.integer(boundary.region_id);
     w.key("region_name"); w.string(boundary.region_name);

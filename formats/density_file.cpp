@@ -37,8 +37,8 @@ DensityField read_density_file(const std::string& path) {
 void write_density_file(const std::string& path, const DensityField& density, Encoding encoding) {
   validate_density(density, path + ": not written");
   write_file_atomic(path, [&](std::ostream& out) {
-    JsonWriter w(out, writes_binary(encoding, numbers_in(density.nodes) + numbers_in(density.triangles) +
-                                                     numbers_in(density.h)));
+    JsonWriter w(out, writes_binary(encoding, entries_in(density.nodes) + entries_in(density.triangles) +
+                                                     entries_in(density.h)));
     w.header("density");
     w.key("nodes"); w.points(density.nodes);
     w.key("triangles"); w.triangles(density.triangles);

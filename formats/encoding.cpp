@@ -20,11 +20,11 @@ Encoding resolve_encoding(Encoding requested) {
   return parse_encoding(v, encoding_environment_variable);
 }
 
-bool writes_binary(Encoding requested, std::size_t numbers) {
+bool writes_binary(Encoding requested, std::size_t entries) {
   switch (resolve_encoding(requested)) {
     case Encoding::text: return false;
     case Encoding::binary: return true;
-    default: return numbers >= binary_threshold_numbers;
+    default: return entries >= binary_threshold_entries;
   }
 }
 

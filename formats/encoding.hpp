@@ -11,14 +11,15 @@ namespace offsetmesh {
 
 enum class Encoding {
   from_environment,  // OFFSETMESH_ENCODING=text|binary|auto if set, else automatic (the default)
-  automatic,         // binary when the file's bulk arrays hold >= binary_threshold_numbers numbers
+  automatic,         // binary when the file's bulk arrays hold >= binary_threshold_entries entries
   text,              // JSON text throughout
   binary,            // every bulk array as a raw-le block
 };
 
-// The size (numbers in the bulk arrays of one file) from which `automatic` writes binary: below
-// it, text costs little and stays readable by any JSON tool.
-inline constexpr std::size_t binary_threshold_numbers = 100000;
+// The size (entries - points, triangles, edges, values - in the bulk arrays of one file) from which
+// `automatic` writes binary: below it (a mesh of up to about 30k triangles), text costs little
+// and stays readable by any JSON tool.
+inline constexpr std::size_t binary_threshold_entries = 100000;
 
 // The environment variable that sets the encoding of every writer given Encoding::from_environment.
 inline constexpr const char* encoding_environment_variable = "OFFSETMESH_ENCODING";
@@ -30,7 +31,7 @@ Encoding parse_encoding(std::string_view value, const std::string& source = "--e
 // Encoding::from_environment resolved: the variable's value, or automatic when it is unset or empty.
 Encoding resolve_encoding(Encoding requested);
 
-// Whether a file whose bulk arrays hold `numbers` numbers is written binary under `requested`.
-bool writes_binary(Encoding requested, std::size_t numbers);
+// Whether a file whose bulk arrays hold `entries` entries is written binary under `requested`.
+bool writes_binary(Encoding requested, std::size_t entries);
 
 }  // namespace offsetmesh

@@ -132,8 +132,8 @@ void write_geometry_file(const std::string& path, const GeometryFile& geometry, 
     regions.push_back(std::move(r));
   }
   write_file_atomic(path, [&](std::ostream& out) {
-    JsonWriter w(out, writes_binary(encoding, numbers_in(geometry.points) + numbers_in(geometry.spacing) +
-                                                     numbers_in(geometry.holes) + numbers_in(geometry.fixed_points)));
+    JsonWriter w(out, writes_binary(encoding, entries_in(geometry.points) + entries_in(geometry.spacing) +
+                                                     entries_in(geometry.holes) + entries_in(geometry.fixed_points)));
     w.header("geometry");
     w.key("source"); w.string(geometry.source);
     w.key("units"); w.string(geometry.units);

@@ -67,9 +67,9 @@ Grid read_grid_file(const std::string& path) {
 void write_grid_file(const std::string& path, const Grid& grid, Encoding encoding) {
   validate_grid(grid, path + ": not written");
   write_file_atomic(path, [&](std::ostream& out) {
-    JsonWriter w(out, writes_binary(encoding, numbers_in(grid.nodes) + numbers_in(grid.triangles) +
-                                                     numbers_in(grid.triangle_material) + numbers_in(grid.triangle_region) +
-                                                     numbers_in(grid.boundary_edges)));
+    JsonWriter w(out, writes_binary(encoding, entries_in(grid.nodes) + entries_in(grid.triangles) +
+                                                     entries_in(grid.triangle_material) + entries_in(grid.triangle_region) +
+                                                     entries_in(grid.boundary_edges)));
     w.header("grid");
     w.key("materials"); w.value(refs_json(grid.materials));
     w.key("regions"); w.value(refs_json(grid.regions));

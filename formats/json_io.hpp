@@ -188,12 +188,10 @@ class JsonWriter {
   std::size_t block_bytes_ = 0;
 };
 
-// Numbers in bulk arrays, for writes_binary(): a writer sums these over its arrays.
-inline std::size_t numbers_in(const std::vector<Vec2>& v) { return 2 * v.size(); }
-inline std::size_t numbers_in(const std::vector<Triangle>& v) { return 3 * v.size(); }
-inline std::size_t numbers_in(const std::vector<GroupedEdge>& v) { return 3 * v.size(); }
+// Entries (rows: a point, a triangle, an edge, a value) of a bulk array, for writes_binary(): a
+// writer sums these over its arrays.
 template <class T>
-std::size_t numbers_in(const std::vector<T>& v) { return v.size(); }
+std::size_t entries_in(const std::vector<T>& v) { return v.size(); }
 
 // Shortest text that reads back as exactly x (x finite).
 void append_double(std::string& out, double x);

@@ -58,8 +58,8 @@ void write_region_mesh_file(const std::string& path, const RegionMesh& mesh, Enc
   origin.reserve(mesh.origin.size());
   for (NodeOrigin o : mesh.origin) origin.push_back(int(o));
   write_file_atomic(path, [&](std::ostream& out) {
-    JsonWriter w(out, writes_binary(encoding, numbers_in(mesh.nodes) + 3 * mesh.nodes.size() +
-                                                     numbers_in(mesh.triangles) + numbers_in(mesh.boundary_edges)));
+    JsonWriter w(out, writes_binary(encoding, entries_in(mesh.nodes) + 3 * mesh.nodes.size() +
+                                                     entries_in(mesh.triangles) + entries_in(mesh.boundary_edges)));
     w.header("region-mesh");
     w.key("region_id"); w.integer(mesh.region_id);
     w.key("region_name"); w.string(mesh.region_name);

@@ -52,9 +52,9 @@ Solution read_solution_file(const std::string& path) {
 void write_solution_file(const std::string& path, const Solution& solution, Encoding encoding) {
   validate_solution(solution, path + ": not written");
   write_file_atomic(path, [&](std::ostream& out) {
-    std::size_t numbers = 0;
-    for (const SolutionStep& step : solution.steps) numbers += numbers_in(step.T) + numbers_in(step.grad);
-    JsonWriter w(out, writes_binary(encoding, numbers));
+    std::size_t entries = 0;
+    for (const SolutionStep& step : solution.steps) entries += entries_in(step.T) + entries_in(step.grad);
+    JsonWriter w(out, writes_binary(encoding, entries));
     w.header("solution");
     w.key("node_count"); w.integer((long long)solution.node_count);
     w.key("grid"); w.string(solution.grid);

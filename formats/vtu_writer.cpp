@@ -190,11 +190,9 @@ void float_arrays(Arrays& a, const std::vector<VtuArray>& arrays, std::size_t en
   (void)entries;
 }
 
-std::size_t numbers_in(const Grid& g, const VtuContent& c) {
-  std::size_t n = 3 * g.nodes.size() + 6 * g.triangles.size();
-  for (const auto& a : c.point_data) n += a.values.size();
-  for (const auto& a : c.cell_data) n += a.values.size();
-  return n;
+// Entries: points, cells (connectivity, material, region) and the tuples of the caller's arrays.
+std::size_t entries_in(const Grid& g, const VtuContent& c) {
+  return g.nodes.size() * (1 + c.point_data.size()) + g.triangles.size() * (3 + c.cell_data.size());
 }
 
 }  // namespace
@@ -203,7 +201,7 @@ void write_vtu(std::ostream& stream, const Grid& grid, const VtuContent& content
   const std::size_t n = grid.nodes.size(), t = grid.triangles.size();
   for (const auto& a : content.point_data) check_array(a, n, "point");
   for (const auto& a : content.cell_data) check_array(a, t, "cell");
-  const bool binary = writes_binary(encoding, numbers_in(grid, content));
+  const bool binary = writes_binary(encoding, entries_in(grid, content));
   auto per_triangle = [](const std::vector<int>& v) {
     return [&v](std::size_t k) { return k < v.size() ? v[k] : 0; };
   };

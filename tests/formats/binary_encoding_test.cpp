@@ -79,8 +79,8 @@ INSTANTIATE_TEST_SUITE_P(Formats, BinaryEncoding, ::testing::ValuesIn(bulk_kinds
 
 TEST(BinaryEncodingChoice, AutomaticByThresholdAndEnvironmentOverride) {
   const std::string dir = scratch_dir("binary_choice");
-  EXPECT_FALSE(writes_binary(Encoding::automatic, binary_threshold_numbers - 1));
-  EXPECT_TRUE(writes_binary(Encoding::automatic, binary_threshold_numbers));
+  EXPECT_FALSE(writes_binary(Encoding::automatic, binary_threshold_entries - 1));
+  EXPECT_TRUE(writes_binary(Encoding::automatic, binary_threshold_entries));
   EXPECT_TRUE(writes_binary(Encoding::binary, 0));
   EXPECT_FALSE(writes_binary(Encoding::text, 1u << 30));
   ::unsetenv("OFFSETMESH_ENCODING");

@@ -94,7 +94,7 @@ TEST(VtuWriter, MeshioAndVtkReadAsciiAndBinaryAlike) {
 }
 
 TEST(VtuWriter, AutomaticIsAsciiForSmallBinaryForLarge) {
-  const Grid small = square_grid(10), large = square_grid(120);  // 600 vs ~100k numbers
+  const Grid small = square_grid(10), large = square_grid(200);  // 500 vs 278k entries
   std::ostringstream a, b;
   write_vtu(a, small, {}, Encoding::automatic);
   write_vtu(b, large, {}, Encoding::automatic);
