@@ -34,11 +34,12 @@ double peak_rss_bytes() {
 // Uniform h giving about `triangles` equilateral triangles on the square with a hole (area 0.96).
 double size_for(double triangles) { return std::sqrt(0.96 / (std::sqrt(3.0) / 4 * triangles)); }
 
-void mesh_square_with_hole(benchmark::State& state, Placement placement) {
+void mesh_square_with_hole(benchmark::State& state, Placement placement, bool quality_pass = true) {
   const double h = size_for(static_cast<double>(state.range(0)));
   const BoundaryFile boundary = test::square_with_hole_region(h);
   Mesh2dOptions options;
   options.deployment.placement = placement;
+  options.quality.improve = quality_pass;
   options.compute_quality = false;  // as mesh2d runs without -v; quality computed once below
   Mesh2dResult last;
   for (auto _ : state) {
@@ -54,6 +55,8 @@ void mesh_square_with_hole(benchmark::State& state, Placement placement) {
   state.counters["deploy_cpu_s"] = last.times.deploy_cpu_s;
   state.counters["cdt_cpu_s"] = last.times.triangulate_cpu_s;
   state.counters["cdt_tri_per_s"] = tris / std::max(last.times.triangulate_cpu_s, 1e-9);
+  state.counters["q_inserted"] = static_cast<double>(last.triangulation.quality_inserted);
+  state.counters["q_moves"] = static_cast<double>(last.triangulation.quality_moved);
   state.counters["peak_rss_MB"] = peak_rss_bytes() / 1e6;
   state.counters["B_per_tri"] = peak_rss_bytes() / tris;
   state.counters["mean_rr"] = last.quality.mean_radius_ratio;
@@ -106,12 +109,13 @@ void BM_cgal_mesh2(benchmark::State& state) {
 
 // The plate with two holes under a 20x-graded analytic size field h = a (1 + 9.5 x) (--size-expr),
 // a chosen for about N triangles: exercises the P1 geometric field's location and the expression.
-void BM_mesh2d_graded_plate(benchmark::State& state) {
+void graded_plate(benchmark::State& state, bool quality_pass) {
   const double a = 0.004 * std::sqrt(14000.0 / static_cast<double>(state.range(0)));
   const BoundaryFile boundary = test::plate_region([a](Vec2 p) { return a * (1 + 9.5 * p.x); });
   Mesh2dOptions options;
   options.size_expression = std::to_string(a) + " * (1 + 9.5 * x)";
   options.compute_quality = false;
+  options.quality.improve = quality_pass;
   Mesh2dResult last;
   for (auto _ : state) {
     Mesh2dResult r = mesh_region(boundary, options);
@@ -131,12 +135,18 @@ void BM_mesh2d_graded_plate(benchmark::State& state) {
   state.counters["edges_in_band"] = last.quality.edge_share_in_band;
 }
 
+void BM_mesh2d_graded_plate(benchmark::State& state) { graded_plate(state, true); }
+// --quality paper: the CDT alone, no quality pass (the pass's cost is the difference).
+void BM_mesh2d_graded_plate_cdt_only(benchmark::State& state) { graded_plate(state, false); }
 void BM_mesh2d_staggered(benchmark::State& state) { mesh_square_with_hole(state, Placement::staggered); }
+void BM_mesh2d_staggered_cdt_only(benchmark::State& state) { mesh_square_with_hole(state, Placement::staggered, false); }
 void BM_mesh2d_paper(benchmark::State& state) { mesh_square_with_hole(state, Placement::paper); }
 
 BENCHMARK(BM_mesh2d_staggered)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mesh2d_paper)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_mesh2d_staggered_cdt_only)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mesh2d_graded_plate)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_mesh2d_graded_plate_cdt_only)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 // Registered last: its peak RSS does not disturb ours.
 BENCHMARK(BM_cgal_mesh2)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 

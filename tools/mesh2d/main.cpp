@@ -3,7 +3,9 @@
 // Purpose:  Module 3 of the pipeline (Sullivan & Zhang 1997, section 2). Builds the size field
 //           (geometric background mesh of the boundary nodes, optionally blended with a density
 //           file or an analytic expression), deploys nodes layer by layer from the boundary loops,
-//           triangulates them with every boundary segment a constraint (no Steiner points), and
+//           triangulates them with every boundary segment a constraint (no node added on a
+//           segment), improves the triangles below --quality-angle by interior off-centres and
+//           smoothing (--quality improve, the default; --quality paper: the CDT alone), and
 //           writes the region mesh. -v prints per-phase timings and mesh quality.
 // Reads:    W/regions/region-K.boundary.json (formats/boundary.md); optionally a density file
 //           (formats/density.md, from assess) given with --density.
@@ -13,6 +15,7 @@
 //   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v
 //   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v --density out/plate/density.json --gradation 1.3
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --size-expr "0.005 + 0.1*x" --placement paper
+//   mesh2d region-1.boundary.json -o region-1.mesh.json --quality paper
 #include <cstdio>
 #include <string>
 
@@ -44,6 +47,10 @@ int main(int argc, char** argv) {
             ->capture_default_str();
         app.add_option("--quality-angle", options.quality.target_angle_deg, "quality pass: triangles with a smaller angle (deg) are improved")
             ->check(CLI::Range(1.0, 34.0))->capture_default_str();
+        app.add_option("--quality-sweeps", options.quality.global_sweeps, "quality pass: smoothing sweeps over every interior node afterwards")
+            ->check(CLI::Range(0, 100))->capture_default_str();
+        app.add_option("--quality-max-inserted", options.quality.max_inserted_fraction, "quality pass: at most this many off-centres per mesh node")
+            ->check(CLI::Range(0.0, 10.0))->capture_default_str();
         app.add_option("--geometry-weight-first", options.geometry_weight_first, "Wg on offset layer 1 (h = Wg hg + (1-Wg) hp)")
             ->check(CLI::Range(0.0, 1.0))->capture_default_str();
         app.add_option("--geometry-weight-later", options.geometry_weight_later, "Wg after offset layer 1")

@@ -196,6 +196,22 @@ BoundaryCdt build_boundary_cdt(const BoundaryFile& boundary) {
 
 constexpr double degrees_per_radian = 180.0 / 3.14159265358979323846;
 
+// sin^2 of the smallest angle of triangle (a, b, c): the smallest angle (<= 60 deg) lies between
+// the two longest edges, sin = 2 area / (l_max l_mid). Monotone in the angle, no trigonometry: the
+// pass compares angles through it. 0 for a degenerate triangle.
+double smallest_angle_sin2(const Point& a, const Point& b, const Point& c) {
+  const double ab = CGAL::squared_distance(a, b), bc = CGAL::squared_distance(b, c), ca = CGAL::squared_distance(c, a);
+  const double twice_area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  const double shortest = std::min({ab, bc, ca});
+  const double product = shortest == ab ? bc * ca : (shortest == bc ? ab * ca : ab * bc);
+  return product > 0 ? twice_area * twice_area / product : 0.0;
+}
+
+double sin2_of_deg(double deg) {
+  const double s = std::sin(deg / (180.0 / 3.14159265358979323846));
+  return s * s;
+}
+
 // Angle at a in triangle (a, b, c), degrees.
 double angle_at_deg(const Point& a, const Point& b, const Point& c) {
   const double ux = b.x() - a.x(), uy = b.y() - a.y(), vx = c.x() - a.x(), vy = c.y() - a.y();
@@ -207,7 +223,8 @@ class QualityPass {
   // Inputs below first_movable are boundary and fixed nodes; nodes[i] gives input i's layer.
   QualityPass(Cdt& cdt, int first_movable, const std::vector<DeployedNode>& nodes, const QualityOptions& options,
               TriangulationStats& stats)
-      : cdt_(cdt), first_movable_(first_movable), nodes_(nodes), options_(options), stats_(stats) {}
+      : cdt_(cdt), first_movable_(first_movable), nodes_(nodes), options_(options), stats_(stats),
+        target_sin2_(sin2_of_deg(options.target_angle_deg)) {}
 
   // Steiner vertices get inputs next_input, next_input + 1, ...; their layers are returned.
   std::vector<int> run(int next_input, std::size_t mesh_nodes) {
@@ -219,6 +236,14 @@ class QualityPass {
     smooth_around(bad);
     refine(bad_faces_everywhere());
     smooth_around(bad_faces_everywhere());
+    if (options_.global_sweeps > 0) {
+      std::vector<Vertex_handle> all;
+      for (Vertex_handle v : cdt_.finite_vertex_handles())
+        if (movable(v)) all.push_back(v);
+      std::sort(all.begin(), all.end(), [](Vertex_handle a, Vertex_handle b) { return a->info().input < b->info().input; });
+      for (int sweep = 0; sweep < options_.global_sweeps; ++sweep)
+        for (Vertex_handle v : all) smooth_vertex(v);
+    }
     stats_.quality_bad_after = bad_faces_everywhere().size();
     return inserted_layers_;
   }
@@ -231,14 +256,13 @@ class QualityPass {
   }
 
   // Smallest angle of f (degrees) and the vertex index where it is.
+  // Smallest angle of f as sin^2 (smallest_angle_sin2), and the vertex index where it is: the
+  // vertex opposite the shortest edge.
   std::pair<double, int> smallest_angle(Face_handle f) const {
-    double best = 180;
-    int at = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double a = angle_at_deg(f->vertex(k)->point(), f->vertex(Cdt::ccw(k))->point(), f->vertex(Cdt::cw(k))->point());
-      if (a < best) { best = a; at = k; }
-    }
-    return {best, at};
+    const Point &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
+    const double opposite[3] = {CGAL::squared_distance(b, c), CGAL::squared_distance(c, a), CGAL::squared_distance(a, b)};
+    const int at = opposite[0] <= opposite[1] ? (opposite[0] <= opposite[2] ? 0 : 2) : (opposite[1] <= opposite[2] ? 1 : 2);
+    return {smallest_angle_sin2(a, b, c), at};
   }
 
   // Region angle at a boundary vertex: the sum of its in-region face angles.
@@ -257,8 +281,8 @@ class QualityPass {
   // A region triangle below the target whose smallest angle is not an input corner's.
   bool improvable(Face_handle f) const {
     if (cdt_.is_infinite(f) || !f->info().in_region()) return false;
-    const auto [angle, k] = smallest_angle(f);
-    if (angle >= options_.target_angle_deg) return false;
+    const auto [sin2, k] = smallest_angle(f);
+    if (sin2 >= target_sin2_) return false;
     const Vertex_handle v = f->vertex(k);
     return movable(v) || region_angle_deg(v) >= options_.corner_angle_deg;
   }
@@ -294,15 +318,16 @@ class QualityPass {
     }
   }
 
-  // Smallest angle of the star of v with v at p; -1 when a star triangle would not be positive.
+  // Smallest angle (as sin^2) of the star of v with v at p; -1 when a star triangle would not be
+  // positive.
   double star_quality(Vertex_handle v, const Point& p, const std::vector<Face_handle>& star) const {
-    double worst = 180;
+    double worst = 1;
     for (Face_handle f : star) {
       const int k = f->index(v);
       const Point& a = f->vertex(Cdt::ccw(k))->point();
       const Point& b = f->vertex(Cdt::cw(k))->point();
       if (CGAL::orientation(p, a, b) != CGAL::LEFT_TURN) return -1;
-      worst = std::min({worst, angle_at_deg(p, a, b), angle_at_deg(a, b, p), angle_at_deg(b, p, a)});
+      worst = std::min(worst, smallest_angle_sin2(p, a, b));
     }
     return worst;
   }
@@ -339,10 +364,10 @@ class QualityPass {
                                  Point(0.5 * (here.x() + ex / n), 0.5 * (here.y() + ey / n))};
     double best = star_quality(v, here, star);
     int chosen = -1;
-    constexpr double min_gain_deg = 1e-3;  // a move must gain this much: no churning on round-off
+    constexpr double min_gain = 1e-6;  // a move must gain this much sin^2: no churning on round-off
     for (int c = 0; c < 4; ++c) {
       const double q = star_quality(v, candidates[c], star);
-      if (q > best + min_gain_deg) { best = q; chosen = c; }
+      if (q > best + min_gain) { best = q; chosen = c; }
     }
     if (chosen < 0) return false;
     v->set_point(candidates[chosen]);
@@ -393,6 +418,8 @@ class QualityPass {
     while (!queue.empty() && stats_.quality_inserted < max_inserted_) {
       const Entry e = queue.top();
       queue.pop();
+      // A removed vertex's handle dangles (until CGAL reuses its slot): skip entries naming one.
+      if (removed_.count(&*std::get<4>(e)) || removed_.count(&*std::get<5>(e)) || removed_.count(&*std::get<6>(e))) continue;
       Face_handle f;
       if (!cdt_.is_face(std::get<4>(e), std::get<5>(e), std::get<6>(e), f) || !improvable(f)) continue;
       const Vertex_handle v = insert_offcentre(f);
@@ -422,7 +449,7 @@ class QualityPass {
     for (int c = 0; c < n; ++c) {
       const Vertex_handle v = candidates[c];
       std::vector<Vertex_handle> link;
-      double before = 180;
+      double before = 1;
       int level = -1;
       Cdt::Face_circulator fc = cdt_.incident_faces(v), done = fc;
       bool interior = true;
@@ -436,6 +463,7 @@ class QualityPass {
       while (++vc != vdone);
       const Point where = v->point();
       const int input = v->info().input;
+      removed_.insert(&*v);
       cdt_.remove(v);
       std::vector<Face_handle> hole;
       for (Vertex_handle w : link) {
@@ -447,7 +475,7 @@ class QualityPass {
           }
         while (++gc != gdone);
       }
-      double after = 180;
+      double after = 1;
       for (Face_handle g : hole) after = std::min(after, smallest_angle(g).first);
       if (after > before) {
         ++stats_.quality_removed;
@@ -458,6 +486,7 @@ class QualityPass {
       int li;
       const Face_handle located = cdt_.locate(where, lt, li, hole.empty() ? Face_handle() : hole.front());
       const Vertex_handle back = cdt_.insert(where, lt, located, li);
+      removed_.erase(&*back);
       back->info().input = input;
       Cdt::Face_circulator bc = cdt_.incident_faces(back), bdone = bc;
       do bc->info().nesting = level;
@@ -505,6 +534,7 @@ class QualityPass {
     const int level = located->info().nesting;
     const int layer = std::max({layer_of(f->vertex(0)), layer_of(f->vertex(1)), layer_of(f->vertex(2)), 1});
     const Vertex_handle v = cdt_.insert(o, lt, located, li);
+    removed_.erase(&*v);
     v->info().input = next_input_++;
     Cdt::Face_circulator fc = cdt_.incident_faces(v), done = fc;
     do {
@@ -523,6 +553,8 @@ class QualityPass {
   int next_input_ = 0;
   std::size_t max_inserted_ = 0;
   std::vector<int> inserted_layers_;
+  std::unordered_set<const void*> removed_;  // slots of removed vertices not reused since
+  double target_sin2_;
 };
 
 }  // namespace

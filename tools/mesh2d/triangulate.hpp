@@ -47,7 +47,10 @@ struct QualityOptions {
   double corner_angle_deg = 56.0;          // a smallest angle at a boundary node whose region angle is
                                            // below this (2 x target) is the input's: not improvable
   int smoothing_sweeps = 3;                // smoothing sweeps before and after the insertions
-  double max_inserted_fraction = 0.25;     // at most this many off-centres per node of the mesh
+  double max_inserted_fraction = 2.0;      // at most this many off-centres per node of the CDT: a
+                                           // safety bound (a fine boundary against a coarse size
+                                           // field, hyperthermia: 1.3 per node to reach 28 deg)
+  int global_sweeps = 0;                   // then smoothing sweeps over every interior node (mean quality)
 };
 
 // `nodes` starts with the boundary nodes in boundary-file order (loops, slits, fixed nodes), as

@@ -86,7 +86,7 @@ void expect_improved(const BoundaryFile& b, const std::vector<DeployedNode>& nod
       EXPECT_TRUE(test::inside_region(b, m.nodes[i])) << what << ": node outside";
     }
   EXPECT_GE(secondary + stats.quality_removed, raw_secondary + stats.quality_inserted) << what;
-  EXPECT_LT(double(stats.quality_inserted), 0.25 * double(raw.nodes.size())) << what;
+  EXPECT_LT(double(stats.quality_inserted), 0.3 * double(raw.nodes.size())) << what;
 
   // Deterministic: the same nodes and triangles, bit for bit.
   const RegionMesh again = triangulate_region(b, nodes, nullptr, on);
