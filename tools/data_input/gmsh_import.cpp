@@ -128,6 +128,9 @@ LoopImport import_gmsh(const std::string& path, const std::string& text) {
           const long long dim_hint = 0;
           (void)dim_hint;
           const long long n = t.integer("a node block size");
+          // Each node takes at least one token, so a block cannot hold more nodes than the file has bytes.
+          require(n >= 0 && n <= static_cast<long long>(text.size()),
+                  path + ": node block size " + std::to_string(n) + " is negative or larger than the file");
           std::vector<long long> ids(n);
           for (long long i = 0; i < n; ++i) ids[i] = t.integer("a node tag");
           for (long long i = 0; i < n; ++i) {

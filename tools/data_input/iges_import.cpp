@@ -3,6 +3,7 @@
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepBndLib.hxx>
 #include <BRep_Tool.hxx>
+#include <BinTools.hxx>
 #include <Bnd_Box.hxx>
 #include <IGESControl_Reader.hxx>
 #include <Message.hxx>
@@ -14,9 +15,16 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Edge.hxx>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
@@ -42,12 +50,8 @@ const char* curve_type_name(GeomAbs_CurveType type) {
 // Samples along each curve checked against the plane z = z0.
 constexpr int planarity_samples = 16;
 
-}  // namespace
-
-LoopImport import_iges(const std::string& path) {
-  require(std::filesystem::exists(path), path + ": no such file");
-  // OCCT's default printer writes progress to stdout, which carries data only; our errors say enough.
-  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+// Reads and transfers the IGES file in this process; InputError on what OCCT reports.
+TopoDS_Shape read_iges_shape(const std::string& path) {
   TopoDS_Shape shape;
   try {
     IGESControl_Reader reader;
@@ -59,6 +63,82 @@ LoopImport import_iges(const std::string& path) {
   } catch (const Standard_Failure& failure) {
     throw InputError(path + ": OpenCASCADE failed reading the IGES file: " + failure.GetMessageString());
   }
+  return shape;
+}
+
+// OCCT 7.6 crashes on some malformed IGES files (a SEGV in IGESGeom_BSplineCurve::Init, unbounded
+// recursion through composite curves; found by fuzz/fuzz_iges), and those are signals, not
+// Standard_Failure. So the read and transfer run in a child process, which sends the shape back
+// through a pipe in OCCT's exact binary BRep format ('S' + shape) or an error message ('E' + text);
+// a child killed by a signal becomes an InputError naming the file.
+TopoDS_Shape read_iges_shape_isolated(const std::string& path) {
+  int fds[2];
+  if (::pipe(fds) != 0) return read_iges_shape(path);
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return read_iges_shape(path);
+  }
+  if (child == 0) {
+    ::close(fds[0]);
+    std::string payload;
+    try {
+      std::ostringstream out;
+      BinTools::Write(read_iges_shape(path), out);
+      payload = "S" + out.str();
+    } catch (const std::exception& error) {
+      payload = std::string("E") + error.what();
+    } catch (const Standard_Failure& failure) {
+      payload = std::string("E") + path + ": OpenCASCADE failed: " + failure.GetMessageString();
+    }
+    std::size_t sent = 0;
+    while (sent < payload.size()) {
+      const ssize_t n = ::write(fds[1], payload.data() + sent, payload.size() - sent);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) ::_exit(3);
+      sent += static_cast<std::size_t>(n);
+    }
+    ::close(fds[1]);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string payload;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    payload.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    throw InputError(path + ": OpenCASCADE crashed reading this IGES file (signal " + std::to_string(WTERMSIG(status)) +
+                     ", " + ::strsignal(WTERMSIG(status)) + "); the file is malformed or uses entities OpenCASCADE cannot read");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || payload.empty())
+    throw InputError(path + ": OpenCASCADE's IGES reader ended without a result (exit " +
+                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  if (payload[0] == 'E') throw InputError(payload.substr(1));
+  TopoDS_Shape shape;
+  try {
+    std::istringstream in(payload.substr(1));
+    BinTools::Read(shape, in);
+  } catch (const Standard_Failure& failure) {
+    throw InputError(path + ": the shape OpenCASCADE read could not be passed back: " + failure.GetMessageString());
+  }
+  return shape;
+}
+
+}  // namespace
+
+LoopImport import_iges(const std::string& path) {
+  require(std::filesystem::exists(path), path + ": no such file");
+  // OCCT's default printer writes progress to stdout, which carries data only; our errors say enough.
+  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+  const TopoDS_Shape shape = read_iges_shape_isolated(path);
   Bnd_Box box;
   BRepBndLib::Add(shape, box);
   require(!box.IsVoid(), path + ": the IGES model is empty");

@@ -320,6 +320,9 @@ void parse_path_data(const std::string& d, const Affine& m, const std::string& w
       case 'Z':
         add_line(current, start);
         current = start;
+        // Closepath takes no numbers; without this check the scanner would never move on.
+        if (scan.at_number())
+          throw InputError(where + ": numbers after closepath (Z) at character " + std::to_string(scan.position()));
         break;
     }
     previous = cmd;
