@@ -1,9 +1,14 @@
 #include "tools/post_process/post_process.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <functional>
+#include <thread>
 
 #include "formats/region_mesh_file.hpp"
 #include "formats/system_file.hpp"
@@ -66,6 +71,11 @@ void write_mesh_stats(const std::string& path, const PostProcessResult& r) {
 }
 
 }  // namespace
+
+std::size_t output_threads() {
+  const unsigned hw = std::thread::hardware_concurrency();
+  return std::clamp<std::size_t>(hw == 0 ? 1 : hw, 1, max_output_threads);
+}
 
 MeshQuality mesh_quality(const Grid& grid) {
   MeshQuality q;
@@ -162,35 +172,65 @@ void write_outputs(const PostProcessOptions& options, const PostProcessResult& r
   const std::filesystem::path dir(options.output_dir);
   std::filesystem::create_directories(dir);
   const Grid& grid = result.grid;
-  {
-    PhaseTimer timer("write grid.json");
-    write_grid_file((dir / "grid.json").string(), grid);
-  }
-  {
-    PhaseTimer timer("write mesh.msh, mesh.vtu, mesh.mesh");
-    write_msh_file((dir / "mesh.msh").string(), grid);
-    write_vtu_file((dir / "mesh.vtu").string(), grid);
-    write_medit_file((dir / "mesh.mesh").string(), grid);
-    write_triangle_files((dir / "mesh").string(), grid);  // mesh.node, mesh.ele, mesh.poly
-  }
-  write_mesh_stats((dir / "mesh-stats.json").string(), result);
-  if (options.write_picture) {
-    PhaseTimer timer("draw mesh.png");
-    std::vector<std::pair<int, int>> edges;
-    edges.reserve(grid.boundary_edges.size());
-    for (const auto& e : grid.boundary_edges) edges.emplace_back(e.a, e.b);
-    MeshDrawing drawing;
-    drawing.nodes = grid.nodes;
-    drawing.triangles = grid.triangles;
-    drawing.triangle_material = grid.triangle_material;
-    drawing.boundary_edges = edges;
-    PictureOptions picture;
-    picture.width_px = options.picture_width_px;
-    picture.title = std::to_string(grid.nodes.size()) + " nodes, " + std::to_string(grid.triangles.size()) +
-                    " triangles, min angle " + format("%.1f", result.quality.min_angle_deg) + " deg, mean radius ratio " +
-                    format("%.3f", result.quality.mean_radius_ratio);
-    draw_mesh_png((dir / "mesh.png").string(), drawing, picture);
-  }
+
+  // The output files are independent (each reads the finished grid only): they are written by
+  // up to output_threads workers at once, so the second core formats numbers and draws the picture
+  // while the first writes. Each task's time is logged after all have finished, in a fixed order
+  // (log lines from several threads could interleave).
+  struct OutputTask {
+    std::string phase;
+    std::function<void()> run;
+    double seconds = 0;
+  };
+  std::vector<OutputTask> tasks;
+  if (options.write_picture)  // the longest task first
+    tasks.push_back({"draw mesh.png", [&] {
+                       std::vector<std::pair<int, int>> edges;
+                       edges.reserve(grid.boundary_edges.size());
+                       for (const auto& e : grid.boundary_edges) edges.emplace_back(e.a, e.b);
+                       MeshDrawing drawing;
+                       drawing.nodes = grid.nodes;
+                       drawing.triangles = grid.triangles;
+                       drawing.triangle_material = grid.triangle_material;
+                       drawing.boundary_edges = edges;
+                       PictureOptions picture;
+                       picture.width_px = options.picture_width_px;
+                       picture.title = std::to_string(grid.nodes.size()) + " nodes, " + std::to_string(grid.triangles.size()) +
+                                       " triangles, min angle " + format("%.1f", result.quality.min_angle_deg) +
+                                       " deg, mean radius ratio " + format("%.3f", result.quality.mean_radius_ratio);
+                       draw_mesh_png((dir / "mesh.png").string(), drawing, picture);
+                     }});
+  tasks.push_back({"write mesh.vtu", [&] { write_vtu_file((dir / "mesh.vtu").string(), grid); }});
+  tasks.push_back({"write mesh.msh", [&] { write_msh_file((dir / "mesh.msh").string(), grid); }});
+  tasks.push_back({"write grid.json", [&] { write_grid_file((dir / "grid.json").string(), grid); }});
+  tasks.push_back({"write mesh.mesh", [&] { write_medit_file((dir / "mesh.mesh").string(), grid); }});
+  tasks.push_back({"write mesh.node, mesh.ele, mesh.poly", [&] { write_triangle_files((dir / "mesh").string(), grid); }});
+  tasks.push_back({"write mesh-stats.json", [&] { write_mesh_stats((dir / "mesh-stats.json").string(), result); }});
+
+  const auto wall = std::chrono::steady_clock::now();
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(tasks.size());
+  auto worker = [&] {
+    for (std::size_t k; (k = next++) < tasks.size();) {
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        tasks[k].run();
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+      tasks[k].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  };
+  const std::size_t threads = std::min(tasks.size(), output_threads());
+  std::vector<std::thread> pool;
+  for (std::size_t i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)  // the first failing task in the fixed order
+    if (e) std::rethrow_exception(e);
+  for (const auto& t : tasks) log_verbose(t.phase + ": " + format("%.3f", t.seconds) + " s");
+  log_verbose("outputs on " + std::to_string(threads) + " thread(s): " +
+              format("%.3f", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count()) + " s");
 }
 
 PostProcessResult run_post_process(const PostProcessOptions& options) {

@@ -3,6 +3,7 @@
 // the exports (mesh.msh, mesh.vtu, mesh.mesh, mesh.png).
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "formats/grid_file.hpp"
@@ -41,7 +42,12 @@ MeshQuality mesh_quality(const Grid& grid);
 // Phases 1-3: read, merge, renumber. No files written.
 PostProcessResult build_grid(const PostProcessOptions& options);
 
-// Phase 4: grid.json, mesh.msh, mesh.vtu, mesh.mesh, mesh.png into options.output_dir.
+// Threads that write the output files at once: the hardware's, at most max_output_threads.
+constexpr std::size_t max_output_threads = 4;
+std::size_t output_threads();
+
+// Phase 4: grid.json, mesh.msh, mesh.vtu, mesh.mesh, mesh.node/.ele/.poly, mesh-stats.json and
+// mesh.png into options.output_dir, the files written concurrently (output_threads()).
 void write_outputs(const PostProcessOptions& options, const PostProcessResult& result);
 
 // The whole stage.
