@@ -34,12 +34,13 @@ double peak_rss_bytes() {
 // Uniform h giving about `triangles` equilateral triangles on the square with a hole (area 0.96).
 double size_for(double triangles) { return std::sqrt(0.96 / (std::sqrt(3.0) / 4 * triangles)); }
 
-void mesh_square_with_hole(benchmark::State& state, Placement placement, bool quality_pass = true) {
+void mesh_square_with_hole(benchmark::State& state, Placement placement, bool quality_pass = true, int sweeps = default_quality_sweeps) {
   const double h = size_for(static_cast<double>(state.range(0)));
   const BoundaryFile boundary = test::square_with_hole_region(h);
   Mesh2dOptions options;
   options.deployment.placement = placement;
   options.quality.improve = quality_pass;
+  options.quality.global_sweeps = sweeps;
   options.compute_quality = false;  // as mesh2d runs without -v; quality computed once below
   Mesh2dResult last;
   for (auto _ : state) {
@@ -140,11 +141,14 @@ void BM_mesh2d_graded_plate(benchmark::State& state) { graded_plate(state, true)
 void BM_mesh2d_graded_plate_cdt_only(benchmark::State& state) { graded_plate(state, false); }
 void BM_mesh2d_staggered(benchmark::State& state) { mesh_square_with_hole(state, Placement::staggered); }
 void BM_mesh2d_staggered_cdt_only(benchmark::State& state) { mesh_square_with_hole(state, Placement::staggered, false); }
+// The quality pass without the global sweeps (--quality-sweeps 0): bad triangles only.
+void BM_mesh2d_staggered_no_sweeps(benchmark::State& state) { mesh_square_with_hole(state, Placement::staggered, true, 0); }
 void BM_mesh2d_paper(benchmark::State& state) { mesh_square_with_hole(state, Placement::paper); }
 
 BENCHMARK(BM_mesh2d_staggered)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mesh2d_paper)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mesh2d_staggered_cdt_only)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_mesh2d_staggered_no_sweeps)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mesh2d_graded_plate)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mesh2d_graded_plate_cdt_only)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 // Registered last: its peak RSS does not disturb ours.

@@ -17,10 +17,14 @@ namespace offsetmesh::mesh2d {
 // Default resource guard: refuse regions whose estimated node count is above this.
 inline constexpr double default_max_nodes = 20e6;
 
-// mesh2d's default quality pass: on, with QualityOptions' tolerances.
+// mesh2d's default quality pass: on, with QualityOptions' tolerances and two smoothing sweeps over
+// every interior node (on the 74 external cases: mean 2r/R >= 0.95 on 68 instead of 49; about 7%
+// of mesh2d's CPU time at 1M triangles, docs/tools/mesh2d.md).
+inline constexpr int default_quality_sweeps = 2;
 inline QualityOptions default_quality_options() {
   QualityOptions q;
   q.improve = true;
+  q.global_sweeps = default_quality_sweeps;
   return q;
 }
 

@@ -230,20 +230,29 @@ class QualityPass {
   std::vector<int> run(int next_input, std::size_t mesh_nodes) {
     next_input_ = next_input;
     max_inserted_ = static_cast<std::size_t>(std::max(64.0, options_.max_inserted_fraction * double(mesh_nodes)));
+    // Three scans of all faces in all: before, after the insertions, at the end.
     std::vector<Face_handle> bad = bad_faces_everywhere();
     stats_.quality_bad_before = bad.size();
-    if (bad.empty()) return {};
+    if (bad.empty() && options_.global_sweeps == 0) return {};
     smooth_around(bad);
-    refine(bad_faces_everywhere());
-    smooth_around(bad_faces_everywhere());
-    if (options_.global_sweeps > 0) {
-      std::vector<Vertex_handle> all;
-      for (Vertex_handle v : cdt_.finite_vertex_handles())
-        if (movable(v)) all.push_back(v);
-      std::sort(all.begin(), all.end(), [](Vertex_handle a, Vertex_handle b) { return a->info().input < b->info().input; });
-      for (int sweep = 0; sweep < options_.global_sweeps; ++sweep)
-        for (Vertex_handle v : all) smooth_vertex(v);
+    refine(bad);  // flips keep faces alive: the handles are still faces (push() checks them again)
+    // The faces still bad, and the interior nodes of every face below sweep_below_angle_deg.
+    const double below = sin2_of_deg(options_.sweep_below_angle_deg);
+    bad.clear();
+    std::vector<Vertex_handle> poor;
+    for (Face_handle f : cdt_.finite_face_handles()) {
+      if (!f->info().in_region()) continue;
+      if (improvable(f)) bad.push_back(f);
+      if (options_.global_sweeps > 0 && smallest_angle(f).first < below)
+        for (int k = 0; k < 3; ++k)
+          if (movable(f->vertex(k))) poor.push_back(f->vertex(k));
     }
+    smooth_around(bad);
+    // Global sweeps for the mean quality, in input order (a good mesh has few such nodes).
+    std::sort(poor.begin(), poor.end(), [](Vertex_handle x, Vertex_handle y) { return x->info().input < y->info().input; });
+    poor.erase(std::unique(poor.begin(), poor.end()), poor.end());
+    for (int sweep = 0; sweep < options_.global_sweeps; ++sweep)
+      for (Vertex_handle v : poor) smooth_vertex(v, below);
     stats_.quality_bad_after = bad_faces_everywhere().size();
     return inserted_layers_;
   }
@@ -335,9 +344,11 @@ class QualityPass {
   // Moves v to the best of its candidate positions (centroid of the link; the mean of the apexes
   // of equilateral triangles on the link edges; halfway to each) when that raises the star's
   // smallest angle. Returns true when it moved.
-  bool smooth_vertex(Vertex_handle v) {
+  // only_below_sin2: leave v alone when its star's smallest angle is already above this.
+  bool smooth_vertex(Vertex_handle v, double only_below_sin2 = 2.0) {
     if (!movable(v)) return false;
-    std::vector<Face_handle> star;
+    std::vector<Face_handle>& star = star_;
+    star.clear();
     Cdt::Face_circulator fc = cdt_.incident_faces(v), done = fc;
     do {
       if (cdt_.is_infinite(fc) || !fc->info().in_region()) return false;
@@ -363,6 +374,7 @@ class QualityPass {
                                  Point(0.5 * (here.x() + cx / n), 0.5 * (here.y() + cy / n)),
                                  Point(0.5 * (here.x() + ex / n), 0.5 * (here.y() + ey / n))};
     double best = star_quality(v, here, star);
+    if (best >= only_below_sin2) return false;
     int chosen = -1;
     constexpr double min_gain = 1e-6;  // a move must gain this much sin^2: no churning on round-off
     for (int c = 0; c < 4; ++c) {
@@ -554,6 +566,7 @@ class QualityPass {
   std::size_t max_inserted_ = 0;
   std::vector<int> inserted_layers_;
   std::unordered_set<const void*> removed_;  // slots of removed vertices not reused since
+  std::vector<Face_handle> star_;             // smooth_vertex's buffer
   double target_sin2_;
 };
 

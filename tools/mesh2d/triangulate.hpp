@@ -50,7 +50,8 @@ struct QualityOptions {
   double max_inserted_fraction = 2.0;      // at most this many off-centres per node of the CDT: a
                                            // safety bound (a fine boundary against a coarse size
                                            // field, hyperthermia: 1.3 per node to reach 28 deg)
-  int global_sweeps = 0;                   // then smoothing sweeps over every interior node (mean quality)
+  int global_sweeps = 0;                   // then smoothing sweeps for the mean quality, over the
+  double sweep_below_angle_deg = 40.0;     // interior nodes of every triangle with an angle below this
 };
 
 // `nodes` starts with the boundary nodes in boundary-file order (loops, slits, fixed nodes), as
