@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
             ->capture_default_str();
         app.add_option("--quality-angle", options.quality.target_angle_deg, "quality pass: triangles with a smaller angle (deg) are improved")
             ->check(CLI::Range(1.0, 34.0))->capture_default_str();
-        app.add_option("--quality-sweeps", options.quality.global_sweeps, "quality pass: smoothing sweeps over every interior node afterwards")
+        app.add_option("--quality-sweeps", options.quality.global_sweeps, "quality pass: then smoothing sweeps over the interior nodes of triangles below 40 deg (mean quality)")
             ->check(CLI::Range(0, 100))->capture_default_str();
         app.add_option("--quality-max-inserted", options.quality.max_inserted_fraction, "quality pass: at most this many off-centres per mesh node")
             ->check(CLI::Range(0.0, 10.0))->capture_default_str();
