@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
         pr = app.add_option("--physics-resolution", physics_resolution, "physics resolution (overrides the problem's)");
         app.add_flag("--convex-hull", options.convex_hull, "the convex hull closes the domain (Triangle's -c)");
         app.add_option("--max-boundary-nodes", options.discretisation.max_boundary_nodes,
-                       "refuse a boundary resolution that would make more boundary points than this (default 1e7)")
-            ->check(CLI::PositiveNumber);
+                       "resource guard: refuse a boundary resolution that would make more boundary points than this")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
         app.add_option("--density", density_path,
                        "a previous density.json: the boundary spacing is also at most its h (boundary adaptive)");
       },
