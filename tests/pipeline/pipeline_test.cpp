@@ -6,8 +6,10 @@
 // empty (mesh area equals the domain area to 1e-9 relative), and gmsh reloads mesh.msh with the
 // same node and element counts. Quality per case (mean radius ratio 2r/R, minimum angle excluding
 // triangles at input corners sharper than 40 degrees) goes into the test log and into the table
-// <build>/pipeline-quality.tsv (targets: mean >= 0.95, min >= 25 deg; enforced with
-// OFFSETMESH_STRICT_QUALITY=1).
+// <build>/pipeline-quality.tsv (targets: mean >= 0.95, min >= 25 deg). Every case is held to the
+// targets except those in quality_floors below, which are held to what mesh2d's quality pass reaches
+// on them (no regression), each with the reason; OFFSETMESH_STRICT_QUALITY=1 holds every case to the
+// targets.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,6 +43,57 @@ constexpr double target_min_angle_deg = 25.0;
 constexpr int data_max_iterations = 2;          // data/ examples with physics: two iterations keep the test short
 // A case taking longer than this is a failure (a runaway mesh), not a reason to hold up the suite.
 constexpr int case_timeout_s = 180;
+
+// Cases below the targets with mesh2d's default quality pass (docs/tools/mesh2d.md), held to what
+// they reach (floors a little below the measured figures of 2026-12-14), and why. mesh2d may add
+// no node on a boundary or interface segment, so where the boundary spacing itself forbids good
+// triangles it cannot do better; finer boundary spacing there (data_input) would.
+constexpr const char* wedge = "worst triangles have all three nodes on the boundary, in a wedge or spike narrower than the boundary spacing";
+constexpr const char* strip = "worst triangles have all three nodes on the boundary, in strips between nearly coincident lines (spacing ~13x the width)";
+constexpr const char* short_segment = "a short input segment between long ones at a corner: no interior node fits";
+constexpr const char* mean_graded = "angles met; mean only: graded from a small hole to a coarse square";
+constexpr const char* mean_coarse = "angles met; mean only: coarse at resolution 50, boundary triangles dominate";
+constexpr const char* adaptive = "adaptive (physics density, 2 iterations): fine boundary spacing against a coarse physics field";
+struct QualityFloor {
+  const char* name;
+  double min_angle_deg;
+  double mean_radius_ratio;
+  const char* reason;
+};
+constexpr QualityFloor quality_floors[] = {
+    {"la_r50", 3, 0.95, strip},
+    {"la_r85", 3, 0.95, strip},
+    {"square_circle_hole_r50", 25, 0.91, mean_graded},
+    {"square_circle_hole_r85", 25, 0.93, mean_graded},
+    {"eberly_10_r50", 12, 0.95, wedge},
+    {"eberly_10_r85", 12, 0.95, wedge},
+    {"elgindy_1_r50", 6, 0.95, wedge},
+    {"elgindy_1_r85", 6, 0.95, wedge},
+    {"held_1_r50", 12, 0.95, wedge},
+    {"held_1_r85", 12, 0.95, wedge},
+    {"held_12_r50", 25, 0.93, mean_coarse},
+    {"held_7a_r50", 9, 0.95, wedge},
+    {"held_7a_r85", 9, 0.95, wedge},
+    {"held_7b_r50", 16, 0.95, wedge},
+    {"held_7b_r85", 16, 0.95, wedge},
+    {"held_7c_r50", 11, 0.92, wedge},
+    {"held_7c_r85", 10, 0.95, wedge},
+    {"mapbox_dude_r50", 16, 0.93, short_segment},
+    {"mapbox_dude_r85", 16, 0.95, short_segment},
+    {"matisse_blue_r50", 3, 0.95, wedge},
+    {"matisse_blue_r85", 3, 0.95, wedge},
+    {"matisse_nuit_r50", 11, 0.92, wedge},
+    {"matisse_nuit_r85", 10, 0.95, wedge},
+    {"mei_5_r50", 25, 0.93, mean_coarse},
+    {"mei_6_r50", 21, 0.93, wedge},
+    {"mei_6_r85", 22, 0.95, wedge},
+    {"meisters_3_r50", 16, 0.95, wedge},
+    {"meisters_3_r85", 16, 0.95, wedge},
+    {"skimage_horse_r50", 18, 0.95, wedge},
+    {"skimage_horse_r85", 18, 0.95, wedge},
+    {"data_blade", 25, 0.89, adaptive},
+    {"data_hyperthermia", 18, 0.88, adaptive},
+};
 
 struct PipelineCase {
   std::string name;        // test name: letters, digits, underscores
@@ -254,13 +307,19 @@ TEST_P(Pipeline, MeshIsConformingAndReloads) {
                 q.mean_radius_ratio, q.min_angle_deg, q.excluded_triangles, seconds, meets ? "yes" : "no");
   std::cout << "[quality] " << row << std::endl;
   record_quality(c.name, row);
-  // The targets are the goals for the mesher, reported in the table; they fail the test
-  // only when asked (OFFSETMESH_STRICT_QUALITY=1), so that a conformity regression stays visible.
+  // The targets, or the floor (no regression) where a case is known not to reach them.
+  double want_angle = target_min_angle_deg, want_mean = target_mean_radius_ratio;
+  const char* why = "";
   const char* strict = std::getenv("OFFSETMESH_STRICT_QUALITY");
-  if (strict && std::string(strict) == "1") {
-    EXPECT_GE(q.mean_radius_ratio, target_mean_radius_ratio) << c.name << ": mean radius ratio below the target";
-    EXPECT_GE(q.min_angle_deg, target_min_angle_deg) << c.name << ": minimum angle (sharp input corners excluded) below the target";
-  }
+  if (!(strict && std::string(strict) == "1"))
+    for (const QualityFloor& f : quality_floors)
+      if (c.name == f.name) {
+        want_angle = f.min_angle_deg;
+        want_mean = f.mean_radius_ratio;
+        why = f.reason;
+      }
+  EXPECT_GE(q.mean_radius_ratio, want_mean) << c.name << ": mean radius ratio below " << want_mean << " " << why;
+  EXPECT_GE(q.min_angle_deg, want_angle) << c.name << ": minimum angle (sharp input corners excluded) below " << want_angle << " " << why;
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Pipeline, ::testing::ValuesIn(all_cases()),

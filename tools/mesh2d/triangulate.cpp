@@ -230,7 +230,7 @@ class QualityPass {
   std::vector<int> run(int next_input, std::size_t mesh_nodes) {
     next_input_ = next_input;
     max_inserted_ = static_cast<std::size_t>(std::max(64.0, options_.max_inserted_fraction * double(mesh_nodes)));
-    // Three scans of all faces in all: before, after the insertions, at the end.
+    // Four scans of all faces in all: before, after the insertions, after the smoothing, at the end.
     std::vector<Face_handle> bad = bad_faces_everywhere();
     stats_.quality_bad_before = bad.size();
     if (bad.empty() && options_.global_sweeps == 0) return {};
@@ -253,6 +253,9 @@ class QualityPass {
     poor.erase(std::unique(poor.begin(), poor.end()), poor.end());
     for (int sweep = 0; sweep < options_.global_sweeps; ++sweep)
       for (Vertex_handle v : poor) smooth_vertex(v, below);
+    // A move raises its star's smallest angle but may lower another star triangle below the
+    // target: off-centres once more for those.
+    refine(bad_faces_everywhere());
     stats_.quality_bad_after = bad_faces_everywhere().size();
     return inserted_layers_;
   }
