@@ -25,6 +25,8 @@ SegmentGrid::SegmentGrid(const std::vector<Vec2>& points, const std::vector<std:
     items_.push_back(-1);  // keep cell_begin() dereferenceable
     return;
   }
+  boxes_.resize(segments.size());
+  for (int i = 0; i < static_cast<int>(segments.size()); ++i) boxes_[i] = segment_box(i);
   origin_ = box.min;
   const double n = static_cast<double>(segments.size());
   const double extent = std::max(box.largest_extent(), 1e-300);
@@ -36,7 +38,7 @@ SegmentGrid::SegmentGrid(const std::vector<Vec2>& points, const std::vector<std:
   // Two passes: count, then fill (CSR).
   std::vector<int> counts(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
   for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
-    const BoundingBox sb = segment_box(i);
+    const BoundingBox& sb = boxes_[i];
     for (int r = row_of(sb.min.y); r <= row_of(sb.max.y); ++r)
       for (int c = column_of(sb.min.x); c <= column_of(sb.max.x); ++c) ++counts[index(c, r) + 1];
   }
@@ -45,7 +47,7 @@ SegmentGrid::SegmentGrid(const std::vector<Vec2>& points, const std::vector<std:
   items_.assign(offsets_.back(), 0);
   std::vector<int> fill(offsets_.begin(), offsets_.end() - 1);
   for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
-    const BoundingBox sb = segment_box(i);
+    const BoundingBox& sb = boxes_[i];
     for (int r = row_of(sb.min.y); r <= row_of(sb.max.y); ++r)
       for (int c = column_of(sb.min.x); c <= column_of(sb.max.x); ++c) items_[fill[index(c, r)]++] = i;
   }

@@ -4,6 +4,7 @@
 // at most ~4 cells per segment.
 #pragma once
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -47,24 +48,40 @@ class SegmentGrid {
   int columns_ = 1, rows_ = 1;
   std::vector<int> offsets_;  // CSR: cell -> [offsets_[c], offsets_[c+1]) in items_
   std::vector<int> items_;
+  std::vector<BoundingBox> boxes_;  // segment_box(i), computed once
 };
 
 template <class Visit>
 void SegmentGrid::for_each_candidate_pair(Visit&& visit) const {
+  // Within a cell: sweep the boxes in order of their low x, so that only pairs overlapping in x are
+  // looked at (a cell along a dense curve holds hundreds of segments, and all its pairs would be
+  // quadratic). The pairs found are then visited in (i, j) order, as a plain double loop would.
+  std::vector<int> order;
+  std::vector<std::pair<int, int>> found;
   for (int row = 0; row < rows_; ++row)
     for (int column = 0; column < columns_; ++column) {
       const int* b = cell_begin(column, row);
       const int* e = cell_end(column, row);
-      for (const int* p = b; p != e; ++p)
-        for (const int* q = p + 1; q != e; ++q) {
-          const BoundingBox bp = segment_box(*p), bq = segment_box(*q);
-          if (bp.max.x < bq.min.x || bq.max.x < bp.min.x || bp.max.y < bq.min.y || bq.max.y < bp.min.y)
-            continue;
+      if (e - b < 2) continue;
+      order.assign(b, e);
+      std::sort(order.begin(), order.end(), [&](int p, int q) {
+        return boxes_[p].min.x < boxes_[q].min.x || (boxes_[p].min.x == boxes_[q].min.x && p < q);
+      });
+      found.clear();
+      for (std::size_t a = 0; a < order.size(); ++a) {
+        const BoundingBox& bp = boxes_[order[a]];
+        for (std::size_t c = a + 1; c < order.size(); ++c) {
+          const BoundingBox& bq = boxes_[order[c]];
+          if (bq.min.x > bp.max.x) break;
+          if (bp.max.y < bq.min.y || bq.max.y < bp.min.y) continue;
           const double low_x = bp.min.x > bq.min.x ? bp.min.x : bq.min.x;
           const double low_y = bp.min.y > bq.min.y ? bp.min.y : bq.min.y;
           if (column_of(low_x) != column || row_of(low_y) != row) continue;
-          visit(*p < *q ? *p : *q, *p < *q ? *q : *p);
+          found.emplace_back(std::min(order[a], order[c]), std::max(order[a], order[c]));
         }
+      }
+      std::sort(found.begin(), found.end());
+      for (const auto& [i, j] : found) visit(i, j);
     }
 }
 
