@@ -92,7 +92,7 @@ constexpr QualityFloor quality_floors[] = {
     {"skimage_horse_r50", 18, 0.95, wedge},
     {"skimage_horse_r85", 18, 0.95, wedge},
     {"data_blade", 25, 0.89, adaptive},
-    {"data_hyperthermia", 18, 0.88, adaptive},
+    {"data_hyperthermia", 27, 0.88, adaptive},
 };
 
 struct PipelineCase {

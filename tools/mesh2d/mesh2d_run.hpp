@@ -18,8 +18,8 @@ namespace offsetmesh::mesh2d {
 inline constexpr double default_max_nodes = 20e6;
 
 // mesh2d's default quality pass: on, with QualityOptions' tolerances and two smoothing sweeps over
-// every interior node (on the 74 external cases: mean 2r/R >= 0.95 on 68 instead of 49; about 7%
-// of mesh2d's CPU time at 1M triangles, docs/tools/mesh2d.md).
+// the interior nodes of triangles below 40 deg (on the 74 pipeline cases: mean 2r/R >= 0.95 on 64
+// instead of 49 without them; about 3% of mesh2d's CPU time at 1M triangles, docs/tools/mesh2d.md).
 inline constexpr int default_quality_sweeps = 2;
 inline QualityOptions default_quality_options() {
   QualityOptions q;
