@@ -1,11 +1,24 @@
 #include "libcommon/cli.hpp"
 
+#include <cstdlib>
 #include <iostream>
 
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 
 namespace offsetmesh {
+
+namespace {
+
+// The values formats/encoding.hpp's parse_encoding takes, and the variable its writers read: the
+// --encoding flag sets that variable for this process, so every writer of every tool obeys it.
+constexpr const char* encoding_variable = "OFFSETMESH_ENCODING";
+
+bool is_encoding_name(const std::string& value) {
+  return value == "text" || value == "binary" || value == "auto" || value == "automatic";
+}
+
+}  // namespace
 
 int run_tool(int argc, char** argv, const std::string& tool_name, const std::string& description,
              bool output_required, const std::function<void(CLI::App&)>& setup,
@@ -18,9 +31,19 @@ int run_tool(int argc, char** argv, const std::string& tool_name, const std::str
   if (output_required) out->required();
   app.add_flag("-v,--verbose", common.verbose, "per-phase timings and details on stderr");
   app.add_flag("-q,--quiet", common.quiet, "no messages except errors");
+  std::string encoding;
+  app.add_option("--encoding", encoding,
+                 "large arrays of the stage files written: text, binary (raw little-endian blocks) or auto "
+                 "(binary from 100k entries); default $OFFSETMESH_ENCODING, else auto")
+      ->check(CLI::IsMember({"text", "binary", "auto"}));
   try {
     setup(app);
     app.parse(argc, argv);
+    if (!encoding.empty()) {
+      ::setenv(encoding_variable, encoding.c_str(), 1);
+    } else if (const char* v = std::getenv(encoding_variable); v != nullptr && *v != '\0' && !is_encoding_name(v)) {
+      throw UsageError(std::string(encoding_variable) + "=" + v + ": expected text, binary or auto");
+    }
   } catch (const CLI::ParseError& e) {
     // --help and --version come through here with exit code 0.
     const int code = app.exit(e);

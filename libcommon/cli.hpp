@@ -1,7 +1,9 @@
 // The one vocabulary of options shared by all six tools, and the single try/catch at main's boundary.
 //
 // Every tool has: --help, --version, -o/--output, -v/--verbose (per-phase timings on stderr),
-// -q/--quiet. Exit status: 0 ok, 1 bad input or failed computation, 2 usage.
+// -q/--quiet, --encoding (how the large arrays of the stage files it writes are stored: text,
+// binary or auto; formats/README.md, "Binary encoding"). Exit status: 0 ok, 1 bad input or failed
+// computation, 2 usage.
 #pragma once
 
 #include <CLI/CLI.hpp>

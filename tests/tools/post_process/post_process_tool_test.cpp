@@ -81,3 +81,27 @@ TEST(PostProcessTool, UsageErrorsExitTwo) {
   EXPECT_EQ(test::run_command(test::tool("post_process") + " --no-such-option", w + "/log2.txt"), 2);
   EXPECT_EQ(test::run_command(test::tool("post_process") + " --help", w + "/log3.txt"), 0);
 }
+
+// --encoding (every tool has it, libcommon/cli): binary puts the grid's arrays in a raw-le block
+// after the JSON text, text keeps them JSON; both read back to the same grid. A bad value of the
+// flag or of OFFSETMESH_ENCODING is a usage error, exit 2, with nothing written.
+TEST(PostProcessTool, EncodingFlagChoosesTheGridEncoding) {
+  const std::string w = write_two_region_case("PostProcessTool.Encoding");
+  const std::string index = w + "/regions/index.json";
+  const std::string post = test::tool("post_process") + " " + index + " --no-picture";
+  ASSERT_EQ(test::run_command(post + " -o " + w + "/bin --encoding binary", w + "/log1"), 0) << read_file_text(w + "/log1");
+  ASSERT_EQ(test::run_command(post + " -o " + w + "/text --encoding text", w + "/log2"), 0) << read_file_text(w + "/log2");
+  const std::string binary_text = read_file_text(w + "/bin/grid.json");
+  const std::string plain_text = read_file_text(w + "/text/grid.json");
+  EXPECT_NE(binary_text.find(std::string("\0raw-le\n", 8)), std::string::npos);
+  EXPECT_EQ(plain_text.find('\0'), std::string::npos);
+  const Grid a = read_grid_file(w + "/bin/grid.json"), b = read_grid_file(w + "/text/grid.json");
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  for (std::size_t i = 0; i < a.nodes.size(); ++i) EXPECT_EQ(a.nodes[i], b.nodes[i]);
+  ASSERT_EQ(a.triangles.size(), b.triangles.size());
+  EXPECT_EQ(test::run_command(post + " -o " + w + "/bad1 --encoding zip", w + "/log3"), 2);
+  EXPECT_EQ(test::run_command("OFFSETMESH_ENCODING=zip " + post + " -o " + w + "/bad2", w + "/log4"), 2);
+  EXPECT_NE(read_file_text(w + "/log4").find("OFFSETMESH_ENCODING=zip"), std::string::npos) << read_file_text(w + "/log4");
+  EXPECT_FALSE(fs::exists(w + "/bad1/grid.json"));
+  EXPECT_FALSE(fs::exists(w + "/bad2/grid.json"));
+}
