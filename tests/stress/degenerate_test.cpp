@@ -54,10 +54,10 @@ Outcome mesh(const std::string& name, const Json& doc) {
   return o;
 }
 
-Outcome mesh_file(const std::string& name, const std::string& problem_path) {
+Outcome mesh_file(const std::string& name, const std::string& problem_path, const std::string& mesh2d_options = "") {
   Outcome o;
   o.work = test::scratch_dir("StressDegenerate." + name);
-  o.run = stress::run_stages(problem_path, o.work, test::bin_dir());
+  o.run = stress::run_stages(problem_path, o.work, test::bin_dir(), mesh2d_options);
   return o;
 }
 
@@ -227,10 +227,14 @@ std::vector<std::array<long, 3>> canonical_triangles(const Grid& g) {
   return tris;
 }
 
+// The paper's method (mesh2d --quality paper) must give the same triangles at any scale; mesh2d's
+// default quality pass smooths and flips from there, so a tie decided the other way at one scale
+// sends it down another path: with it, the counts agree to k_max_flipped_fraction and both meshes
+// are valid and meet the angle target.
 void expect_same_topology(const std::string& name, const std::string& variant) {
   const std::string dir = test::source_dir() + "/tests/stress/regressions/";
-  const auto unit = mesh_file(name + "Unit", dir + "square-hole-unit.json");
-  const auto other = mesh_file(name, dir + variant);
+  const auto unit = mesh_file(name + "Unit", dir + "square-hole-unit.json", "--quality paper");
+  const auto other = mesh_file(name, dir + variant, "--quality paper");
   ASSERT_TRUE(unit.run.ok) << unit.run.message;
   ASSERT_TRUE(other.run.ok) << other.run.message;
   const GeometryFile gu = read_geometry_file(unit.work + "/geometry.json"), go = read_geometry_file(other.work + "/geometry.json");
@@ -247,6 +251,19 @@ void expect_same_topology(const std::string& name, const std::string& variant) {
       << only_a.size() << " of " << ta.size() << " triangles differ";
   const auto r = test::check_conformity(b.nodes, b.triangles, test::segments_of(go));
   EXPECT_TRUE(r.ok()) << test::summary(r);
+
+  const auto unit_q = mesh_file(name + "UnitQuality", dir + "square-hole-unit.json");
+  const auto other_q = mesh_file(name + "Quality", dir + variant);
+  ASSERT_TRUE(unit_q.run.ok) << unit_q.run.message;
+  ASSERT_TRUE(other_q.run.ok) << other_q.run.message;
+  const Grid aq = grid_of(unit_q), bq = grid_of(other_q);
+  EXPECT_NEAR(double(bq.nodes.size()), double(aq.nodes.size()), k_max_flipped_fraction * double(aq.nodes.size()));
+  for (const auto* o : {&unit_q, &other_q}) {
+    const Grid g = grid_of(*o);
+    const auto rq = test::check_conformity(g.nodes, g.triangles, test::segments_of(read_geometry_file(o->work + "/geometry.json")));
+    EXPECT_TRUE(rq.ok()) << test::summary(rq);
+    EXPECT_GE(rq.min_angle_deg, 25.0) << test::summary(rq);
+  }
 }
 }  // namespace
 

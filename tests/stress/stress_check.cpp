@@ -102,7 +102,8 @@ std::string check_grid(const StressDomain& domain, const std::string& geometry_p
   return problems.str();
 }
 
-StageRun run_stages(const std::string& problem, const std::string& work, const std::string& bin_dir) {
+StageRun run_stages(const std::string& problem, const std::string& work, const std::string& bin_dir,
+                    const std::string& mesh2d_options) {
   StageRun run;
   auto stage = [&](const std::string& name, const std::string& args, const std::string& log_name) {
     const std::string log = work + "/" + log_name + ".log";
@@ -125,7 +126,8 @@ StageRun run_stages(const std::string& problem, const std::string& work, const s
       const std::string id = std::to_string(region.at("id").get<int>());
       const std::string b = work + "/regions/" + region.at("boundary").get<std::string>();
       const std::string m = work + "/regions/" + region.at("mesh").get<std::string>();
-      if (!stage("mesh2d", quoted(b) + " -o " + quoted(m), "mesh2d-" + id)) {
+      if (!stage("mesh2d", quoted(b) + " -o " + quoted(m) + (mesh2d_options.empty() ? "" : " " + mesh2d_options),
+                 "mesh2d-" + id)) {
         run.message = "region " + id + ": " + run.message;
         return run;
       }

@@ -31,7 +31,9 @@ struct StageRun {
   std::string failed_stage;
   std::string message;
 };
-StageRun run_stages(const std::string& problem_path, const std::string& work, const std::string& bin_dir);
+// `mesh2d_options` are added to every mesh2d command (e.g. "--quality paper").
+StageRun run_stages(const std::string& problem_path, const std::string& work, const std::string& bin_dir,
+                    const std::string& mesh2d_options = "");
 
 // Meshes `domain` in the folder `work` (created, emptied first) with the tools in `bin_dir`.
 CaseResult run_case(const StressDomain& domain, const std::string& work, const std::string& bin_dir);
