@@ -10,7 +10,7 @@ add_library(assess_lib
   size_gradation.cpp
   zz_estimator.cpp
 )
-target_link_libraries(assess_lib PUBLIC offsetmesh_formats PRIVATE PkgConfig::MUPARSER)
+target_link_libraries(assess_lib PUBLIC offsetmesh_formats)
 if(TARGET offsetmesh_draw)
   target_link_libraries(assess_lib PUBLIC offsetmesh_draw)
 else()

@@ -14,7 +14,7 @@ add_library(data_input_lib STATIC
   region_seeds.cpp
   svg_import.cpp
 )
-target_link_libraries(data_input_lib PUBLIC offsetmesh_formats PRIVATE PkgConfig::MUPARSER)
+target_link_libraries(data_input_lib PUBLIC offsetmesh_formats)
 # The gap search's R-tree (feature_size.cpp) is header-only Boost.Geometry.
 find_package(Boost 1.74 REQUIRED)
 target_link_libraries(data_input_lib PRIVATE Boost::headers)

@@ -18,7 +18,7 @@ add_library(fem2d_lib
   transient.cpp
 )
 target_include_directories(fem2d_lib PUBLIC ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(fem2d_lib PUBLIC offsetmesh_formats offsetmesh_common PkgConfig::MUPARSER
+target_link_libraries(fem2d_lib PUBLIC offsetmesh_formats offsetmesh_common
                       ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 
 # hypre (Debian's libhypre-dev is built with MPI; fem2d uses it on one process).

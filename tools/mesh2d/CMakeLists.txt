@@ -8,7 +8,7 @@ file(GLOB mesh2d_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM mesh2d_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 
 add_library(mesh2d_lib ${mesh2d_sources})
-target_link_libraries(mesh2d_lib PUBLIC offsetmesh_formats CGAL::CGAL PkgConfig::MUPARSER)
+target_link_libraries(mesh2d_lib PUBLIC offsetmesh_formats CGAL::CGAL)
 
 add_executable(mesh2d main.cpp)
 target_link_libraries(mesh2d PRIVATE mesh2d_lib)

@@ -1,6 +1,5 @@
 #include "tools/mesh2d/size_field.hpp"
 
-#include <muParser.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <utility>
 
 #include "libcommon/error.hpp"
+#include "libcommon/expression.hpp"
 #include "tools/mesh2d/triangulate.hpp"
 
 namespace offsetmesh::mesh2d {
@@ -367,38 +367,19 @@ namespace {
 
 class ExpressionSizeField : public SizeField {
  public:
-  explicit ExpressionSizeField(const std::string& expression) : expression_(expression) {
-    try {
-      parser_.DefineVar("x", &x_);
-      parser_.DefineVar("y", &y_);
-      parser_.SetExpr(expression);
-      x_ = 0; y_ = 0;
-      parser_.Eval();  // muparser reports syntax errors and unknown names on the first evaluation
-    } catch (const mu::Parser::exception_type& e) {
-      throw InputError("size expression \"" + expression + "\": " + e.GetMsg() +
-                       " (use x and y, e.g. --size-expr \"0.01 + 0.1*x\")");
-    }
-  }
+  explicit ExpressionSizeField(const std::string& expression)
+      : expression_(expression, "size expression (--size-expr, of x and y, e.g. \"0.01 + 0.1*x\")") {}
 
   double size_at(Vec2 p) const override {
-    x_ = p.x;
-    y_ = p.y;
-    double h;
-    try {
-      h = parser_.Eval();
-    } catch (const mu::Parser::exception_type& e) {
-      throw InputError("size expression \"" + expression_ + "\" at " + format_point(p) + ": " + e.GetMsg());
-    }
-    if (!(h > 0) || !std::isfinite(h))
-      throw InputError("size expression \"" + expression_ + "\" gives h = " + std::to_string(h) + " at " +
+    const double h = expression_(p.x, p.y);
+    if (!(h > 0))
+      throw InputError("size expression \"" + expression_.text() + "\" gives h = " + std::to_string(h) + " at " +
                        format_point(p) + "; the size must be positive and finite over the region");
     return h;
   }
 
  private:
-  std::string expression_;
-  mutable double x_ = 0, y_ = 0;
-  mutable mu::Parser parser_;
+  Expression expression_;  // not thread-safe, as SizeField users already assume (one field per thread)
 };
 
 class ClampedSizeField : public SizeField {
