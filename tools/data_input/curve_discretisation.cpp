@@ -1,7 +1,9 @@
 #include "tools/data_input/curve_discretisation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <string>
 
@@ -63,9 +65,141 @@ struct Discrete {
   GeometryFile geometry;
   std::vector<std::vector<int>> piece_points;     // ordered point indices along each piece
   std::vector<std::vector<double>> piece_positions;
+  std::vector<bool> tip_segment;                  // per geometry segment: the one segment at a wedge tip
 };
 
-Discrete build(const BoundaryModel& model, const SizeFunction& h, const DiscretisationOptions& options) {
+// Sharp wedge tips: a vertex where exactly two straight pieces meet at an angle theta below
+// wedge_tip_angle_deg. Across such a wedge, at distance s from the tip, the sides are s sin(theta)
+// apart; closer to the tip than where that reaches gap_spacings segment lengths (at the wedge floor
+// the spacing cannot follow the width), every segment would make a sliver between the two sides.
+// Those points are dropped: one segment from the tip to the first point where the width is
+// gap_spacings spacings, and the triangle on it sits in the input corner (excluded from quality).
+struct WedgeTip {
+  double sin_angle = 0;     // 0: not a tip
+  double reach = 0;         // the shorter side: the width estimate holds only that far
+};
+
+// Whether p lies inside the domain bounded by the segments (even-odd rule, a ray towards +x):
+// segments are bucketed into horizontal rows of height `row`, so a query reads one row.
+class EvenOddTest {
+ public:
+  EvenOddTest(const std::vector<Vec2>& points, const std::vector<GeometrySegment>& segments, BoundingBox box, double row)
+      : points_(points), box_(box), row_(row > 0 ? row : 1) {
+    rows_.resize(std::size_t(std::clamp(std::ceil(box.height() / row_) + 1, 1.0, 1e6)));
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      const double y0 = std::min(points[segments[k].a].y, points[segments[k].b].y);
+      const double y1 = std::max(points[segments[k].a].y, points[segments[k].b].y);
+      for (std::size_t r = row_of(y0); r <= row_of(y1); ++r) rows_[r].push_back({segments[k].a, segments[k].b});
+    }
+  }
+  bool inside(Vec2 p) const {
+    bool in = false;
+    for (const auto& [ia, ib] : rows_[row_of(p.y)]) {
+      const Vec2 a = points_[ia], b = points_[ib];
+      if ((a.y > p.y) == (b.y > p.y)) continue;
+      const double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+      if (x > p.x) in = !in;
+    }
+    return in;
+  }
+
+ private:
+  std::size_t row_of(double y) const {
+    return std::size_t(std::clamp(std::floor((y - box_.min.y) / row_), 0.0, double(rows_.size() - 1)));
+  }
+  const std::vector<Vec2>& points_;
+  BoundingBox box_;
+  double row_;
+  std::vector<std::vector<std::pair<int, int>>> rows_;
+};
+
+// The wedge tips of the model whose narrow side is inside the domain (by the even-odd rule over the
+// discretised boundary `d`): at a notch the domain is on the reflex side, where long segments would
+// only coarsen the mesh.
+std::vector<WedgeTip> wedge_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const Discrete& d,
+                                 BoundingBox box, double h0) {
+  std::vector<WedgeTip> tips(model.vertices.size());
+  if (!(fs.wedge_tip_angle_deg > 0)) return tips;
+  std::vector<int> degree(model.vertices.size(), 0);
+  std::vector<std::vector<int>> incident(model.vertices.size());
+  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    const Piece& piece = model.pieces[i];
+    ++degree[piece.start];
+    ++degree[piece.end];
+    if (piece.start == piece.end) continue;
+    incident[piece.start].push_back(int(i));
+    incident[piece.end].push_back(int(i));
+  }
+  const double max_angle = fs.wedge_tip_angle_deg * std::numbers::pi / 180.0;
+  int count = 0;
+  for (std::size_t v = 0; v < model.vertices.size(); ++v) {
+    if (degree[v] != 2 || incident[v].size() != 2) continue;
+    Vec2 dir[2];
+    double length[2];
+    bool straight = true;
+    for (int j = 0; j < 2; ++j) {
+      const Piece& piece = model.pieces[incident[v][j]];
+      straight = straight && piece.curve->is_straight();
+      length[j] = piece.curve->length();
+      const Vec2 other = model.vertices[piece.start == int(v) ? piece.end : piece.start];
+      dir[j] = other - model.vertices[v];
+    }
+    if (!straight || !(length[0] > 0) || !(length[1] > 0)) continue;
+    const double angle = std::atan2(std::fabs(cross(dir[0], dir[1])), dot(dir[0], dir[1]));
+    if (!(angle < max_angle)) continue;
+    tips[v] = {std::sin(angle), std::min(length[0], length[1])};
+    ++count;
+  }
+  if (count == 0) return tips;
+  // A probe on the bisector, a small fraction of the shorter side from the apex.
+  constexpr double probe_fraction = 1e-3;
+  const EvenOddTest domain(d.geometry.points, d.geometry.segments, box, h0);
+  for (std::size_t v = 0; v < model.vertices.size(); ++v) {
+    if (!(tips[v].sin_angle > 0)) continue;
+    Vec2 bisector{0, 0};
+    for (const int i : incident[v]) {
+      const Piece& piece = model.pieces[i];
+      const Vec2 u = model.vertices[piece.start == int(v) ? piece.end : piece.start] - model.vertices[v];
+      bisector = bisector + u * (1.0 / norm(u));
+    }
+    const Vec2 probe = model.vertices[v] + bisector * (0.5 * probe_fraction * tips[v].reach);
+    if (!domain.inside(probe)) tips[v] = {};
+  }
+  return tips;
+}
+
+// Drops the points of one piece that lie inside a wedge tip zone (see WedgeTip) at either end;
+// returns whether it cut at the start and at the end.
+std::array<bool, 2> cut_wedge_tips(std::vector<double>& positions, const WedgeTip& at_start, const WedgeTip& at_end,
+                                   double gap_spacings, double max_segment) {
+  const std::size_t n = positions.size() - 1;  // segments
+  if (n < 2) return {false, false};
+  const double length = positions[n];
+  std::size_t first = 1, last = n - 1;         // the first and last interior point kept
+  if (at_start.sin_angle > 0) {
+    std::size_t k = 1;
+    while (k + 1 <= n && positions[k] * at_start.sin_angle < gap_spacings * (positions[k + 1] - positions[k])) ++k;
+    // No segment longer than h0 (geometry.md): a wide zone keeps its outer points.
+    while (k > 1 && positions[k] > max_segment) --k;
+    if (k < n && positions[k] <= at_start.reach) first = k;
+  }
+  if (at_end.sin_angle > 0) {
+    std::size_t k = n - 1;
+    while (k >= 1 && (length - positions[k]) * at_end.sin_angle < gap_spacings * (positions[k] - positions[k - 1])) --k;
+    while (k + 1 < n && k >= 1 && length - positions[k] > max_segment) ++k;
+    if (k >= 1 && length - positions[k] <= at_end.reach) last = k;
+  }
+  if (first > last) return {false, false};  // the two zones meet: leave the piece as it is
+  if (first == 1 && last == n - 1) return {false, false};
+  std::vector<double> kept{0.0};
+  for (std::size_t k = first; k <= last; ++k) kept.push_back(positions[k]);
+  kept.push_back(length);
+  positions = std::move(kept);
+  return {first > 1, last < n - 1};
+}
+
+Discrete build(const BoundaryModel& model, const SizeFunction& h, const DiscretisationOptions& options,
+               const std::vector<WedgeTip>* tips = nullptr) {
   Discrete d;
   GeometryFile& g = d.geometry;
   g.points = model.vertices;
@@ -75,6 +209,9 @@ Discrete build(const BoundaryModel& model, const SizeFunction& h, const Discreti
     const Piece& piece = model.pieces[i];
     const bool closed = piece.start == piece.end;
     std::vector<double> positions = piece_positions(*piece.curve, closed, h, options);
+    std::array<bool, 2> cut{false, false};
+    if (tips && !closed && piece.curve->is_straight())
+      cut = cut_wedge_tips(positions, (*tips)[piece.start], (*tips)[piece.end], options.feature.gap_spacings, h.h0());
     std::vector<int>& ids = d.piece_points[i];
     ids.push_back(piece.start);
     for (std::size_t k = 1; k + 1 < positions.size(); ++k) {
@@ -82,8 +219,11 @@ Discrete build(const BoundaryModel& model, const SizeFunction& h, const Discreti
       g.points.push_back(piece.curve->point_at(positions[k]));
     }
     ids.push_back(piece.end);
-    for (std::size_t k = 0; k + 1 < ids.size(); ++k)
+    for (std::size_t k = 0; k + 1 < ids.size(); ++k) {
       g.segments.push_back({ids[k], ids[k + 1], piece.group, piece.entity});
+      // A segment at a tip whose zone was cut: much longer than its neighbour.
+      d.tip_segment.push_back((k == 0 && cut[0]) || (k + 2 == ids.size() && cut[1]));
+    }
     d.piece_positions[i] = std::move(positions);
   }
   return d;
@@ -246,6 +386,11 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
                 " reduced samples, smallest spacing " + std::to_string(h.min_value()));
   }
 
+  // The rounds measured gaps on the full discretisation; the tip zones are cut from the final one.
+  const std::vector<WedgeTip> tips = wedge_tips(model, fs, d, box, h0);
+  if (std::any_of(tips.begin(), tips.end(), [](const WedgeTip& t) { return t.sin_angle > 0; }))
+    d = build(model, h, options, &tips);
+
   GeometryFile& g = d.geometry;
   g.source = model.source;
   g.units = model.units;
@@ -259,14 +404,24 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   g.holes = model.holes;
   g.fixed_points = model.fixed_vertices;
   g.convex_hull = model.convex_hull;
-  // Per-point spacing: the mean length of the point's segments, or h(p) for a free point.
-  std::vector<double> sum(g.points.size(), 0.0);
-  std::vector<int> count(g.points.size(), 0);
-  for (const GeometrySegment& s : g.segments) {
+  // Per-point spacing: the mean length of the point's segments, or h(p) for a free point; a point
+  // beside a cut wedge tip leaves that tip segment out (its spacing is the one along the wedge).
+  std::vector<double> sum(g.points.size(), 0.0), tip_sum(g.points.size(), 0.0);
+  std::vector<int> count(g.points.size(), 0), tip_count(g.points.size(), 0);
+  for (std::size_t k = 0; k < g.segments.size(); ++k) {
+    const GeometrySegment& s = g.segments[k];
     const double len = distance(g.points[s.a], g.points[s.b]);
-    sum[s.a] += len; sum[s.b] += len;
-    ++count[s.a]; ++count[s.b];
+    const bool tip = k < d.tip_segment.size() && d.tip_segment[k];
+    auto& sums = tip ? tip_sum : sum;
+    auto& counts = tip ? tip_count : count;
+    sums[s.a] += len; sums[s.b] += len;
+    ++counts[s.a]; ++counts[s.b];
   }
+  for (std::size_t i = 0; i < g.points.size(); ++i)
+    if (count[i] == 0) {
+      sum[i] = tip_sum[i];
+      count[i] = tip_count[i];
+    }
   g.spacing.resize(g.points.size());
   for (std::size_t i = 0; i < g.points.size(); ++i)
     g.spacing[i] = count[i] > 0 ? sum[i] / count[i] : h(g.points[i]);

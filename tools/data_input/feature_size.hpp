@@ -29,6 +29,11 @@ struct FeatureSizeOptions {
   // would otherwise ask for ever smaller spacing towards its apex).
   double min_spacing_ratio = 0.01;
   double wedge_min_spacing_ratio = 0.1;
+  // At a vertex where two straight pieces meet at less than this angle (degrees), the final
+  // boundary drops the points nearer the tip than where the wedge is gap_spacings spacings wide:
+  // one segment spans that zone, whose triangle lies in the input corner (curve_discretisation.cpp,
+  // WedgeTip). 0 turns it off.
+  double wedge_tip_angle_deg = 40.0;
   // Rounds of measure-gaps / re-discretise; the sizes usually settle in four to eight (a wedge
   // refines one layer of segments toward its apex per round).
   int max_iterations = 30;

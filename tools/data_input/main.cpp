@@ -13,6 +13,7 @@
 //   data_input ../shared/cases/triangle-poly/face.poly -o work/face --convex-hull
 //   data_input data/lshape/problem.json -o work/ls-2 --density work/ls-1/density.json
 //   data_input big.json -o work/big --max-boundary-nodes 2e7   (the guard's limit raised)
+//   data_input ../shared/cases/polygon-archive/held-7a.json -o work/h7a --wedge-min-spacing 0.02
 #include <optional>
 
 #include "libcommon/cli.hpp"
@@ -39,6 +40,20 @@ int main(int argc, char** argv) {
         app.add_option("--max-boundary-nodes", options.discretisation.max_boundary_nodes,
                        "resource guard: refuse a boundary resolution that would make more boundary points than this")
             ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+        app.add_option("--wedge-min-spacing", options.discretisation.feature.wedge_min_spacing_ratio,
+                       "floor of the spacing in a gap between two sides of one nearby feature (a sharp wedge), "
+                       "as a fraction of h0")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+        app.add_option("--min-spacing", options.discretisation.feature.min_spacing_ratio,
+                       "floor of the spacing in a gap between features joined only far away, as a fraction of h0")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+        app.add_option("--wedge-tip-angle", options.discretisation.feature.wedge_tip_angle_deg,
+                       "degrees: at a corner of two straight sides sharper than this, one segment spans the tip "
+                       "where the wedge is narrower than two spacings (0: off)")
+            ->check(CLI::NonNegativeNumber)
             ->capture_default_str();
         app.add_option("--density", density_path,
                        "a previous density.json: the boundary spacing is also at most its h (boundary adaptive)");

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <string>
 
 #include "tests/tools/data_input/test_helpers.hpp"
+#include "tools/data_input/data_input.hpp"
 
 namespace offsetmesh::data_input::test {
 namespace {
@@ -92,6 +95,49 @@ TEST(FeatureSize, SharpWedgeIsRefinedButBounded) {
   EXPECT_LT(smallest, 0.5 * g.h0);
   EXPECT_GE(smallest, 0.1 * g.h0 * 0.95);  // the floor, less the shrink margin
   EXPECT_LT(g.points.size(), 400u);
+}
+
+TEST(FeatureSize, SharpWedgeTipIsOneSegmentWhereTheSidesAreCloserThanTwoSpacings) {
+  // The 10-degree wedge again: at the 0.1 h0 floor the spacing cannot follow the width toward the
+  // apex, so the points nearer the apex than where the sides are two spacings apart are dropped
+  // (their segments would make slivers across the wedge); one segment from the apex spans them.
+  const char* wedge = R"({"format": "offsetmesh-problem", "version": 1, "boundary_resolution": 50,
+    "entities": [{"name": "wedge", "type": "polyline", "closed": true,
+      "points": [[0, 0], [100, -8.75], [100, 8.75]]}]})";
+  const auto g = geometry_from_text(wedge);
+  const double sin_apex = std::sin(2 * std::atan(8.75 / 100));
+  // Along each long side, from the apex outwards: (arc distance, point).
+  std::vector<std::vector<std::pair<double, int>>> side(2);
+  for (std::size_t i = 0; i < g.points.size(); ++i) {
+    const Vec2 p = g.points[i];
+    if (p.x >= 100 - 1e-9 || (p.x == 0 && p.y == 0)) continue;
+    side[p.y > 0 ? 1 : 0].push_back({norm(p), int(i)});
+  }
+  for (int k = 0; k < 2; ++k) {
+    auto& pts = side[k];
+    std::sort(pts.begin(), pts.end());
+    ASSERT_GE(pts.size(), 5u);
+    // No sliver across the wedge: every point's distance to the other side is at least half its
+    // segment along the wedge (two segments where the apex segment could reach that far, but it
+    // stays within h0: here the zone reaches 2.3, h0 is 2).
+    ASSERT_LE(pts[0].first, g.h0 * (1 + 1e-9));
+    for (std::size_t j = 0; j + 1 < pts.size(); ++j) {
+      const double width = pts[j].first * sin_apex, segment = pts[j + 1].first - pts[j].first;
+      EXPECT_GE(width, 0.5 * segment) << "side " << k << " point " << j << " at " << pts[j].first;
+    }
+    // The apex segment spans the zone where the sides are closer: much longer than its neighbour.
+    EXPECT_GT(pts[0].first, 3 * (pts[1].first - pts[0].first)) << "side " << k;
+    // The spacing written beside the apex is the one along the wedge, not the apex segment's.
+    EXPECT_NEAR(g.spacing[pts[0].second], pts[1].first - pts[0].first, 1e-9 * g.h0);
+  }
+  // Off, the points stay: the apex zone is divided at the floor spacing.
+  DataInputOptions options;
+  const std::string path = ::testing::TempDir() + "/wedge_tip_off.json";
+  { std::ofstream(path) << wedge; }
+  options.input = path;
+  options.discretisation.feature.wedge_tip_angle_deg = 0;
+  const auto off = run_data_input(options).geometry;
+  EXPECT_GT(off.points.size(), g.points.size() + 10);
 }
 
 }  // namespace
