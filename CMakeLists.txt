@@ -50,6 +50,7 @@ endif()
 install(DIRECTORY scripts/ DESTINATION share/offsetmesh/scripts USE_SOURCE_PERMISSIONS)
 install(DIRECTORY docs/ DESTINATION share/doc/offsetmesh OPTIONAL)
 install(DIRECTORY formats/ DESTINATION share/doc/offsetmesh/formats FILES_MATCHING PATTERN "*.md" PATTERN "*.json")
+install(FILES formats/stage_file.py DESTINATION share/offsetmesh/formats)  # read by scripts/hyperthermia for binary stage files
 
 option(OFFSETMESH_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see fuzz/README.md)" OFF)
 if(OFFSETMESH_BUILD_FUZZ)
