@@ -47,8 +47,9 @@ constexpr int case_timeout_s = 180;
 // Cases below the targets with mesh2d's default quality pass (docs/tools/mesh2d.md), held to what
 // they reach (floors a little below the measured figures of 2026-12-14), and why. mesh2d may add
 // no node on a boundary or interface segment, so where the boundary spacing itself forbids good
-// triangles it cannot do better; finer boundary spacing there (data_input) would.
-constexpr const char* wedge = "worst triangles have all three nodes on the boundary, in a wedge or spike narrower than the boundary spacing";
+// triangles it cannot do better; finer boundary spacing there (data_input) would. (Sharp wedges
+// no longer are such a case: data_input lets one segment span a wedge tip narrower than two
+// spacings, docs/tools/data_input.md.)
 constexpr const char* strip = "worst triangles have all three nodes on the boundary, in strips between nearly coincident lines (spacing ~13x the width)";
 constexpr const char* short_segment = "a short input segment between long ones at a corner: no interior node fits";
 constexpr const char* mean_graded = "angles met; mean only: graded from a small hole to a coarse square";
@@ -65,32 +66,13 @@ constexpr QualityFloor quality_floors[] = {
     {"la_r85", 3, 0.95, strip},
     {"square_circle_hole_r50", 25, 0.91, mean_graded},
     {"square_circle_hole_r85", 25, 0.93, mean_graded},
-    {"eberly_10_r50", 12, 0.95, wedge},
-    {"eberly_10_r85", 12, 0.95, wedge},
-    {"elgindy_1_r50", 6, 0.95, wedge},
-    {"elgindy_1_r85", 6, 0.95, wedge},
-    {"held_1_r50", 12, 0.95, wedge},
-    {"held_1_r85", 12, 0.95, wedge},
     {"held_12_r50", 25, 0.93, mean_coarse},
-    {"held_7a_r50", 9, 0.95, wedge},
-    {"held_7a_r85", 9, 0.95, wedge},
-    {"held_7b_r50", 16, 0.95, wedge},
-    {"held_7b_r85", 16, 0.95, wedge},
-    {"held_7c_r50", 11, 0.92, wedge},
-    {"held_7c_r85", 10, 0.95, wedge},
+    {"held_7c_r50", 25, 0.93, mean_coarse},
     {"mapbox_dude_r50", 16, 0.93, short_segment},
     {"mapbox_dude_r85", 16, 0.95, short_segment},
-    {"matisse_blue_r50", 3, 0.95, wedge},
-    {"matisse_blue_r85", 3, 0.95, wedge},
-    {"matisse_nuit_r50", 11, 0.92, wedge},
-    {"matisse_nuit_r85", 10, 0.95, wedge},
+    {"matisse_nuit_r50", 25, 0.93, mean_coarse},
     {"mei_5_r50", 25, 0.93, mean_coarse},
-    {"mei_6_r50", 21, 0.93, wedge},
-    {"mei_6_r85", 22, 0.95, wedge},
-    {"meisters_3_r50", 16, 0.95, wedge},
-    {"meisters_3_r85", 16, 0.95, wedge},
-    {"skimage_horse_r50", 18, 0.95, wedge},
-    {"skimage_horse_r85", 18, 0.95, wedge},
+    {"mei_6_r50", 25, 0.93, mean_coarse},
     {"data_blade", 25, 0.89, adaptive},
     {"data_hyperthermia", 27, 0.88, adaptive},
 };
