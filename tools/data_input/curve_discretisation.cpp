@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <cstdio>
 #include <string>
 
@@ -68,7 +69,7 @@ struct Discrete {
   std::vector<bool> tip_segment;                  // per geometry segment: the one segment at a wedge tip
 };
 
-// Sharp wedge tips: a vertex where exactly two straight pieces meet at an angle theta below
+// Sharp wedge tips: a vertex where two straight pieces meet at an angle theta below
 // wedge_tip_angle_deg. Across such a wedge, at distance s from the tip, the sides are s sin(theta)
 // apart; closer to the tip than where that reaches gap_spacings segment lengths (at the wedge floor
 // the spacing cannot follow the width), every segment would make a sliver between the two sides.
@@ -113,57 +114,75 @@ class EvenOddTest {
   std::vector<std::vector<std::pair<int, int>>> rows_;
 };
 
-// The wedge tips of the model whose narrow side is inside the domain (by the even-odd rule over the
-// discretised boundary `d`): at a notch the domain is on the reflex side, where long segments would
-// only coarsen the mesh.
-std::vector<WedgeTip> wedge_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const Discrete& d,
-                                 BoundingBox box, double h0) {
-  std::vector<WedgeTip> tips(model.vertices.size());
+// The wedge tips of the model, per piece end (start, end). At a vertex of two pieces the narrow
+// side must be inside the domain (even-odd rule over the discretised boundary `d`): at a notch the
+// domain is on the reflex side, where long segments would only coarsen the mesh. Vertices of three
+// or more pieces (lines crossing at a shallow angle, as in la.poly) are left alone: cutting there
+// where one side is a short piece left the other side's points facing one long segment, and la.poly
+// at resolution 50 fell from 4.1 to 0.5 degrees (measured 2026-12-14).
+using PieceTips = std::vector<std::array<WedgeTip, 2>>;
+PieceTips wedge_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const Discrete& d, BoundingBox box,
+                     double h0) {
+  PieceTips tips(model.pieces.size());
   if (!(fs.wedge_tip_angle_deg > 0)) return tips;
   std::vector<int> degree(model.vertices.size(), 0);
-  std::vector<std::vector<int>> incident(model.vertices.size());
+  std::vector<std::vector<std::pair<int, int>>> incident(model.vertices.size());  // (piece, end)
   for (std::size_t i = 0; i < model.pieces.size(); ++i) {
     const Piece& piece = model.pieces[i];
     ++degree[piece.start];
     ++degree[piece.end];
     if (piece.start == piece.end) continue;
-    incident[piece.start].push_back(int(i));
-    incident[piece.end].push_back(int(i));
+    incident[piece.start].push_back({int(i), 0});
+    incident[piece.end].push_back({int(i), 1});
   }
   const double max_angle = fs.wedge_tip_angle_deg * std::numbers::pi / 180.0;
-  int count = 0;
+  constexpr double probe_fraction = 1e-3;  // a probe on the bisector, this fraction of the shorter side out
+  std::optional<EvenOddTest> domain;
+  struct Side {
+    double direction;
+    int piece, end;
+    Vec2 unit;
+    double length;
+  };
+  std::vector<Side> sides;
   for (std::size_t v = 0; v < model.vertices.size(); ++v) {
-    if (degree[v] != 2 || incident[v].size() != 2) continue;
-    Vec2 dir[2];
-    double length[2];
+    const std::size_t m = incident[v].size();
+    if (m != 2 || degree[v] != 2) continue;
+    sides.clear();
     bool straight = true;
-    for (int j = 0; j < 2; ++j) {
-      const Piece& piece = model.pieces[incident[v][j]];
-      straight = straight && piece.curve->is_straight();
-      length[j] = piece.curve->length();
-      const Vec2 other = model.vertices[piece.start == int(v) ? piece.end : piece.start];
-      dir[j] = other - model.vertices[v];
-    }
-    if (!straight || !(length[0] > 0) || !(length[1] > 0)) continue;
-    const double angle = std::atan2(std::fabs(cross(dir[0], dir[1])), dot(dir[0], dir[1]));
-    if (!(angle < max_angle)) continue;
-    tips[v] = {std::sin(angle), std::min(length[0], length[1])};
-    ++count;
-  }
-  if (count == 0) return tips;
-  // A probe on the bisector, a small fraction of the shorter side from the apex.
-  constexpr double probe_fraction = 1e-3;
-  const EvenOddTest domain(d.geometry.points, d.geometry.segments, box, h0);
-  for (std::size_t v = 0; v < model.vertices.size(); ++v) {
-    if (!(tips[v].sin_angle > 0)) continue;
-    Vec2 bisector{0, 0};
-    for (const int i : incident[v]) {
+    for (const auto& [i, end] : incident[v]) {
       const Piece& piece = model.pieces[i];
-      const Vec2 u = model.vertices[piece.start == int(v) ? piece.end : piece.start] - model.vertices[v];
-      bisector = bisector + u * (1.0 / norm(u));
+      straight = straight && piece.curve->is_straight();
+      const Vec2 u = model.vertices[end == 0 ? piece.end : piece.start] - model.vertices[v];
+      const double length = norm(u);
+      if (!(length > 0)) straight = false;
+      sides.push_back({std::atan2(u.y, u.x), i, end, length > 0 ? u * (1.0 / length) : u, length});
     }
-    const Vec2 probe = model.vertices[v] + bisector * (0.5 * probe_fraction * tips[v].reach);
-    if (!domain.inside(probe)) tips[v] = {};
+    if (!straight) continue;
+    std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.direction < y.direction; });
+    for (std::size_t j = 0; j < m; ++j) {
+      if (m == 2 && j == 1) break;  // two sides: one narrow angle between them
+      const Side& x = sides[j];
+      const Side& y = sides[(j + 1) % m];
+      double angle = std::atan2(std::fabs(cross(x.unit, y.unit)), dot(x.unit, y.unit));
+      if (m > 2) {  // the angle from x counter-clockwise to y
+        angle = y.direction - x.direction;
+        if (angle < 0) angle += 2 * std::numbers::pi;
+      }
+      if (!(angle < max_angle)) continue;
+      const double reach = std::min(x.length, y.length);
+      if (m == 2) {
+        if (!domain) domain.emplace(d.geometry.points, d.geometry.segments, box, h0);
+        const Vec2 probe = model.vertices[v] + (x.unit + y.unit) * (0.5 * probe_fraction * reach);
+        if (!domain->inside(probe)) continue;
+      }
+      for (const Side* side : {&x, &y}) {
+        WedgeTip& tip = tips[side->piece][side->end];
+        const double sin_angle = std::sin(angle);
+        if (tip.sin_angle > 0 && tip.sin_angle <= sin_angle) continue;  // the narrower wedge decides
+        tip = {sin_angle, std::min(reach, tip.sin_angle > 0 ? tip.reach : reach)};
+      }
+    }
   }
   return tips;
 }
@@ -199,7 +218,7 @@ std::array<bool, 2> cut_wedge_tips(std::vector<double>& positions, const WedgeTi
 }
 
 Discrete build(const BoundaryModel& model, const SizeFunction& h, const DiscretisationOptions& options,
-               const std::vector<WedgeTip>* tips = nullptr) {
+               const PieceTips* tips = nullptr) {
   Discrete d;
   GeometryFile& g = d.geometry;
   g.points = model.vertices;
@@ -211,7 +230,7 @@ Discrete build(const BoundaryModel& model, const SizeFunction& h, const Discreti
     std::vector<double> positions = piece_positions(*piece.curve, closed, h, options);
     std::array<bool, 2> cut{false, false};
     if (tips && !closed && piece.curve->is_straight())
-      cut = cut_wedge_tips(positions, (*tips)[piece.start], (*tips)[piece.end], options.feature.gap_spacings, h.h0());
+      cut = cut_wedge_tips(positions, (*tips)[i][0], (*tips)[i][1], options.feature.gap_spacings, h.h0());
     std::vector<int>& ids = d.piece_points[i];
     ids.push_back(piece.start);
     for (std::size_t k = 1; k + 1 < positions.size(); ++k) {
@@ -387,8 +406,8 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   }
 
   // The rounds measured gaps on the full discretisation; the tip zones are cut from the final one.
-  const std::vector<WedgeTip> tips = wedge_tips(model, fs, d, box, h0);
-  if (std::any_of(tips.begin(), tips.end(), [](const WedgeTip& t) { return t.sin_angle > 0; }))
+  const PieceTips tips = wedge_tips(model, fs, d, box, h0);
+  if (std::any_of(tips.begin(), tips.end(), [](const auto& t) { return t[0].sin_angle > 0 || t[1].sin_angle > 0; }))
     d = build(model, h, options, &tips);
 
   GeometryFile& g = d.geometry;

@@ -50,19 +50,27 @@ inline std::vector<GapViolation> find_gap_violations(const GeometryFile& g, doub
     }
     return dist;
   };
-  // Points where exactly two segments meet at less than this angle: data_input lets one segment
+  // Segments that meet another at one end at less than this angle: data_input lets one segment
   // span the tip of such a wedge (FeatureSizeOptions::wedge_tip_angle_deg), so those are exempt.
   constexpr double wedge_tip_deg = 40.0;
-  std::vector<bool> tip(n, false);
-  for (std::size_t p = 0; p < n; ++p) {
-    if (adjacency[p].size() != 2) continue;
-    const Vec2 u = g.points[adjacency[p][0].first] - g.points[p], w = g.points[adjacency[p][1].first] - g.points[p];
-    tip[p] = std::atan2(std::fabs(cross(u, w)), dot(u, w)) < wedge_tip_deg * 3.14159265358979323846 / 180;
+  std::vector<std::vector<int>> at_point(n);
+  for (std::size_t k = 0; k < g.segments.size(); ++k) {
+    at_point[g.segments[k].a].push_back(int(k));
+    at_point[g.segments[k].b].push_back(int(k));
   }
+  std::vector<bool> tip_segment(g.segments.size(), false);
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t i = 0; i < at_point[p].size(); ++i)
+      for (std::size_t j = i + 1; j < at_point[p].size(); ++j) {
+        auto other = [&](int k) { return g.segments[k].a == int(p) ? g.segments[k].b : g.segments[k].a; };
+        const Vec2 u = g.points[other(at_point[p][i])] - g.points[p], w = g.points[other(at_point[p][j])] - g.points[p];
+        if (std::atan2(std::fabs(cross(u, w)), dot(u, w)) < wedge_tip_deg * 3.14159265358979323846 / 180)
+          tip_segment[at_point[p][i]] = tip_segment[at_point[p][j]] = true;
+      }
   std::vector<GapViolation> violations;
   for (std::size_t i = 0; i < g.segments.size(); ++i) {
     const auto& s = g.segments[i];
-    if (tip[s.a] || tip[s.b]) continue;
+    if (tip_segment[i]) continue;
     const Vec2 a = g.points[s.a], b = g.points[s.b], m = (a + b) * 0.5;
     const double len = distance(a, b);
     const double wedge_floor = 0.1 * g.h0 * 1.05, gap_floor = 0.01 * g.h0 * 1.05;
