@@ -138,51 +138,28 @@ PieceTips wedge_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, c
   const double max_angle = fs.wedge_tip_angle_deg * std::numbers::pi / 180.0;
   constexpr double probe_fraction = 1e-3;  // a probe on the bisector, this fraction of the shorter side out
   std::optional<EvenOddTest> domain;
-  struct Side {
-    double direction;
-    int piece, end;
-    Vec2 unit;
-    double length;
-  };
-  std::vector<Side> sides;
   for (std::size_t v = 0; v < model.vertices.size(); ++v) {
-    const std::size_t m = incident[v].size();
-    if (m != 2 || degree[v] != 2) continue;
-    sides.clear();
+    if (incident[v].size() != 2 || degree[v] != 2) continue;
+    Vec2 unit[2];
+    double length[2];
     bool straight = true;
-    for (const auto& [i, end] : incident[v]) {
+    for (int j = 0; j < 2; ++j) {
+      const auto [i, end] = incident[v][j];
       const Piece& piece = model.pieces[i];
       straight = straight && piece.curve->is_straight();
       const Vec2 u = model.vertices[end == 0 ? piece.end : piece.start] - model.vertices[v];
-      const double length = norm(u);
-      if (!(length > 0)) straight = false;
-      sides.push_back({std::atan2(u.y, u.x), i, end, length > 0 ? u * (1.0 / length) : u, length});
+      length[j] = norm(u);
+      if (!(length[j] > 0)) straight = false;
+      else unit[j] = u * (1.0 / length[j]);
     }
     if (!straight) continue;
-    std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.direction < y.direction; });
-    for (std::size_t j = 0; j < m; ++j) {
-      if (m == 2 && j == 1) break;  // two sides: one narrow angle between them
-      const Side& x = sides[j];
-      const Side& y = sides[(j + 1) % m];
-      double angle = std::atan2(std::fabs(cross(x.unit, y.unit)), dot(x.unit, y.unit));
-      if (m > 2) {  // the angle from x counter-clockwise to y
-        angle = y.direction - x.direction;
-        if (angle < 0) angle += 2 * std::numbers::pi;
-      }
-      if (!(angle < max_angle)) continue;
-      const double reach = std::min(x.length, y.length);
-      if (m == 2) {
-        if (!domain) domain.emplace(d.geometry.points, d.geometry.segments, box, h0);
-        const Vec2 probe = model.vertices[v] + (x.unit + y.unit) * (0.5 * probe_fraction * reach);
-        if (!domain->inside(probe)) continue;
-      }
-      for (const Side* side : {&x, &y}) {
-        WedgeTip& tip = tips[side->piece][side->end];
-        const double sin_angle = std::sin(angle);
-        if (tip.sin_angle > 0 && tip.sin_angle <= sin_angle) continue;  // the narrower wedge decides
-        tip = {sin_angle, std::min(reach, tip.sin_angle > 0 ? tip.reach : reach)};
-      }
-    }
+    const double angle = std::atan2(std::fabs(cross(unit[0], unit[1])), dot(unit[0], unit[1]));
+    if (!(angle < max_angle)) continue;
+    const double reach = std::min(length[0], length[1]);
+    if (!domain) domain.emplace(d.geometry.points, d.geometry.segments, box, h0);
+    const Vec2 probe = model.vertices[v] + (unit[0] + unit[1]) * (0.5 * probe_fraction * reach);
+    if (!domain->inside(probe)) continue;
+    for (const auto& [i, end] : incident[v]) tips[i][end] = {std::sin(angle), reach};
   }
   return tips;
 }
