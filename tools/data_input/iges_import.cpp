@@ -82,6 +82,9 @@ TopoDS_Shape read_iges_shape_isolated(const std::string& path) {
   }
   if (child == 0) {
     ::close(fds[0]);
+    // A crash in OCCT ends the child by its signal, which the parent reports; no handler (a
+    // sanitizer's, say) should turn it into something else.
+    for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
     std::string payload;
     try {
       std::ostringstream out;

@@ -187,8 +187,14 @@ class VertexMerger {
   }
 
  private:
-  long long cell(double c) const { return (long long)std::floor(c / tol_); }
-  static long long key(long long x, long long y) { return x * 1000003LL + y; }
+  long long cell(double c) const {
+    constexpr double limit = 4e18;  // inside long long's range: the conversion of a larger value is undefined
+    return static_cast<long long>(std::clamp(std::floor(c / tol_), -limit, limit));
+  }
+  // Unsigned arithmetic wraps where signed would overflow (cells of coordinates near 1e9 / tol).
+  static long long key(long long x, long long y) {
+    return static_cast<long long>(static_cast<unsigned long long>(x) * 1000003ULL + static_cast<unsigned long long>(y));
+  }
   std::vector<Vec2>& vertices_;
   double tol_;
   std::unordered_map<long long, std::vector<int>> cells_;

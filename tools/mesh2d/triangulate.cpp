@@ -60,6 +60,7 @@ std::uint64_t edge_key(int a, int b) {
 // location with the previous point as hint.
 std::vector<std::size_t> spatial_order(const std::vector<Point>& points) {
   std::vector<std::size_t> order(points.size());
+  if (points.empty()) return order;  // make_property_map of an empty vector takes &points[0]
   std::iota(order.begin(), order.end(), 0);
   using Pmap = CGAL::Pointer_property_map<Point>::const_type;
   using Sort_traits = CGAL::Spatial_sort_traits_adapter_2<Kernel, Pmap>;
