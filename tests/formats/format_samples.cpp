@@ -214,4 +214,19 @@ void write_json_text(const std::string& path, const Json& doc) {
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
+Grid perturbed_square_grid(int n) {
+  Grid g;
+  g.nodes.reserve(std::size_t(n) * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      g.nodes.push_back({(i + 0.1 * std::sin(i * 7.0 + j)) / (n - 1), (j + 0.1 * std::cos(j * 3.0 + i)) / (n - 1)});
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
+      g.triangles.push_back({a, b, c});
+      g.triangles.push_back({a, c, d});
+    }
+  return g;
+}
+
 }  // namespace offsetmesh::test

@@ -23,6 +23,10 @@ DensityField sample_density();
 Solution sample_solution();
 SystemFile sample_system();
 
+// An n x n node grid of the unit square, two CCW triangles per cell, the coordinates perturbed
+// (irrational) so that every double has 17 significant digits. Nodes and triangles only.
+Grid perturbed_square_grid(int n);
+
 // The kinds, as in "offsetmesh-<kind>" and formats/schemas/<kind>.schema.json.
 inline const char* const all_kinds[] = {"geometry", "boundary", "region-mesh", "grid", "density", "solution", "system"};
 

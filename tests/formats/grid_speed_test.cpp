@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "formats/grid_file.hpp"
+#include "tests/formats/format_samples.hpp"
 #include "libcommon/json_file.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -19,17 +20,7 @@ namespace {
 // An n x n node structured grid of the unit square, two CCW triangles per cell, slightly perturbed
 // coordinates so that every double has 17 significant digits.
 Grid structured_grid(int n) {
-  Grid g;
-  g.nodes.reserve(std::size_t(n) * n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      g.nodes.push_back({(i + 0.1 * std::sin(i * 7.0 + j)) / (n - 1), (j + 0.1 * std::cos(j * 3.0 + i)) / (n - 1)});
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const int a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
-      g.triangles.push_back({a, b, c});
-      g.triangles.push_back({a, c, d});
-    }
+  Grid g = perturbed_square_grid(n);
   g.materials = {{1, "tissue"}, {2, "tumour"}};
   g.regions = {{1, "outside"}, {2, "inside"}};
   g.groups = {{1, "skin"}};

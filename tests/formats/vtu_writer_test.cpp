@@ -10,6 +10,7 @@
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/json_file.hpp"
+#include "tests/formats/format_samples.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace offsetmesh::test {
@@ -18,16 +19,7 @@ namespace {
 // n x n nodes of the unit square, two triangles per cell, two materials and regions, irrational
 // coordinates so that every digit counts.
 Grid square_grid(int n) {
-  Grid g;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      g.nodes.push_back({(i + 0.1 * std::sin(i * 7.0 + j)) / (n - 1), (j + 0.1 * std::cos(j * 3.0 + i)) / (n - 1)});
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const int a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
-      g.triangles.push_back({a, b, c});
-      g.triangles.push_back({a, c, d});
-    }
+  Grid g = perturbed_square_grid(n);
   g.materials = {{1, "a"}, {2, "b"}};
   g.regions = {{3, "left"}, {4, "right"}};
   for (std::size_t t = 0; t < g.triangles.size(); ++t) {
