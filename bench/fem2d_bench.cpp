@@ -133,6 +133,20 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--threads")) set_assembly_thread_limit(std::stoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--compare-direct")) compare_direct = std::stoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--amg-relax-type")) amg.amg_relax_type = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-relax-down")) amg.amg_relax_down = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-relax-up")) amg.amg_relax_up = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-relax-order")) amg.amg_relax_order = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-sweeps")) amg.amg_num_sweeps = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-agg-interp-type")) amg.amg_agg_interp_type = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-agg-pmax")) amg.amg_agg_max_interp_elements = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-num-paths")) amg.amg_num_paths = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-trunc-factor")) amg.amg_trunc_factor = std::stod(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-keep-transpose")) amg.amg_keep_transpose = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-rap2")) amg.amg_rap2 = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-cycle-type")) amg.amg_cycle_type = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-cheby-order")) amg.amg_cheby_order = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-print-level")) amg.amg_print_level = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--amg-max-coarse-size")) amg.amg_max_coarse_size = std::stoi(argv[i + 1]);
   }
   const Grid grid = square(cells);
   const SystemFile system = problem();
@@ -147,8 +161,8 @@ int main(int argc, char** argv) {
   c = cpu_now();
   auto t = std::chrono::steady_clock::now();
   const SparsityPattern pattern = build_sparsity_pattern(grid);
-  const double pattern_s = since(t);
-  const SparseMatrix A = assemble_interior_operator(model, pattern) + assemble_robin_operator(model, pattern, 0);
+  const double pattern_s = since(t), pattern_cpu_s = cpu_now() - c;
+  const SparseMatrix A = with_robin(model, assemble_interior_operator(model, pattern), 0);
   const Vector F = assemble_source_load(model, 0) + assemble_boundary_load(model, 0) + assemble_perfusion_load(model);
   const double operator_s = since(t) - pattern_s;
   const DirichletNodes d = find_dirichlet_nodes(model);
@@ -196,11 +210,11 @@ int main(int argc, char** argv) {
   getrusage(RUSAGE_SELF, &usage);
   std::printf("{\"nodes\": %zu, \"solver\": \"%s\", \"assemble_s\": %.3f, \"factor_s\": %.3f, \"solve_s\": %.3f, "
               "\"total_s\": %.3f, \"cpu_s\": %.3f, \"model_cpu_s\": %.3f, \"assemble_cpu_s\": %.3f, \"factor_cpu_s\": %.3f, "
-              "\"solve_cpu_s\": %.3f, \"pattern_s\": %.3f, \"operator_and_load_s\": %.3f, \"peak_rss_mb\": %.1f, "
+              "\"solve_cpu_s\": %.3f, \"pattern_s\": %.3f, \"pattern_cpu_s\": %.3f, \"operator_and_load_s\": %.3f, \"peak_rss_mb\": %.1f, "
               "\"relative_residual\": %.2e, \"iterations\": %d, \"difference_to_direct\": %.2e, \"matrix_hash\": \"%016llx\", \"assembly_threads\": %d, \"T_max\": %.10g}\n",
               grid.nodes.size(), linear->name().c_str(), assemble_s, factor_s, solve_s, assemble_s + factor_s + solve_s,
               usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec),
-              model_cpu_s, assemble_cpu_s, factor_cpu_s, solve_cpu_s, pattern_s, operator_s, usage.ru_maxrss / 1024.0,
+              model_cpu_s, assemble_cpu_s, factor_cpu_s, solve_cpu_s, pattern_s, pattern_cpu_s, operator_s, usage.ru_maxrss / 1024.0,
               residual, linear->last_iterations, difference_to_direct, static_cast<unsigned long long>(matrix_hash),
               assembly_threads(grid.triangles.size()), T.maxCoeff());
   return 0;

@@ -63,26 +63,23 @@ SparsityPattern build_sparsity_pattern(const Grid& grid) {
   const int n = static_cast<int>(grid.nodes.size());
   const std::size_t ne = grid.triangles.size();
   const int threads = assembly_threads(ne);
-  // Neighbours of each node by counting sort of the directed triangle edges, then a small
-  // sort + unique per column: O(#triangles) overall. Columns are split into ranges, one per
-  // thread; each thread fills only its own columns, in triangle order, so the pattern does not
-  // depend on the thread count.
-  std::vector<int> count(n + 1, 0);
+  // The triangle corners at each node (3 e + b with t[b] = node), by counting sort in triangle
+  // order: O(#triangles). Column j's rows are then the distinct corners of its triangles, found
+  // with a marker array (no sort of the ~18 repeated corners), sorted by insertion (~7 rows), and
+  // the same pass writes the slots of its triangles' entries. Columns are split into ranges, one
+  // per thread; each thread writes only its own columns and their slots (9 e + 3 b + a for the
+  // corner b at this column), so the pattern does not depend on the thread count.
+  std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
   for (const Triangle& t : grid.triangles)
-    for (int a = 0; a < 3; ++a) count[t[a] + 1] += 3;  // column t[a] gets rows t[0], t[1], t[2]
-  for (int i = 0; i < n; ++i) count[i + 1] += count[i];
-  std::vector<int> rows(count[n]);
-  std::vector<int> unique_rows(n, 0);
+    for (int a = 0; a < 3; ++a) ++start[static_cast<std::size_t>(t[a]) + 1];
+  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<int> corners(static_cast<std::size_t>(start[n]));
   for_ranges(n, threads, [&](int lo, int hi) {
-    std::vector<int> fill(count.begin() + lo, count.begin() + hi);
-    for (const Triangle& t : grid.triangles)
+    std::vector<int> fill(start.begin() + lo, start.begin() + hi);
+    for (std::size_t e = 0; e < ne; ++e) {
+      const Triangle& t = grid.triangles[e];
       for (int b = 0; b < 3; ++b)
-        if (t[b] >= lo && t[b] < hi)
-          for (int a = 0; a < 3; ++a) rows[fill[t[b] - lo]++] = t[a];
-    for (int j = lo; j < hi; ++j) {
-      auto first = rows.begin() + count[j], last = rows.begin() + count[j + 1];
-      std::sort(first, last);
-      unique_rows[j] = first == last ? 1 : static_cast<int>(std::unique(first, last) - first);  // an unused node keeps its diagonal
+        if (t[b] >= lo && t[b] < hi) corners[fill[t[b] - lo]++] = static_cast<int>(3 * e) + b;
     }
   });
 
@@ -90,27 +87,54 @@ SparsityPattern build_sparsity_pattern(const Grid& grid) {
   SparseMatrix& m = p.matrix;
   m.resize(n, n);
   int* outer = m.outerIndexPtr();
-  outer[0] = 0;
-  for (int j = 0; j < n; ++j) outer[j + 1] = outer[j] + unique_rows[j];
-  const int nnz = outer[n];
-  m.resizeNonZeros(nnz);
-  int* inner = m.innerIndexPtr();
-  double* values = m.valuePtr();
+  // Pass 1: the number of distinct rows per column (an unused node keeps its diagonal).
   for_ranges(n, threads, [&](int lo, int hi) {
+    std::vector<int> mark(static_cast<std::size_t>(n), -1);
     for (int j = lo; j < hi; ++j) {
-      if (count[j] == count[j + 1]) inner[outer[j]] = j;
-      else std::copy(rows.begin() + count[j], rows.begin() + count[j] + unique_rows[j], inner + outer[j]);
-      std::fill(values + outer[j], values + outer[j + 1], 0.0);
+      int count = 0;
+      for (int k = start[j]; k < start[j + 1]; ++k) {
+        const Triangle& t = grid.triangles[static_cast<std::size_t>(corners[k] / 3)];
+        for (int a = 0; a < 3; ++a)
+          if (mark[t[a]] != j) {
+            mark[t[a]] = j;
+            ++count;
+          }
+      }
+      outer[j + 1] = count == 0 ? 1 : count;
     }
   });
-  rows = {};
-
+  outer[0] = 0;
+  for (int j = 0; j < n; ++j) outer[j + 1] += outer[j];
+  m.resizeNonZeros(outer[n]);
+  int* inner = m.innerIndexPtr();
+  std::fill(m.valuePtr(), m.valuePtr() + m.nonZeros(), 0.0);
   p.triangle_slots.resize(9 * ne);
-  for_ranges(static_cast<int>(ne), threads, [&](int lo, int hi) {
-    for (std::size_t e = std::size_t(lo); e < std::size_t(hi); ++e) {
-      const Triangle& t = grid.triangles[e];
-      for (int b = 0; b < 3; ++b)
-        for (int a = 0; a < 3; ++a) p.triangle_slots[9 * e + 3 * b + a] = find_slot(inner, outer[t[b]], outer[t[b] + 1], t[a]);
+  // Pass 2: the sorted rows of each column and the slots of its entries.
+  for_ranges(n, threads, [&](int lo, int hi) {
+    std::vector<int> mark(static_cast<std::size_t>(n), -1);
+    for (int j = lo; j < hi; ++j) {
+      int* rows = inner + outer[j];
+      int count = 0;
+      for (int k = start[j]; k < start[j + 1]; ++k) {
+        const Triangle& t = grid.triangles[static_cast<std::size_t>(corners[k] / 3)];
+        for (int a = 0; a < 3; ++a)
+          if (mark[t[a]] != j) {
+            mark[t[a]] = j;
+            int i = count++;  // insertion into the sorted rows
+            for (; i > 0 && rows[i - 1] > t[a]; --i) rows[i] = rows[i - 1];
+            rows[i] = t[a];
+          }
+      }
+      if (count == 0) {
+        rows[0] = j;
+        continue;
+      }
+      for (int k = start[j]; k < start[j + 1]; ++k) {
+        const std::size_t e = static_cast<std::size_t>(corners[k] / 3);
+        const int b = corners[k] % 3;
+        const Triangle& t = grid.triangles[e];
+        for (int a = 0; a < 3; ++a) p.triangle_slots[9 * e + 3 * b + a] = find_slot(inner, outer[j], outer[j + 1], t[a]);
+      }
     }
   });
   return p;
@@ -192,42 +216,82 @@ SparseMatrix assemble_capacity(const HeatModel& model, const SparsityPattern& pa
   return m;
 }
 
-SparseMatrix assemble_robin_operator(const HeatModel& model, const SparsityPattern& pattern, double t) {
+namespace {
+
+// int h phi_a phi_a, int h phi_a phi_b, int h phi_b phi_b on one Robin edge at time t.
+struct RobinEdge {
+  double maa, mab, mbb;
+};
+
+RobinEdge robin_edge(const BoundaryModel& b, Vec2 pa, Vec2 pb, double t) {
+  const double len = distance(pa, pb);
+  if (b.h.is_constant()) return {b.h.constant() * len / 3, b.h.constant() * len / 6, b.h.constant() * len / 3};
+  RobinEdge r{0, 0, 0};
+  for (const EdgePoint& q : edge_rule_degree5()) {
+    const Vec2 x = pa + (pb - pa) * q.s;
+    const double hw = b.h(x.x, x.y, t) * q.w * len;
+    r.maa += hw * (1 - q.s) * (1 - q.s);
+    r.mab += hw * (1 - q.s) * q.s;
+    r.mbb += hw * q.s * q.s;
+  }
+  return r;
+}
+
+}  // namespace
+
+bool has_robin(const HeatModel& model) {
+  for (const BoundaryModel& b : model.boundaries)
+    if (b.type == BcType::robin && !b.edges.empty()) return true;
+  return false;
+}
+
+void add_robin_operator(const HeatModel& model, double t, SparseMatrix& A) {
   const Grid& grid = *model.grid;
-  SparseMatrix m = zero_like(pattern);
-  double* values = m.valuePtr();
+  double* values = A.valuePtr();
   for (const BoundaryModel& b : model.boundaries) {
     if (b.type != BcType::robin) continue;
     for (int ei : b.edges) {
       const GroupedEdge& edge = grid.boundary_edges[ei];
-      const Vec2 pa = grid.nodes[edge.a], pb = grid.nodes[edge.b];
-      const double len = distance(pa, pb);
-      double maa, mab, mbb;  // int h phi_a phi_a, phi_a phi_b, phi_b phi_b
-      if (b.h.is_constant()) {
-        maa = mbb = b.h.constant() * len / 3;
-        mab = b.h.constant() * len / 6;
-      } else {
-        maa = mab = mbb = 0;
-        for (const EdgePoint& q : edge_rule_degree5()) {
-          const Vec2 x = pa + (pb - pa) * q.s;
-          const double hw = b.h(x.x, x.y, t) * q.w * len;
-          maa += hw * (1 - q.s) * (1 - q.s);
-          mab += hw * (1 - q.s) * q.s;
-          mbb += hw * q.s * q.s;
-        }
-      }
-      values[pattern_slot(m, edge.a, edge.a)] += maa;
-      values[pattern_slot(m, edge.b, edge.b)] += mbb;
-      values[pattern_slot(m, edge.a, edge.b)] += mab;
-      values[pattern_slot(m, edge.b, edge.a)] += mab;
+      const RobinEdge r = robin_edge(b, grid.nodes[edge.a], grid.nodes[edge.b], t);
+      values[pattern_slot(A, edge.a, edge.a)] += r.maa;
+      values[pattern_slot(A, edge.b, edge.b)] += r.mbb;
+      values[pattern_slot(A, edge.a, edge.b)] += r.mab;
+      values[pattern_slot(A, edge.b, edge.a)] += r.mab;
     }
   }
+}
+
+void add_robin_product(const HeatModel& model, double t, const Vector& T, Vector& y) {
+  const Grid& grid = *model.grid;
+  for (const BoundaryModel& b : model.boundaries) {
+    if (b.type != BcType::robin) continue;
+    for (int ei : b.edges) {
+      const GroupedEdge& edge = grid.boundary_edges[ei];
+      const RobinEdge r = robin_edge(b, grid.nodes[edge.a], grid.nodes[edge.b], t);
+      y[edge.a] += r.maa * T[edge.a] + r.mab * T[edge.b];
+      y[edge.b] += r.mab * T[edge.a] + r.mbb * T[edge.b];
+    }
+  }
+}
+
+SparseMatrix assemble_robin_operator(const HeatModel& model, const SparsityPattern& pattern, double t) {
+  SparseMatrix m = zero_like(pattern);
+  add_robin_operator(model, t, m);
   return m;
+}
+
+SparseMatrix with_robin(const HeatModel& model, const SparseMatrix& K_int, double t) {
+  SparseMatrix A = K_int;
+  add_robin_operator(model, t, A);
+  return A;
 }
 
 Vector assemble_perfusion_load(const HeatModel& model) {
   const Grid& grid = *model.grid;
   Vector f = Vector::Zero(static_cast<Eigen::Index>(grid.nodes.size()));
+  bool perfused = false;
+  for (const MaterialModel& m : model.materials) perfused |= m.omega != 0;
+  if (!perfused) return f;
   for (std::size_t e = 0; e < grid.triangles.size(); ++e) {
     const MaterialModel& mat = model.materials[model.triangle_material[e]];
     if (mat.omega == 0) continue;

@@ -40,6 +40,14 @@ SparseMatrix assemble_interior_operator(const HeatModel& model, const SparsityPa
 SparseMatrix assemble_capacity(const HeatModel& model, const SparsityPattern& pattern);
 // Robin terms at time t (zero matrix on the same pattern when there is no Robin boundary).
 SparseMatrix assemble_robin_operator(const HeatModel& model, const SparsityPattern& pattern, double t);
+// Adds the Robin terms at time t into A, a matrix on the grid's sparsity pattern (in place: no
+// sparse sum, no second matrix).
+void add_robin_operator(const HeatModel& model, double t, SparseMatrix& A);
+// K_int plus the Robin terms at time t: the full conduction operator.
+SparseMatrix with_robin(const HeatModel& model, const SparseMatrix& K_int, double t);
+// y += (Robin operator at time t) T, edge by edge, without a matrix.
+void add_robin_product(const HeatModel& model, double t, const Vector& T, Vector& y);
+bool has_robin(const HeatModel& model);  // a Robin group with edges on the grid
 
 // Load from perfusion: int omega Ta phi_i.
 Vector assemble_perfusion_load(const HeatModel& model);

@@ -70,39 +70,41 @@ void apply_dirichlet_values(const HeatModel& model, const DirichletNodes& dirich
 }
 
 SparseMatrix eliminate_dirichlet(const SparseMatrix& A, const DirichletNodes& dirichlet) {
+  if (dirichlet.nodes.empty()) return A;
   const int nf = static_cast<int>(dirichlet.free_nodes.size());
   SparseMatrix r(nf, nf);
-  std::vector<int> outer(nf + 1, 0);
-  std::vector<int> inner;
-  std::vector<double> values;
-  inner.reserve(A.nonZeros());
-  values.reserve(A.nonZeros());
+  r.resizeNonZeros(A.nonZeros());  // an upper bound; shrunk below (the prefix is kept)
+  int* outer = r.outerIndexPtr();
+  int* inner = r.innerIndexPtr();
+  double* values = r.valuePtr();
+  const int* a_outer = A.outerIndexPtr();
+  const int* a_inner = A.innerIndexPtr();
+  const double* a_values = A.valuePtr();
+  int k = 0;
+  outer[0] = 0;
   for (int jf = 0; jf < nf; ++jf) {
     const int j = dirichlet.free_nodes[jf];
-    for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
-      const int ir = dirichlet.free_index[it.row()];
+    for (int q = a_outer[j]; q < a_outer[j + 1]; ++q) {
+      const int ir = dirichlet.free_index[a_inner[q]];
       if (ir < 0) continue;
-      inner.push_back(ir);  // free indices are increasing in node order, so rows stay sorted
-      values.push_back(it.value());
+      inner[k] = ir;  // free indices are increasing in node order, so rows stay sorted
+      values[k++] = a_values[q];
     }
-    outer[jf + 1] = static_cast<int>(inner.size());
+    outer[jf + 1] = k;
   }
-  r.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), r.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), r.innerIndexPtr());
-  std::copy(values.begin(), values.end(), r.valuePtr());
+  r.resizeNonZeros(k);
   return r;
 }
 
 Vector reduced_rhs(const SparseMatrix& A, const Vector& b, const Vector& T, const DirichletNodes& dirichlet) {
-  Vector td = Vector::Zero(T.size());
-  for (int i : dirichlet.nodes) td[i] = T[i];
-  const Vector coupling = A * td;
-  Vector r(static_cast<Eigen::Index>(dirichlet.free_nodes.size()));
-  for (std::size_t k = 0; k < dirichlet.free_nodes.size(); ++k) {
-    const int i = dirichlet.free_nodes[k];
-    r[static_cast<Eigen::Index>(k)] = b[i] - coupling[i];
+  // b - A T_d on the free rows; A is symmetric, so A T_d sums the Dirichlet columns.
+  Vector full = b;
+  for (int j : dirichlet.nodes) {
+    const double tj = T[j];
+    for (SparseMatrix::InnerIterator it(A, j); it; ++it) full[it.row()] -= it.value() * tj;
   }
+  Vector r(static_cast<Eigen::Index>(dirichlet.free_nodes.size()));
+  for (std::size_t k = 0; k < dirichlet.free_nodes.size(); ++k) r[static_cast<Eigen::Index>(k)] = full[dirichlet.free_nodes[k]];
   return r;
 }
 

@@ -63,8 +63,8 @@ std::uint64_t edge_key(int a, int b) {
 
 }  // namespace
 
-HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& pattern, const SparseMatrix& K_int,
-                                 const SparseMatrix* M, const StepState& step) {
+HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& /*pattern*/, const SparseMatrix& K_int,
+                                 const SparseMatrix* M, const StepState& step, const std::vector<Vec2>* gradients) {
   const Grid& grid = *model.grid;
   const bool steady = step.T0 == nullptr;
   const double theta = steady ? 1.0 : step.theta;
@@ -76,9 +76,10 @@ HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& 
   Vector R = Vector::Zero(T1.size());
   auto add_part = [&](double weight, double t, const Vector& T) {
     if (weight == 0) return;
-    const SparseMatrix K = K_int + assemble_robin_operator(model, pattern, t);
+    Vector KT = K_int * T;
+    add_robin_product(model, t, T, KT);
     const Vector Fs = assemble_source_load(model, t);
-    R += weight * (K * T - Fs - assemble_boundary_load(model, t) - Fp);
+    R += weight * (KT - Fs - assemble_boundary_load(model, t) - Fp);
     hb.sources += weight * Fs.sum();
     hb.flow_scale += weight * Fs.cwiseAbs().sum();
     double perfusion_abs = 0;
@@ -120,16 +121,26 @@ HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& 
   }
 
   // Neumann and Robin groups from their assembled terms; recovered-gradient flows for every group.
+  // The triangle of each boundary edge (the last one in triangle order, as a map over all edges
+  // would give); only triangles with two corners on the boundary are looked up.
   std::unordered_map<std::uint64_t, int> triangle_of_edge;
-  for (const GroupedEdge& e : grid.boundary_edges) triangle_of_edge[edge_key(e.a, e.b)] = -1;
+  std::vector<char> on_boundary(grid.nodes.size(), 0);
+  for (const GroupedEdge& e : grid.boundary_edges) {
+    triangle_of_edge[edge_key(e.a, e.b)] = -1;
+    on_boundary[e.a] = on_boundary[e.b] = 1;
+  }
   for (std::size_t k = 0; k < grid.triangles.size(); ++k) {
     const Triangle& t = grid.triangles[k];
+    if (on_boundary[t[0]] + on_boundary[t[1]] + on_boundary[t[2]] < 2) continue;
     for (int a = 0; a < 3; ++a) {
+      if (!on_boundary[t[a]] || !on_boundary[t[(a + 1) % 3]]) continue;
       auto it = triangle_of_edge.find(edge_key(t[a], t[(a + 1) % 3]));
       if (it != triangle_of_edge.end()) it->second = static_cast<int>(k);
     }
   }
-  const std::vector<Vec2> g = recover_gradients(grid, T_theta);
+  std::vector<Vec2> recovered;
+  if (!gradients) recovered = recover_gradients(grid, T_theta);
+  const std::vector<Vec2>& g = gradients ? *gradients : recovered;
   for (std::size_t bi = 0; bi < model.boundaries.size(); ++bi) {
     const BoundaryModel& b = model.boundaries[bi];
     GroupFlow& flow = hb.groups[bi];

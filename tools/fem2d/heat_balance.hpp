@@ -43,7 +43,10 @@ struct StepState {
   double t1 = 0, t0 = 0, theta = 1, dt = 0;
 };
 
+// `gradients`: the recovered nodal gradients of theta T1 + (1 - theta) T0 when the caller has
+// them already (recomputed when null).
 HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& pattern, const SparseMatrix& K_int,
-                                 const SparseMatrix* M, const StepState& step);
+                                 const SparseMatrix* M, const StepState& step,
+                                 const std::vector<Vec2>* gradients = nullptr);
 
 }  // namespace offsetmesh::fem2d

@@ -29,15 +29,16 @@ SolveResult solve_steady(const HeatModel& model, const SolveOptions& options) {
   SolveResult r;
   auto clock = std::chrono::steady_clock::now();
   SparsityPattern pattern;
-  SparseMatrix K_int, A;
+  SparseMatrix K_int, K_robin;
   Vector F;
   {
     PhaseTimer timer("assemble");
     pattern = build_sparsity_pattern(grid);
     K_int = assemble_interior_operator(model, pattern);
-    A = K_int + assemble_robin_operator(model, pattern, 0);
+    if (has_robin(model)) K_robin = with_robin(model, K_int, 0);
     F = assemble_source_load(model, 0) + assemble_boundary_load(model, 0) + assemble_perfusion_load(model);
   }
+  const SparseMatrix& A = has_robin(model) ? K_robin : K_int;  // no copy without Robin terms
   Vector T = Vector::Zero(static_cast<Eigen::Index>(grid.nodes.size()));
   const DirichletNodes dirichlet = find_dirichlet_nodes(model);
   apply_dirichlet_values(model, dirichlet, 0, T);
@@ -73,7 +74,7 @@ SolveResult solve_steady(const HeatModel& model, const SolveOptions& options) {
     r.steps.push_back(make_step(grid, 0, T));
     StepState state;
     state.T1 = &T;
-    r.balance = compute_heat_balance(model, pattern, K_int, nullptr, state);
+    r.balance = compute_heat_balance(model, pattern, K_int, nullptr, state, &r.steps.back().grad);
   }
   return r;
 }

@@ -70,13 +70,20 @@ class CholmodSolver final : public LinearSolver {
 #ifdef OFFSETMESH_HAVE_HYPRE
 
 // BoomerAMG defaults (SolverSettings), measured with bench/fem2d_bench --cells 999 (1M unknowns,
-// two materials k = 1 / 10, CPU seconds on the shared 2-core machine, tolerance 1e-12):
-//   HMIS + ext+i, P max 4, theta 0.25, hybrid sym. GS:  setup 1.37, 10 its 2.47, 862 MB
-//   + one level of aggressive coarsening (default):     setup 0.83, 19 its 2.37, 720 MB
-//   PMIS: setup 1.68, 11 its 2.20; theta 0.5: 15 its 4.05; P max 3: 14 its 3.07;
-//   two aggressive levels: 29 its 3.9; l1-GS (relax 8): as GS.
-// Accuracy is kept: the same 1e-12 relative residual (against CHOLMOD at 250k unknowns the AMG
-// solution differs by 8e-12 relative at 1e-12, 3e-11 at 1e-10, 8e-10 at 1e-9).
+// two materials k = 1 / 10, CPU seconds on the shared 2-core machine; setup + PCG):
+//   HMIS + ext+i, P max 4, theta 0.25, hybrid sym. GS:           setup 1.37, 10 its 2.47 (tol 1e-12)
+//   + one level of aggressive coarsening (multipass):             setup 0.83, 19 its 2.37 (tol 1e-12)
+//   + two paths for the aggressive strength (SetNumPaths 2):      setup 0.92, 10 its 1.45 (tol 1e-12)
+//   + forward GS down / backward GS up (3 / 4, half the smoothing): setup 0.96, 12 its 1.22 (tol 1e-12)
+//   + relative residual 1e-10 (the default):                      setup 0.98, 10 its 1.02
+// Measured and not taken (each on top of the aggressive level, tol 1e-12 unless named): PMIS 11
+// its 2.20 (setup 1.68); theta 0.5 15 its 4.05; P max 3 14 its 3.07; two aggressive levels 29 its
+// 3.9; l1-GS (relax 8) as GS; C/F relaxation order no gain; Chebyshev (16) 19 its 2.76; 2-stage
+// ext+i on the aggressive level (agg interp 1) 12 its 1.68 but setup 1.01 and +40 MB; keep P^T,
+// RAP2: no gain; with paths 2 + relax 3/4: theta 0.2 / 0.3 slower, P max 3 15 its, P max 5 11
+// its at setup 1.12, PMIS 25 its.
+// Accuracy against CHOLMOD on the same system: max relative difference 3e-11 at 1e-10 (8e-12 at
+// 1e-12, 8e-10 at 1e-9); the discretisation error at that h is of order 1e-6.
 
 // hypre is built with MPI; fem2d runs it on one process (MPI_COMM_WORLD of a singleton).
 void ensure_hypre_initialised() {
@@ -136,14 +143,27 @@ class HypreAmgSolver final : public LinearSolver {
     HYPRE_PCGSetTwoNorm(pcg_, 1);
     HYPRE_PCGSetPrintLevel(pcg_, 0);
     HYPRE_BoomerAMGCreate(&amg_);
-    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
+    HYPRE_BoomerAMGSetPrintLevel(amg_, settings_.amg_print_level);
     HYPRE_BoomerAMGSetCoarsenType(amg_, settings_.amg_coarsen_type);
     HYPRE_BoomerAMGSetInterpType(amg_, settings_.amg_interp_type);
     HYPRE_BoomerAMGSetPMaxElmts(amg_, settings_.amg_max_interp_elements);
     HYPRE_BoomerAMGSetAggNumLevels(amg_, settings_.amg_aggressive_levels);
     HYPRE_BoomerAMGSetStrongThreshold(amg_, settings_.amg_strong_threshold);
     HYPRE_BoomerAMGSetRelaxType(amg_, settings_.amg_relax_type);
-    HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
+    if (settings_.amg_relax_down >= 0) HYPRE_BoomerAMGSetCycleRelaxType(amg_, settings_.amg_relax_down, 1);
+    if (settings_.amg_relax_up >= 0) HYPRE_BoomerAMGSetCycleRelaxType(amg_, settings_.amg_relax_up, 2);
+    HYPRE_BoomerAMGSetRelaxOrder(amg_, settings_.amg_relax_order);
+    HYPRE_BoomerAMGSetCycleNumSweeps(amg_, settings_.amg_num_sweeps, 1);
+    HYPRE_BoomerAMGSetCycleNumSweeps(amg_, settings_.amg_num_sweeps, 2);
+    HYPRE_BoomerAMGSetAggInterpType(amg_, settings_.amg_agg_interp_type);
+    HYPRE_BoomerAMGSetAggPMaxElmts(amg_, settings_.amg_agg_max_interp_elements);
+    HYPRE_BoomerAMGSetNumPaths(amg_, settings_.amg_num_paths);
+    HYPRE_BoomerAMGSetTruncFactor(amg_, settings_.amg_trunc_factor);
+    HYPRE_BoomerAMGSetKeepTranspose(amg_, settings_.amg_keep_transpose);
+    HYPRE_BoomerAMGSetRAP2(amg_, settings_.amg_rap2);
+    HYPRE_BoomerAMGSetCycleType(amg_, settings_.amg_cycle_type);
+    HYPRE_BoomerAMGSetChebyOrder(amg_, settings_.amg_cheby_order);
+    HYPRE_BoomerAMGSetMaxCoarseSize(amg_, settings_.amg_max_coarse_size);
     HYPRE_BoomerAMGSetTol(amg_, 0.0);
     HYPRE_BoomerAMGSetMaxIter(amg_, 1);
     HYPRE_PCGSetPrecond(pcg_, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),

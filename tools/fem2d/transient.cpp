@@ -44,7 +44,7 @@ SolveResult solve_transient(const HeatModel& model, const SolveOptions& options)
   }
   r.steps.push_back(make_step(grid, 0, T0));
 
-  SparseMatrix K0 = K_int + assemble_robin_operator(model, pattern, 0);
+  SparseMatrix K0 = with_robin(model, K_int, 0);
   Vector F0 = full_load(model, Fp, 0);
   SparseMatrix A, A_ff;
   auto solver = make_linear_solver(options.solver, r.unknowns);
@@ -63,7 +63,7 @@ SolveResult solve_transient(const HeatModel& model, const SolveOptions& options)
   Vector T1 = T0;
   for (int step = 1; step <= options.steps; ++step) {
     const double t0 = (step - 1) * dt, t1 = step * dt;
-    SparseMatrix K1 = model.time_dependent_operator ? SparseMatrix(K_int + assemble_robin_operator(model, pattern, t1)) : K0;
+    SparseMatrix K1 = model.time_dependent_operator ? with_robin(model, K_int, t1) : K0;
     if (model.time_dependent_operator) refactor(K1);
     const Vector F1 = full_load(model, Fp, t1);
     const Vector rhs = M * T0 / dt - (1 - theta) * (K0 * T0) + theta * F1 + (1 - theta) * F0;
