@@ -78,6 +78,7 @@ struct Discrete {
 struct WedgeTip {
   double sin_angle = 0;     // 0: not a tip
   double reach = 0;         // the shorter side: the width estimate holds only that far
+  double cut = 0;           // > 0: a sector tip (sector_tips): the points nearer the tip than this go
 };
 
 // Whether p lies inside the domain bounded by the segments (even-odd rule, a ray towards +x):
@@ -164,6 +165,137 @@ PieceTips wedge_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, c
   return tips;
 }
 
+// Signed area of the face of the discretised boundary `d` that lies on the left of the directed
+// segment from point `from` to point `to` (a face walk that turns as far right as it can at every
+// point): positive for a bounded face, negative for the outer side of a connected boundary
+// component. The face's points are left in `loop`.
+class FaceWalk {
+ public:
+  explicit FaceWalk(const GeometryFile& g) : points_(g.points), around_(g.points.size()) {
+    for (const GeometrySegment& s : g.segments) {
+      if (s.a == s.b) continue;
+      around_[s.a].push_back(s.b);
+      around_[s.b].push_back(s.a);
+    }
+    for (std::size_t i = 0; i < around_.size(); ++i) {
+      auto& list = around_[i];
+      std::sort(list.begin(), list.end(), [&](int x, int y) { return direction(int(i), x) < direction(int(i), y); });
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+    steps_ = 2 * g.segments.size() + 2;
+  }
+  double area_left_of(int from, int to, std::vector<Vec2>& loop) const {
+    loop.clear();
+    double twice_area = 0;
+    int u = from, w = to;
+    for (std::size_t step = 0; step < steps_; ++step) {
+      loop.push_back(points_[u]);
+      twice_area += cross(points_[u], points_[w]);
+      // At w, coming from u: the next neighbour clockwise from u keeps the face on the left.
+      const auto& list = around_[w];
+      const auto at = std::find(list.begin(), list.end(), u);
+      if (at == list.end()) return 0;
+      const int next = at == list.begin() ? list.back() : *(at - 1);
+      u = w;
+      w = next;
+      if (u == from && w == to) return 0.5 * twice_area;
+    }
+    return 0;  // no closed walk (cannot happen on a consistent boundary): treated as no face
+  }
+
+ private:
+  double direction(int i, int j) const { return std::atan2(points_[j].y - points_[i].y, points_[j].x - points_[i].x); }
+  const std::vector<Vec2>& points_;
+  std::vector<std::vector<int>> around_;
+  std::size_t steps_ = 0;
+};
+
+bool inside_loop(Vec2 p, const std::vector<Vec2>& loop) {
+  bool in = false;
+  for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+    const Vec2 a = loop[i], b = loop[j];
+    if ((a.y > p.y) == (b.y > p.y)) continue;
+    if (a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y) > p.x) in = !in;
+  }
+  return in;
+}
+
+// Sharp sectors at vertices of three or more pieces (lines that cross or touch at a shallow
+// angle: la.poly's lens-shaped layers, 4.1 and 5.6 degrees at a vertex of four pieces). Between two
+// angularly neighbouring straight pieces that meet under wedge_tip_angle_deg, with a bounded face of
+// the domain between them (a face walk of positive area holding no hole point), the wedge is s
+// sin(theta) wide at distance s from the tip. Both sides are cut at one common distance, so that
+// the tip triangle joins two points equally far out (a cut per side, as for two-piece tips, left a
+// short side uncut facing one long segment: 0.5 degrees); inside the zone where the wedge floor is
+// more than half the width, the spacing grades down towards the cut in proportion to the width
+// (samples of h along both sides), so that every segment there faces a gap of gap_spacings
+// segments. The cut lies at min(h0, half the shorter side, where the floor spacing fits).
+void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const Discrete& d, double h0,
+                 double h_floor, double h_floor_wedge, PieceTips& tips, SizeFunction& h) {
+  if (!(fs.wedge_tip_angle_deg > 0)) return;
+  std::vector<int> degree(model.vertices.size(), 0);
+  std::vector<std::vector<std::pair<int, int>>> incident(model.vertices.size());  // (piece, end)
+  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    const Piece& piece = model.pieces[i];
+    ++degree[piece.start];
+    ++degree[piece.end];
+    if (piece.start == piece.end) continue;
+    incident[piece.start].push_back({int(i), 0});
+    incident[piece.end].push_back({int(i), 1});
+  }
+  const double max_angle = fs.wedge_tip_angle_deg * std::numbers::pi / 180.0;
+  std::optional<FaceWalk> walk;
+  std::vector<Vec2> loop;
+  struct End { int piece, end, first_point; double direction; };
+  for (std::size_t v = 0; v < model.vertices.size(); ++v) {
+    if (incident[v].size() < 3 || degree[v] != int(incident[v].size())) continue;
+    std::vector<End> ends;
+    for (const auto& [i, end] : incident[v]) {
+      const auto& ids = d.piece_points[i];
+      const int first = end == 0 ? ids[1] : ids[ids.size() - 2];
+      const Vec2 u = d.geometry.points[first] - model.vertices[v];
+      ends.push_back({i, end, first, std::atan2(u.y, u.x)});
+    }
+    std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) { return a.direction < b.direction; });
+    for (std::size_t j = 0; j < ends.size(); ++j) {
+      const End& a = ends[j];  // the sector runs counterclockwise from a to b
+      const End& b = ends[(j + 1) % ends.size()];
+      double angle = b.direction - a.direction;
+      if (j + 1 == ends.size()) angle += 2 * std::numbers::pi;
+      if (!(angle > 0 && angle < max_angle)) continue;
+      const Piece& pa = model.pieces[a.piece];
+      const Piece& pb = model.pieces[b.piece];
+      if (!pa.curve->is_straight() || !pb.curve->is_straight()) continue;
+      if (!walk) walk.emplace(d.geometry);
+      if (!(walk->area_left_of(int(v), a.first_point, loop) > 0)) continue;
+      if (std::any_of(model.holes.begin(), model.holes.end(), [&](Vec2 p) { return inside_loop(p, loop); })) continue;
+      const double sin_angle = std::sin(angle);
+      const double reach = std::min(pa.curve->length(), pb.curve->length());
+      const double zone = fs.gap_spacings * h_floor_wedge / sin_angle;  // the floor spacing fits from here
+      constexpr double short_side_fraction = 0.5;  // the shorter side keeps points beyond the cut
+      // The cut where the wedge is this many floor spacings wide: the tip segment is then about
+      // 1/sin(theta) floor spacings long, the jump the regions on the far sides of the two pieces see.
+      constexpr double tip_width_spacings = 1.0;
+      const double cut = std::min({h0, short_side_fraction * reach, zone, tip_width_spacings * h_floor / sin_angle});
+      for (const End* e : {&a, &b}) {
+        WedgeTip& tip = tips[e->piece][e->end];
+        if (tip.sin_angle > 0 && tip.sin_angle <= sin_angle) continue;
+        tip = {sin_angle, reach, cut};
+      }
+      // Spacing in proportion to the width between the cut and the zone's end (or the shorter side).
+      const double ratio = sin_angle / fs.gap_spacings;
+      constexpr double sample_step = 0.5;  // samples every half of the local spacing
+      const double zone_end = std::min(zone, reach);
+      for (const End* e : {&a, &b}) {
+        const Piece& piece = model.pieces[e->piece];
+        const double length = piece.curve->length();
+        for (double at = cut; at < zone_end; at += sample_step * std::max(h_floor, at * ratio))
+          h.add_sample(piece.curve->point_at(e->end == 0 ? at : length - at), std::max(h_floor, at * ratio));
+      }
+    }
+  }
+}
+
 // Drops the points of one piece that lie inside a wedge tip zone (see WedgeTip) at either end;
 // returns whether it cut at the start and at the end.
 std::array<bool, 2> cut_wedge_tips(std::vector<double>& positions, const WedgeTip& at_start, const WedgeTip& at_end,
@@ -172,14 +304,22 @@ std::array<bool, 2> cut_wedge_tips(std::vector<double>& positions, const WedgeTi
   if (n < 2) return {false, false};
   const double length = positions[n];
   std::size_t first = 1, last = n - 1;         // the first and last interior point kept
-  if (at_start.sin_angle > 0) {
+  if (at_start.cut > 0) {
+    std::size_t k = 1;
+    while (k + 1 <= n && positions[k] < at_start.cut) ++k;
+    if (k < n) first = k;
+  } else if (at_start.sin_angle > 0) {
     std::size_t k = 1;
     while (k + 1 <= n && positions[k] * at_start.sin_angle < gap_spacings * (positions[k + 1] - positions[k])) ++k;
     // No segment longer than h0 (geometry.md): a wide zone keeps its outer points.
     while (k > 1 && positions[k] > max_segment) --k;
     if (k < n && positions[k] <= at_start.reach) first = k;
   }
-  if (at_end.sin_angle > 0) {
+  if (at_end.cut > 0) {
+    std::size_t k = n - 1;
+    while (k >= 1 && length - positions[k] < at_end.cut) --k;
+    if (k >= 1) last = k;
+  } else if (at_end.sin_angle > 0) {
     std::size_t k = n - 1;
     while (k >= 1 && (length - positions[k]) * at_end.sin_angle < gap_spacings * (positions[k] - positions[k - 1])) --k;
     while (k + 1 < n && k >= 1 && length - positions[k] > max_segment) ++k;
@@ -287,6 +427,30 @@ std::vector<GapSample> gap_samples(const BoundaryModel& model, const Discrete& d
   return samples;
 }
 
+// Spacing continuity at short pieces: a piece shorter than the spacing around it is one segment
+// (a curve two, min_segments_curve), much shorter than the segments of the long pieces beside it,
+// and the triangle on it then reaches far into the domain for its apex (mapbox-dude: a step 1 long
+// between segments of 7, 17 degrees). A sample of that segment length at both ends of the piece
+// makes the spacing of the neighbouring pieces grade down to it (by the grading of h, a ratio of
+// about 1 + grading per segment). Closed pieces have no neighbours and are left alone.
+void add_short_piece_samples(const BoundaryModel& model, const DiscretisationOptions& options, SizeFunction& h,
+                             double h_floor) {
+  std::vector<int> degree(model.vertices.size(), 0);
+  for (const Piece& piece : model.pieces) {
+    if (piece.start == piece.end) continue;
+    ++degree[piece.start];
+    ++degree[piece.end];
+  }
+  for (const Piece& piece : model.pieces) {
+    if (piece.start == piece.end) continue;
+    const int segments = piece.curve->is_straight() ? 1 : std::max(1, options.min_segments_curve);
+    const double end_segment = std::max(h_floor, piece.curve->length() / segments);
+    if (!(end_segment < h.h0())) continue;
+    for (const int v : {piece.start, piece.end})
+      if (degree[v] >= 2 && end_segment < h(model.vertices[v])) h.add_sample(model.vertices[v], end_segment);
+  }
+}
+
 }  // namespace
 
 BoundingBox model_bounding_box(const BoundaryModel& model) {
@@ -341,6 +505,7 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   SizeFunction h(box, h0, fs.grading);
   for (const auto& [p, value] : options.spacing_samples)
     if (value < h0) h.add_sample(p, std::max(h_floor, value));
+  add_short_piece_samples(model, options, h, h_floor);
   Discrete d = build(model, h, options);
   int iterations = 1;
   check_point_count(d.geometry.points.size(), iterations);
@@ -383,7 +548,8 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   }
 
   // The rounds measured gaps on the full discretisation; the tip zones are cut from the final one.
-  const PieceTips tips = wedge_tips(model, fs, d, box, h0);
+  PieceTips tips = wedge_tips(model, fs, d, box, h0);
+  sector_tips(model, fs, d, h0, h_floor, h_floor_wedge, tips, h);
   if (std::any_of(tips.begin(), tips.end(), [](const auto& t) { return t[0].sin_angle > 0 || t[1].sin_angle > 0; }))
     d = build(model, h, options, &tips);
 

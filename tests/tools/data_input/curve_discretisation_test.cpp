@@ -144,24 +144,36 @@ TEST(CurveDiscretisation, OpenAndClosedBSplinePointsLieOnTheCurve) {
   EXPECT_LE(std::fabs(lo - g.h0) / g.h0, spacing_tolerance);
 }
 
-TEST(CurveDiscretisation, PolylineKeepsVerticesAndSplitsLongSegmentsEvenly) {
-  // h0 = 100 / 50 = 2: the 7-long side splits into ceil(7/2) = 4 segments of 1.75; the 0.5 step stays.
+TEST(CurveDiscretisation, PolylineKeepsVerticesAndGradesTowardsAShortStep) {
+  // h0 = 100 / 50 = 2. The 0.5 step stays one segment; the sides beside it (the 7-long side and the
+  // 53-long one) grade down to it instead of jumping from 2 to 0.5 (spacing continuity: neighbouring
+  // segments within the grading of h); the bottom, 7 away from the step, is split evenly at h0.
   const auto g = geometry_from_text(R"({"format": "offsetmesh-problem", "version": 1, "boundary_resolution": 50,
     "entities": [{"name": "p", "type": "polyline", "closed": true,
       "points": [[0, 0], [100, 0], [100, 7], [99.5, 7], [99.5, 60], [0, 60]]}]})");
   ASSERT_DOUBLE_EQ(g.h0, 2.0);
   for (const Vec2& v : std::vector<Vec2>{{0, 0}, {100, 0}, {100, 7}, {99.5, 7}, {99.5, 60}, {0, 60}})
     EXPECT_NE(std::find(g.points.begin(), g.points.end(), v), g.points.end()) << v.x << "," << v.y;
-  int short_side = 0, seven_side = 0;
+  int short_side = 0, bottom = 0;
+  double seven_total = 0;
   for (const auto& s : g.segments) {
     const Vec2 a = g.points[s.a], b = g.points[s.b];
     const double len = segment_length(g, s);
     EXPECT_LE(len, g.h0 * (1 + 1e-12));
     if (a.y == 7 && b.y == 7) { ++short_side; EXPECT_DOUBLE_EQ(len, 0.5); }
-    if (a.x == 100 && b.x == 100) { ++seven_side; EXPECT_NEAR(len, 1.75, 1e-12); }
+    if (a.x == 100 && b.x == 100) seven_total += len;
+    if (a.y == 0 && b.y == 0) { ++bottom; EXPECT_NEAR(len, 2.0, 1e-12); }
   }
   EXPECT_EQ(short_side, 1);
-  EXPECT_EQ(seven_side, 4);
+  EXPECT_EQ(bottom, 50);
+  EXPECT_NEAR(seven_total, 7.0, 1e-12);
+  // Along the boundary loop, no segment is more than 1.5 times its neighbour.
+  const std::vector<double> lengths = loop_segment_lengths(g);
+  ASSERT_EQ(lengths.size(), g.segments.size());
+  for (std::size_t k = 0; k < lengths.size(); ++k) {
+    const double next = lengths[(k + 1) % lengths.size()];
+    EXPECT_LE(std::max(lengths[k], next) / std::min(lengths[k], next), 1.5) << "segment " << k;
+  }
 }
 
 }  // namespace
