@@ -31,6 +31,14 @@ constexpr int scalar_fill_levels = 96;
 constexpr double invisible_edge_px = 0.75;
 // Triangles per cairo path when filling.
 constexpr std::size_t fill_batch = 200000;
+// The built-in rasteriser's sub-pixel grid: vertices are snapped to 1/256 pixel, so that the
+// edge tests are exact integer arithmetic and triangles sharing an edge leave no gap.
+constexpr int raster_subpixel = 256;
+// A thin edge is laid down as pieces of at most this many pixels, each inking the pixel of its
+// midpoint with its share of the edge's area (width x length).
+constexpr double ink_piece_px = 0.5;
+// The share of the edges' summed ink area that their union covers (see PixelRaster::apply_ink).
+constexpr double ink_union_share = 0.9;
 
 using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
 using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
@@ -68,6 +76,131 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
 }
 
 void set_rgb(cairo_t* cr, const std::array<double, 3>& c) { cairo_set_source_rgb(cr, c[0], c[1], c[2]); }
+
+// The dense-mesh path (PictureOptions::raster_above_triangles): triangles are filled and their
+// edges inked straight into the image's pixels instead of through cairo paths, where every
+// triangle of a million, most far below a pixel, costs cairo a path segment and a span.
+//  - Fill: a pixel takes the colour of the triangle that holds its centre (the top-left rule
+//    gives a centre on a shared edge to exactly one triangle), which is what cairo's fill without
+//    antialiasing draws too.
+//  - Edges: each edge adds its ink area (line width x length) to the pixels it crosses, which is
+//    the area coverage cairo's antialiased stroke of a sub-pixel-wide line gives; a pixel's ink
+//    (less the overlaps at vertices) blends the edge colour over the fill.
+class PixelRaster {
+ public:
+  explicit PixelRaster(cairo_surface_t* surface)
+      : data_(cairo_image_surface_get_data(surface)),
+        stride_(cairo_image_surface_get_stride(surface)),
+        width_(cairo_image_surface_get_width(surface)),
+        height_(cairo_image_surface_get_height(surface)) {}
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::uint32_t& pixel(int x, int y) {
+    return reinterpret_cast<std::uint32_t*>(data_ + std::ptrdiff_t(y) * stride_)[x];
+  }
+
+  struct Point {
+    std::int64_t x, y;  // 1/raster_subpixel pixels
+  };
+  static Point snap(double px, double py) {
+    return {std::llround(px * raster_subpixel), std::llround(py * raster_subpixel)};
+  }
+
+  void fill_triangle(Point a, Point b, Point c, std::uint32_t colour) {
+    std::int64_t area = cross(a, b, c);
+    if (area == 0) return;
+    if (area < 0) std::swap(b, c);
+    constexpr std::int64_t s = raster_subpixel, half = raster_subpixel / 2;
+    // Pixel centres (i + 1/2, j + 1/2) inside the triangle's box.
+    auto first_centre = [](std::int64_t lo) { return floor_div(lo - half + s - 1, s); };
+    auto last_centre = [](std::int64_t hi) { return floor_div(hi - half, s); };
+    const std::int64_t i0 = std::max<std::int64_t>(0, first_centre(std::min({a.x, b.x, c.x})));
+    const std::int64_t i1 = std::min<std::int64_t>(width_ - 1, last_centre(std::max({a.x, b.x, c.x})));
+    const std::int64_t j0 = std::max<std::int64_t>(0, first_centre(std::min({a.y, b.y, c.y})));
+    const std::int64_t j1 = std::min<std::int64_t>(height_ - 1, last_centre(std::max({a.y, b.y, c.y})));
+    if (i0 > i1 || j0 > j1) return;
+    // Edge functions at the first centre, stepped per pixel; a centre on an edge counts only for
+    // a top or left edge (bias 0), so it is filled once.
+    const Edge e[3] = {edge(b, c), edge(c, a), edge(a, b)};
+    const Point p0{i0 * s + half, j0 * s + half};
+    for (std::int64_t j = j0; j <= j1; ++j) {
+      const Point p{p0.x, p0.y + (j - j0) * s};
+      std::int64_t w0 = e[0].at(p), w1 = e[1].at(p), w2 = e[2].at(p);
+      std::uint32_t* row = &pixel(0, int(j));
+      for (std::int64_t i = i0; i <= i1; ++i) {
+        if (w0 >= e[0].bias && w1 >= e[1].bias && w2 >= e[2].bias) row[i] = colour;
+        w0 += e[0].step_x;
+        w1 += e[1].step_x;
+        w2 += e[2].step_x;
+      }
+    }
+  }
+
+  // Ink of a thin line (width_px < 1) from (ax, ay) to (bx, by), in pixels, into `ink`.
+  void add_ink(std::vector<float>& ink, double ax, double ay, double bx, double by, double width_px) const {
+    const double dx = bx - ax, dy = by - ay;
+    const double length = std::sqrt(dx * dx + dy * dy);
+    const int pieces = std::max(1, static_cast<int>(std::ceil(length / ink_piece_px)));
+    const auto share = static_cast<float>(width_px * length / pieces);
+    for (int k = 0; k < pieces; ++k) {
+      const double t = (k + 0.5) / pieces;
+      const int x = static_cast<int>(std::floor(ax + dx * t)), y = static_cast<int>(std::floor(ay + dy * t));
+      if (x >= 0 && x < width_ && y >= 0 && y < height_) ink[std::size_t(y) * std::size_t(width_) + std::size_t(x)] += share;
+    }
+  }
+
+  // Blends `colour` over every pixel by its ink. Where edges meet at a vertex their strokes
+  // overlap, so cairo's union of them covers less than the sum of their areas: about 10% less on
+  // meshes of 0.9-3.7 px edges (the width grows with the edge length, so the share stays), the
+  // factor ink_union_share. With it the whole picture's mean colour is within 3 grey levels of
+  // cairo's drawing of the same mesh (tests/tools/post_process/mesh_picture_test.cpp).
+  void apply_ink(const std::vector<float>& ink, const std::array<double, 3>& colour) {
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) {
+        const float amount = ink[std::size_t(y) * std::size_t(width_) + std::size_t(x)];
+        if (amount <= 0) continue;
+        const double a = std::min(1.0, ink_union_share * double(amount));
+        std::uint32_t& p = pixel(x, y);
+        std::uint32_t out = 0;
+        for (int c = 0; c < 3; ++c) {
+          const int shift = 16 - 8 * c;
+          const double under = double((p >> shift) & 0xffu);
+          const double v = under * (1.0 - a) + 255.0 * colour[std::size_t(c)] * a;
+          out |= std::uint32_t(std::clamp(static_cast<int>(std::lround(v)), 0, 255)) << shift;
+        }
+        p = out;
+      }
+  }
+
+ private:
+  struct Edge {
+    std::int64_t ax, ay, dx, dy, bias, step_x;
+    // Twice the signed area of (a, b, p): >= 0 on the inner side of a positively wound triangle.
+    std::int64_t at(Point p) const { return dx * (p.y - ay) - dy * (p.x - ax); }
+  };
+  static Edge edge(Point a, Point b) {
+    const std::int64_t dx = b.x - a.x, dy = b.y - a.y;
+    const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+    return {a.x, a.y, dx, dy, top_left ? 0 : 1, -dy * raster_subpixel};
+  }
+  static std::int64_t cross(Point a, Point b, Point c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+  static std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+  unsigned char* data_;
+  int stride_, width_, height_;
+};
+
+// The pixel value cairo itself writes for a colour on an RGB24 surface (its own rounding), so
+// that raster fills match cairo's exactly.
+std::uint32_t cairo_pixel(const std::array<double, 3>& colour) {
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1), &cairo_surface_destroy);
+  ContextPtr cr(cairo_create(surface.get()), &cairo_destroy);
+  cairo_set_source_rgb(cr.get(), colour[0], colour[1], colour[2]);
+  cairo_paint(cr.get());
+  cairo_surface_flush(surface.get());
+  return *reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(surface.get())) & 0xffffffu;
+}
 
 void draw_isolines(cairo_t* cr, const MeshDrawing& d, const Viewport& vp, double lo, double hi, double interval) {
   if (!(interval > 0) || !(hi > lo)) return;
@@ -206,32 +339,77 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
     if (!(lo <= hi)) lo = hi = 0;
   }
 
-  // 1. Fill: one path per colour (material, or scalar band), filled once with the nonzero rule,
-  //    so neighbouring triangles of one colour show no antialiasing seams and a mesh of millions
-  //    of triangles costs a few fills. The scalar fill uses the triangle's mean value quantised
-  //    to scalar_fill_levels bands.
-  {
-    std::map<int, std::vector<std::size_t>> by_colour;
-    for (std::size_t t = 0; t < d.triangles.size(); ++t) {
-      const auto& tri = d.triangles[t];
-      int key = 0;
-      if (has_scalar && o.fill_scalar) {
-        const double mean = (d.nodal_scalar[tri[0]] + d.nodal_scalar[tri[1]] + d.nodal_scalar[tri[2]]) / 3.0;
-        const double u = hi > lo ? (mean - lo) / (hi - lo) : 0.5;
-        key = std::clamp(static_cast<int>(u * scalar_fill_levels), 0, scalar_fill_levels - 1);
-      } else {
-        key = d.triangle_material.empty() ? 0 : d.triangle_material[t];
-      }
-      by_colour[key].push_back(t);
+  // Triangle edges are drawn thinner on dense meshes, and not at all when they would be solid ink.
+  bool draw_edges = false;
+  double edge_width_px = 0;
+  if (o.draw_edges && !d.triangles.empty()) {
+    double total_px = 0;
+    for (const auto& tri : d.triangles) total_px += distance(d.nodes[tri[0]], d.nodes[tri[1]]) * scale;
+    const double mean_edge_px = total_px / double(d.triangles.size());
+    edge_width_px = std::max(min_edge_width_px, o.edge_width_px * std::min(1.0, mean_edge_px / dense_mesh_edge_px));
+    draw_edges = mean_edge_px >= invisible_edge_px;
+  }
+  // The colour key of a triangle: its material, or its mean value quantised to
+  // scalar_fill_levels bands.
+  auto colour_key = [&](std::size_t t) {
+    const auto& tri = d.triangles[t];
+    if (has_scalar && o.fill_scalar) {
+      const double mean = (d.nodal_scalar[tri[0]] + d.nodal_scalar[tri[1]] + d.nodal_scalar[tri[2]]) / 3.0;
+      const double u = hi > lo ? (mean - lo) / (hi - lo) : 0.5;
+      return std::clamp(static_cast<int>(u * scalar_fill_levels), 0, scalar_fill_levels - 1);
     }
+    return d.triangle_material.empty() ? 0 : d.triangle_material[t];
+  };
+  auto key_colour = [&](int key) {
+    return has_scalar && o.fill_scalar ? scalar_colour((key + 0.5) / scalar_fill_levels) : material_colour(key);
+  };
+  const std::array<double, 3> edge_colour{0.15, 0.15, 0.20};
+
+  if (d.triangles.size() > o.raster_above_triangles) {
+    // 1-2. Dense mesh: fill and edges into the pixels (PixelRaster), then cairo again for the rest.
+    cairo_surface_flush(surface.get());
+    PixelRaster raster(surface.get());
+    std::map<int, std::uint32_t> pixel_of_key;
+    int last_key = 0;
+    std::uint32_t last_pixel = 0;
+    bool have_last = false;
+    std::vector<PixelRaster::Point> at(d.nodes.size());
+    for (std::size_t i = 0; i < d.nodes.size(); ++i) at[i] = PixelRaster::snap(vp.px(d.nodes[i]), vp.py(d.nodes[i]));
+    for (std::size_t t = 0; t < d.triangles.size(); ++t) {
+      const int key = colour_key(t);
+      if (!have_last || key != last_key) {
+        auto it = pixel_of_key.find(key);
+        if (it == pixel_of_key.end()) it = pixel_of_key.emplace(key, cairo_pixel(key_colour(key))).first;
+        last_key = key, last_pixel = it->second, have_last = true;
+      }
+      const auto& tri = d.triangles[t];
+      raster.fill_triangle(at[std::size_t(tri[0])], at[std::size_t(tri[1])], at[std::size_t(tri[2])], last_pixel);
+    }
+    if (draw_edges) {
+      // Every triangle's three edges at half ink: an interior edge, shared by two triangles,
+      // gets its full ink without a search for the shared ones. (Outer edges get half, under the
+      // emphasised boundary.)
+      std::vector<float> ink(std::size_t(raster.width()) * std::size_t(raster.height()), 0.0f);
+      for (const auto& tri : d.triangles)
+        for (int k = 0; k < 3; ++k) {
+          const Vec2 a = d.nodes[std::size_t(tri[k])], b = d.nodes[std::size_t(tri[(k + 1) % 3])];
+          raster.add_ink(ink, vp.px(a), vp.py(a), vp.px(b), vp.py(b), 0.5 * edge_width_px);
+        }
+      raster.apply_ink(ink, edge_colour);
+    }
+    cairo_surface_mark_dirty(surface.get());
+  } else {
+    // 1. Fill: one path per colour (material, or scalar band), filled once with the nonzero rule,
+    //    so neighbouring triangles of one colour show no antialiasing seams.
+    std::map<int, std::vector<std::size_t>> by_colour;
+    for (std::size_t t = 0; t < d.triangles.size(); ++t) by_colour[colour_key(t)].push_back(t);
     cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
     // A path of millions of triangles exhausts cairo: large meshes are filled in batches, without
     // antialiasing so that batch borders leave no seams.
     const bool batched = d.triangles.size() > fill_batch;
     if (batched) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
     for (const auto& [key, list] : by_colour) {
-      if (has_scalar && o.fill_scalar) set_rgb(cr, scalar_colour((key + 0.5) / scalar_fill_levels));
-      else set_rgb(cr, material_colour(key));
+      set_rgb(cr, key_colour(key));
       for (std::size_t k = 0; k < list.size(); ++k) {
         const std::size_t t = list[k];
         const auto& tri = d.triangles[t];
@@ -247,15 +425,9 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
       cairo_fill(cr);
     }
     cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
-  }
 
-  // 2. Triangle edges, thinner on dense meshes.
-  if (o.draw_edges && !d.triangles.empty()) {
-    double total_px = 0;
-    for (const auto& tri : d.triangles) total_px += distance(d.nodes[tri[0]], d.nodes[tri[1]]) * scale;
-    const double mean_edge_px = total_px / double(d.triangles.size());
-    const double width_px = std::max(min_edge_width_px, o.edge_width_px * std::min(1.0, mean_edge_px / dense_mesh_edge_px));
-    if (mean_edge_px >= invisible_edge_px) {
+    // 2. Triangle edges.
+    if (draw_edges) {
       // Each edge once (an interior edge belongs to two triangles), as separate segments: no
       // joins to compute, stroked in batches to keep cairo's path small.
       std::vector<std::uint64_t> edges;
@@ -268,8 +440,8 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
         }
       std::sort(edges.begin(), edges.end());
       edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-      cairo_set_source_rgb(cr, 0.15, 0.15, 0.20);
-      cairo_set_line_width(cr, width_px);
+      set_rgb(cr, edge_colour);
+      cairo_set_line_width(cr, edge_width_px);
       cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);  // round caps on a million segments cost seconds
       constexpr std::size_t stroke_batch = 20000;
       for (std::size_t i = 0; i < edges.size(); ++i) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
@@ -37,6 +38,12 @@ struct PictureOptions {
   bool fill_scalar = true;             // with a nodal scalar: fill triangles by the value (colour map)
   std::optional<double> isoline_interval;  // with a nodal scalar: isolines at multiples of this value
   bool colour_bar = true;              // with a filled scalar: a colour bar with min and max
+  // Meshes of more triangles than this are filled and their edges inked straight into the image's
+  // pixels (a pixel takes the colour of the triangle holding its centre, as cairo's fill without
+  // antialiasing does) instead of through cairo paths: a million triangles, most far below a
+  // pixel, in tens of milliseconds instead of a second. Smaller meshes keep cairo's antialiased
+  // fill and strokes.
+  std::size_t raster_above_triangles = 200000;
 };
 
 // Colour of a material id (a fixed, distinguishable pastel palette, cycling), r,g,b in [0,1].
