@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <ostream>
 
 #include "libcommon/atomic_file.hpp"
@@ -17,6 +18,9 @@ static_assert(std::endian::native == std::endian::little, "the appended blocks a
 constexpr int vtk_triangle = 5;
 constexpr std::size_t ascii_values_per_line = 16;  // flat integer arrays
 constexpr std::size_t flush_bytes = 1 << 20;
+// Entries converted per chunk when an appended block is not the caller's array as it stands
+// (points padded to 3D, integers narrowed): 4096 points are 96 kB on the stack.
+constexpr std::size_t stream_chunk_entries = 4096;
 
 // Buffered text with exact numbers: the shortest text that reads back as the same double, "-0"
 // written as "0" (VTK readers and older tools parse both; the ASCII output has always done so).
@@ -102,13 +106,16 @@ class Arrays {
   void integers(const std::string& indent, const char* ascii_type, const char* binary_type, const std::string& attributes,
                 std::size_t n, Get get) {
     if (binary_) {
-      std::vector<unsigned char> bytes(n * sizeof(T));
-      for (std::size_t k = 0; k < n; ++k) {
-        const T v = T(get(k));
-        std::memcpy(bytes.data() + k * sizeof(T), &v, sizeof(T));
-      }
-      open(indent, binary_type, attributes, bytes.size());
-      return queue(std::move(bytes));
+      open(indent, binary_type, attributes, n * sizeof(T));
+      // Converted when the appended block is written, a chunk at a time: no copy of the array.
+      return queue_stream(n * sizeof(T), [n, get](Out& out) {
+        T chunk[stream_chunk_entries];
+        for (std::size_t k0 = 0; k0 < n; k0 += stream_chunk_entries) {
+          const std::size_t m = std::min(stream_chunk_entries, n - k0);
+          for (std::size_t k = 0; k < m; ++k) chunk[k] = T(get(k0 + k));
+          out.bytes(chunk, m * sizeof(T));
+        }
+      });
     }
     open(indent, ascii_type, attributes, 0);
     for (std::size_t k = 0; k < n; ++k)
@@ -130,13 +137,19 @@ class Arrays {
 
   void points(const std::string& indent, const std::vector<Vec2>& p) {
     if (binary_) {
-      std::vector<unsigned char> bytes(p.size() * 3 * sizeof(double));
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        const double xyz[3] = {p[i].x, p[i].y, 0.0};
-        std::memcpy(bytes.data() + i * sizeof xyz, xyz, sizeof xyz);
-      }
-      open(indent, "Float64", " NumberOfComponents=\"3\"", bytes.size());
-      return queue(std::move(bytes));
+      open(indent, "Float64", " NumberOfComponents=\"3\"", p.size() * 3 * sizeof(double));
+      return queue_stream(p.size() * 3 * sizeof(double), [&p](Out& out) {
+        double chunk[3 * stream_chunk_entries];
+        for (std::size_t i0 = 0; i0 < p.size(); i0 += stream_chunk_entries) {
+          const std::size_t m = std::min(stream_chunk_entries, p.size() - i0);
+          for (std::size_t i = 0; i < m; ++i) {
+            chunk[3 * i] = p[i0 + i].x;
+            chunk[3 * i + 1] = p[i0 + i].y;
+            chunk[3 * i + 2] = 0.0;
+          }
+          out.bytes(chunk, m * 3 * sizeof(double));
+        }
+      });
     }
     open(indent, "Float64", " NumberOfComponents=\"3\"", 0);
     for (const auto& q : p) out_ << "          " << q.x << ' ' << q.y << " 0\n";
@@ -150,7 +163,8 @@ class Arrays {
     for (const Block& b : blocks_) {
       const std::uint64_t n = b.bytes;
       out_.bytes(&n, sizeof n);
-      out_.bytes(b.data ? b.data : b.owned.data(), b.bytes);
+      if (b.data) out_.bytes(b.data, b.bytes);
+      else b.stream(out_);
     }
     out_ << "\n  </AppendedData>\n";
   }
@@ -158,7 +172,7 @@ class Arrays {
  private:
   struct Block {
     const void* data = nullptr;  // borrowed, or
-    std::vector<unsigned char> owned;
+    std::function<void(Out&)> stream;  // writes the block's bytes (converted from the caller's array)
     std::size_t bytes = 0;
   };
   void open(const std::string& indent, const char* type, const std::string& attributes, std::size_t bytes) {
@@ -172,9 +186,8 @@ class Arrays {
   }
   void close(const std::string& indent) { out_ << indent << "</DataArray>\n"; }
   void queue_copy(const void* data, std::size_t bytes) { blocks_.push_back({data, {}, bytes}); }
-  void queue(std::vector<unsigned char> bytes) {
-    const std::size_t n = bytes.size();
-    blocks_.push_back({nullptr, std::move(bytes), n});
+  void queue_stream(std::size_t bytes, std::function<void(Out&)> stream) {
+    blocks_.push_back({nullptr, std::move(stream), bytes});
   }
 
   Out& out_;
