@@ -9,15 +9,21 @@
 // Writes:   W/grid.json (formats/grid.md), W/mesh.msh (Gmsh MSH 4.1 ASCII, physical groups named
 //           after materials and boundary groups), W/mesh.vtu (VTK XML, cell data material and
 //           region), W/mesh.mesh (medit, for FreeFem++ readmesh), W/mesh.png (the mesh drawn),
-//           W/mesh-stats.json (counts, quality, bandwidths, areas: what scripts/adapt reports).
+//           W/mesh-stats.json (counts, quality, bandwidths, areas: what scripts/adapt reports);
+//           W/mesh.node/.ele/.poly (Triangle). --exports picks which of msh, vtu, medit, triangle
+//           are written (default all; a loop's intermediate iterations need only grid.json).
 // Sample runs:
 //   post_process out/plate/regions/index.json -o out/plate
 //   post_process out/plate/regions/index.json -o out/plate --system out/plate/system.json -v
+//   post_process out/plate/regions/index.json -o out/plate --exports vtu --no-picture
+#include <string>
+
 #include "libcommon/cli.hpp"
 #include "tools/post_process/post_process.hpp"
 
 int main(int argc, char** argv) {
   offsetmesh::post_process::PostProcessOptions options;
+  std::string exports = "all";
   return offsetmesh::run_tool(
       argc, argv, "post_process", "Merge region meshes into one renumbered grid and export it (msh, vtu, medit, png).",
       true,
@@ -30,9 +36,14 @@ int main(int argc, char** argv) {
         app.add_option("--picture-width", options.picture_width_px, "width of mesh.png in pixels")
             ->check(CLI::Range(16, 20000));
         app.add_flag("!--no-picture", options.write_picture, "do not draw mesh.png");
+        app.add_option("--exports", exports,
+                       "exports besides grid.json and mesh-stats.json: all, none, or a comma list of msh, vtu, "
+                       "medit, triangle (mesh.node/.ele/.poly); one left out is removed from the output folder")
+            ->capture_default_str();
       },
       [&](const offsetmesh::CommonOptions& common) {
         options.output_dir = common.output;
+        options.exports = offsetmesh::post_process::parse_export_set(exports);
         offsetmesh::post_process::run_post_process(options);
       });
 }

@@ -8,11 +8,13 @@
 
 namespace offsetmesh::post_process {
 
-void write_medit(std::ostream& stream, const Grid& grid) {
+void write_medit(std::ostream& stream, const Grid& grid) { write_medit(stream, grid, NodeLines(grid)); }
+
+void write_medit(std::ostream& stream, const Grid& grid, const NodeLines& node_lines) {
   TextWriter out(stream);
   out << "MeshVersionFormatted 2\n\nDimension 2\n\n";
   out << "Vertices\n" << grid.nodes.size() << "\n";
-  for (const auto& p : grid.nodes) out << p.x << ' ' << p.y << " 0\n";
+  out << node_lines.text();
   out << "\nTriangles\n" << grid.triangles.size() << "\n";
   for (std::size_t t = 0; t < grid.triangles.size(); ++t) {
     const auto& tri = grid.triangles[t];
@@ -26,6 +28,10 @@ void write_medit(std::ostream& stream, const Grid& grid) {
 
 void write_medit_file(const std::string& path, const Grid& grid) {
   write_file_atomic(path, [&](std::ostream& out) { write_medit(out, grid); });
+}
+
+void write_medit_file(const std::string& path, const Grid& grid, const NodeLines& node_lines) {
+  write_file_atomic(path, [&](std::ostream& out) { write_medit(out, grid, node_lines); });
 }
 
 }  // namespace offsetmesh::post_process

@@ -11,7 +11,12 @@
 
 namespace offsetmesh::post_process {
 
+class NodeLines;
+
 void write_medit(std::ostream& out, const Grid& grid);
 void write_medit_file(const std::string& path, const Grid& grid);  // atomic
+// The same, with the node lines already formatted (post_process shares them between exports).
+void write_medit(std::ostream& out, const Grid& grid, const NodeLines& node_lines);
+void write_medit_file(const std::string& path, const Grid& grid, const NodeLines& node_lines);
 
 }  // namespace offsetmesh::post_process

@@ -37,7 +37,9 @@ std::string boundary_group_label(const Grid& grid, int group_id) {
   return "group-" + std::to_string(group_id);
 }
 
-void write_msh(std::ostream& stream, const Grid& grid) {
+void write_msh(std::ostream& stream, const Grid& grid) { write_msh(stream, grid, NodeLines(grid)); }
+
+void write_msh(std::ostream& stream, const Grid& grid, const NodeLines& node_lines) {
   if (grid.triangle_material.size() != grid.triangles.size())
     throw InputError("msh export: the grid has " + std::to_string(grid.triangle_material.size()) +
                      " material ids for " + std::to_string(grid.triangles.size()) + " triangles");
@@ -102,7 +104,7 @@ void write_msh(std::ostream& stream, const Grid& grid) {
   if (n) {
     out << "2 " << node_entity << " 0 " << n << "\n";
     for (std::size_t i = 0; i < n; ++i) out << i + 1 << "\n";
-    for (const auto& p : grid.nodes) out << p.x << ' ' << p.y << " 0\n";
+    out << node_lines.text();
   }
   out << "$EndNodes\n";
 
@@ -140,6 +142,10 @@ void write_msh(std::ostream& stream, const Grid& grid) {
 
 void write_msh_file(const std::string& path, const Grid& grid) {
   write_file_atomic(path, [&](std::ostream& out) { write_msh(out, grid); });
+}
+
+void write_msh_file(const std::string& path, const Grid& grid, const NodeLines& node_lines) {
+  write_file_atomic(path, [&](std::ostream& out) { write_msh(out, grid, node_lines); });
 }
 
 }  // namespace offsetmesh::post_process

@@ -12,8 +12,13 @@
 
 namespace offsetmesh::post_process {
 
+class NodeLines;
+
 void write_msh(std::ostream& out, const Grid& grid);
 void write_msh_file(const std::string& path, const Grid& grid);  // atomic
+// The same, with the node lines already formatted (post_process shares them between exports).
+void write_msh(std::ostream& out, const Grid& grid, const NodeLines& node_lines);
+void write_msh_file(const std::string& path, const Grid& grid, const NodeLines& node_lines);
 
 // The name a boundary group gets in exported files: its name, or "interface" (0),
 // "internal" (-1), "group-K".

@@ -8,6 +8,7 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <future>
 #include <thread>
 
 #include "formats/region_mesh_file.hpp"
@@ -21,6 +22,7 @@
 #include "tools/post_process/triangle_export.hpp"
 #include "tools/post_process/msh_export.hpp"
 #include "tools/post_process/rcm_ordering.hpp"
+#include "tools/post_process/text_writer.hpp"
 #include "tools/post_process/vtu_export.hpp"
 
 namespace offsetmesh::post_process {
@@ -71,6 +73,26 @@ void write_mesh_stats(const std::string& path, const PostProcessResult& r) {
 }
 
 }  // namespace
+
+ExportSet parse_export_set(const std::string& list) {
+  if (list == "all") return {};
+  ExportSet set{false, false, false, false};
+  if (list == "none") return set;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t end = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, end - start);
+    if (name == "msh") set.msh = true;
+    else if (name == "vtu") set.vtu = true;
+    else if (name == "medit") set.medit = true;
+    else if (name == "triangle") set.triangle = true;
+    else
+      throw UsageError("--exports: unknown export '" + name + "' in '" + list +
+                       "'; give all, none, or a comma list of msh, vtu, medit, triangle");
+    start = end + 1;
+  }
+  return set;
+}
 
 std::size_t output_threads() {
   const unsigned hw = std::thread::hardware_concurrency();
@@ -183,7 +205,27 @@ void write_outputs(const PostProcessOptions& options, const PostProcessResult& r
     double seconds = 0;
   };
   std::vector<OutputTask> tasks;
-  if (options.write_picture)  // the longest task first
+  const ExportSet& exports = options.exports;
+  // The node lines are formatted once for the three text exports that hold them, by whichever
+  // needs them first (the others wait for it).
+  const std::shared_future<NodeLines> node_lines =
+      std::async(std::launch::deferred, [&grid] { return NodeLines(grid); }).share();
+  // Roughly the longest first, so that the last to start are short.
+  if (exports.msh)
+    tasks.push_back({"write mesh.msh", [&grid, &dir, node_lines] {
+                       write_msh_file((dir / "mesh.msh").string(), grid, node_lines.get());
+                     }});
+  if (exports.triangle)
+    tasks.push_back({"write mesh.node, mesh.ele, mesh.poly", [&grid, &dir, node_lines] {
+                       write_triangle_files((dir / "mesh").string(), grid, node_lines.get());
+                     }});
+  if (exports.medit)
+    tasks.push_back({"write mesh.mesh", [&grid, &dir, node_lines] {
+                       write_medit_file((dir / "mesh.mesh").string(), grid, node_lines.get());
+                     }});
+  tasks.push_back({"write grid.json", [&] { write_grid_file((dir / "grid.json").string(), grid); }});
+  if (exports.vtu) tasks.push_back({"write mesh.vtu", [&] { write_vtu_file((dir / "mesh.vtu").string(), grid); }});
+  if (options.write_picture)
     tasks.push_back({"draw mesh.png", [&] {
                        std::vector<std::pair<int, int>> edges;
                        edges.reserve(grid.boundary_edges.size());
@@ -200,11 +242,17 @@ void write_outputs(const PostProcessOptions& options, const PostProcessResult& r
                                        " deg, mean radius ratio " + format("%.3f", result.quality.mean_radius_ratio);
                        draw_mesh_png((dir / "mesh.png").string(), drawing, picture);
                      }});
-  tasks.push_back({"write mesh.vtu", [&] { write_vtu_file((dir / "mesh.vtu").string(), grid); }});
-  tasks.push_back({"write mesh.msh", [&] { write_msh_file((dir / "mesh.msh").string(), grid); }});
-  tasks.push_back({"write grid.json", [&] { write_grid_file((dir / "grid.json").string(), grid); }});
-  tasks.push_back({"write mesh.mesh", [&] { write_medit_file((dir / "mesh.mesh").string(), grid); }});
-  tasks.push_back({"write mesh.node, mesh.ele, mesh.poly", [&] { write_triangle_files((dir / "mesh").string(), grid); }});
+  // An export left out must not survive from an earlier run beside the new grid.
+  std::vector<std::string> stale;
+  if (!exports.vtu) stale.push_back("mesh.vtu");
+  if (!exports.msh) stale.push_back("mesh.msh");
+  if (!exports.medit) stale.push_back("mesh.mesh");
+  if (!exports.triangle) stale.insert(stale.end(), {"mesh.node", "mesh.ele", "mesh.poly"});
+  for (const auto& name : stale) {
+    std::error_code ec;
+    if (std::filesystem::remove(dir / name, ec)) log_verbose("removed " + (dir / name).string() + " (not in --exports)");
+    else if (ec) throw InputError((dir / name).string() + ": cannot remove an earlier run's export: " + ec.message());
+  }
   tasks.push_back({"write mesh-stats.json", [&] { write_mesh_stats((dir / "mesh-stats.json").string(), result); }});
 
   const auto wall = std::chrono::steady_clock::now();

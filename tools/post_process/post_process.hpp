@@ -12,12 +12,27 @@
 
 namespace offsetmesh::post_process {
 
+// The exports besides grid.json and mesh-stats.json (which are always written) and mesh.png
+// (PostProcessOptions::write_picture). A loop's intermediate iterations need only the grid: at 1M
+// triangles the four exports are 190 MB of the 220 MB written.
+struct ExportSet {
+  bool msh = true;       // mesh.msh
+  bool vtu = true;       // mesh.vtu
+  bool medit = true;     // mesh.mesh
+  bool triangle = true;  // mesh.node, mesh.ele, mesh.poly
+};
+
+// "all", "none", or a comma-separated list of msh, vtu, medit, triangle; throws UsageError naming
+// an unknown entry.
+ExportSet parse_export_set(const std::string& list);
+
 struct PostProcessOptions {
   std::string index_path;        // W/regions/index.json
   std::string output_dir;        // W
   std::string system_path;       // optional: W/system.json, for group and material names
   int picture_width_px = 1200;   // mesh.png width
   bool write_picture = true;
+  ExportSet exports;             // the exports to write; an export left out is removed from output_dir
   // Mesh area and domain area (from the index) differing by more than this, relative, is warned
   // about: a hole meshed or a region missing.
   double area_tolerance = 1e-9;
@@ -47,7 +62,9 @@ constexpr std::size_t max_output_threads = 4;
 std::size_t output_threads();
 
 // Phase 4: grid.json, mesh.msh, mesh.vtu, mesh.mesh, mesh.node/.ele/.poly, mesh-stats.json and
-// mesh.png into options.output_dir, the files written concurrently (output_threads()).
+// mesh.png into options.output_dir, the files written concurrently (output_threads()). Exports
+// not in options.exports are not written, and an earlier run's copy of one is removed (it would
+// describe another grid).
 void write_outputs(const PostProcessOptions& options, const PostProcessResult& result);
 
 // The whole stage.

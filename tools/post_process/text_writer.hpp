@@ -5,11 +5,15 @@
 #pragma once
 
 #include <charconv>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "formats/grid_file.hpp"
 
 namespace offsetmesh::post_process {
 
@@ -67,6 +71,44 @@ class TextWriter {
   std::ostream& out_;
   std::unique_ptr<char[]> buffer_;
   char* pos_;
+};
+
+// The node lines "x y 0\n" of mesh.msh and mesh.mesh (the same in both), formatted once: the
+// coordinates are the exports' costliest numbers, and mesh.node takes them from here too ("x y"
+// of each line). Exactly the text TextWriter writes for the same numbers.
+class NodeLines {
+ public:
+  explicit NodeLines(const Grid& grid) {
+    text_.reserve(grid.nodes.size() * typical_line_bytes);
+    char line[2 * 32 + 4];
+    for (const auto& p : grid.nodes) {
+      char* at = number(line, p.x);
+      *at++ = ' ';
+      at = number(at, p.y);
+      std::memcpy(at, " 0\n", 3);
+      text_.append(line, std::size_t(at + 3 - line));
+    }
+  }
+  const std::string& text() const { return text_; }
+
+  // Calls row(i, "x y") for every node in order.
+  template <class Row>
+  void for_each_coordinate_pair(Row&& row) const {
+    std::size_t begin = 0, i = 0;
+    while (begin < text_.size()) {
+      const std::size_t end = text_.find('\n', begin);
+      row(i++, std::string_view(text_.data() + begin, end - 2 - begin));  // without " 0"
+      begin = end + 1;
+    }
+  }
+
+ private:
+  static constexpr std::size_t typical_line_bytes = 40;
+  static char* number(char* at, double v) {
+    if (v == 0) v = 0;  // no "-0", as TextWriter
+    return std::to_chars(at, at + 32, v).ptr;
+  }
+  std::string text_;
 };
 
 }  // namespace offsetmesh::post_process

@@ -7,7 +7,9 @@
 
 namespace offsetmesh::post_process {
 
-void write_triangle_files(const std::string& base, const Grid& grid) {
+void write_triangle_files(const std::string& base, const Grid& grid) { write_triangle_files(base, grid, NodeLines(grid)); }
+
+void write_triangle_files(const std::string& base, const Grid& grid, const NodeLines& node_lines) {
   std::vector<int> marker(grid.nodes.size(), 0);
   for (const auto& e : grid.boundary_edges) {
     if (marker[e.a] == 0) marker[e.a] = e.group;
@@ -16,8 +18,8 @@ void write_triangle_files(const std::string& base, const Grid& grid) {
   write_file_atomic(base + ".node", [&](std::ostream& stream) {
     TextWriter out(stream);
     out << grid.nodes.size() << " 2 0 1\n";
-    for (std::size_t i = 0; i < grid.nodes.size(); ++i)
-      out << i + 1 << ' ' << grid.nodes[i].x << ' ' << grid.nodes[i].y << ' ' << marker[i] << "\n";
+    node_lines.for_each_coordinate_pair(
+        [&](std::size_t i, std::string_view xy) { out << i + 1 << ' ' << xy << ' ' << marker[i] << "\n"; });
   });
   write_file_atomic(base + ".ele", [&](std::ostream& stream) {
     TextWriter out(stream);

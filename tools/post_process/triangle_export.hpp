@@ -17,4 +17,8 @@ namespace offsetmesh::post_process {
 // Writes BASE.node, BASE.ele and BASE.poly (each atomically).
 void write_triangle_files(const std::string& base, const Grid& grid);
 
+class NodeLines;
+// The same, with the node coordinates already formatted (post_process shares them between exports).
+void write_triangle_files(const std::string& base, const Grid& grid, const NodeLines& node_lines);
+
 }  // namespace offsetmesh::post_process

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "formats/grid_file.hpp"
 #include "formats/region_mesh_file.hpp"
@@ -104,4 +106,31 @@ TEST(PostProcessTool, EncodingFlagChoosesTheGridEncoding) {
   EXPECT_NE(read_file_text(w + "/log4").find("OFFSETMESH_ENCODING=zip"), std::string::npos) << read_file_text(w + "/log4");
   EXPECT_FALSE(fs::exists(w + "/bad1/grid.json"));
   EXPECT_FALSE(fs::exists(w + "/bad2/grid.json"));
+}
+
+// --exports: only the exports asked for are written (grid.json and mesh-stats.json always), each
+// byte-identical to the one a default run writes; an earlier run's export that is now left out
+// is removed, so no stale mesh.msh sits beside a new grid. An unknown name is a usage error.
+TEST(PostProcessTool, ExportsOptionWritesOnlyTheChosenExports) {
+  const std::string w = write_two_region_case("PostProcessTool.Exports");
+  const std::string post = test::tool("post_process") + " " + w + "/regions/index.json --no-picture";
+  ASSERT_EQ(test::run_command(post + " -o " + w + "/all", w + "/log1"), 0) << read_file_text(w + "/log1");
+  ASSERT_EQ(test::run_command(post + " -o " + w + "/some --exports vtu,triangle", w + "/log2"), 0) << read_file_text(w + "/log2");
+  const std::vector<std::string> written = {"grid.json", "mesh-stats.json", "mesh.vtu", "mesh.node", "mesh.ele", "mesh.poly"};
+  for (const auto& f : written) {
+    ASSERT_TRUE(fs::exists(w + "/some/" + f)) << f;
+    EXPECT_EQ(read_file_text(w + "/some/" + f), read_file_text(w + "/all/" + f)) << f;
+  }
+  for (const char* f : {"mesh.msh", "mesh.mesh", "mesh.png"}) EXPECT_FALSE(fs::exists(w + "/some/" + f)) << f;
+
+  // Into the folder of the full run: the exports left out go.
+  ASSERT_EQ(test::run_command(post + " -o " + w + "/all --exports none -v", w + "/log3"), 0) << read_file_text(w + "/log3");
+  for (const char* f : {"mesh.msh", "mesh.mesh", "mesh.vtu", "mesh.node", "mesh.ele", "mesh.poly"})
+    EXPECT_FALSE(fs::exists(w + "/all/" + f)) << f;
+  EXPECT_TRUE(fs::exists(w + "/all/grid.json"));
+  EXPECT_NE(read_file_text(w + "/log3").find("not in --exports"), std::string::npos) << read_file_text(w + "/log3");
+
+  EXPECT_EQ(test::run_command(post + " -o " + w + "/bad --exports msh,stl", w + "/log4"), 2);
+  EXPECT_NE(read_file_text(w + "/log4").find("'stl'"), std::string::npos) << read_file_text(w + "/log4");
+  EXPECT_FALSE(fs::exists(w + "/bad/grid.json"));
 }
