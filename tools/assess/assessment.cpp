@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <exception>
+#include <functional>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "libcommon/error.hpp"
 #include "libcommon/json_file.hpp"
@@ -46,10 +50,11 @@ AssessResult assess_solution(const Grid& grid, const Solution& solution, const S
   require(step.T.size() == grid.nodes.size(),
           where + ": the solution has " + std::to_string(step.T.size()) + " nodal temperatures but the grid has " +
               std::to_string(grid.nodes.size()) + " nodes; was it solved on this grid?");
+  // The message is built only on failure (building it for each of 3M corners was 9% of a 1M run).
   for (const Triangle& t : grid.triangles)
     for (int v : t)
-      require(v >= 0 && static_cast<std::size_t>(v) < grid.nodes.size(),
-              where + ": a grid triangle refers to node " + std::to_string(v) + ", which does not exist");
+      if (v < 0 || static_cast<std::size_t>(v) >= grid.nodes.size())
+        throw InputError(where + ": a grid triangle refers to node " + std::to_string(v) + ", which does not exist");
 
   AssessResult result;
   result.criterion = options.criterion;
@@ -152,15 +157,44 @@ AssessResult run_assess(const AssessPaths& paths, const AssessOptions& options) 
     result = assess_solution(grid, solution, system, previous, options, paths.solution);
   }
   {
+    // The three outputs are independent: density.json and the two pictures are written on up to
+    // three threads at once (the second core draws while the first writes); a failure is
+    // rethrown in this fixed order.
     PhaseTimer timer("write");
     std::filesystem::create_directories(paths.output_dir);
     const std::filesystem::path dir(paths.output_dir);
-    write_density_file((dir / "density.json").string(), result.density);
-    draw_contours_png((dir / "contours.png").string(), grid, solution.steps.back().T, result.contour_interval,
-                      "temperature, isolines every " + format_number(result.contour_interval));
-    draw_density_png((dir / "density.png").string(), grid, result.density.h,
-                     "log10 of the target edge length (" + criterion_name(options.criterion) + "), h from " +
-                         format_number(result.h_min) + " to " + format_number(result.h_max));
+    const std::vector<double>& T = solution.steps.back().T;
+    std::vector<std::function<void()>> tasks = {
+        [&] {
+          draw_contours_png((dir / "contours.png").string(), grid, T, result.contour_interval,
+                            "temperature, isolines every " + format_number(result.contour_interval));
+        },
+        [&] {
+          draw_density_png((dir / "density.png").string(), grid, result.density.h,
+                           "log10 of the target edge length (" + criterion_name(options.criterion) + "), h from " +
+                               format_number(result.h_min) + " to " + format_number(result.h_max));
+        },
+        [&] { write_density_file((dir / "density.json").string(), result.density); },
+    };
+    std::vector<std::exception_ptr> errors(tasks.size());
+    auto run = [&](std::size_t k) {
+      try {
+        tasks[k]();
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    };
+    const unsigned hw = std::thread::hardware_concurrency();
+    if (hw > 1) {
+      std::vector<std::thread> pool;
+      for (std::size_t k = 1; k < tasks.size(); ++k) pool.emplace_back(run, k);
+      run(0);
+      for (auto& t : pool) t.join();
+    } else {
+      for (std::size_t k = 0; k < tasks.size(); ++k) run(k);
+    }
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
   }
   log_verbose("nodes " + std::to_string(result.nodes) + ", dT mean " + format_number(result.dT.mean) + ", p95 " +
               format_number(result.dT.p95) + ", h " + format_number(result.h_min) + " .. " + format_number(result.h_max));

@@ -50,9 +50,9 @@ TriangleLocator::TriangleLocator(const std::vector<Vec2>& nodes, const std::vect
   require(!triangles.empty(), "density transfer: the previous density has no triangles");
   for (const Triangle& t : triangles)
     for (int v : t) {
-      require(v >= 0 && static_cast<std::size_t>(v) < nodes.size(),
-              "density transfer: a triangle of the previous density refers to node " + std::to_string(v) +
-                  ", which does not exist");
+      if (v < 0 || static_cast<std::size_t>(v) >= nodes.size())  // the message built only on failure
+        throw InputError("density transfer: a triangle of the previous density refers to node " + std::to_string(v) +
+                         ", which does not exist");
       box_.add(nodes[v]);
     }
   // About one triangle per cell.
