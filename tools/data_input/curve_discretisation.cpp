@@ -275,17 +275,19 @@ void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const
       constexpr double short_side_fraction = 0.5;  // the shorter side keeps points beyond the cut
       // The cut where the wedge is this many floor spacings wide: the tip segment is then about
       // 1/sin(theta) floor spacings long, the jump the regions on the far sides of the two pieces see.
-      constexpr double tip_width_spacings = 1.0;
+      constexpr double tip_width_spacings = 0.7;
       const double cut = std::min({h0, short_side_fraction * reach, zone, tip_width_spacings * h_floor / sin_angle});
       for (const End* e : {&a, &b}) {
         WedgeTip& tip = tips[e->piece][e->end];
         if (tip.sin_angle > 0 && tip.sin_angle <= sin_angle) continue;
         tip = {sin_angle, reach, cut};
       }
-      // Spacing in proportion to the width between the cut and the zone's end (or the shorter side).
-      const double ratio = sin_angle / fs.gap_spacings;
+      // Spacing equal to the width (a strip of nearly square quads, two good triangles each)
+      // between the cut and where the width reaches the wedge floor (beyond, the feature-size rounds
+      // already hold the spacing at the floor or half the width), or the end of the shorter side.
+      const double ratio = sin_angle;
       constexpr double sample_step = 0.5;  // samples every half of the local spacing
-      const double zone_end = std::min(zone, reach);
+      const double zone_end = std::min(h_floor_wedge / sin_angle, reach);
       for (const End* e : {&a, &b}) {
         const Piece& piece = model.pieces[e->piece];
         const double length = piece.curve->length();
