@@ -6,13 +6,6 @@
 
 namespace offsetmesh {
 
-Encoding parse_encoding(std::string_view value, const std::string& source) {
-  if (value == "text") return Encoding::text;
-  if (value == "binary") return Encoding::binary;
-  if (value == "auto" || value == "automatic") return Encoding::automatic;
-  throw UsageError(source + "=" + std::string(value) + ": expected text, binary or auto");
-}
-
 Encoding resolve_encoding(Encoding requested) {
   if (requested != Encoding::from_environment) return requested;
   const char* v = std::getenv(encoding_environment_variable);

@@ -4,29 +4,15 @@
 #pragma once
 
 #include <cstddef>
-#include <string>
-#include <string_view>
+
+#include "libcommon/encoding.hpp"  // Encoding, parse_encoding, encoding_environment_variable
 
 namespace offsetmesh {
-
-enum class Encoding {
-  from_environment,  // OFFSETMESH_ENCODING=text|binary|auto if set, else automatic (the default)
-  automatic,         // binary when the file's bulk arrays hold >= binary_threshold_entries entries
-  text,              // JSON text throughout
-  binary,            // every bulk array as a raw-le block
-};
 
 // The size (entries - points, triangles, edges, values - in the bulk arrays of one file) from which
 // `automatic` writes binary: below it (a mesh of up to about 30k triangles), text costs little
 // and stays readable by any JSON tool.
 inline constexpr std::size_t binary_threshold_entries = 100000;
-
-// The environment variable that sets the encoding of every writer given Encoding::from_environment.
-inline constexpr const char* encoding_environment_variable = "OFFSETMESH_ENCODING";
-
-// "text", "binary", "auto" (also "automatic"); anything else throws UsageError naming `source`
-// (the flag or the environment variable) and the value.
-Encoding parse_encoding(std::string_view value, const std::string& source = "--encoding");
 
 // Encoding::from_environment resolved: the variable's value, or automatic when it is unset or empty.
 Encoding resolve_encoding(Encoding requested);

@@ -3,22 +3,11 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "libcommon/encoding.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 
 namespace offsetmesh {
-
-namespace {
-
-// The values formats/encoding.hpp's parse_encoding takes, and the variable its writers read: the
-// --encoding flag sets that variable for this process, so every writer of every tool obeys it.
-constexpr const char* encoding_variable = "OFFSETMESH_ENCODING";
-
-bool is_encoding_name(const std::string& value) {
-  return value == "text" || value == "binary" || value == "auto" || value == "automatic";
-}
-
-}  // namespace
 
 int run_tool(int argc, char** argv, const std::string& tool_name, const std::string& description,
              bool output_required, const std::function<void(CLI::App&)>& setup,
@@ -35,14 +24,22 @@ int run_tool(int argc, char** argv, const std::string& tool_name, const std::str
   app.add_option("--encoding", encoding,
                  "large arrays of the stage files written: text, binary (raw little-endian blocks) or auto "
                  "(binary from 100k entries); default $OFFSETMESH_ENCODING, else auto")
-      ->check(CLI::IsMember({"text", "binary", "auto"}));
+      ->check([](const std::string& value) {
+        try {
+          parse_encoding(value);
+          return std::string();
+        } catch (const UsageError&) {
+          return value + ": expected " + encoding_names;
+        }
+      });
   try {
     setup(app);
     app.parse(argc, argv);
+    // The --encoding flag sets the variable the writers read, so every writer of this tool obeys it.
     if (!encoding.empty()) {
-      ::setenv(encoding_variable, encoding.c_str(), 1);
-    } else if (const char* v = std::getenv(encoding_variable); v != nullptr && *v != '\0' && !is_encoding_name(v)) {
-      throw UsageError(std::string(encoding_variable) + "=" + v + ": expected text, binary or auto");
+      ::setenv(encoding_environment_variable, encoding.c_str(), 1);
+    } else if (const char* v = std::getenv(encoding_environment_variable); v != nullptr && *v != '\0') {
+      parse_encoding(v, encoding_environment_variable);  // a bad value is a usage error now, not at the first write
     }
   } catch (const CLI::ParseError& e) {
     // --help and --version come through here with exit code 0.
