@@ -19,13 +19,32 @@
 namespace offsetmesh::mesh2d {
 namespace {
 
+// The textbook construction, level by level (rotate the quadrant so that sub-curves join).
+std::uint32_t hilbert_by_levels(std::uint32_t x, std::uint32_t y, int bits) {
+  std::uint32_t d = 0;
+  const std::uint32_t n = 1u << bits;
+  for (std::uint32_t s = n >> 1; s > 0; s >>= 1) {
+    const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += s * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) {
+        x = n - 1 - x;
+        y = n - 1 - y;
+      }
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
 TEST(InsertionOrder, HilbertIndexIsACurveThroughEveryCell) {
-  for (int bits : {1, 3, 6}) {
+  for (int bits : {1, 3, 6, 8}) {
     const std::uint32_t n = 1u << bits;
     std::vector<std::array<std::uint32_t, 2>> cell_at(n * n, {n, n});
     for (std::uint32_t y = 0; y < n; ++y)
       for (std::uint32_t x = 0; x < n; ++x) {
         const std::uint32_t d = hilbert_index(x, y, bits);
+        ASSERT_EQ(d, hilbert_by_levels(x, y, bits)) << x << " " << y << " bits " << bits;
         ASSERT_LT(d, n * n);
         ASSERT_EQ(cell_at[d][0], n) << "index " << d << " taken twice";
         cell_at[d] = {x, y};
@@ -35,6 +54,11 @@ TEST(InsertionOrder, HilbertIndexIsACurveThroughEveryCell) {
       ASSERT_EQ(step, 1) << "cells " << d << " and " << d + 1 << " are not neighbours (bits " << bits << ")";
     }
     EXPECT_EQ(hilbert_index(0, 0, bits), 0u);
+  }
+  for (std::uint32_t k = 0; k < 100000; ++k) {  // the mesher's 14 bits and the 16 bits bound
+    const std::uint32_t x = (k * 2654435761u) >> 16, y = (k * 40503u + 12345u) & 0xFFFFu;
+    ASSERT_EQ(hilbert_index(x >> 2, y >> 2), hilbert_by_levels(x >> 2, y >> 2, hilbert_bits));
+    ASSERT_EQ(hilbert_index(x, y, 16), hilbert_by_levels(x, y, 16));
   }
 }
 
