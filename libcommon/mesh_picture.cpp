@@ -103,7 +103,10 @@ class PixelRaster {
   struct Point {
     std::int64_t x, y;  // 1/raster_subpixel pixels
   };
+  // Every node maps into the picture; a coordinate that is not finite goes to the corner (the
+  // integer arithmetic below must never overflow).
   static Point snap(double px, double py) {
+    if (!std::isfinite(px) || !std::isfinite(py)) px = py = 0;
     return {std::llround(px * raster_subpixel), std::llround(py * raster_subpixel)};
   }
 
@@ -141,12 +144,14 @@ class PixelRaster {
   void add_ink(std::vector<float>& ink, double ax, double ay, double bx, double by, double width_px) const {
     const double dx = bx - ax, dy = by - ay;
     const double length = std::sqrt(dx * dx + dy * dy);
+    if (!(length <= width_ + height_)) return;  // not finite, or off the picture (every node maps inside)
     const int pieces = std::max(1, static_cast<int>(std::ceil(length / ink_piece_px)));
     const auto share = static_cast<float>(width_px * length / pieces);
     for (int k = 0; k < pieces; ++k) {
       const double t = (k + 0.5) / pieces;
-      const int x = static_cast<int>(std::floor(ax + dx * t)), y = static_cast<int>(std::floor(ay + dy * t));
-      if (x >= 0 && x < width_ && y >= 0 && y < height_) ink[std::size_t(y) * std::size_t(width_) + std::size_t(x)] += share;
+      const double x = std::floor(ax + dx * t), y = std::floor(ay + dy * t);
+      if (x >= 0 && x < width_ && y >= 0 && y < height_)
+        ink[std::size_t(y) * std::size_t(width_) + std::size_t(x)] += share;
     }
   }
 
@@ -292,8 +297,13 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
   validate(d, name);
   if (o.width_px < 16 || o.width_px > 20000) throw InputError(name + ": picture width must be 16..20000 pixels");
   BoundingBox box;
-  for (const auto& t : d.triangles)
-    for (int v : t) box.add(d.nodes[v]);
+  {
+    // Each node in a triangle once (a node is in about six).
+    std::vector<char> used(d.nodes.size(), 0);
+    for (const auto& t : d.triangles) used[std::size_t(t[0])] = used[std::size_t(t[1])] = used[std::size_t(t[2])] = 1;
+    for (std::size_t i = 0; i < used.size(); ++i)
+      if (used[i]) box.add(d.nodes[i]);
+  }
   for (const auto& [a, b] : d.boundary_edges) {
     box.add(d.nodes[a]);
     box.add(d.nodes[b]);
@@ -344,7 +354,10 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
   double edge_width_px = 0;
   if (o.draw_edges && !d.triangles.empty()) {
     double total_px = 0;
-    for (const auto& tri : d.triangles) total_px += distance(d.nodes[tri[0]], d.nodes[tri[1]]) * scale;
+    for (const auto& tri : d.triangles) {
+      const Vec2 e = d.nodes[std::size_t(tri[1])] - d.nodes[std::size_t(tri[0])];
+      total_px += std::sqrt(e.x * e.x + e.y * e.y) * scale;  // not hypot: 1M calls of it cost 20 ms
+    }
     const double mean_edge_px = total_px / double(d.triangles.size());
     edge_width_px = std::max(min_edge_width_px, o.edge_width_px * std::min(1.0, mean_edge_px / dense_mesh_edge_px));
     draw_edges = mean_edge_px >= invisible_edge_px;
