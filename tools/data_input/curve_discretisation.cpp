@@ -7,6 +7,7 @@
 #include <optional>
 #include <cstdio>
 #include <string>
+#include <unordered_map>
 
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
@@ -118,9 +119,9 @@ class EvenOddTest {
 // The wedge tips of the model, per piece end (start, end). At a vertex of two pieces the narrow
 // side must be inside the domain (even-odd rule over the discretised boundary `d`): at a notch the
 // domain is on the reflex side, where long segments would only coarsen the mesh. Vertices of three
-// or more pieces (lines crossing at a shallow angle, as in la.poly) are left alone: cutting there
-// where one side is a short piece left the other side's points facing one long segment, and la.poly
-// at resolution 50 fell from 4.1 to 0.5 degrees (measured 2026-12-14).
+// or more pieces (lines crossing at a shallow angle, as in la.poly) are sector_tips' (a cut per
+// piece end there left a short side uncut facing one long segment: la.poly at resolution 50 fell
+// from 4.1 to 0.5 degrees, measured 2026-12-14).
 using PieceTips = std::vector<std::array<WedgeTip, 2>>;
 PieceTips wedge_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const Discrete& d, BoundingBox box,
                      double h0) {
@@ -165,13 +166,14 @@ PieceTips wedge_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, c
   return tips;
 }
 
-// Signed area of the face of the discretised boundary `d` that lies on the left of the directed
-// segment from point `from` to point `to` (a face walk that turns as far right as it can at every
-// point): positive for a bounded face, negative for the outer side of a connected boundary
-// component. The face's points are left in `loop`.
+// The faces of the discretised boundary: whether the face on the left of the directed segment from
+// point `from` to point `to` is a bounded face of the domain (found by a walk that turns as far right
+// as it can at every point; a positive area is a bounded face, a negative one the outer side of a
+// connected boundary component) that holds no hole point. Every directed segment of a walk is
+// remembered with the answer, so the walks together cost O(segments) whatever the number of queries.
 class FaceWalk {
  public:
-  explicit FaceWalk(const GeometryFile& g) : points_(g.points), around_(g.points.size()) {
+  FaceWalk(const GeometryFile& g, const std::vector<Vec2>& holes) : points_(g.points), holes_(holes), around_(g.points.size()) {
     for (const GeometrySegment& s : g.segments) {
       if (s.a == s.b) continue;
       around_[s.a].push_back(s.b);
@@ -179,46 +181,58 @@ class FaceWalk {
     }
     for (std::size_t i = 0; i < around_.size(); ++i) {
       auto& list = around_[i];
-      std::sort(list.begin(), list.end(), [&](int x, int y) { return direction(int(i), x) < direction(int(i), y); });
+      std::sort(list.begin(), list.end());
       list.erase(std::unique(list.begin(), list.end()), list.end());
+      std::sort(list.begin(), list.end(), [&](int x, int y) { return direction(int(i), x) < direction(int(i), y); });
     }
     steps_ = 2 * g.segments.size() + 2;
   }
-  double area_left_of(int from, int to, std::vector<Vec2>& loop) const {
-    loop.clear();
+  bool domain_face_left_of(int from, int to) {
+    if (const auto known = answer_.find(key(from, to)); known != answer_.end()) return known->second;
+    std::vector<long long> walked;
+    loop_.clear();
     double twice_area = 0;
+    bool closed = false;
     int u = from, w = to;
     for (std::size_t step = 0; step < steps_; ++step) {
-      loop.push_back(points_[u]);
+      loop_.push_back(points_[u]);
+      walked.push_back(key(u, w));
       twice_area += cross(points_[u], points_[w]);
       // At w, coming from u: the next neighbour clockwise from u keeps the face on the left.
       const auto& list = around_[w];
       const auto at = std::find(list.begin(), list.end(), u);
-      if (at == list.end()) return 0;
+      if (at == list.end()) break;
       const int next = at == list.begin() ? list.back() : *(at - 1);
       u = w;
       w = next;
-      if (u == from && w == to) return 0.5 * twice_area;
+      if (u == from && w == to) { closed = true; break; }
     }
-    return 0;  // no closed walk (cannot happen on a consistent boundary): treated as no face
+    // No closed walk cannot happen on a consistent boundary: treated as no domain face.
+    const bool inside = closed && twice_area > 0 &&
+                        std::none_of(holes_.begin(), holes_.end(), [&](Vec2 p) { return inside_loop(p); });
+    for (const long long k : walked) answer_[k] = inside;
+    return inside;
   }
 
  private:
+  static long long key(int from, int to) { return (long long)from << 32 | (unsigned)to; }
   double direction(int i, int j) const { return std::atan2(points_[j].y - points_[i].y, points_[j].x - points_[i].x); }
+  bool inside_loop(Vec2 p) const {
+    bool in = false;
+    for (std::size_t i = 0, j = loop_.size() - 1; i < loop_.size(); j = i++) {
+      const Vec2 a = loop_[i], b = loop_[j];
+      if ((a.y > p.y) == (b.y > p.y)) continue;
+      if (a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y) > p.x) in = !in;
+    }
+    return in;
+  }
   const std::vector<Vec2>& points_;
+  const std::vector<Vec2>& holes_;
   std::vector<std::vector<int>> around_;
   std::size_t steps_ = 0;
+  std::vector<Vec2> loop_;
+  std::unordered_map<long long, bool> answer_;
 };
-
-bool inside_loop(Vec2 p, const std::vector<Vec2>& loop) {
-  bool in = false;
-  for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
-    const Vec2 a = loop[i], b = loop[j];
-    if ((a.y > p.y) == (b.y > p.y)) continue;
-    if (a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y) > p.x) in = !in;
-  }
-  return in;
-}
 
 // Sharp sectors at vertices of three or more pieces (lines that cross or touch at a shallow
 // angle: la.poly's lens-shaped layers, 4.1 and 5.6 degrees at a vertex of four pieces). Between two
@@ -245,7 +259,6 @@ void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const
   }
   const double max_angle = fs.wedge_tip_angle_deg * std::numbers::pi / 180.0;
   std::optional<FaceWalk> walk;
-  std::vector<Vec2> loop;
   struct End { int piece, end, first_point; double direction; };
   for (std::size_t v = 0; v < model.vertices.size(); ++v) {
     if (incident[v].size() < 3 || degree[v] != int(incident[v].size())) continue;
@@ -266,9 +279,8 @@ void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const
       const Piece& pa = model.pieces[a.piece];
       const Piece& pb = model.pieces[b.piece];
       if (!pa.curve->is_straight() || !pb.curve->is_straight()) continue;
-      if (!walk) walk.emplace(d.geometry);
-      if (!(walk->area_left_of(int(v), a.first_point, loop) > 0)) continue;
-      if (std::any_of(model.holes.begin(), model.holes.end(), [&](Vec2 p) { return inside_loop(p, loop); })) continue;
+      if (!walk) walk.emplace(d.geometry, model.holes);
+      if (!walk->domain_face_left_of(int(v), a.first_point)) continue;
       const double sin_angle = std::sin(angle);
       const double reach = std::min(pa.curve->length(), pb.curve->length());
       const double zone = fs.gap_spacings * h_floor_wedge / sin_angle;  // the floor spacing fits from here
