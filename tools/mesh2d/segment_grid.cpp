@@ -10,12 +10,6 @@ namespace {
 constexpr double max_cells_per_item = 4.0;
 // Crossing parameters this close to a segment end count as touching, not crossing.
 constexpr double crossing_end_tolerance = 1e-12;
-
-int clamp_cell(double v, int n) {
-  if (!(v >= 0)) return 0;  // also catches NaN
-  if (v >= n) return n - 1;
-  return static_cast<int>(v);
-}
 }  // namespace
 
 bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double* ta, double* tb) {
@@ -76,8 +70,6 @@ SegmentGrid::SegmentGrid(std::vector<GridSegment> segments, double cell_size) : 
   }
 }
 
-int SegmentGrid::cell_x(double x) const { return clamp_cell((x - origin_.x) / cell_, nx_); }
-int SegmentGrid::cell_y(double y) const { return clamp_cell((y - origin_.y) / cell_, ny_); }
 
 std::vector<SegmentCrossing> SegmentGrid::crossings(
     const std::function<bool(const GridSegment&, const GridSegment&)>& skip) const {
@@ -132,21 +124,17 @@ PointGrid::PointGrid(BoundingBox box, double cell_size, std::size_t expected_poi
   origin_ = box.min;
   nx_ = std::max(1, static_cast<int>(std::ceil(w / cell)) + 1);
   ny_ = std::max(1, static_cast<int>(std::ceil(h / cell)) + 1);
-  head_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
-  points_.reserve(expected_points);
-  tags_.reserve(expected_points);
-  next_.reserve(expected_points);
+  tiles_x_ = (static_cast<std::size_t>(nx_) + tile_mask) >> tile_bits;
+  const std::size_t tiles_y = (static_cast<std::size_t>(ny_) + tile_mask) >> tile_bits;
+  head_.assign((tiles_x_ * tiles_y) << (2 * tile_bits), -1);
+  items_.reserve(expected_points);
 }
 
-int PointGrid::cell_x(double x) const { return clamp_cell((x - origin_.x) / cell_, nx_); }
-int PointGrid::cell_y(double y) const { return clamp_cell((y - origin_.y) / cell_, ny_); }
 
 int PointGrid::add(Vec2 p, int tag) {
-  const int i = static_cast<int>(points_.size());
-  points_.push_back(p);
-  tags_.push_back(tag);
-  const std::size_t c = static_cast<std::size_t>(cell_y(p.y)) * nx_ + cell_x(p.x);
-  next_.push_back(head_[c]);
+  const int i = static_cast<int>(items_.size());
+  const std::size_t c = slot(cell_x(p.x), cell_y(p.y));
+  items_.push_back({p, tag, head_[c]});
   head_[c] = i;
   return i;
 }

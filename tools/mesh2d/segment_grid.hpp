@@ -11,6 +11,13 @@
 
 namespace offsetmesh::mesh2d {
 
+// Cell index of a coordinate already in cell units: clamped to [0, n), 0 for NaN.
+inline int clamp_cell(double v, int n) {
+  if (!(v >= 0)) return 0;
+  if (v >= n) return n - 1;
+  return static_cast<int>(v);
+}
+
 struct GridSegment {
   Vec2 a, b;
   int loop = 0;    // which loop (or chain) the segment belongs to
@@ -80,8 +87,8 @@ class SegmentGrid {
   std::size_t cell_count() const { return static_cast<std::size_t>(nx_) * ny_; }
 
  private:
-  int cell_x(double x) const;
-  int cell_y(double y) const;
+  int cell_x(double x) const { return clamp_cell((x - origin_.x) / cell_, nx_); }
+  int cell_y(double y) const { return clamp_cell((y - origin_.y) / cell_, ny_); }
 
   std::vector<GridSegment> segments_;
   Vec2 origin_;
@@ -93,15 +100,19 @@ class SegmentGrid {
 
 // Points in square cells over a fixed box, for "is there a node within r of p" queries. Points
 // outside the box are clamped into the border cells (still found, only slower).
+// Memory layout for the deployment's one query per new point (at 1M triangles: 2.4M cells, 0.5M
+// points): the cell heads are stored in 4 x 4 tiles, so the 3 x 3 to 4 x 4 cells of a query share
+// one or two cache lines instead of one line per cell row, and each point is one record (position,
+// tag, next), so a candidate costs one memory access, not three.
 class PointGrid {
  public:
   PointGrid(BoundingBox box, double cell_size, std::size_t expected_points = 0);
 
   // Adds p with a tag (e.g. the node's origin) and returns its index.
   int add(Vec2 p, int tag = 0);
-  std::size_t size() const { return points_.size(); }
-  Vec2 point(int i) const { return points_[i]; }
-  int tag(int i) const { return tags_[i]; }
+  std::size_t size() const { return items_.size(); }
+  Vec2 point(int i) const { return items_[i].p; }
+  int tag(int i) const { return items_[i].tag; }
 
   // True when some point q with dist(p, q) < radius(tag(q)) exists; radius_of_tag(tag) gives the
   // rejection radius for points of that tag, max_radius bounds it.
@@ -111,10 +122,12 @@ class PointGrid {
     const int y0 = cell_y(p.y - max_radius), y1 = cell_y(p.y + max_radius);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x)
-        for (int k = head_[static_cast<std::size_t>(y) * nx_ + x]; k >= 0; k = next_[k]) {
-          const double r = radius_of_tag(tags_[k]);
-          const Vec2 d = points_[k] - p;
+        for (int k = head_[slot(x, y)]; k >= 0;) {
+          const Item& q = items_[k];
+          const double r = radius_of_tag(q.tag);
+          const Vec2 d = q.p - p;
           if (d.x * d.x + d.y * d.y < r * r) return true;
+          k = q.next;
         }
     return false;
   }
@@ -123,16 +136,27 @@ class PointGrid {
   }
 
  private:
-  int cell_x(double x) const;
-  int cell_y(double y) const;
+  static constexpr int tile_bits = 2;  // 4 x 4 cells of 4-byte heads: one 64-byte cache line
+  static constexpr int tile_mask = (1 << tile_bits) - 1;
+  struct Item {
+    Vec2 p;
+    int tag = 0;
+    int next = -1;  // next point in the same cell, -1 at the end
+  };
+
+  int cell_x(double x) const { return clamp_cell((x - origin_.x) / cell_, nx_); }
+  int cell_y(double y) const { return clamp_cell((y - origin_.y) / cell_, ny_); }
+  std::size_t slot(int x, int y) const {
+    const std::size_t tile = static_cast<std::size_t>(y >> tile_bits) * tiles_x_ + static_cast<std::size_t>(x >> tile_bits);
+    return (tile << (2 * tile_bits)) | static_cast<std::size_t>(((y & tile_mask) << tile_bits) | (x & tile_mask));
+  }
 
   Vec2 origin_;
   double cell_ = 1;
   int nx_ = 1, ny_ = 1;
-  std::vector<int> head_;
-  std::vector<int> next_;
-  std::vector<Vec2> points_;
-  std::vector<int> tags_;
+  std::size_t tiles_x_ = 1;
+  std::vector<int> head_;  // per cell slot (tiled), first point or -1
+  std::vector<Item> items_;
 };
 
 }  // namespace offsetmesh::mesh2d
