@@ -25,6 +25,9 @@ constexpr double min_edge_width_px = 0.15;
 // At most this many isolines; a smaller interval than that is widened (a picture of solid ink
 // helps nobody).
 constexpr int max_isolines = 200;
+// Isolines: 1 px, near black.
+constexpr double isoline_width_px = 1.0;
+constexpr std::array<double, 3> isoline_colour{0.05, 0.05, 0.05};
 // Colour bands of a filled scalar field: enough that the bands read as a continuous field.
 constexpr int scalar_fill_levels = 96;
 // Edges shorter than this on the picture are not drawn one by one: the mesh would be solid ink.
@@ -155,17 +158,44 @@ class PixelRaster {
     }
   }
 
+  // Ink of a 1 px line (an isoline) from (ax, ay) to (bx, by): each piece's length is shared by
+  // the four pixels around its midpoint by their overlap with a pixel-wide square there (the
+  // tent filter), which is the area a 1 px wide line covers of each pixel.
+  void add_line_ink(std::vector<float>& ink, double ax, double ay, double bx, double by) const {
+    const double dx = bx - ax, dy = by - ay;
+    const double length = std::sqrt(dx * dx + dy * dy);
+    if (!(length <= width_ + height_)) return;
+    const int pieces = std::max(1, static_cast<int>(std::ceil(length / ink_piece_px)));
+    const double share = length / pieces;
+    for (int k = 0; k < pieces; ++k) {
+      const double t = (k + 0.5) / pieces;
+      const double x = ax + dx * t - 0.5, y = ay + dy * t - 0.5;  // from the pixel centres
+      const double x0 = std::floor(x), y0 = std::floor(y);
+      const double wx = x - x0, wy = y - y0;
+      if (!(x0 >= -1 && x0 < width_ && y0 >= -1 && y0 < height_)) continue;
+      const int i = static_cast<int>(x0), j = static_cast<int>(y0);
+      auto put = [&](int pi, int pj, double w) {
+        if (pi >= 0 && pi < width_ && pj >= 0 && pj < height_)
+          ink[std::size_t(pj) * std::size_t(width_) + std::size_t(pi)] += static_cast<float>(share * w);
+      };
+      put(i, j, (1 - wx) * (1 - wy));
+      put(i + 1, j, wx * (1 - wy));
+      put(i, j + 1, (1 - wx) * wy);
+      put(i + 1, j + 1, wx * wy);
+    }
+  }
+
   // Blends `colour` over every pixel by its ink. Where edges meet at a vertex their strokes
   // overlap, so cairo's union of them covers less than the sum of their areas: about 10% less on
   // meshes of 0.9-3.7 px edges (the width grows with the edge length, so the share stays), the
   // factor ink_union_share. With it the whole picture's mean colour is within 3 grey levels of
   // cairo's drawing of the same mesh (tests/tools/post_process/mesh_picture_test.cpp).
-  void apply_ink(const std::vector<float>& ink, const std::array<double, 3>& colour) {
+  void apply_ink(const std::vector<float>& ink, const std::array<double, 3>& colour, double union_share) {
     for (int y = 0; y < height_; ++y)
       for (int x = 0; x < width_; ++x) {
         const float amount = ink[std::size_t(y) * std::size_t(width_) + std::size_t(x)];
         if (amount <= 0) continue;
-        const double a = std::min(1.0, ink_union_share * double(amount));
+        const double a = std::min(1.0, union_share * double(amount));
         std::uint32_t& p = pixel(x, y);
         std::uint32_t out = 0;
         for (int c = 0; c < 3; ++c) {
@@ -207,16 +237,14 @@ std::uint32_t cairo_pixel(const std::array<double, 3>& colour) {
   return *reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(surface.get())) & 0xffffffu;
 }
 
-void draw_isolines(cairo_t* cr, const MeshDrawing& d, const Viewport& vp, double lo, double hi, double interval) {
+// The isoline pieces (marching triangles), each as seg(a, b) in mesh coordinates: one pass over
+// the triangles, per triangle only the levels inside its value range.
+template <class Segment>
+void isoline_segments(const MeshDrawing& d, double lo, double hi, double interval, Segment&& seg) {
   if (!(interval > 0) || !(hi > lo)) return;
   if ((hi - lo) / interval > max_isolines) interval = (hi - lo) / max_isolines;
   const long first = static_cast<long>(std::ceil(lo / interval));
   const long last = static_cast<long>(std::floor(hi / interval));
-  cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
-  cairo_set_line_width(cr, 1.0);
-  std::size_t segments = 0;
-  constexpr std::size_t stroke_batch = 20000;  // segments per cairo path
-  // One pass over triangles; per triangle only the levels inside its value range (marching triangles).
   for (const auto& tri : d.triangles) {
     const Vec2 p[3] = {d.nodes[tri[0]], d.nodes[tri[1]], d.nodes[tri[2]]};
     const double f[3] = {d.nodal_scalar[tri[0]], d.nodal_scalar[tri[1]], d.nodal_scalar[tri[2]]};
@@ -233,13 +261,21 @@ void draw_isolines(cairo_t* cr, const MeshDrawing& d, const Viewport& vp, double
         const double s = (level - f[i]) / (f[j] - f[i]);
         cut[cuts++] = p[i] + (p[j] - p[i]) * s;
       }
-      if (cuts == 2) {
-        cairo_move_to(cr, vp.px(cut[0]), vp.py(cut[0]));
-        cairo_line_to(cr, vp.px(cut[1]), vp.py(cut[1]));
-        if (++segments % stroke_batch == 0) cairo_stroke(cr);
-      }
+      if (cuts == 2) seg(cut[0], cut[1]);
     }
   }
+}
+
+void draw_isolines(cairo_t* cr, const MeshDrawing& d, const Viewport& vp, double lo, double hi, double interval) {
+  cairo_set_source_rgb(cr, isoline_colour[0], isoline_colour[1], isoline_colour[2]);
+  cairo_set_line_width(cr, isoline_width_px);
+  std::size_t segments = 0;
+  constexpr std::size_t stroke_batch = 20000;  // segments per cairo path
+  isoline_segments(d, lo, hi, interval, [&](Vec2 a, Vec2 b) {
+    cairo_move_to(cr, vp.px(a), vp.py(a));
+    cairo_line_to(cr, vp.px(b), vp.py(b));
+    if (++segments % stroke_batch == 0) cairo_stroke(cr);
+  });
   cairo_stroke(cr);
 }
 
@@ -378,7 +414,8 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
   };
   const std::array<double, 3> edge_colour{0.15, 0.15, 0.20};
 
-  if (d.triangles.size() > o.raster_above_triangles) {
+  const bool raster = d.triangles.size() > o.raster_above_triangles;
+  if (raster) {
     // 1-2. Dense mesh: fill and edges into the pixels (PixelRaster), then cairo again for the rest.
     cairo_surface_flush(surface.get());
     PixelRaster raster(surface.get());
@@ -408,7 +445,15 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
           const Vec2 a = d.nodes[std::size_t(tri[k])], b = d.nodes[std::size_t(tri[(k + 1) % 3])];
           raster.add_ink(ink, vp.px(a), vp.py(a), vp.px(b), vp.py(b), 0.5 * edge_width_px);
         }
-      raster.apply_ink(ink, edge_colour);
+      raster.apply_ink(ink, edge_colour, ink_union_share);
+    }
+    // 3. Isolines, also into the pixels (one piece per triangle they cross: on a dense mesh, as
+    //    many pieces as triangles across the picture, each below a pixel).
+    if (has_scalar && o.isoline_interval) {
+      std::vector<float> ink(std::size_t(raster.width()) * std::size_t(raster.height()), 0.0f);
+      isoline_segments(d, lo, hi, *o.isoline_interval,
+                       [&](Vec2 a, Vec2 b) { raster.add_line_ink(ink, vp.px(a), vp.py(a), vp.px(b), vp.py(b)); });
+      raster.apply_ink(ink, isoline_colour, 1.0);
     }
     cairo_surface_mark_dirty(surface.get());
   } else {
@@ -467,8 +512,8 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
     }
   }
 
-  // 3. Isolines.
-  if (has_scalar && o.isoline_interval) draw_isolines(cr, d, vp, lo, hi, *o.isoline_interval);
+  // 3. Isolines (the dense-mesh path drew them above).
+  if (has_scalar && o.isoline_interval && !raster) draw_isolines(cr, d, vp, lo, hi, *o.isoline_interval);
 
   // 4. Boundary and interface edges on top.
   if (!d.boundary_edges.empty()) {

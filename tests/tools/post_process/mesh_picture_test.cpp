@@ -195,3 +195,29 @@ TEST(MeshPictureRaster, SubPixelTrianglesLeaveNoGapAndNoSpill) {
   EXPECT_EQ(wrong_side, 0u);
   EXPECT_EQ(render_mesh_png(drawing_of(mesh, false), o), png);  // the same bytes every run
 }
+
+// Isolines on a dense mesh (1 px lines made of 0.5 px pieces, one per triangle crossed): the
+// raster path's tent-filtered ink against cairo's antialiased strokes. The same lines in the same
+// places: whole-picture mean within half a grey level, 8 x 8 blocks within a few levels.
+TEST(MeshPictureRaster, IsolinesLookLikeCairosStrokes) {
+  const TestMesh mesh = jittered_rectangle(400, 200);  // 160,000 triangles of about 0.4 px
+  std::vector<double> field;
+  for (const auto& p : mesh.nodes) field.push_back(std::sin(3 * p.x) + p.y * p.y);
+  MeshDrawing d = drawing_of(mesh, true);
+  d.nodal_scalar = field;
+  PictureOptions cairo_options;
+  cairo_options.width_px = 400;
+  cairo_options.fill_scalar = false;
+  cairo_options.draw_edges = false;  // the isolines alone over the material fill
+  cairo_options.isoline_interval = 0.1;
+  PictureOptions raster_options = cairo_options;
+  raster_options.raster_above_triangles = 0;
+  const Image by_cairo = decode(render_mesh_png(d, cairo_options));
+  const Image by_raster = decode(render_mesh_png(d, raster_options));
+  ASSERT_EQ(by_cairo.rgb.size(), by_raster.rgb.size());
+  EXPECT_LT(block_mean_difference(by_cairo, by_raster, 8), 10.0);
+  double mean_cairo = 0, mean_raster = 0;
+  for (std::size_t i = 0; i < by_cairo.rgb.size(); ++i)
+    for (int c = 0; c < 3; ++c) mean_cairo += channel(by_cairo.rgb[i], c), mean_raster += channel(by_raster.rgb[i], c);
+  EXPECT_NEAR(mean_cairo / double(by_cairo.rgb.size() * 3), mean_raster / double(by_raster.rgb.size() * 3), 0.5);
+}
