@@ -5,6 +5,11 @@
 //               [--amg-tolerance T] [--amg-aggressive-levels L] [--amg-strong-threshold S]
 //               [--amg-coarsen-type C] [--amg-interp-type I] [--amg-pmax P] [--amg-relax-type R]
 //               [--threads K (assembly threads; 1 = serial)] [--compare-direct 1]
+//               [--grid grid.json --system system.json (a pipeline's problem instead of the square)]
+//               [--amg-relax-down R --amg-relax-up R --amg-relax-order O --amg-sweeps S
+//                --amg-agg-interp-type I --amg-agg-pmax P --amg-num-paths N --amg-trunc-factor F
+//                --amg-keep-transpose 0|1 --amg-rap2 0|1 --amg-cycle-type C --amg-cheby-order D
+//                --amg-max-coarse-size M --amg-print-level L]  (SolverSettings in linear_solver.hpp)
 // Prints wall and CPU seconds per phase (model, assemble, factor, solve), the peak RSS, the
 // relative residual, the PCG iterations, with --compare-direct the max relative difference to the
 // CHOLMOD solution, and a hash of the assembled matrix (equal across --threads: bitwise equal).
@@ -20,6 +25,7 @@
 #include <fstream>
 #include <string>
 
+#include "formats/grid_file.hpp"
 #include "formats/system_file.hpp"
 #include "libcommon/log.hpp"
 #include "tools/fem2d/boundary_conditions.hpp"
@@ -113,7 +119,7 @@ double since(std::chrono::steady_clock::time_point t) {
 
 int main(int argc, char** argv) {
   int cells = 99;
-  std::string solver = "direct", write_dir, ordering = "auto";
+  std::string solver = "direct", write_dir, ordering = "auto", grid_path, system_path;
   double amg_tolerance = SolverSettings{}.amg_relative_tolerance;
   int amg_aggressive = SolverSettings{}.amg_aggressive_levels;
   SolverSettings amg;  // the BoomerAMG knobs given on the command line
@@ -123,6 +129,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--cells")) cells = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--solver")) solver = argv[i + 1];
     else if (!std::strcmp(argv[i], "--write")) write_dir = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--grid")) grid_path = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--system")) system_path = argv[i + 1];
     else if (!std::strcmp(argv[i], "--ordering")) ordering = argv[i + 1];
     else if (!std::strcmp(argv[i], "--amg-tolerance")) amg_tolerance = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--amg-aggressive-levels")) amg_aggressive = std::stoi(argv[i + 1]);
@@ -148,8 +156,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--amg-print-level")) amg.amg_print_level = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--amg-max-coarse-size")) amg.amg_max_coarse_size = std::stoi(argv[i + 1]);
   }
-  const Grid grid = square(cells);
-  const SystemFile system = problem();
+  const Grid grid = grid_path.empty() ? square(cells) : read_grid_file(grid_path);
+  const SystemFile system = system_path.empty() ? problem() : read_system_file(system_path);
   if (!write_dir.empty()) {
     write_medit(write_dir + "/mesh.mesh", grid);
     write_system_file(write_dir + "/system.json", system);

@@ -13,6 +13,7 @@ add_library(fem2d_lib
   heat_model.cpp
   heat_solver.cpp
   linear_solver.cpp
+  phase_clock.cpp
   solution_vtu.cpp
   sources.cpp
   transient.cpp
@@ -27,7 +28,7 @@ find_library(HYPRE_LIBRARY NAMES HYPRE)
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI COMPONENTS CXX QUIET)
 if(HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY AND MPI_CXX_FOUND)
-  target_include_directories(fem2d_lib PRIVATE ${HYPRE_INCLUDE_DIR})
+  target_include_directories(fem2d_lib SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})  # SYSTEM: the internal _hypre_parcsr_mv.h warns
   target_link_libraries(fem2d_lib PUBLIC ${HYPRE_LIBRARY} MPI::MPI_CXX)
   target_compile_definitions(fem2d_lib PRIVATE OFFSETMESH_HAVE_HYPRE)
 else()

@@ -50,13 +50,6 @@ void for_ranges(int n, int parts, F&& f) {
     if (e) std::rethrow_exception(e);
 }
 
-// The value index of entry (row, col) in a column of about 7 sorted rows: a linear scan.
-inline int find_slot(const int* inner, int begin, int end, int row) {
-  for (int k = begin; k < end; ++k)
-    if (inner[k] == row) return k;
-  throw std::logic_error("fem2d: sparsity pattern lacks an entry");
-}
-
 }  // namespace
 
 SparsityPattern build_sparsity_pattern(const Grid& grid) {
@@ -109,17 +102,20 @@ SparsityPattern build_sparsity_pattern(const Grid& grid) {
   int* inner = m.innerIndexPtr();
   std::fill(m.valuePtr(), m.valuePtr() + m.nonZeros(), 0.0);
   p.triangle_slots.resize(9 * ne);
-  // Pass 2: the sorted rows of each column and the slots of its entries.
+  // Pass 2: the sorted rows of each column and the slots of its entries. One array per thread
+  // holds, per node, either the code -(j + 2) "already a row of column j" or, once column j is
+  // sorted, the slot of that row (>= 0, so never mistaken for a later column's code).
   for_ranges(n, threads, [&](int lo, int hi) {
-    std::vector<int> mark(static_cast<std::size_t>(n), -1);
+    std::vector<int> state(static_cast<std::size_t>(n), -1);
     for (int j = lo; j < hi; ++j) {
       int* rows = inner + outer[j];
+      const int seen = -(j + 2);
       int count = 0;
       for (int k = start[j]; k < start[j + 1]; ++k) {
         const Triangle& t = grid.triangles[static_cast<std::size_t>(corners[k] / 3)];
         for (int a = 0; a < 3; ++a)
-          if (mark[t[a]] != j) {
-            mark[t[a]] = j;
+          if (state[t[a]] != seen) {
+            state[t[a]] = seen;
             int i = count++;  // insertion into the sorted rows
             for (; i > 0 && rows[i - 1] > t[a]; --i) rows[i] = rows[i - 1];
             rows[i] = t[a];
@@ -129,11 +125,12 @@ SparsityPattern build_sparsity_pattern(const Grid& grid) {
         rows[0] = j;
         continue;
       }
+      for (int q = 0; q < count; ++q) state[rows[q]] = outer[j] + q;
       for (int k = start[j]; k < start[j + 1]; ++k) {
         const std::size_t e = static_cast<std::size_t>(corners[k] / 3);
         const int b = corners[k] % 3;
         const Triangle& t = grid.triangles[e];
-        for (int a = 0; a < 3; ++a) p.triangle_slots[9 * e + 3 * b + a] = find_slot(inner, outer[j], outer[j + 1], t[a]);
+        for (int a = 0; a < 3; ++a) p.triangle_slots[9 * e + 3 * b + a] = state[t[a]];
       }
     }
   });

@@ -6,6 +6,7 @@
 #include "formats/grid_file.hpp"
 #include "formats/system_file.hpp"
 #include "libcommon/log.hpp"
+#include "tools/fem2d/phase_clock.hpp"
 #include "tools/fem2d/solution_vtu.hpp"
 
 namespace offsetmesh::fem2d {
@@ -67,7 +68,7 @@ nlohmann::json run_stage(const StageOptions& options) {
   Grid grid;
   SystemFile system;
   {
-    PhaseTimer timer("read");
+    PhaseClock timer("read");
     grid = read_grid_file(options.grid_path);
     system = read_system_file(options.system_path);
   }
@@ -78,7 +79,11 @@ nlohmann::json run_stage(const StageOptions& options) {
   mo.system_path = options.system_path;
   mo.source_scale = options.source_scale;
   mo.steady = steady;
-  const HeatModel model = build_heat_model(grid, system, mo);
+  HeatModel model;
+  {
+    PhaseClock timer("check the grid and the system");
+    model = build_heat_model(grid, system, mo);
+  }
   SolveOptions so;
   so.solver = options.solver;
   resolve_time_settings(model, system.time, options.time, options.system_path, so);
@@ -92,7 +97,7 @@ nlohmann::json run_stage(const StageOptions& options) {
   solution.solver = "fem2d";
   solution.steps = result.steps;
   {
-    PhaseTimer timer("write");
+    PhaseClock timer("write");
     write_solution_file(options.output_path, solution);
     if (!options.vtu_path.empty()) {
       if (so.transient) write_solution_vtu_series(options.vtu_path, grid, solution);

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "libcommon/log.hpp"
+#include "tools/fem2d/phase_clock.hpp"
 #include "tools/fem2d/boundary_conditions.hpp"
 #include "tools/fem2d/gradient_recovery.hpp"
 #include "tools/fem2d/sources.hpp"
@@ -32,10 +33,17 @@ SolveResult solve_steady(const HeatModel& model, const SolveOptions& options) {
   SparseMatrix K_int, K_robin;
   Vector F;
   {
-    PhaseTimer timer("assemble");
-    pattern = build_sparsity_pattern(grid);
-    K_int = assemble_interior_operator(model, pattern);
-    if (has_robin(model)) K_robin = with_robin(model, K_int, 0);
+    PhaseClock timer("assemble");
+    {
+      PhaseClock part("  sparsity pattern");
+      pattern = build_sparsity_pattern(grid);
+    }
+    {
+      PhaseClock part("  conduction operator");
+      K_int = assemble_interior_operator(model, pattern);
+      if (has_robin(model)) K_robin = with_robin(model, K_int, 0);
+    }
+    PhaseClock part("  loads");
     F = assemble_source_load(model, 0) + assemble_boundary_load(model, 0) + assemble_perfusion_load(model);
   }
   const SparseMatrix& A = has_robin(model) ? K_robin : K_int;  // no copy without Robin terms
@@ -45,7 +53,7 @@ SolveResult solve_steady(const HeatModel& model, const SolveOptions& options) {
   SparseMatrix A_ff;
   Vector b_f;
   {
-    PhaseTimer timer("eliminate Dirichlet values");
+    PhaseClock timer("eliminate Dirichlet values");
     A_ff = eliminate_dirichlet(A, dirichlet);
     b_f = reduced_rhs(A, F, T, dirichlet);
   }
@@ -56,21 +64,24 @@ SolveResult solve_steady(const HeatModel& model, const SolveOptions& options) {
     r.solver_name = solver->name();
     clock = std::chrono::steady_clock::now();
     {
-      PhaseTimer timer("factor (" + solver->name() + ")");
+      PhaseClock timer("factor (" + solver->name() + ")");
       solver->factor(A_ff);
     }
     r.factor_s = seconds_since(clock);
     r.factorizations = 1;
     clock = std::chrono::steady_clock::now();
     {
-      PhaseTimer timer("solve");
+      PhaseClock timer("solve");
       scatter_free(solver->solve(b_f), dirichlet, T);
     }
     r.solve_s = seconds_since(clock);
     r.iterations = solver->last_iterations;
+    if (r.iterations > 0)
+      log_verbose("CG: " + std::to_string(r.iterations) + " iterations, relative residual " +
+                  std::to_string(solver->last_relative_residual));
   }
   {
-    PhaseTimer timer("gradient recovery and heat balance");
+    PhaseClock timer("gradient recovery and heat balance");
     r.steps.push_back(make_step(grid, 0, T));
     StepState state;
     state.T1 = &T;

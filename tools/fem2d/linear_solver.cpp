@@ -1,16 +1,20 @@
 #include "tools/fem2d/linear_solver.hpp"
 
 #include <Eigen/CholmodSupport>
+#include <cstdlib>
+#include <optional>
 #include <sstream>
 
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
+#include "tools/fem2d/phase_clock.hpp"
 
 #ifdef OFFSETMESH_HAVE_HYPRE
 #include <HYPRE.h>
 #include <HYPRE_IJ_mv.h>
 #include <HYPRE_parcsr_ls.h>
 #include <HYPRE_utilities.h>
+#include <_hypre_parcsr_mv.h>
 #include <mpi.h>
 #else
 #include <Eigen/IterativeLinearSolvers>
@@ -44,11 +48,11 @@ class CholmodSolver final : public LinearSolver {
     chol_.cholmod().method[0].ordering = metis ? CHOLMOD_METIS : CHOLMOD_AMD;
     chol_.cholmod().postorder = 1;
     {
-      PhaseTimer timer(std::string("cholmod ordering and symbolic analysis (") + (metis ? "metis" : "amd") + ")");
+      PhaseClock timer(std::string("cholmod ordering and symbolic analysis (") + (metis ? "metis" : "amd") + ")");
       chol_.analyzePattern(A);
     }
     {
-      PhaseTimer timer("cholmod numeric factorisation");
+      PhaseClock timer("cholmod numeric factorisation");
       chol_.factorize(A);
     }
     if (chol_.info() != Eigen::Success)
@@ -92,6 +96,15 @@ void ensure_hypre_initialised() {
   int initialised = 0;
   MPI_Initialized(&initialised);
   if (!initialised) {
+    // Open MPI's singleton start (no mpirun) forks a supporting daemon (orted) and opens every
+    // transport: 0.6 s wall at 1M nodes, the fork copying the page tables of the assembled
+    // system. One process needs neither: no daemon, only the self transport (MPI_Init 0.6 -> 0.1
+    // s wall). Only outside a launcher, and a value the user set is kept (setenv without overwrite).
+    if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMI_RANK") && !std::getenv("PMIX_RANK")) {
+      setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
+      setenv("OMPI_MCA_pml", "ob1", 0);
+      setenv("OMPI_MCA_btl", "self", 0);
+    }
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SINGLE, &provided);
     std::atexit([] {
@@ -111,20 +124,42 @@ class HypreAmgSolver final : public LinearSolver {
 
   void factor(const SparseMatrix& A) override {
     release();
+    std::optional<PhaseClock> phase(std::in_place, "hypre matrix");
     n_ = static_cast<HYPRE_Int>(A.rows());
-    HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n_ - 1, 0, n_ - 1, &ij_matrix_);
-    HYPRE_IJMatrixSetObjectType(ij_matrix_, HYPRE_PARCSR);
-    // A is symmetric, so its CSC columns are the CSR rows.
-    std::vector<HYPRE_Int> sizes(n_);
-    for (HYPRE_Int i = 0; i < n_; ++i) sizes[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
-    HYPRE_IJMatrixSetRowSizes(ij_matrix_, sizes.data());
-    HYPRE_IJMatrixInitialize(ij_matrix_);
-    std::vector<HYPRE_BigInt> rows(n_), cols(A.nonZeros());
-    for (HYPRE_Int i = 0; i < n_; ++i) rows[i] = i;
-    for (Eigen::Index k = 0; k < A.nonZeros(); ++k) cols[k] = A.innerIndexPtr()[k];
-    HYPRE_IJMatrixSetValues(ij_matrix_, n_, sizes.data(), rows.data(), cols.data(), A.valuePtr());
-    HYPRE_IJMatrixAssemble(ij_matrix_);
-    HYPRE_IJMatrixGetObject(ij_matrix_, reinterpret_cast<void**>(&par_matrix_));
+    // The ParCSR matrix is filled directly (one process: all of A is the diagonal block, no
+    // off-process columns): A is symmetric, so its CSC columns are the CSR rows, written with the
+    // diagonal entry first as hypre's smoothers expect. The IJ interface cost 0.3 CPU s at 1M
+    // unknowns for the same copy (per-row searches and an auxiliary matrix).
+    HYPRE_BigInt starts[2] = {0, n_};
+    const HYPRE_Int nnz = static_cast<HYPRE_Int>(A.nonZeros());
+    par_matrix_ = hypre_ParCSRMatrixCreate(MPI_COMM_WORLD, n_, n_, starts, starts, 0, nnz, 0);
+    hypre_ParCSRMatrixInitialize(par_matrix_);
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(par_matrix_);
+    HYPRE_Int* row_ptr = hypre_CSRMatrixI(diag);
+    HYPRE_Int* col = hypre_CSRMatrixJ(diag);
+    HYPRE_Real* val = hypre_CSRMatrixData(diag);
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    const double* values = A.valuePtr();
+    for (HYPRE_Int i = 0; i <= n_; ++i) row_ptr[i] = outer[i];
+    for (HYPRE_Int i = 0; i < n_; ++i) {
+      HYPRE_Int k = outer[i];
+      int d = -1;
+      for (int q = outer[i]; q < outer[i + 1]; ++q)
+        if (inner[q] == i) d = q;
+      if (d < 0) throw std::logic_error("fem2d: the system matrix lacks a diagonal entry");
+      col[k] = i;
+      val[k++] = values[d];
+      for (int q = outer[i]; q < outer[i + 1]; ++q)
+        if (q != d) {
+          col[k] = inner[q];
+          val[k++] = values[q];
+        }
+    }
+    hypre_CSRMatrix* offd = hypre_ParCSRMatrixOffd(par_matrix_);
+    for (HYPRE_Int i = 0; i <= n_; ++i) hypre_CSRMatrixI(offd)[i] = 0;
+    hypre_ParCSRMatrixSetNumNonzeros(par_matrix_);
+    hypre_MatvecCommPkgCreate(par_matrix_);
 
     HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n_ - 1, &ij_b_);
     HYPRE_IJVectorSetObjectType(ij_b_, HYPRE_PARCSR);
@@ -137,6 +172,7 @@ class HypreAmgSolver final : public LinearSolver {
     HYPRE_IJVectorGetObject(ij_b_, reinterpret_cast<void**>(&par_b_));
     HYPRE_IJVectorGetObject(ij_x_, reinterpret_cast<void**>(&par_x_));
 
+    phase.emplace("BoomerAMG setup");
     HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg_);
     HYPRE_PCGSetTol(pcg_, settings_.amg_relative_tolerance);
     HYPRE_PCGSetMaxIter(pcg_, settings_.amg_max_iterations);
@@ -183,6 +219,7 @@ class HypreAmgSolver final : public LinearSolver {
     HYPRE_PCGGetNumIterations(pcg_, &iterations);
     HYPRE_PCGGetFinalRelativeResidualNorm(pcg_, &residual);
     last_iterations = iterations;
+    last_relative_residual = residual;
     if (!(residual <= settings_.amg_relative_tolerance * 10) && b.norm() > 0) {
       std::ostringstream m;
       m << "AMG-preconditioned CG did not converge: relative residual " << residual << " after " << iterations
@@ -199,16 +236,15 @@ class HypreAmgSolver final : public LinearSolver {
   void release() {
     if (pcg_) HYPRE_ParCSRPCGDestroy(pcg_);
     if (amg_) HYPRE_BoomerAMGDestroy(amg_);
-    if (ij_matrix_) HYPRE_IJMatrixDestroy(ij_matrix_);
+    if (par_matrix_) hypre_ParCSRMatrixDestroy(par_matrix_);
     if (ij_b_) HYPRE_IJVectorDestroy(ij_b_);
     if (ij_x_) HYPRE_IJVectorDestroy(ij_x_);
     pcg_ = amg_ = nullptr;
-    ij_matrix_ = nullptr;
+    par_matrix_ = nullptr;
     ij_b_ = ij_x_ = nullptr;
   }
   SolverSettings settings_;
   HYPRE_Int n_ = 0;
-  HYPRE_IJMatrix ij_matrix_ = nullptr;
   HYPRE_ParCSRMatrix par_matrix_ = nullptr;
   HYPRE_IJVector ij_b_ = nullptr, ij_x_ = nullptr;
   HYPRE_ParVector par_b_ = nullptr, par_x_ = nullptr;

@@ -59,6 +59,7 @@ class LinearSolver {
   virtual Vector solve(const Vector& b) = 0;
   virtual std::string name() const = 0;  // "cholmod" or "hypre-boomeramg-pcg"
   int last_iterations = 0;               // amg: PCG iterations of the last solve
+  double last_relative_residual = 0;     // amg: its final relative residual
 };
 
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverSettings& settings, long unknowns);
