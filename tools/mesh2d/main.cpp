@@ -49,6 +49,12 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(1.0, 34.0))->capture_default_str();
         app.add_option("--quality-sweeps", options.quality.global_sweeps, "quality pass: then smoothing sweeps over the interior nodes of triangles below 40 deg (mean quality)")
             ->check(CLI::Range(0, 100))->capture_default_str();
+        app.add_option("--quality-mean-sweeps", options.quality.mean_sweeps, "quality pass: then sweeps moving interior nodes of triangles with 2r/R below --quality-mean-below to raise the mean radius ratio (0 = off)")
+            ->check(CLI::Range(0, 100))->capture_default_str();
+        app.add_option("--quality-mean-below", options.quality.mean_below_radius_ratio, "quality pass: the mean sweeps visit nodes of triangles with 2r/R below this")
+            ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+        app.add_option("--quality-mean-guard", options.quality.mean_guard_angle_deg, "quality pass: a mean-sweep move leaves no star angle (deg) below this or below the star's smallest angle before, whichever is less")
+            ->check(CLI::Range(0.0, 60.0))->capture_default_str();
         app.add_option("--quality-max-inserted", options.quality.max_inserted_fraction, "quality pass: at most this many off-centres per mesh node")
             ->check(CLI::Range(0.0, 10.0))->capture_default_str();
         app.add_option("--geometry-weight-first", options.geometry_weight_first, "Wg on offset layer 1 (h = Wg hg + (1-Wg) hp)")

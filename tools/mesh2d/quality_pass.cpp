@@ -27,6 +27,15 @@ double smallest_angle_sin2(const Point& a, const Point& b, const Point& c) {
   return product > 0 ? twice_area * twice_area / product : 0.0;
 }
 
+// Radius ratio 2r/R of triangle (a, b, c): 1 for an equilateral triangle, 0 for a degenerate one;
+// (b + c - a)(c + a - b)(a + b - c) / (a b c) with a, b, c the edge lengths.
+double radius_ratio(const Point& a, const Point& b, const Point& c) {
+  const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
+               lc = std::sqrt(CGAL::squared_distance(a, b));
+  const double product = la * lb * lc;
+  return product > 0 ? (lb + lc - la) * (lc + la - lb) * (la + lb - lc) / product : 0.0;
+}
+
 double sin2_of_deg(double deg) {
   const double s = std::sin(deg / (180.0 / 3.14159265358979323846));
   return s * s;
@@ -53,26 +62,34 @@ class QualityPass {
     // Four scans of all faces in all: before, after the insertions, after the smoothing, at the end.
     std::vector<Face_handle> bad = bad_faces_everywhere();
     stats_.quality_bad_before = bad.size();
-    if (bad.empty() && options_.global_sweeps == 0) return {};
+    if (bad.empty() && options_.global_sweeps == 0 && options_.mean_sweeps == 0) return {};
     smooth_around(bad);
     refine(bad);  // flips keep faces alive: the handles are still faces (push() checks them again)
     // The faces still bad, and the interior nodes of every face below sweep_below_angle_deg.
     const double below = sin2_of_deg(options_.sweep_below_angle_deg);
     bad.clear();
     std::vector<Vertex_handle> poor;
+    // The same scan marks the movable nodes of triangles below mean_below_radius_ratio for the
+    // mean smoothing (by input index: the flags outlive flips and moves).
+    const bool mean = options_.mean_sweeps > 0;
+    if (mean) mean_visit_.assign(static_cast<std::size_t>(next_input_), 0);
     for (Face_handle f : cdt_.finite_face_handles()) {
       if (!f->info().in_region()) continue;
       if (improvable(f)) bad.push_back(f);
       if (options_.global_sweeps > 0 && smallest_angle(f).first < below)
         for (int k = 0; k < 3; ++k)
           if (movable(f->vertex(k))) poor.push_back(f->vertex(k));
+      if (mean && radius_ratio(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()) < options_.mean_below_radius_ratio)
+        for (int k = 0; k < 3; ++k)
+          if (movable(f->vertex(k))) mean_visit_[static_cast<std::size_t>(f->vertex(k)->info().input)] = 1;
     }
     smooth_around(bad);
-    // Global sweeps for the mean quality, in input order (a good mesh has few such nodes).
+    // Global sweeps for the min angle, in input order (a good mesh has few such nodes).
     std::sort(poor.begin(), poor.end(), [](Vertex_handle x, Vertex_handle y) { return x->info().input < y->info().input; });
     poor.erase(std::unique(poor.begin(), poor.end()), poor.end());
     for (int sweep = 0; sweep < options_.global_sweeps; ++sweep)
       for (Vertex_handle v : poor) smooth_vertex(v, below);
+    if (mean) smooth_for_mean();
     // A move raises its star's smallest angle but may lower another star triangle below the
     // target: off-centres once more for those.
     refine(bad_faces_everywhere());
@@ -208,6 +225,116 @@ class QualityPass {
     v->set_point(candidates[chosen]);
     restore_delaunay(v);
     ++stats_.quality_moved;
+    return true;
+  }
+
+  // The mean smoothing (QualityOptions::mean_sweeps): sweeps over the marked nodes (mean_visit_),
+  // each moved by mean_move; a node whose star changed is marked for the next sweep. Nodes are
+  // visited in the vertex container's order, which depends only on the sequence of insertions and
+  // removals: deterministic, and spatially coherent (the insertion was spatially sorted).
+  void smooth_for_mean() {
+    const double guard_sin2 = sin2_of_deg(options_.mean_guard_angle_deg);
+    std::vector<char> next(mean_visit_.size(), 0);
+    for (int sweep = 0; sweep < options_.mean_sweeps; ++sweep) {
+      bool any = false;
+      for (Vertex_handle v : cdt_.finite_vertex_handles()) {
+        const std::size_t i = static_cast<std::size_t>(v->info().input);
+        if (i >= mean_visit_.size() || !mean_visit_[i]) continue;
+        mean_visit_[i] = 0;
+        if (!mean_move(v, guard_sin2)) continue;
+        any = true;
+        Cdt::Vertex_circulator vc = cdt_.incident_vertices(v), done = vc;
+        do
+          if (!cdt_.is_infinite(vc) && movable(vc) && static_cast<std::size_t>(vc->info().input) < next.size())
+            next[static_cast<std::size_t>(vc->info().input)] = 1;
+        while (++vc != done);
+        next[i] = 1;
+      }
+      if (!any) break;
+      mean_visit_.swap(next);
+    }
+  }
+
+  // Moves interior node v to raise the sum of its star's radius ratios: to the better of its ODT
+  // point (Chen & Xu: the area-weighted mean of the star's circumcentres, where the star's
+  // interpolation error of |x|^2 is least) and the mean apex of equilateral triangles on its link
+  // edges (which follows the local edge lengths on a graded mesh), when the star's smallest angle
+  // stays >= min(its smallest angle before, guard). Skips stars whose triangles are all at or above
+  // mean_below_radius_ratio. Flips restore the CDT where the move broke it. True when it moved.
+  bool mean_move(Vertex_handle v, double guard_sin2) {
+    if (!movable(v)) return false;
+    std::vector<Face_handle>& star = star_;
+    star.clear();
+    Cdt::Face_circulator fc = cdt_.incident_faces(v), done = fc;
+    do {
+      if (cdt_.is_infinite(fc) || !fc->info().in_region()) return false;
+      star.push_back(fc);
+    } while (++fc != done);
+    const Point& here = v->point();
+    double sum_before = 0, worst_before = 1, lowest_ratio = 1;
+    for (Face_handle f : star) {
+      const int k = f->index(v);
+      const Point& a = f->vertex(Cdt::ccw(k))->point();
+      const Point& b = f->vertex(Cdt::cw(k))->point();
+      const double ratio = radius_ratio(here, a, b);
+      sum_before += ratio;
+      lowest_ratio = std::min(lowest_ratio, ratio);
+      worst_before = std::min(worst_before, smallest_angle_sin2(here, a, b));
+    }
+    if (lowest_ratio >= options_.mean_below_radius_ratio) return false;
+    double ox = 0, oy = 0, weight = 0, ex = 0, ey = 0;
+    for (Face_handle f : star) {
+      const int k = f->index(v);
+      const Point& a = f->vertex(Cdt::ccw(k))->point();
+      const Point& b = f->vertex(Cdt::cw(k))->point();
+      const double area = (a.x() - here.x()) * (b.y() - here.y()) - (a.y() - here.y()) * (b.x() - here.x());
+      const Point centre = CGAL::circumcenter(here, a, b);
+      ox += area * centre.x();
+      oy += area * centre.y();
+      weight += area;
+      const double mx = 0.5 * (a.x() + b.x()), my = 0.5 * (a.y() + b.y());
+      const double dx = b.x() - a.x(), dy = b.y() - a.y();
+      constexpr double half_sqrt3 = 0.86602540378443865;
+      ex += mx - half_sqrt3 * dy;
+      ey += my + half_sqrt3 * dx;
+    }
+    if (!(weight > 0)) return false;
+    const double n = double(star.size());
+    const Point candidates[2] = {Point(ox / weight, oy / weight), Point(ex / n, ey / n)};
+    const double floor_sin2 = std::min(worst_before, guard_sin2);
+    constexpr double min_gain = 1e-6;  // per star: no churning on round-off
+    double best = sum_before + min_gain;
+    int chosen = -1;
+    for (int c = 0; c < 2; ++c) {
+      const Point& p = candidates[c];
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+      double sum = 0;
+      bool ok = true;
+      for (Face_handle f : star) {
+        const int k = f->index(v);
+        const Point& a = f->vertex(Cdt::ccw(k))->point();
+        const Point& b = f->vertex(Cdt::cw(k))->point();
+        if (CGAL::orientation(p, a, b) != CGAL::LEFT_TURN || smallest_angle_sin2(p, a, b) < floor_sin2) { ok = false; break; }
+        sum += radius_ratio(p, a, b);
+      }
+      if (ok && sum > best) { best = sum; chosen = c; }
+    }
+    if (chosen < 0) return false;
+    v->set_point(candidates[chosen]);
+    if (!star_is_delaunay(v)) restore_delaunay(v);
+    ++stats_.quality_moved;
+    ++stats_.quality_mean_moved;
+    return true;
+  }
+
+  // Whether every unconstrained edge of v's star (spokes and link edges) is locally Delaunay: the
+  // common case after a small move, checked without restore_delaunay's edge look-ups.
+  bool star_is_delaunay(Vertex_handle v) const {
+    Cdt::Face_circulator fc = cdt_.incident_faces(v), done = fc;
+    do {
+      const int k = fc->index(v);
+      if (cdt_.is_flipable(fc, k) || cdt_.is_flipable(fc, Cdt::ccw(k))) return false;
+    } while (++fc != done);
     return true;
   }
 
@@ -389,7 +516,8 @@ class QualityPass {
   std::size_t max_inserted_ = 0;
   std::vector<int> inserted_layers_;
   std::unordered_set<const void*> removed_;  // slots of removed vertices not reused since
-  std::vector<Face_handle> star_;             // smooth_vertex's buffer
+  std::vector<Face_handle> star_;             // smooth_vertex's and mean_move's buffer
+  std::vector<char> mean_visit_;              // by input: nodes the next mean sweep visits
   double target_sin2_;
 };
 

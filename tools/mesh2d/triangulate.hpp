@@ -27,6 +27,7 @@ struct TriangulationStats {
   std::size_t quality_rejected = 0;        // off-centres not inserted: outside, or encroaching a segment
   std::size_t quality_moved = 0;           // interior node moves made by the smoothing
   std::size_t quality_removed = 0;         // interior nodes removed (a bad triangle against a segment)
+  std::size_t quality_mean_moved = 0;      // of those, the mean smoothing's (mean_sweeps)
 };
 
 // The quality pass after the CDT (off by default here; mesh2d turns it on, see docs/tools/mesh2d.md).
@@ -50,8 +51,17 @@ struct QualityOptions {
   double max_inserted_fraction = 2.0;      // at most this many off-centres per node of the CDT: a
                                            // safety bound (a fine boundary against a coarse size
                                            // field, hyperthermia: 1.3 per node to reach 28 deg)
-  int global_sweeps = 0;                   // then smoothing sweeps for the mean quality, over the
+  int global_sweeps = 0;                   // then smoothing sweeps for the min angle, over the
   double sweep_below_angle_deg = 40.0;     // interior nodes of every triangle with an angle below this
+  // Then the mean smoothing (the mean radius ratio): mean_sweeps sweeps over the interior nodes of
+  // the triangles with 2r/R below mean_below_radius_ratio (later sweeps: the nodes whose star a
+  // move changed); each node goes to its ODT point (area-weighted mean of its star's circumcentres)
+  // or the mean apex of equilateral triangles on its link edges, whichever raises its star's sum of
+  // 2r/R more, only when no star triangle ends below min(its smallest angle before,
+  // mean_guard_angle_deg); Delaunay flips follow. 0 sweeps: off.
+  int mean_sweeps = 2;
+  double mean_below_radius_ratio = 0.97;
+  double mean_guard_angle_deg = 35.0;
 };
 
 // `nodes` starts with the boundary nodes in boundary-file order (loops, slits, fixed nodes), as
