@@ -444,25 +444,28 @@ std::vector<GapSample> gap_samples(const BoundaryModel& model, const Discrete& d
 // Spacing continuity at short pieces: a piece shorter than the spacing around it is one segment
 // (a curve two, min_segments_curve), much shorter than the segments of the long pieces beside it,
 // and the triangle on it then reaches far into the domain for its apex (mapbox-dude: a step 1 long
-// between segments of 7, 17 degrees). A sample of that segment length at both ends of the piece
-// makes the spacing of the neighbouring pieces grade down to it (by the grading of h, a ratio of
-// about 1 + grading per segment). Closed pieces have no neighbours and are left alone.
+// between segments of 7, 17 degrees). Where the end segments of the pieces at a vertex (each at most
+// h0) differ by more than continuity_ratio, a sample of the shortest at the vertex makes the
+// neighbouring pieces grade down to it (by the grading of h, a ratio of about 1 + grading per
+// segment). A vertex whose pieces are all alike gets none: a loop of 10^6 short polyline pieces adds
+// no sample (a sample per vertex made its data_input 9x slower). Closed pieces have no neighbours.
 void add_short_piece_samples(const BoundaryModel& model, const DiscretisationOptions& options, SizeFunction& h,
                              double h_floor) {
-  std::vector<int> degree(model.vertices.size(), 0);
-  for (const Piece& piece : model.pieces) {
-    if (piece.start == piece.end) continue;
-    ++degree[piece.start];
-    ++degree[piece.end];
-  }
+  constexpr double continuity_ratio = 1.5;
+  const double h0 = h.h0();
+  std::vector<double> shortest(model.vertices.size(), INFINITY), longest(model.vertices.size(), 0.0);
   for (const Piece& piece : model.pieces) {
     if (piece.start == piece.end) continue;
     const int segments = piece.curve->is_straight() ? 1 : std::max(1, options.min_segments_curve);
-    const double end_segment = std::max(h_floor, piece.curve->length() / segments);
-    if (!(end_segment < h.h0())) continue;
-    for (const int v : {piece.start, piece.end})
-      if (degree[v] >= 2 && end_segment < h(model.vertices[v])) h.add_sample(model.vertices[v], end_segment);
+    const double end_segment = std::min(h0, std::max(h_floor, piece.curve->length() / segments));
+    for (const int v : {piece.start, piece.end}) {
+      shortest[v] = std::min(shortest[v], end_segment);
+      longest[v] = std::max(longest[v], end_segment);
+    }
   }
+  for (std::size_t v = 0; v < model.vertices.size(); ++v)
+    if (longest[v] > continuity_ratio * shortest[v] && shortest[v] < h(model.vertices[v]))
+      h.add_sample(model.vertices[v], shortest[v]);
 }
 
 }  // namespace
