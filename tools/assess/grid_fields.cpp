@@ -19,16 +19,28 @@ NodeTriangles node_triangles(const Grid& grid) {
 }
 
 std::vector<std::array<int, 2>> unique_edges(const Grid& grid) {
-  std::vector<std::array<int, 2>> edges;
-  edges.reserve(grid.triangles.size() * 3);
+  // Bucketed by the lower node (a counting sort, linear in the triangles), each bucket's few upper
+  // nodes sorted in place: the same sorted list std::sort gave, without sorting 3M pairs.
+  const std::size_t n = grid.nodes.size();
+  std::vector<int> start(n + 1, 0);
+  for (const Triangle& t : grid.triangles)
+    for (int e = 0; e < 3; ++e) ++start[std::size_t(std::min(t[e], t[(e + 1) % 3])) + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<int> upper(static_cast<std::size_t>(start[n]));
+  std::vector<int> fill(start.begin(), start.end() - 1);
   for (const Triangle& t : grid.triangles)
     for (int e = 0; e < 3; ++e) {
-      int a = t[e], b = t[(e + 1) % 3];
-      if (a > b) std::swap(a, b);
-      edges.push_back({a, b});
+      const int a = std::min(t[e], t[(e + 1) % 3]), b = std::max(t[e], t[(e + 1) % 3]);
+      upper[std::size_t(fill[std::size_t(a)]++)] = b;
     }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<std::array<int, 2>> edges;
+  edges.reserve(upper.size() / 2 + n);
+  for (std::size_t a = 0; a < n; ++a) {
+    const auto first = upper.begin() + start[a], last = upper.begin() + start[a + 1];
+    std::sort(first, last);
+    for (auto it = first; it != last; ++it)
+      if (it == first || *it != *(it - 1)) edges.push_back({int(a), *it});
+  }
   return edges;
 }
 
