@@ -36,7 +36,8 @@ SegmentGrid::SegmentGrid(std::vector<GridSegment> segments, double cell_size) : 
   for (const GridSegment& s : segments_) {
     box.add(s.a);
     box.add(s.b);
-    total_length += distance(s.a, s.b);
+    const Vec2 d = s.b - s.a;
+    total_length += std::sqrt(d.x * d.x + d.y * d.y);  // for the cell size only: no need for hypot's care
   }
   const double n = static_cast<double>(segments_.size());
   double cell = cell_size > 0 ? cell_size : total_length / n;
