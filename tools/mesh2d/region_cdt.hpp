@@ -14,6 +14,7 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_2;
 struct VertexInfo {
   int input = -1;  // smallest input index at this vertex; -1 would be a Steiner vertex
+  int output = -1; // index in the region mesh, set when the output is built
 };
 struct FaceInfo {
   int nesting = -1;  // number of loop segments crossed from the infinite face; odd = in region

@@ -305,10 +305,22 @@ RegionMesh triangulate_region(const BoundaryFile& boundary, const std::vector<De
   mesh.region_name = boundary.region_name;
   mesh.material = boundary.material;
   mesh.groups = boundary.groups;
-  std::vector<int> mesh_index(total, -1);
-  std::vector<Vertex_handle> vertex_of(total);  // kept inputs; positions from the CDT (smoothing moves nodes)
-  for (Vertex_handle v : cdt.finite_vertex_handles()) vertex_of[v->info().input] = v;
-  const std::vector<Vec2> positions = boundary_nodes_in_order(boundary);
+  //    The CDT's vertices are read in their own (memory) order and each writes its output slot:
+  //    reading them in input order instead chased one random vertex per node (at 1M triangles
+  //    the largest cost of this loop).
+  std::vector<int> mesh_index(total, -1);  // kept inputs: 0 first, then their output index
+  for (Vertex_handle v : cdt.finite_vertex_handles()) mesh_index[v->info().input] = 0;
+  int kept = 0;
+  for (int& k : mesh_index)
+    if (k >= 0) k = kept++;
+  mesh.nodes.resize(kept);
+  for (Vertex_handle v : cdt.finite_vertex_handles()) {
+    const std::size_t i = static_cast<std::size_t>(v->info().input);
+    v->info().output = mesh_index[i];
+    // Boundary nodes keep their input coordinates; deployed and inserted ones come from the CDT
+    // (smoothing moves nodes).
+    mesh.nodes[v->info().output] = i < nb ? nodes[i].position : Vec2{v->point().x(), v->point().y()};
+  }
   std::vector<long> file_ids;
   for (const BoundaryLoop& loop : boundary.loops) {
     for (std::size_t i = 0; i < loop.points.size(); ++i) file_ids.push_back(i < loop.point_ids.size() ? loop.point_ids[i] : -1);
@@ -316,23 +328,22 @@ RegionMesh triangulate_region(const BoundaryFile& boundary, const std::vector<De
   for (const BoundarySlit& slit : boundary.slits)
     for (std::size_t i = 0; i < slit.points.size(); ++i) file_ids.push_back(i < slit.point_ids.size() ? slit.point_ids[i] : -1);
   for (std::size_t i = 0; i < boundary.fixed_nodes.size(); ++i) file_ids.push_back(i < boundary.fixed_ids.size() ? boundary.fixed_ids[i] : -1);
+  mesh.origin.reserve(kept);
+  mesh.layer.reserve(kept);
+  mesh.boundary_ids.reserve(kept);
   for (std::size_t i = 0; i < total; ++i) {
-    if (vertex_of[i] == Vertex_handle()) continue;
-    mesh_index[i] = static_cast<int>(mesh.nodes.size());
+    if (mesh_index[i] < 0) continue;
     if (i >= nodes.size()) {
-      mesh.nodes.push_back({vertex_of[i]->point().x(), vertex_of[i]->point().y()});
       mesh.origin.push_back(NodeOrigin::secondary);
       mesh.layer.push_back(inserted_layers[i - nodes.size()]);
       mesh.boundary_ids.push_back(-1);
-      continue;
-    }
-    const DeployedNode& n = nodes[i];
-    mesh.nodes.push_back(i < nb ? n.position : Vec2{vertex_of[i]->point().x(), vertex_of[i]->point().y()});
-    if (i < nb) {
+    } else if (i < nb) {
+      const DeployedNode& n = nodes[i];
       mesh.origin.push_back(i >= b.fixed_begin ? NodeOrigin::fixed : NodeOrigin::boundary);
       mesh.layer.push_back(0);
       mesh.boundary_ids.push_back(n.boundary_id >= 0 ? n.boundary_id : file_ids[i]);
     } else {
+      const DeployedNode& n = nodes[i];
       mesh.origin.push_back(n.origin);
       mesh.layer.push_back(n.layer);
       mesh.boundary_ids.push_back(n.boundary_id);
@@ -342,8 +353,7 @@ RegionMesh triangulate_region(const BoundaryFile& boundary, const std::vector<De
   mesh.triangles.reserve(cdt.number_of_faces());
   for (Face_handle f : cdt.finite_face_handles())
     if (f->info().in_region())
-      mesh.triangles.push_back({mesh_index[f->vertex(0)->info().input], mesh_index[f->vertex(1)->info().input],
-                                mesh_index[f->vertex(2)->info().input]});
+      mesh.triangles.push_back({f->vertex(0)->info().output, f->vertex(1)->info().output, f->vertex(2)->info().output});
   std::size_t base = 0;
   for (const BoundaryLoop& loop : boundary.loops) {
     const std::size_t m = loop.points.size();
