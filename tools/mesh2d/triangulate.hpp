@@ -60,7 +60,7 @@ struct QualityOptions {
   // 2r/R more, only when no star triangle ends below min(its smallest angle before,
   // mean_guard_angle_deg); Delaunay flips follow. 0 sweeps: off.
   int mean_sweeps = 2;
-  double mean_below_radius_ratio = 0.97;
+  double mean_below_radius_ratio = 0.9;   // 0.97: +0.0007 mean, 3x the cost at 1M (docs/tools/mesh2d.md)
   double mean_guard_angle_deg = 35.0;
 };
 

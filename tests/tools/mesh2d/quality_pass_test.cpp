@@ -106,6 +106,59 @@ TEST(QualityPass, PlateJitteredLattice) {
   expect_improved(b, jittered(test::lattice_nodes(b, 0.04), 0.04, 0.35), "plate");
 }
 
+// The mean smoothing (QualityOptions::mean_sweeps, on by default) against the same pass without
+// it, on the plate filled by a lightly jittered lattice (a mesh already at >= 25 degrees where the
+// mean is what is left to gain): the mean radius ratio rises, the smallest angle does not fall, the
+// boundary nodes and segments are the same, the mesh conforms, and two runs give the same bytes.
+TEST(QualityPass, MeanSmoothingRaisesTheMeanRadiusRatio) {
+  const BoundaryFile b = test::plate_region(0.04);
+  const std::vector<DeployedNode> nodes = jittered(test::lattice_nodes(b, 0.04), 0.04, 0.2);
+  QualityOptions without;
+  without.improve = true;
+  without.global_sweeps = 2;
+  without.mean_sweeps = 0;
+  QualityOptions with = without;
+  with.mean_sweeps = QualityOptions{}.mean_sweeps;
+  ASSERT_GT(with.mean_sweeps, 0) << "the mean smoothing should be on by default";
+  TriangulationStats s0, s1;
+  const RegionMesh m0 = triangulate_region(b, nodes, &s0, without);
+  const RegionMesh m1 = triangulate_region(b, nodes, &s1, with);
+  const MeshQuality q0 = compute_mesh_quality(m0.nodes, m0.triangles);
+  const MeshQuality q1 = compute_mesh_quality(m1.nodes, m1.triangles);
+  std::printf("[quality-pass] plate, mean smoothing: without %s | with %s | %zu mean moves\n", q0.summary().c_str(),
+              q1.summary().c_str(), s1.quality_mean_moved);
+  EXPECT_GT(s1.quality_mean_moved, 0u);
+  EXPECT_GE(q1.mean_radius_ratio, q0.mean_radius_ratio + 0.003);
+  EXPECT_GE(q1.min_angle_deg, q0.min_angle_deg - 1e-9);
+  EXPECT_GE(q1.min_angle_deg, target_min_angle_deg);
+
+  const auto report = offsetmesh::test::check_conformity(m1.nodes, m1.triangles, offsetmesh::test::segments_of(b));
+  EXPECT_TRUE(report.ok()) << offsetmesh::test::summary(report);
+  EXPECT_NEAR(report.mesh_area, b.area, 1e-9 * b.area);
+  // Boundary and fixed nodes: the same ones at the same coordinates, segments unsplit.
+  std::map<long, Vec2> boundary0, boundary1;
+  for (std::size_t i = 0; i < m0.nodes.size(); ++i)
+    if (m0.origin[i] == NodeOrigin::boundary || m0.origin[i] == NodeOrigin::fixed) boundary0[m0.boundary_ids[i]] = m0.nodes[i];
+  for (std::size_t i = 0; i < m1.nodes.size(); ++i)
+    if (m1.origin[i] == NodeOrigin::boundary || m1.origin[i] == NodeOrigin::fixed) boundary1[m1.boundary_ids[i]] = m1.nodes[i];
+  EXPECT_FALSE(boundary0.empty());
+  EXPECT_TRUE(boundary0 == boundary1) << "boundary nodes differ";
+  ASSERT_EQ(m1.boundary_edges.size(), m0.boundary_edges.size());
+  for (std::size_t i = 0; i < m1.boundary_edges.size(); ++i) {
+    EXPECT_EQ(m1.nodes[m1.boundary_edges[i].a], m0.nodes[m0.boundary_edges[i].a]);
+    EXPECT_EQ(m1.nodes[m1.boundary_edges[i].b], m0.nodes[m0.boundary_edges[i].b]);
+  }
+  for (std::size_t i = 0; i < m1.nodes.size(); ++i)
+    if (m1.origin[i] != NodeOrigin::boundary && m1.origin[i] != NodeOrigin::fixed)
+      EXPECT_TRUE(test::inside_region(b, m1.nodes[i])) << "node " << i << " outside";
+
+  const RegionMesh again = triangulate_region(b, nodes, nullptr, with);
+  ASSERT_EQ(again.nodes.size(), m1.nodes.size());
+  ASSERT_EQ(again.triangles.size(), m1.triangles.size());
+  for (std::size_t i = 0; i < m1.nodes.size(); ++i) ASSERT_EQ(again.nodes[i], m1.nodes[i]);
+  for (std::size_t i = 0; i < m1.triangles.size(); ++i) ASSERT_EQ(again.triangles[i], m1.triangles[i]);
+}
+
 TEST(QualityPass, OffLeavesTheCdtAlone) {
   // The default QualityOptions (improve = false): exactly the input nodes, no Steiner point.
   const BoundaryFile b = graded_square();
