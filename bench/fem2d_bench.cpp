@@ -176,7 +176,6 @@ int main(int argc, char** argv) {
   const DirichletNodes d = find_dirichlet_nodes(model);
   Vector T = Vector::Zero(F.size());
   apply_dirichlet_values(model, d, 0, T);
-  const SparseMatrix A_ff = eliminate_dirichlet(A, d);
   const Vector b = reduced_rhs(A, F, T, d);
   const double assemble_s = since(t), assemble_cpu_s = cpu_now() - c;
 
@@ -185,16 +184,20 @@ int main(int argc, char** argv) {
   settings.direct_ordering = ordering;
   settings.amg_relative_tolerance = amg_tolerance;
   settings.amg_aggressive_levels = amg_aggressive;
-  auto linear = make_linear_solver(settings, A_ff.rows());
+  auto linear = make_linear_solver(settings, b.size());
   t = std::chrono::steady_clock::now();
   c = cpu_now();
-  linear->factor(A_ff);
+  linear->factor_free(A, d);  // as fem2d does: amg fills hypre's matrix from A directly
   const double factor_s = since(t), factor_cpu_s = cpu_now() - c;
   t = std::chrono::steady_clock::now();
   c = cpu_now();
   const Vector x = linear->solve(b);
   const double solve_s = since(t), solve_cpu_s = cpu_now() - c;
   scatter_free(x, d, T);
+  // CPU and peak memory of the run itself, before the checks below build A_ff (and CHOLMOD).
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const SparseMatrix A_ff = eliminate_dirichlet(A, d);
   const double residual = (A_ff * x - b).norm() / b.norm();
   // FNV-1a of the reduced matrix's value bits: equal across --threads means a bitwise-equal assembly.
   std::uint64_t matrix_hash = 1469598103934665603ull;
@@ -214,8 +217,6 @@ int main(int argc, char** argv) {
     difference_to_direct = (x - xd).lpNorm<Eigen::Infinity>() / xd.lpNorm<Eigen::Infinity>();
   }
 
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
   std::printf("{\"nodes\": %zu, \"solver\": \"%s\", \"assemble_s\": %.3f, \"factor_s\": %.3f, \"solve_s\": %.3f, "
               "\"total_s\": %.3f, \"cpu_s\": %.3f, \"model_cpu_s\": %.3f, \"assemble_cpu_s\": %.3f, \"factor_cpu_s\": %.3f, "
               "\"solve_cpu_s\": %.3f, \"pattern_s\": %.3f, \"pattern_cpu_s\": %.3f, \"operator_and_load_s\": %.3f, \"peak_rss_mb\": %.1f, "

@@ -50,11 +50,9 @@ SolveResult solve_steady(const HeatModel& model, const SolveOptions& options) {
   Vector T = Vector::Zero(static_cast<Eigen::Index>(grid.nodes.size()));
   const DirichletNodes dirichlet = find_dirichlet_nodes(model);
   apply_dirichlet_values(model, dirichlet, 0, T);
-  SparseMatrix A_ff;
   Vector b_f;
   {
-    PhaseClock timer("eliminate Dirichlet values");
-    A_ff = eliminate_dirichlet(A, dirichlet);
+    PhaseClock timer("eliminate Dirichlet values (right-hand side)");
     b_f = reduced_rhs(A, F, T, dirichlet);
   }
   r.assemble_s = seconds_since(clock);
@@ -65,7 +63,7 @@ SolveResult solve_steady(const HeatModel& model, const SolveOptions& options) {
     clock = std::chrono::steady_clock::now();
     {
       PhaseClock timer("factor (" + solver->name() + ")");
-      solver->factor(A_ff);
+      solver->factor_free(A, dirichlet);  // the free-free block of A
     }
     r.factor_s = seconds_since(clock);
     r.factorizations = 1;

@@ -29,6 +29,10 @@ SolverKind parse_solver_kind(const std::string& text) {
   throw UsageError("--solver must be auto, direct or amg, not '" + text + "'");
 }
 
+void LinearSolver::factor_free(const SparseMatrix& A, const DirichletNodes& dirichlet) {
+  factor(eliminate_dirichlet(A, dirichlet));
+}
+
 namespace {
 
 // Ordering for direct_ordering = "auto": AMD. Measured on the bench problem (structured P1 square,
@@ -124,40 +128,63 @@ class HypreAmgSolver final : public LinearSolver {
 
   void factor(const SparseMatrix& A) override {
     release();
+    setup(A, nullptr, static_cast<HYPRE_Int>(A.rows()));
+  }
+
+  void factor_free(const SparseMatrix& A, const DirichletNodes& dirichlet) override {
+    if (dirichlet.nodes.empty()) return factor(A);
+    release();
+    setup(A, &dirichlet, static_cast<HYPRE_Int>(dirichlet.free_nodes.size()));
+  }
+
+  // The ParCSR matrix is filled directly (one process: all of the matrix is the diagonal block,
+  // no off-process columns). A is symmetric, so its CSC columns are the CSR rows; each row is
+  // written with its diagonal entry first, as hypre's smoothers expect. With `dirichlet`, only
+  // the free rows and columns, renumbered. The IJ interface cost 0.3 CPU s at 1M unknowns for the
+  // same copy (per-row searches and an auxiliary matrix), the separate elimination 0.1 s more.
+  void setup(const SparseMatrix& A, const DirichletNodes* dirichlet, HYPRE_Int n) {
     std::optional<PhaseClock> phase(std::in_place, "hypre matrix");
-    n_ = static_cast<HYPRE_Int>(A.rows());
-    // The ParCSR matrix is filled directly (one process: all of A is the diagonal block, no
-    // off-process columns): A is symmetric, so its CSC columns are the CSR rows, written with the
-    // diagonal entry first as hypre's smoothers expect. The IJ interface cost 0.3 CPU s at 1M
-    // unknowns for the same copy (per-row searches and an auxiliary matrix).
-    HYPRE_BigInt starts[2] = {0, n_};
-    const HYPRE_Int nnz = static_cast<HYPRE_Int>(A.nonZeros());
-    par_matrix_ = hypre_ParCSRMatrixCreate(MPI_COMM_WORLD, n_, n_, starts, starts, 0, nnz, 0);
-    hypre_ParCSRMatrixInitialize(par_matrix_);
-    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(par_matrix_);
-    HYPRE_Int* row_ptr = hypre_CSRMatrixI(diag);
-    HYPRE_Int* col = hypre_CSRMatrixJ(diag);
-    HYPRE_Real* val = hypre_CSRMatrixData(diag);
+    n_ = n;
     const int* outer = A.outerIndexPtr();
     const int* inner = A.innerIndexPtr();
     const double* values = A.valuePtr();
-    for (HYPRE_Int i = 0; i <= n_; ++i) row_ptr[i] = outer[i];
+    auto column_of = [&](HYPRE_Int i) { return dirichlet ? dirichlet->free_nodes[static_cast<std::size_t>(i)] : i; };
+    auto index_of = [&](int node) { return dirichlet ? dirichlet->free_index[static_cast<std::size_t>(node)] : node; };
+    std::vector<HYPRE_Int> row_ptr(static_cast<std::size_t>(n_) + 1, 0);
     for (HYPRE_Int i = 0; i < n_; ++i) {
-      HYPRE_Int k = outer[i];
-      int d = -1;
-      for (int q = outer[i]; q < outer[i + 1]; ++q)
-        if (inner[q] == i) d = q;
-      if (d < 0) throw std::logic_error("fem2d: the system matrix lacks a diagonal entry");
-      col[k] = i;
-      val[k++] = values[d];
-      for (int q = outer[i]; q < outer[i + 1]; ++q)
-        if (q != d) {
-          col[k] = inner[q];
+      const int j = column_of(i);
+      HYPRE_Int count = 0;
+      for (int q = outer[j]; q < outer[j + 1]; ++q) count += index_of(inner[q]) >= 0;
+      row_ptr[static_cast<std::size_t>(i) + 1] = row_ptr[static_cast<std::size_t>(i)] + count;
+    }
+    HYPRE_BigInt starts[2] = {0, n_};
+    par_matrix_ = hypre_ParCSRMatrixCreate(MPI_COMM_WORLD, n_, n_, starts, starts, 0, row_ptr[static_cast<std::size_t>(n_)], 0);
+    hypre_ParCSRMatrixInitialize(par_matrix_);
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(par_matrix_);
+    HYPRE_Int* I = hypre_CSRMatrixI(diag);
+    HYPRE_Int* col = hypre_CSRMatrixJ(diag);
+    HYPRE_Real* val = hypre_CSRMatrixData(diag);
+    std::copy(row_ptr.begin(), row_ptr.end(), I);
+    for (HYPRE_Int i = 0; i < n_; ++i) {
+      const int j = column_of(i);
+      HYPRE_Int k = I[i] + 1;  // I[i] is the diagonal's place
+      bool has_diagonal = false;
+      for (int q = outer[j]; q < outer[j + 1]; ++q) {
+        const int r = index_of(inner[q]);
+        if (r < 0) continue;
+        if (r == i) {
+          col[I[i]] = i;
+          val[I[i]] = values[q];
+          has_diagonal = true;
+        } else {
+          col[k] = r;
           val[k++] = values[q];
         }
+      }
+      if (!has_diagonal) throw std::logic_error("fem2d: the system matrix lacks a diagonal entry");
     }
     hypre_CSRMatrix* offd = hypre_ParCSRMatrixOffd(par_matrix_);
-    for (HYPRE_Int i = 0; i <= n_; ++i) hypre_CSRMatrixI(offd)[i] = 0;
+    std::fill(hypre_CSRMatrixI(offd), hypre_CSRMatrixI(offd) + n_ + 1, 0);
     hypre_ParCSRMatrixSetNumNonzeros(par_matrix_);
     hypre_MatvecCommPkgCreate(par_matrix_);
 

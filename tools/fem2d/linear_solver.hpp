@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tools/fem2d/assembly.hpp"
+#include "tools/fem2d/boundary_conditions.hpp"
 
 namespace offsetmesh::fem2d {
 
@@ -55,6 +56,10 @@ class LinearSolver {
   virtual ~LinearSolver() = default;
   // Factors (direct) or sets up the preconditioner (amg) for A (n by n, SPD, both triangles stored).
   virtual void factor(const SparseMatrix& A) = 0;
+  // Factors the free-free block of A (A on all grid nodes, the Dirichlet rows and columns left
+  // out, free unknowns numbered as in dirichlet.free_nodes). The default builds the block with
+  // eliminate_dirichlet; amg copies it into hypre's matrix directly (no intermediate matrix).
+  virtual void factor_free(const SparseMatrix& A, const DirichletNodes& dirichlet);
   // Solves A x = b for the A of the last factor(); throws InputError when it fails.
   virtual Vector solve(const Vector& b) = 0;
   virtual std::string name() const = 0;  // "cholmod" or "hypre-boomeramg-pcg"

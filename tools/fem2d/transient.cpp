@@ -46,14 +46,13 @@ SolveResult solve_transient(const HeatModel& model, const SolveOptions& options)
 
   SparseMatrix K0 = with_robin(model, K_int, 0);
   Vector F0 = full_load(model, Fp, 0);
-  SparseMatrix A, A_ff;
+  SparseMatrix A;
   auto solver = make_linear_solver(options.solver, r.unknowns);
   r.solver_name = solver->name();
   auto refactor = [&](const SparseMatrix& K1) {
     A = M / dt + theta * K1;
-    A_ff = eliminate_dirichlet(A, dirichlet);
     auto c = std::chrono::steady_clock::now();
-    if (r.unknowns > 0) solver->factor(A_ff);
+    if (r.unknowns > 0) solver->factor_free(A, dirichlet);
     r.factor_s += seconds_since(c);
     ++r.factorizations;
   };
