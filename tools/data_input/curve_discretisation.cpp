@@ -285,9 +285,13 @@ void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const
       const double reach = std::min(pa.curve->length(), pb.curve->length());
       const double zone = fs.gap_spacings * h_floor_wedge / sin_angle;  // the floor spacing fits from here
       constexpr double short_side_fraction = 0.5;  // the shorter side keeps points beyond the cut
-      // The cut where the wedge is this many floor spacings wide: the tip segment is then about
-      // 1/sin(theta) floor spacings long, the jump the regions on the far sides of the two pieces see.
-      constexpr double tip_width_spacings = 0.7;
+      // The cut where the wedge is this many floor spacings wide: the first strip beyond it (points
+      // aligned on both sides, at the floor spacing) has triangles of atan(0.47) = 25 degrees, the
+      // target, and the tip segment is as short as that allows, 0.47 / sin(theta) times its
+      // neighbour: the jump the regions on the far sides of the two pieces see. (On la.poly r50 /
+      // r85 and the 4-piece test: 0.47 gives 22.5 / 24.3 / 24.0 degrees, 0.7 gave 19.4 / 27.0 / 14.0,
+      // 1.0 gave 18.6 / 16.1 / 10.4.)
+      constexpr double tip_width_spacings = 0.47;
       const double cut = std::min({h0, short_side_fraction * reach, zone, tip_width_spacings * h_floor / sin_angle});
       for (const End* e : {&a, &b}) {
         WedgeTip& tip = tips[e->piece][e->end];
