@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
             ->capture_default_str();
         app.add_option("--quality-angle", options.quality.target_angle_deg, "quality pass: triangles with a smaller angle (deg) are improved")
             ->check(CLI::Range(1.0, 34.0))->capture_default_str();
-        app.add_option("--quality-sweeps", options.quality.global_sweeps, "quality pass: then smoothing sweeps over the interior nodes of triangles below 40 deg (mean quality)")
+        app.add_option("--quality-sweeps", options.quality.global_sweeps, "quality pass: then max-min-angle smoothing sweeps over the interior nodes of triangles below 40 deg")
             ->check(CLI::Range(0, 100))->capture_default_str();
         app.add_option("--quality-mean-sweeps", options.quality.mean_sweeps, "quality pass: then sweeps moving interior nodes of triangles with 2r/R below --quality-mean-below to raise the mean radius ratio (0 = off)")
             ->check(CLI::Range(0, 100))->capture_default_str();
