@@ -530,6 +530,15 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   Discrete d = build(model, h, options);
   int iterations = 1;
   check_point_count(d.geometry.points.size(), iterations);
+  // Sharp sectors at vertices of 3+ pieces depend only on the boundary's shape: their spacing
+  // samples go in before the feature-size rounds, which then measure the gaps on that spacing.
+  PieceTips sectors(model.pieces.size());
+  const std::size_t samples_before_sectors = h.sample_count();
+  sector_tips(model, fs, d, h0, h_floor, h_floor_wedge, sectors, h);
+  if (h.sample_count() != samples_before_sectors) {
+    d = build(model, h, options);
+    check_point_count(d.geometry.points.size(), iterations);
+  }
   std::vector<double> local_length;
   // Pieces whose points moved in the last round; the others' samples were satisfied and their
   // gaps (between the same exact curves) are unchanged, so they are not measured again.
@@ -569,8 +578,10 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   }
 
   // The rounds measured gaps on the full discretisation; the tip zones are cut from the final one.
-  PieceTips tips = wedge_tips(model, fs, d, box, h0);
-  sector_tips(model, fs, d, h0, h_floor, h_floor_wedge, tips, h);
+  PieceTips tips = wedge_tips(model, fs, d, box, h0);  // two-piece vertices only: no end is in both
+  for (std::size_t i = 0; i < tips.size(); ++i)
+    for (int end = 0; end < 2; ++end)
+      if (sectors[i][end].sin_angle > 0 && !(tips[i][end].sin_angle > 0)) tips[i][end] = sectors[i][end];
   if (std::any_of(tips.begin(), tips.end(), [](const auto& t) { return t[0].sin_angle > 0 || t[1].sin_angle > 0; }))
     d = build(model, h, options, &tips);
 
