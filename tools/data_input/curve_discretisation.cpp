@@ -289,8 +289,9 @@ void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const
       // aligned on both sides, at the floor spacing) has triangles of atan(0.47) = 25 degrees, the
       // target, and the tip segment is as short as that allows, 0.47 / sin(theta) times its
       // neighbour: the jump the regions on the far sides of the two pieces see. (On la.poly r50 /
-      // r85 and the 4-piece test: 0.47 gives 22.5 / 24.3 / 24.0 degrees, 0.7 gave 19.4 / 27.0 / 14.0,
-      // 1.0 gave 18.6 / 16.1 / 10.4.)
+      // r85 and the 4-piece test, 2026-12-15: 0.47 gives 22.9 / 24.2 / 25.0 degrees; with the
+      // sector samples still added after the rounds, 0.47 gave 22.5 / 24.3 / 24.0, 0.7 19.4 / 27.0 /
+      // 14.0 and 1.0 18.6 / 16.1 / 10.4.)
       constexpr double tip_width_spacings = 0.47;
       const double cut = std::min({h0, short_side_fraction * reach, zone, tip_width_spacings * h_floor / sin_angle});
       for (const End* e : {&a, &b}) {

@@ -177,7 +177,7 @@ double pipeline_min_angle(const std::string& name, const std::string& poly_text)
 // Not quite the 25 degree target: the tip segment of each wedge is 0.47 / sin(theta) times the
 // segments beyond it (a wedge narrower than its spacing cannot be met otherwise), and in the region
 // below the wedges mesh2d may neither split that segment nor insert off-centres inside its
-// diametral circle, so the interior triangles there grade fast (24.0 degrees measured 2026-12-15;
+// diametral circle, so the interior triangles there grade fast (25.0 degrees measured 2026-12-15;
 // 4.0 before the sector rule, with slivers all along both wedges). Held to a floor with a margin
 // for mesh2d changes.
 constexpr double four_piece_floor_deg = 20.0;
