@@ -45,14 +45,15 @@ constexpr int data_max_iterations = 2;          // data/ examples with physics: 
 constexpr int case_timeout_s = 180;
 
 // Cases below the targets with mesh2d's default quality pass (docs/tools/mesh2d.md), held to what
-// they reach (floors a little below the measured figures of 2026-12-14), and why. mesh2d may add
-// no node on a boundary or interface segment, so where the boundary spacing itself forbids good
-// triangles it cannot do better; finer boundary spacing there (data_input) would. (Sharp wedges
-// no longer are such a case: data_input lets one segment span a wedge tip narrower than two
-// spacings, docs/tools/data_input.md.)
+// they reach (floors a little below the measured figures of 2026-12-15, with the mean smoothing),
+// and why. mesh2d may add no node on a boundary or interface segment and move no fixed node, so
+// where the boundary spacing or the input's own interior points forbid good triangles it cannot
+// do better; finer boundary spacing there (data_input) would. (Sharp wedges no longer are such a
+// case: data_input lets one segment span a wedge tip narrower than two spacings,
+// docs/tools/data_input.md.)
 constexpr const char* strip = "worst triangles have all three nodes on the boundary, in strips between nearly coincident lines (spacing ~13x the width)";
 constexpr const char* short_segment = "a short input segment between long ones at a corner: no interior node fits";
-constexpr const char* mean_graded = "angles met; mean only: graded from a small hole to a coarse square";
+constexpr const char* mean_fixed = "angles met; mean only: 691 of the .poly's interior points are fixed nodes (80% of the triangles touch one), which never move";
 constexpr const char* mean_coarse = "angles met; mean only: coarse at resolution 50, boundary triangles dominate";
 constexpr const char* adaptive = "adaptive (physics density, 2 iterations): fine boundary spacing against a coarse physics field";
 struct QualityFloor {
@@ -64,17 +65,13 @@ struct QualityFloor {
 constexpr QualityFloor quality_floors[] = {
     {"la_r50", 3, 0.95, strip},
     {"la_r85", 3, 0.95, strip},
-    {"square_circle_hole_r50", 25, 0.91, mean_graded},
-    {"square_circle_hole_r85", 25, 0.93, mean_graded},
-    {"held_12_r50", 25, 0.93, mean_coarse},
-    {"held_7c_r50", 25, 0.93, mean_coarse},
+    {"square_circle_hole_r50", 25, 0.93, mean_fixed},
+    {"held_7c_r50", 25, 0.94, mean_coarse},
     {"mapbox_dude_r50", 16, 0.93, short_segment},
     {"mapbox_dude_r85", 16, 0.95, short_segment},
-    {"matisse_nuit_r50", 25, 0.93, mean_coarse},
-    {"mei_5_r50", 25, 0.93, mean_coarse},
-    {"mei_6_r50", 25, 0.93, mean_coarse},
-    {"data_blade", 25, 0.89, adaptive},
-    {"data_hyperthermia", 27, 0.88, adaptive},
+    {"matisse_nuit_r50", 25, 0.935, mean_coarse},
+    {"data_blade", 25, 0.91, adaptive},
+    {"data_hyperthermia", 27, 0.895, adaptive},
 };
 
 struct PipelineCase {
