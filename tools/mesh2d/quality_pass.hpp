@@ -1,6 +1,8 @@
 // The quality pass after the region CDT (QualityOptions in triangulate.hpp, --quality improve):
-// interior off-centres, removal of interior nodes pressed against a segment, and star smoothing with
-// Delaunay flips. Boundary, interface and fixed nodes never move and no segment is split.
+// interior off-centres, removal of interior nodes pressed against a segment, star smoothing with
+// Delaunay flips, and the mean smoothing (ODT / equilateral-apex moves guarded by the star's smallest
+// angle, for the mean radius ratio). Boundary, interface and fixed nodes never move and no segment
+// is split.
 #pragma once
 
 #include <cstddef>
