@@ -77,21 +77,29 @@ class CholmodSolver final : public LinearSolver {
 
 #ifdef OFFSETMESH_HAVE_HYPRE
 
-// BoomerAMG defaults (SolverSettings), measured with bench/fem2d_bench --cells 999 (1M unknowns,
-// two materials k = 1 / 10, CPU seconds on the shared 2-core machine; setup + PCG):
-//   HMIS + ext+i, P max 4, theta 0.25, hybrid sym. GS:           setup 1.37, 10 its 2.47 (tol 1e-12)
-//   + one level of aggressive coarsening (multipass):             setup 0.83, 19 its 2.37 (tol 1e-12)
-//   + two paths for the aggressive strength (SetNumPaths 2):      setup 0.92, 10 its 1.45 (tol 1e-12)
-//   + forward GS down / backward GS up (3 / 4, half the smoothing): setup 0.96, 12 its 1.22 (tol 1e-12)
-//   + relative residual 1e-10 (the default):                      setup 0.98, 10 its 1.02
-// Measured and not taken (each on top of the aggressive level, tol 1e-12 unless named): PMIS 11
-// its 2.20 (setup 1.68); theta 0.5 15 its 4.05; P max 3 14 its 3.07; two aggressive levels 29 its
+// BoomerAMG defaults (SolverSettings), measured on two 1M-unknown problems: the structured
+// square of bench/fem2d_bench --cells 999 (two materials k = 1 / 10) and the 1M-node blade grid
+// of the pipeline (unstructured, --grid/--system); CPU seconds setup + PCG on the shared 2-core
+// machine (load 7-11; the PCG times vary by +-15% between identical runs):
+//                                                              square            blade
+//   HMIS + ext+i, P max 4, theta 0.25, hybrid sym. GS, 1e-12:  1.37 + 10 its 2.47
+//   + one level of aggressive coarsening (multipass):          0.87 + 19 its 2.45  0.92 + 21 its 2.43
+//   + forward GS down / backward GS up (3 / 4, relax 6 does both each way: half the smoothing),
+//     relative residual 1e-10 (the defaults):                  0.62 + 18 its 1.80  0.70 + 19 its 1.57-1.81
+//   same with two paths for the aggressive strength:           0.71 + 10 its 1.17  0.74 + 21 its 1.84-1.94
+// Two paths coarsen the square 4:1 instead of 9:1 but the blade 9:1 either way, so they help only
+// on structured grids; the pipeline's grids are unstructured, so one path (hypre's default).
+// Measured and not taken (square unless named; tol 1e-12 before the relax change): PMIS 11 its
+// 2.20 (setup 1.68); theta 0.5 15 its 4.05; P max 3 14 its 3.07; two aggressive levels 29 its
 // 3.9; l1-GS (relax 8) as GS; C/F relaxation order no gain; Chebyshev (16) 19 its 2.76; 2-stage
-// ext+i on the aggressive level (agg interp 1) 12 its 1.68 but setup 1.01 and +40 MB; keep P^T,
-// RAP2: no gain; with paths 2 + relax 3/4: theta 0.2 / 0.3 slower, P max 3 15 its, P max 5 11
-// its at setup 1.12, PMIS 25 its.
+// ext+i on the aggressive level (agg interp 1, 5, 6): blade 23-24 its at setup 1.65; keep P^T,
+// RAP2: no gain. Blade, tol 1e-10: no aggressive level 9 its 1.37 but setup 1.43 (2.80 in all;
+// with interp 3 / 0 / 8 / 14 / 17 / 18: 2.8-3.0); 3 or 4 paths 12 its, setup 1.15 (2.73); two
+// sweeps 17 its 1.94; W-cycle 18 its 1.84; theta 0.5 20 its; 1 or 2 F-cycles as CG's initial
+// guess save 2-3 iterations for the price of 2-3.
 // Accuracy against CHOLMOD on the same system: max relative difference 3e-11 at 1e-10 (8e-12 at
-// 1e-12, 8e-10 at 1e-9); the discretisation error at that h is of order 1e-6.
+// 1e-12, 8e-10 at 1e-9) on the square at 250k; the blade solution at 1e-10 differs from the
+// one at 1e-12 by 8e-10 relative. The discretisation error at these h is of order 1e-6.
 
 // hypre is built with MPI; fem2d runs it on one process (MPI_COMM_WORLD of a singleton).
 void ensure_hypre_initialised() {

@@ -41,7 +41,7 @@ struct SolverSettings {
   int amg_num_sweeps = 1;                // smoother sweeps per level, down and up
   int amg_agg_interp_type = 4;           // interpolation on aggressive levels: 4 multipass, 1 2-stage ext+i, ...
   int amg_agg_max_interp_elements = 0;   // P max elements on aggressive levels (0: no limit)
-  int amg_num_paths = 2;                 // paths for the strength of aggressive coarsening (hypre's default 1)
+  int amg_num_paths = 1;                 // paths for the strength of aggressive coarsening (2: less aggressive)
   double amg_trunc_factor = 0;           // interpolation truncation factor
   int amg_keep_transpose = 0;            // 1: keep P^T (faster restriction)
   int amg_rap2 = 0;                      // 1: coarse operators as two products
