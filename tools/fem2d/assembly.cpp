@@ -52,16 +52,18 @@ void for_ranges(int n, int parts, F&& f) {
 
 }  // namespace
 
-SparsityPattern build_sparsity_pattern(const Grid& grid) {
+namespace {
+
+// The columns of the P1 pattern, one thread per column range: the triangle corners at each node
+// (3 e + b with t[b] = node), by counting sort in triangle order, O(#triangles); column j's rows
+// are the distinct corners of its triangles, found with a marker array (no sort of the ~18
+// repeated corners) and sorted by insertion (~7 rows). For each column, on_column(j, corners of
+// j, slot of each row) is called on the column's thread, in column order within a range; it may
+// write only column j's data. Nothing depends on the thread count.
+template <class OnColumn>
+SparseMatrix build_columns(const Grid& grid, int threads, OnColumn&& on_column) {
   const int n = static_cast<int>(grid.nodes.size());
   const std::size_t ne = grid.triangles.size();
-  const int threads = assembly_threads(ne);
-  // The triangle corners at each node (3 e + b with t[b] = node), by counting sort in triangle
-  // order: O(#triangles). Column j's rows are then the distinct corners of its triangles, found
-  // with a marker array (no sort of the ~18 repeated corners), sorted by insertion (~7 rows), and
-  // the same pass writes the slots of its triangles' entries. Columns are split into ranges, one
-  // per thread; each thread writes only its own columns and their slots (9 e + 3 b + a for the
-  // corner b at this column), so the pattern does not depend on the thread count.
   std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
   for (const Triangle& t : grid.triangles)
     for (int a = 0; a < 3; ++a) ++start[static_cast<std::size_t>(t[a]) + 1];
@@ -76,9 +78,7 @@ SparsityPattern build_sparsity_pattern(const Grid& grid) {
     }
   });
 
-  SparsityPattern p;
-  SparseMatrix& m = p.matrix;
-  m.resize(n, n);
+  SparseMatrix m(n, n);
   int* outer = m.outerIndexPtr();
   // Pass 1: the number of distinct rows per column (an unused node keeps its diagonal).
   for_ranges(n, threads, [&](int lo, int hi) {
@@ -100,15 +100,15 @@ SparsityPattern build_sparsity_pattern(const Grid& grid) {
   for (int j = 0; j < n; ++j) outer[j + 1] += outer[j];
   m.resizeNonZeros(outer[n]);
   int* inner = m.innerIndexPtr();
-  std::fill(m.valuePtr(), m.valuePtr() + m.nonZeros(), 0.0);
-  p.triangle_slots.resize(9 * ne);
-  // Pass 2: the sorted rows of each column and the slots of its entries. One array per thread
-  // holds, per node, either the code -(j + 2) "already a row of column j" or, once column j is
-  // sorted, the slot of that row (>= 0, so never mistaken for a later column's code).
+  double* values = m.valuePtr();
+  // Pass 2: the sorted rows of each column, then on_column. One array per thread holds, per
+  // node, either the code -(j + 2) "already a row of column j" or, once column j is sorted, the
+  // slot of that row (>= 0, so never mistaken for a later column's code).
   for_ranges(n, threads, [&](int lo, int hi) {
     std::vector<int> state(static_cast<std::size_t>(n), -1);
     for (int j = lo; j < hi; ++j) {
       int* rows = inner + outer[j];
+      std::fill(values + outer[j], values + outer[j + 1], 0.0);
       const int seen = -(j + 2);
       int count = 0;
       for (int k = start[j]; k < start[j + 1]; ++k) {
@@ -126,14 +126,27 @@ SparsityPattern build_sparsity_pattern(const Grid& grid) {
         continue;
       }
       for (int q = 0; q < count; ++q) state[rows[q]] = outer[j] + q;
-      for (int k = start[j]; k < start[j + 1]; ++k) {
-        const std::size_t e = static_cast<std::size_t>(corners[k] / 3);
-        const int b = corners[k] % 3;
-        const Triangle& t = grid.triangles[e];
-        for (int a = 0; a < 3; ++a) p.triangle_slots[9 * e + 3 * b + a] = state[t[a]];
-      }
+      on_column(j, corners.data() + start[j], corners.data() + start[j + 1], state.data(), values);
     }
   });
+  return m;
+}
+
+}  // namespace
+
+SparsityPattern build_sparsity_pattern(const Grid& grid) {
+  const std::size_t ne = grid.triangles.size();
+  SparsityPattern p;
+  p.triangle_slots.resize(9 * ne);
+  p.matrix = build_columns(grid, assembly_threads(ne),
+                           [&](int, const int* first, const int* last, const int* slot, double*) {
+                             for (const int* c = first; c != last; ++c) {
+                               const std::size_t e = static_cast<std::size_t>(*c / 3);
+                               const int b = *c % 3;
+                               const Triangle& t = grid.triangles[e];
+                               for (int a = 0; a < 3; ++a) p.triangle_slots[9 * e + 3 * b + a] = slot[t[a]];
+                             }
+                           });
   return p;
 }
 
@@ -197,6 +210,33 @@ SparseMatrix assemble_interior_operator(const HeatModel& model, const SparsityPa
     }
   });
   return m;
+}
+
+SparseMatrix assemble_interior_operator(const HeatModel& model) {
+  const Grid& grid = *model.grid;
+  // Column j adds, for each triangle at node j in triangle order, that triangle's column b
+  // (t[b] = j): the same terms in the same order as the loop above, so bitwise its result.
+  return build_columns(grid, assembly_threads(grid.triangles.size()),
+                       [&](int, const int* first, const int* last, const int* slot, double* values) {
+                         for (const int* c = first; c != last; ++c) {
+                           const std::size_t e = static_cast<std::size_t>(*c / 3);
+                           const int b = *c % 3;
+                           const Triangle& t = grid.triangles[e];
+                           const MaterialModel& mat = model.materials[model.triangle_material[e]];
+                           const double area = model.triangle_area[e];
+                           const Vec2 p0 = grid.nodes[t[0]], p1 = grid.nodes[t[1]], p2 = grid.nodes[t[2]];
+                           const double gx[3] = {p1.y - p2.y, p2.y - p0.y, p0.y - p1.y};
+                           const double gy[3] = {p2.x - p1.x, p0.x - p2.x, p1.x - p0.x};
+                           const double s = 1.0 / (4 * area);
+                           const double kx = mat.k[0] * gx[b] + mat.k[1] * gy[b];
+                           const double ky = mat.k[2] * gx[b] + mat.k[3] * gy[b];
+                           for (int a = 0; a < 3; ++a) values[slot[t[a]]] += s * (gx[a] * kx + gy[a] * ky);
+                           if (mat.omega > 0) {
+                             const double s_area = mat.omega * area, d = s_area / 6, o = s_area / 12;
+                             for (int a = 0; a < 3; ++a) values[slot[t[a]]] += a == b ? d : o;
+                           }
+                         }
+                       });
 }
 
 SparseMatrix assemble_capacity(const HeatModel& model, const SparsityPattern& pattern) {

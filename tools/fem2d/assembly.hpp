@@ -37,6 +37,9 @@ SparsityPattern build_sparsity_pattern(const Grid& grid);
 int pattern_slot(const SparseMatrix& pattern, int row, int col);
 
 SparseMatrix assemble_interior_operator(const HeatModel& model, const SparsityPattern& pattern);
+// The same matrix, bitwise, built with its pattern in one pass over the columns (no per-triangle
+// slot table: what a steady solve needs, 72 MB and a pass less at 1M nodes).
+SparseMatrix assemble_interior_operator(const HeatModel& model);
 SparseMatrix assemble_capacity(const HeatModel& model, const SparsityPattern& pattern);
 // Robin terms at time t (zero matrix on the same pattern when there is no Robin boundary).
 SparseMatrix assemble_robin_operator(const HeatModel& model, const SparsityPattern& pattern, double t);

@@ -29,18 +29,14 @@ SolveResult solve_steady(const HeatModel& model, const SolveOptions& options) {
   const Grid& grid = *model.grid;
   SolveResult r;
   auto clock = std::chrono::steady_clock::now();
-  SparsityPattern pattern;
+  const SparsityPattern pattern;  // not built: compute_heat_balance does not use it
   SparseMatrix K_int, K_robin;
   Vector F;
   {
     PhaseClock timer("assemble");
     {
-      PhaseClock part("  sparsity pattern");
-      pattern = build_sparsity_pattern(grid);
-    }
-    {
-      PhaseClock part("  conduction operator");
-      K_int = assemble_interior_operator(model, pattern);
+      PhaseClock part("  conduction operator and its pattern");
+      K_int = assemble_interior_operator(model);  // no slot table: the steady solve assembles once
       if (has_robin(model)) K_robin = with_robin(model, K_int, 0);
     }
     PhaseClock part("  loads");

@@ -97,9 +97,9 @@ class CholmodSolver final : public LinearSolver {
 // with interp 3 / 0 / 8 / 14 / 17 / 18: 2.8-3.0); 3 or 4 paths 12 its, setup 1.15 (2.73); two
 // sweeps 17 its 1.94; W-cycle 18 its 1.84; theta 0.5 20 its; 1 or 2 F-cycles as CG's initial
 // guess save 2-3 iterations for the price of 2-3.
-// Accuracy against CHOLMOD on the same system: max relative difference 3e-11 at 1e-10 (8e-12 at
-// 1e-12, 8e-10 at 1e-9) on the square at 250k; the blade solution at 1e-10 differs from the
-// one at 1e-12 by 8e-10 relative. The discretisation error at these h is of order 1e-6.
+// Accuracy against CHOLMOD on the same system (--compare-direct 1), max relative difference: the
+// square at 250k 1.9e-10 at 1e-10 (17 its; 8.5e-12 at 1e-12, 5.6e-10 at 1e-9); the 1M blade
+// 8.3e-10 at 1e-10. The tests ask 1e-8; the discretisation error at these h is of order 1e-6.
 
 // hypre is built with MPI; fem2d runs it on one process (MPI_COMM_WORLD of a singleton).
 void ensure_hypre_initialised() {

@@ -47,7 +47,11 @@ TEST(Fem2dAssembly, ThreadCountDoesNotChangeABit) {
     EXPECT_TRUE(bitwise_equal(pn.matrix, p1.matrix)) << threads << " threads";
     EXPECT_TRUE(bitwise_equal(assemble_interior_operator(model, pn), K1)) << threads << " threads";
     EXPECT_TRUE(bitwise_equal(assemble_capacity(model, pn), M1)) << threads << " threads";
+    // The one-pass operator of the steady solve (pattern and values per column, no slot table).
+    EXPECT_TRUE(bitwise_equal(assemble_interior_operator(model), K1)) << threads << " threads";
   }
+  set_assembly_thread_limit(1);
+  EXPECT_TRUE(bitwise_equal(assemble_interior_operator(model), K1)) << "1 thread";
   set_assembly_thread_limit(0);
 
   // Against triplets of the same element matrices (summed by Eigen in its own order: equal to
