@@ -1,8 +1,10 @@
 include(GoogleTest)
 
-# Test support shared by the suites: locating ../shared/cases, mesh conformity checks.
+# Test support shared by the suites: locating ../shared/cases, mesh conformity checks, quality
+# outside sharp input corners.
 add_library(offsetmesh_test_support support/test_paths.cpp)
-file(GLOB _support_extra CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/mesh_conformity.cpp)
+file(GLOB _support_extra CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/mesh_conformity.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/corner_quality.cpp)
 target_sources(offsetmesh_test_support PRIVATE ${_support_extra})
 target_link_libraries(offsetmesh_test_support PUBLIC offsetmesh_formats GTest::gtest)
 target_compile_definitions(offsetmesh_test_support PUBLIC

@@ -5,7 +5,8 @@
 // triangle crossing a boundary or interface, all triangles positive, no duplicate nodes, holes
 // empty (mesh area equals the domain area to 1e-9 relative), and gmsh reloads mesh.msh with the
 // same node and element counts. Quality per case (mean radius ratio 2r/R, minimum angle excluding
-// triangles at input corners sharper than 40 degrees) goes into the test log and into the table
+// triangles at input corners sharper than 40 degrees, a corner being each sector between neighbouring
+// boundary or interface pieces at a node: tests/support/corner_quality) goes into the test log and into the table
 // <build>/pipeline-quality.tsv (targets: mean >= 0.95, min >= 25 deg). Every case is held to the
 // targets except those in quality_floors below, which are held to what mesh2d's quality pass reaches
 // on them (no regression), each with the reason; OFFSETMESH_STRICT_QUALITY=1 holds every case to the
@@ -27,6 +28,7 @@
 #include "formats/grid_file.hpp"
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/json_file.hpp"
+#include "tests/support/corner_quality.hpp"
 #include "tests/support/mesh_conformity.hpp"
 #include "tests/support/test_paths.hpp"
 #include "tests/tools/post_process/gmsh_reload.hpp"
@@ -51,8 +53,7 @@ constexpr int case_timeout_s = 180;
 // do better; finer boundary spacing there (data_input) would. (Sharp wedges no longer are such a
 // case: data_input lets one segment span a wedge tip narrower than two spacings,
 // docs/tools/data_input.md.)
-constexpr const char* strip = "worst triangles have all three nodes on the boundary, in strips between nearly coincident lines (spacing ~13x the width)";
-constexpr const char* short_segment = "a short input segment between long ones at a corner: no interior node fits";
+constexpr const char* tip = "beside the 4.1 and 5.6 deg corners where four pieces meet (vertex (16.07, 0)): the tip segment must be ~0.47/sin(theta) times the next (data_input's sector rule) and mesh2d may not split it, so the interior grades fast there";
 constexpr const char* mean_fixed = "angles met; mean only: 691 of the .poly's interior points are fixed nodes (80% of the triangles touch one), which never move";
 constexpr const char* mean_coarse = "angles met; mean only: coarse at resolution 50, boundary triangles dominate";
 constexpr const char* adaptive = "adaptive (physics density, 2 iterations): fine boundary spacing against a coarse physics field";
@@ -63,12 +64,10 @@ struct QualityFloor {
   const char* reason;
 };
 constexpr QualityFloor quality_floors[] = {
-    {"la_r50", 3, 0.95, strip},
-    {"la_r85", 3, 0.95, strip},
+    {"la_r50", 21, 0.95, tip},
+    {"la_r85", 17, 0.95, tip},
     {"square_circle_hole_r50", 25, 0.93, mean_fixed},
     {"held_7c_r50", 25, 0.94, mean_coarse},
-    {"mapbox_dude_r50", 16, 0.93, short_segment},
-    {"mapbox_dude_r85", 16, 0.95, short_segment},
     {"matisse_nuit_r50", 25, 0.935, mean_coarse},
     {"data_blade", 25, 0.91, adaptive},
     {"data_hyperthermia", 27, 0.895, adaptive},
@@ -171,35 +170,10 @@ std::vector<test::InputSegment> input_segments(const std::string& path) {
   return segments;
 }
 
-struct Quality {
-  double mean_radius_ratio = 0, min_angle_deg = 0;
-  std::size_t excluded_triangles = 0;
-};
-
-// Triangles at a node whose angles sum to less than sharp_corner_deg sit in an input corner that
-// sharp: no mesher can do better there, so they are left out of the minimum angle.
-Quality mesh_quality(const Grid& g) {
-  Quality q;
-  std::vector<double> angle_sum(g.nodes.size(), 0.0);
-  auto angle_at = [&](int a, int b, int c) {
-    const Vec2 u = g.nodes[b] - g.nodes[a], v = g.nodes[c] - g.nodes[a];
-    return std::atan2(std::abs(cross(u, v)), dot(u, v)) * 180.0 / M_PI;
-  };
-  for (const auto& t : g.triangles)
-    for (int k = 0; k < 3; ++k) angle_sum[t[k]] += angle_at(t[k], t[(k + 1) % 3], t[(k + 2) % 3]);
-  double sum = 0;
-  q.min_angle_deg = 180;
-  for (const auto& t : g.triangles) {
-    sum += radius_ratio(g.nodes[t[0]], g.nodes[t[1]], g.nodes[t[2]]);
-    if (angle_sum[t[0]] < sharp_corner_deg || angle_sum[t[1]] < sharp_corner_deg || angle_sum[t[2]] < sharp_corner_deg) {
-      ++q.excluded_triangles;
-      continue;
-    }
-    q.min_angle_deg = std::min(q.min_angle_deg, min_angle_deg(g.nodes[t[0]], g.nodes[t[1]], g.nodes[t[2]]));
-  }
-  q.mean_radius_ratio = g.triangles.empty() ? 0 : sum / double(g.triangles.size());
-  return q;
-}
+// Mean radius ratio over all triangles; minimum angle over those outside input corners (sectors
+// between neighbouring boundary or interface pieces) sharper than sharp_corner_deg.
+using Quality = test::CornerQuality;
+Quality mesh_quality(const Grid& g) { return test::quality_outside_sharp_corners(g, sharp_corner_deg); }
 
 // One row per case in <build>/pipeline-quality/<case>.tsv; the table is rebuilt from all rows
 // after each case, so parallel test processes never lose a row.

@@ -14,6 +14,7 @@
 
 #include "formats/grid_file.hpp"
 #include "libcommon/atomic_file.hpp"
+#include "tests/support/corner_quality.hpp"
 #include "tests/support/test_paths.hpp"
 #include "tests/tools/data_input/test_helpers.hpp"
 #include "tools/data_input/poly_import.hpp"
@@ -118,48 +119,7 @@ TEST(WedgeSpacing, ShortStepBetweenLongPiecesGradesItsNeighbours) {
 // sharp_corner_deg: a corner is the fan of triangles around a node between two boundary or
 // interface edges (at a vertex of four pieces, each of its wedges is a corner of its own).
 double min_angle_outside_sharp_corners(const Grid& g) {
-  const std::size_t n = g.triangles.size();
-  std::vector<std::array<double, 3>> angle(n);
-  for (std::size_t t = 0; t < n; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const Vec2 p = g.nodes[g.triangles[t][k]];
-      const Vec2 u = g.nodes[g.triangles[t][(k + 1) % 3]] - p, w = g.nodes[g.triangles[t][(k + 2) % 3]] - p;
-      angle[t][k] = std::atan2(std::fabs(cross(u, w)), dot(u, w)) * 180 / pi;
-    }
-  auto key = [](int a, int b) { return std::pair{std::min(a, b), std::max(a, b)}; };
-  std::map<std::pair<int, int>, int> constrained;
-  for (const auto& e : g.boundary_edges) constrained[key(e.a, e.b)] = 1;
-  // Union-find over triangle corners: corners at the same node across an unconstrained edge join.
-  std::vector<std::size_t> parent(3 * n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  std::map<std::pair<int, int>, std::size_t> owner;
-  auto corner = [&](std::size_t t, int node) {
-    for (int k = 0; k < 3; ++k)
-      if (g.triangles[t][k] == node) return 3 * t + k;
-    return 3 * t;
-  };
-  for (std::size_t t = 0; t < n; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int a = g.triangles[t][k], b = g.triangles[t][(k + 1) % 3];
-      if (constrained.count(key(a, b))) continue;
-      const auto [it, fresh] = owner.insert({key(a, b), t});
-      if (fresh) continue;
-      for (const int node : {a, b}) parent[find(corner(t, node))] = find(corner(it->second, node));
-    }
-  std::map<std::size_t, double> sector;
-  for (std::size_t t = 0; t < n; ++t)
-    for (int k = 0; k < 3; ++k) sector[find(3 * t + k)] += angle[t][k];
-  double worst = 180;
-  for (std::size_t t = 0; t < n; ++t) {
-    bool sharp = false;
-    for (int k = 0; k < 3; ++k) sharp = sharp || sector[find(3 * t + k)] < sharp_corner_deg;
-    if (!sharp) worst = std::min(worst, *std::min_element(angle[t].begin(), angle[t].end()));
-  }
-  return worst;
+  return offsetmesh::test::quality_outside_sharp_corners(g, sharp_corner_deg).min_angle_deg;
 }
 
 double pipeline_min_angle(const std::string& name, const std::string& poly_text) {
