@@ -93,7 +93,14 @@ class QualityPass {
     // A move raises its star's smallest angle but may lower another star triangle below the
     // target: off-centres once more for those.
     refine(bad_faces_everywhere());
-    stats_.quality_bad_after = bad_faces_everywhere().size();
+    // What the off-centres could not fix (refused near a segment): the smallest-angle smoothing
+    // once more around those faces.
+    std::vector<Face_handle> left = bad_faces_everywhere();
+    if (!left.empty()) {
+      smooth_around(left);
+      left = bad_faces_everywhere();
+    }
+    stats_.quality_bad_after = left.size();
     return inserted_layers_;
   }
 
@@ -258,9 +265,10 @@ class QualityPass {
   // Moves interior node v to raise the sum of its star's radius ratios: to the better of its ODT
   // point (Chen & Xu: the area-weighted mean of the star's circumcentres, where the star's
   // interpolation error of |x|^2 is least) and the mean apex of equilateral triangles on its link
-  // edges (which follows the local edge lengths on a graded mesh), when the star's smallest angle
-  // stays >= min(its smallest angle before, guard). Skips stars whose triangles are all at or above
-  // mean_below_radius_ratio. Flips restore the CDT where the move broke it. True when it moved.
+  // edges (which follows the local edge lengths on a graded mesh), when each star triangle's smallest
+  // angle stays >= min(its own smallest angle before, guard): a triangle of the star that is poor
+  // and cannot improve (at a sharp input corner) must not license worse ones beside it. Skips stars whose triangles are all at or above
+  // mean_below_radius_ratio. A move that would need flips is not made. True when it moved.
   bool mean_move(Vertex_handle v, double guard_sin2) {
     if (!movable(v)) return false;
     std::vector<Face_handle>& star = star_;
@@ -271,7 +279,9 @@ class QualityPass {
       star.push_back(fc);
     } while (++fc != done);
     const Point& here = v->point();
-    double sum_before = 0, worst_before = 1, lowest_ratio = 1;
+    double sum_before = 0, lowest_ratio = 1;
+    std::vector<double>& floor_sin2 = star_floor_sin2_;  // per star triangle: what a move must keep
+    floor_sin2.clear();
     for (Face_handle f : star) {
       const int k = f->index(v);
       const Point& a = f->vertex(Cdt::ccw(k))->point();
@@ -279,7 +289,10 @@ class QualityPass {
       const double ratio = radius_ratio(here, a, b);
       sum_before += ratio;
       lowest_ratio = std::min(lowest_ratio, ratio);
-      worst_before = std::min(worst_before, smallest_angle_sin2(here, a, b));
+      floor_sin2.push_back(std::min(smallest_angle_sin2(here, a, b), guard_sin2));
+      // A star with a triangle below the target angle is the min-angle steps' (off-centres,
+      // smoothing), not the mean's: moving it for the sum can trade its worst triangle away.
+      if (floor_sin2.back() < target_sin2_) return false;
     }
     if (lowest_ratio >= options_.mean_below_radius_ratio) return false;
     double ox = 0, oy = 0, weight = 0, ex = 0, ey = 0;
@@ -301,7 +314,6 @@ class QualityPass {
     if (!(weight > 0)) return false;
     const double n = double(star.size());
     const Point candidates[2] = {Point(ox / weight, oy / weight), Point(ex / n, ey / n)};
-    const double floor_sin2 = std::min(worst_before, guard_sin2);
     constexpr double min_gain = 1e-6;  // per star: no churning on round-off
     double best = sum_before + min_gain;
     int chosen = -1;
@@ -310,18 +322,26 @@ class QualityPass {
       if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
       double sum = 0;
       bool ok = true;
-      for (Face_handle f : star) {
+      for (std::size_t j = 0; j < star.size(); ++j) {
+        const Face_handle f = star[j];
         const int k = f->index(v);
         const Point& a = f->vertex(Cdt::ccw(k))->point();
         const Point& b = f->vertex(Cdt::cw(k))->point();
-        if (CGAL::orientation(p, a, b) != CGAL::LEFT_TURN || smallest_angle_sin2(p, a, b) < floor_sin2) { ok = false; break; }
+        if (CGAL::orientation(p, a, b) != CGAL::LEFT_TURN || smallest_angle_sin2(p, a, b) < floor_sin2[j]) { ok = false; break; }
         sum += radius_ratio(p, a, b);
       }
       if (ok && sum > best) { best = sum; chosen = c; }
     }
     if (chosen < 0) return false;
+    // A move that leaves the star non-Delaunay is undone rather than repaired by flips: a flip
+    // with a face outside the star (a poor one at a sharp input corner) can make a triangle worse
+    // than the guard allows (la.poly r85: 13 deg beside a 4 deg corner).
+    const Point before = here;
     v->set_point(candidates[chosen]);
-    if (!star_is_delaunay(v)) restore_delaunay(v);
+    if (!star_is_delaunay(v)) {
+      v->set_point(before);
+      return false;
+    }
     ++stats_.quality_moved;
     ++stats_.quality_mean_moved;
     return true;
@@ -517,6 +537,7 @@ class QualityPass {
   std::vector<int> inserted_layers_;
   std::unordered_set<const void*> removed_;  // slots of removed vertices not reused since
   std::vector<Face_handle> star_;             // smooth_vertex's and mean_move's buffer
+  std::vector<double> star_floor_sin2_;       // mean_move's per-triangle guard
   std::vector<char> mean_visit_;              // by input: nodes the next mean sweep visits
   double target_sin2_;
 };
