@@ -31,7 +31,8 @@ int run_tool(int argc, char** argv, const std::string& tool_name, const std::str
         } catch (const UsageError&) {
           return value + ": expected " + encoding_names;
         }
-      });
+      })
+      ->type_name("TEXT:{text,binary,auto}");
   try {
     setup(app);
     app.parse(argc, argv);
