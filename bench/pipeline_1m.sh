@@ -68,7 +68,8 @@ for f in "$w"/data_input.log "$w"/pre_process.log "$w"/mesh2d-*.log "$w"/post_pr
 done
 # Phases: "[tool] name: X s" lines, and mesh2d's one line "read X s, size field X s, ...".
 # post_process's per-file lines ("write mesh.msh: ...", "draw mesh.png: ...") ran concurrently and
-# are inside its "outputs on N thread(s): X s", which alone is counted.
+# are inside its "outputs on N thread(s): X s", which alone is counted. fem2d's indented lines and
+# its "hypre matrix" and "BoomerAMG setup" are parts of the phases "assemble" and "factor (...)".
 awk '
   function add(stage, name, sec) {
     io = (name ~ /^(read|write|outputs on)/)
@@ -83,9 +84,12 @@ awk '
       for (i = 1; i <= k; ++i) if (match(parts[i], / [0-9.]+ s$/)) add(stage, substr(parts[i], 1, RSTART - 1), substr(parts[i], RSTART + 1) + 0)
       next
     }
+    sub(/ \(CPU [0-9.]+ s\)$/, "", rest)  # fem2d: "phase: X s (CPU Y s)"
+    if (rest ~ /^ /) next                    # an indented line is a part of the phase after it
     if (match(rest, /: [0-9.]+ s$/)) {
       name = substr(rest, 1, RSTART - 1); sec = substr(rest, RSTART + 2) + 0
       if (stage == "post_process" && name ~ /^(write|draw) /) next
+      if (stage == "fem2d" && name ~ /^(hypre matrix|BoomerAMG setup)$/) next  # inside "factor (...)"
       add(stage, name, sec)
     }
   }
