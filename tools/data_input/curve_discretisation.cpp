@@ -116,6 +116,26 @@ class EvenOddTest {
   std::vector<std::vector<std::pair<int, int>>> rows_;
 };
 
+// Per model vertex: how many piece ends meet there (a closed piece counts twice), and the (piece,
+// end) pairs of the open pieces that start (end 0) or finish (end 1) there.
+struct VertexIncidence {
+  std::vector<int> degree;
+  std::vector<std::vector<std::pair<int, int>>> incident;
+};
+VertexIncidence vertex_incidence(const BoundaryModel& model) {
+  VertexIncidence v{std::vector<int>(model.vertices.size(), 0),
+                    std::vector<std::vector<std::pair<int, int>>>(model.vertices.size())};
+  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    const Piece& piece = model.pieces[i];
+    ++v.degree[piece.start];
+    ++v.degree[piece.end];
+    if (piece.start == piece.end) continue;
+    v.incident[piece.start].push_back({int(i), 0});
+    v.incident[piece.end].push_back({int(i), 1});
+  }
+  return v;
+}
+
 // The wedge tips of the model, per piece end (start, end). At a vertex of two pieces the narrow
 // side must be inside the domain (even-odd rule over the discretised boundary `d`): at a notch the
 // domain is on the reflex side, where long segments would only coarsen the mesh. Vertices of three
@@ -127,16 +147,7 @@ PieceTips wedge_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, c
                      double h0) {
   PieceTips tips(model.pieces.size());
   if (!(fs.wedge_tip_angle_deg > 0)) return tips;
-  std::vector<int> degree(model.vertices.size(), 0);
-  std::vector<std::vector<std::pair<int, int>>> incident(model.vertices.size());  // (piece, end)
-  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
-    const Piece& piece = model.pieces[i];
-    ++degree[piece.start];
-    ++degree[piece.end];
-    if (piece.start == piece.end) continue;
-    incident[piece.start].push_back({int(i), 0});
-    incident[piece.end].push_back({int(i), 1});
-  }
+  const auto [degree, incident] = vertex_incidence(model);
   const double max_angle = fs.wedge_tip_angle_deg * std::numbers::pi / 180.0;
   constexpr double probe_fraction = 1e-3;  // a probe on the bisector, this fraction of the shorter side out
   std::optional<EvenOddTest> domain;
@@ -247,16 +258,7 @@ class FaceWalk {
 void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const Discrete& d, double h0,
                  double h_floor, double h_floor_wedge, PieceTips& tips, SizeFunction& h) {
   if (!(fs.wedge_tip_angle_deg > 0)) return;
-  std::vector<int> degree(model.vertices.size(), 0);
-  std::vector<std::vector<std::pair<int, int>>> incident(model.vertices.size());  // (piece, end)
-  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
-    const Piece& piece = model.pieces[i];
-    ++degree[piece.start];
-    ++degree[piece.end];
-    if (piece.start == piece.end) continue;
-    incident[piece.start].push_back({int(i), 0});
-    incident[piece.end].push_back({int(i), 1});
-  }
+  const auto [degree, incident] = vertex_incidence(model);
   const double max_angle = fs.wedge_tip_angle_deg * std::numbers::pi / 180.0;
   std::optional<FaceWalk> walk;
   struct End { int piece, end, first_point; double direction; };
