@@ -188,19 +188,36 @@ class QualityPass {
     return worst;
   }
 
+  // Fills star_ with the faces around v, in circulator order, when v is movable and every one of
+  // them is a finite region face; false otherwise (v is then left alone).
+  bool gather_interior_star(Vertex_handle v) {
+    if (!movable(v)) return false;
+    star_.clear();
+    Cdt::Face_circulator fc = cdt_.incident_faces(v), done = fc;
+    do {
+      if (cdt_.is_infinite(fc) || !fc->info().in_region()) return false;
+      star_.push_back(fc);
+    } while (++fc != done);
+    return true;
+  }
+
+  // Adds to (ex, ey) the apex of the equilateral triangle on the link edge (a, b), on the star's
+  // side (left of a->b).
+  static void add_equilateral_apex(const Point& a, const Point& b, double& ex, double& ey) {
+    constexpr double half_sqrt3 = 0.86602540378443865;
+    const double mx = 0.5 * (a.x() + b.x()), my = 0.5 * (a.y() + b.y());
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    ex += mx - half_sqrt3 * dy;
+    ey += my + half_sqrt3 * dx;
+  }
+
   // Moves v to the best of its candidate positions (centroid of the link; the mean of the apexes
   // of equilateral triangles on the link edges; halfway to each) when that raises the star's
   // smallest angle. Returns true when it moved.
   // only_below_sin2: leave v alone when its star's smallest angle is already above this.
   bool smooth_vertex(Vertex_handle v, double only_below_sin2 = 2.0) {
-    if (!movable(v)) return false;
-    std::vector<Face_handle>& star = star_;
-    star.clear();
-    Cdt::Face_circulator fc = cdt_.incident_faces(v), done = fc;
-    do {
-      if (cdt_.is_infinite(fc) || !fc->info().in_region()) return false;
-      star.push_back(fc);
-    } while (++fc != done);
+    if (!gather_interior_star(v)) return false;
+    const std::vector<Face_handle>& star = star_;
     double cx = 0, cy = 0, ex = 0, ey = 0;
     for (Face_handle f : star) {
       const int k = f->index(v);
@@ -208,12 +225,7 @@ class QualityPass {
       const Point& b = f->vertex(Cdt::cw(k))->point();
       cx += a.x();
       cy += a.y();
-      // Apex of the equilateral triangle on (a, b), on v's side (left of a->b).
-      const double mx = 0.5 * (a.x() + b.x()), my = 0.5 * (a.y() + b.y());
-      const double dx = b.x() - a.x(), dy = b.y() - a.y();
-      constexpr double half_sqrt3 = 0.86602540378443865;
-      ex += mx - half_sqrt3 * dy;
-      ey += my + half_sqrt3 * dx;
+      add_equilateral_apex(a, b, ex, ey);
     }
     const double n = double(star.size());
     const Point& here = v->point();
@@ -265,19 +277,14 @@ class QualityPass {
   // Moves interior node v to raise the sum of its star's radius ratios: to the better of its ODT
   // point (Chen & Xu: the area-weighted mean of the star's circumcentres, where the star's
   // interpolation error of |x|^2 is least) and the mean apex of equilateral triangles on its link
-  // edges (which follows the local edge lengths on a graded mesh), when each star triangle's smallest
-  // angle stays >= min(its own smallest angle before, guard): a triangle of the star that is poor
-  // and cannot improve (at a sharp input corner) must not license worse ones beside it. Skips stars whose triangles are all at or above
-  // mean_below_radius_ratio. A move that would need flips is not made. True when it moved.
+  // edges (which follows the local edge lengths on a graded mesh), when each star triangle's
+  // smallest angle stays >= min(its own smallest angle before, guard): a triangle of the star that
+  // is poor and cannot improve (at a sharp input corner) must not license worse ones beside it.
+  // Skips stars whose triangles are all at or above mean_below_radius_ratio and stars with a
+  // triangle below the target angle. A move that would need flips is not made. True when it moved.
   bool mean_move(Vertex_handle v, double guard_sin2) {
-    if (!movable(v)) return false;
-    std::vector<Face_handle>& star = star_;
-    star.clear();
-    Cdt::Face_circulator fc = cdt_.incident_faces(v), done = fc;
-    do {
-      if (cdt_.is_infinite(fc) || !fc->info().in_region()) return false;
-      star.push_back(fc);
-    } while (++fc != done);
+    if (!gather_interior_star(v)) return false;
+    const std::vector<Face_handle>& star = star_;
     const Point& here = v->point();
     double sum_before = 0, lowest_ratio = 1;
     std::vector<double>& floor_sin2 = star_floor_sin2_;  // per star triangle: what a move must keep
@@ -305,11 +312,7 @@ class QualityPass {
       ox += area * centre.x();
       oy += area * centre.y();
       weight += area;
-      const double mx = 0.5 * (a.x() + b.x()), my = 0.5 * (a.y() + b.y());
-      const double dx = b.x() - a.x(), dy = b.y() - a.y();
-      constexpr double half_sqrt3 = 0.86602540378443865;
-      ex += mx - half_sqrt3 * dy;
-      ey += my + half_sqrt3 * dx;
+      add_equilateral_apex(a, b, ex, ey);
     }
     if (!(weight > 0)) return false;
     const double n = double(star.size());
