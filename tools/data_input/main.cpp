@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
             ->capture_default_str();
         app.add_option("--wedge-tip-angle", options.discretisation.feature.wedge_tip_angle_deg,
                        "degrees: at a corner of two straight sides sharper than this, one segment spans the tip "
-                       "where the wedge is narrower than two spacings (0: off)")
+                       "where the wedge is narrower than two spacings; at a vertex of 3+ pieces, sharper sectors "
+                       "are cut and graded to their width (0: off)")
             ->check(CLI::NonNegativeNumber)
             ->capture_default_str();
         app.add_option("--density", density_path,

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(0, 100))->capture_default_str();
         app.add_option("--quality-mean-below", options.quality.mean_below_radius_ratio, "quality pass: the mean sweeps visit nodes of triangles with 2r/R below this")
             ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-        app.add_option("--quality-mean-guard", options.quality.mean_guard_angle_deg, "quality pass: a mean-sweep move leaves no star angle (deg) below this or below the star's smallest angle before, whichever is less")
+        app.add_option("--quality-mean-guard", options.quality.mean_guard_angle_deg, "quality pass: a mean-sweep move leaves no star triangle's smallest angle (deg) below this or below that triangle's smallest angle before, whichever is less")
             ->check(CLI::Range(0.0, 60.0))->capture_default_str();
         app.add_option("--quality-max-inserted", options.quality.max_inserted_fraction, "quality pass: at most this many off-centres per mesh node")
             ->check(CLI::Range(0.0, 10.0))->capture_default_str();

@@ -17,9 +17,11 @@ namespace offsetmesh::mesh2d {
 // Default resource guard: refuse regions whose estimated node count is above this.
 inline constexpr double default_max_nodes = 20e6;
 
-// mesh2d's default quality pass: on, with QualityOptions' tolerances and two smoothing sweeps over
-// the interior nodes of triangles below 40 deg (on the 74 pipeline cases: mean 2r/R >= 0.95 on 64
-// instead of 49 without them; about 3% of mesh2d's CPU time at 1M triangles, docs/tools/mesh2d.md).
+// mesh2d's default quality pass: on, with QualityOptions' tolerances (the mean smoothing included)
+// and two smoothing sweeps over the interior nodes of triangles below 40 deg. Measured on the 74
+// pipeline cases when the sweeps were added (2026-12-14, before the mean smoothing): mean 2r/R >=
+// 0.95 on 64 instead of 49 without them, about 3% of mesh2d's CPU time at 1M triangles; the
+// present figures are in docs/tools/mesh2d.md.
 inline constexpr int default_quality_sweeps = 2;
 inline QualityOptions default_quality_options() {
   QualityOptions q;

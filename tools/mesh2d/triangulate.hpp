@@ -57,8 +57,9 @@ struct QualityOptions {
   // the triangles with 2r/R below mean_below_radius_ratio (later sweeps: the nodes whose star a
   // move changed); each node goes to its ODT point (area-weighted mean of its star's circumcentres)
   // or the mean apex of equilateral triangles on its link edges, whichever raises its star's sum of
-  // 2r/R more, only when no star triangle ends below min(its smallest angle before,
-  // mean_guard_angle_deg); Delaunay flips follow. 0 sweeps: off.
+  // 2r/R more, only when no star triangle ends below min(its own smallest angle before,
+  // mean_guard_angle_deg). Stars with a triangle below target_angle_deg, and moves that would leave
+  // the star non-Delaunay, are left alone. 0 sweeps: off.
   int mean_sweeps = 2;
   double mean_below_radius_ratio = 0.9;   // 0.97: +0.0007 mean, 3x the cost at 1M (docs/tools/mesh2d.md)
   double mean_guard_angle_deg = 35.0;
