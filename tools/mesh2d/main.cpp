@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   DeploymentOptions& d = options.deployment;
   std::string placement_name = d.placement == Placement::staggered ? "staggered" : "paper";
   std::string quality_name = options.quality.improve ? "improve" : "paper";
+  std::string boundary_grading_name = options.boundary_grading ? "on" : "off";
   return offsetmesh::run_tool(
       argc, argv, "mesh2d", "Mesh one region: normal-offsetting node deployment + constrained Delaunay triangulation.",
       true,
@@ -63,6 +64,10 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(0.0, 1.0))->capture_default_str();
         app.add_option("--gradation", options.gradation, "gradation limit g on the density field: |grad h| <= g - 1")
             ->check(CLI::Range(1.0, 100.0))->capture_default_str();
+        app.add_option("--boundary-grading", boundary_grading_name,
+                       "with --density: the region's boundary spacing seeds the gradation limit, so the interior grades from the boundary nodes to the density (off: the paper's layer-1 blend alone)")
+            ->check(CLI::IsMember({"on", "off"}))
+            ->capture_default_str();
         app.add_option("--smooth", options.smooth_iterations, "Laplacian smoothing sweeps (0 = off)")
             ->check(CLI::Range(0, 1000))->capture_default_str();
         app.add_option("--max-nodes", options.max_nodes, "refuse regions whose estimated node count is above this")
@@ -95,6 +100,7 @@ int main(int argc, char** argv) {
         options.output_path = common.output;
         d.placement = placement_name == "paper" ? Placement::paper : Placement::staggered;
         options.quality.improve = quality_name == "improve";
+        options.boundary_grading = boundary_grading_name == "on";
         options.compute_quality = common.verbose;
         const Mesh2dResult r = run_mesh2d(options);
         const Mesh2dTimes& t = r.times;

@@ -40,7 +40,9 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
   if (!options.size_expression.empty()) {
     physics = make_expression_size_field(options.size_expression);
   } else if (density != nullptr) {
-    physics = make_density_size_field(limit_gradation(*density, options.gradation));
+    DensityField seeded = *density;
+    if (options.boundary_grading) seed_boundary_spacing(seeded, *geometric, options.gradation - 1.0);
+    physics = make_density_size_field(limit_gradation(std::move(seeded), options.gradation));
   }
   BlendedSize size;
   size.geometric = geometric.get();

@@ -360,6 +360,19 @@ DensityField limit_gradation(DensityField density, double gradation) {
   return density;
 }
 
+void seed_boundary_spacing(DensityField& density, const P1SizeField& boundary_spacing, double slope) {
+  if (density.h.size() != density.nodes.size() || density.triangles.empty()) return;
+  const P1SizeField locator(density.nodes, density.triangles, density.h);
+  const auto& nodes = boundary_spacing.nodes();
+  const auto& spacing = boundary_spacing.values();
+  for (std::size_t b = 0; b < nodes.size(); ++b) {
+    double l[3];
+    const Triangle& t = density.triangles[locator.locate(nodes[b], l)];
+    for (int k = 0; k < 3; ++k)
+      density.h[t[k]] = std::min(density.h[t[k]], spacing[b] + slope * distance(nodes[b], density.nodes[t[k]]));
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Expression field.
 

@@ -59,8 +59,10 @@ struct BlendedSize {
 
 // Default gradation limit g (--gradation): along every edge of a density mesh,
 // h_j <= h_i + (g - 1) * |x_i - x_j|, i.e. |grad h| <= g - 1, so an element of size h has
-// neighbours of size at most about g * h. 1.5 keeps neighbouring elements within a ratio of 1.5.
-inline constexpr double default_gradation = 1.5;
+// neighbours of size at most about g * h. 1.2: offset rows then widen by about 1.17 per row; at
+// 1.5 (the default until 2026-12-15) rows widened by 1.43 and the insert/snap seams between them
+// left the hyperthermia example at mean 2r/R 0.90 (0.95 at 1.2, with seed_boundary_spacing).
+inline constexpr double default_gradation = 1.2;
 
 // A P1 (piecewise linear) field on a triangulation, with a uniform bucket grid of triangles for
 // point location: O(1) expected per query. Points outside every triangle take the value at the
@@ -116,6 +118,14 @@ std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile
 // min over nodes i of h_i + (g - 1) * (graph distance from i to j along mesh edges). Values only
 // decrease; g >= 1 (1 makes the field the minimum everywhere on each connected piece). O(E log N).
 DensityField limit_gradation(DensityField density, double gradation);
+
+// Lets a region's boundary spacing bound the density before limit_gradation: every boundary node b
+// (boundary_spacing's nodes, with their spacing as values) lowers the nodal h of the density
+// triangle containing it to at most h_b + slope * |x_v - x_b|. After limit_gradation with the same
+// slope the field grows from the boundary's own spacing at |grad h| <= slope instead of jumping to
+// the density after the first offset layer (a fine fixed boundary against a coarse physics field).
+// Values only decrease. O(B) point locations.
+void seed_boundary_spacing(DensityField& density, const P1SizeField& boundary_spacing, double slope);
 
 // Estimated number of triangles of the mesh the blended size would give on the region:
 // integral of 1 / (sqrt(3)/4 h^2) over the region's background triangles (each split into 16
