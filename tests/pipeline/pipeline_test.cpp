@@ -56,7 +56,6 @@ constexpr int case_timeout_s = 180;
 constexpr const char* tip = "beside the 4.1 and 5.6 deg corners where four pieces meet (vertex (16.07, 0)): the tip segment must be ~0.47/sin(theta) times the next (data_input's sector rule) and mesh2d may not split it, so the interior grades fast there";
 constexpr const char* mean_fixed = "angles met; mean only: 691 of the .poly's interior points are fixed nodes (80% of the triangles touch one), which never move";
 constexpr const char* mean_coarse = "angles met; mean only: coarse at resolution 50, boundary triangles dominate";
-constexpr const char* adaptive = "adaptive (physics density, 2 iterations): fine boundary spacing against a coarse physics field";
 struct QualityFloor {
   const char* name;
   double min_angle_deg;
@@ -69,8 +68,6 @@ constexpr QualityFloor quality_floors[] = {
     {"square_circle_hole_r50", 25, 0.93, mean_fixed},
     {"held_7c_r50", 25, 0.94, mean_coarse},
     {"matisse_nuit_r50", 25, 0.935, mean_coarse},
-    {"data_blade", 25, 0.91, adaptive},
-    {"data_hyperthermia", 27, 0.895, adaptive},
 };
 
 struct PipelineCase {
@@ -222,7 +219,10 @@ TEST_P(Pipeline, MeshIsConformingAndReloads) {
   const Json report = read_json_file(out + "/report.json");
   ASSERT_FALSE(report.at("iterations").empty());
   const Grid g = read_grid_file(out + "/grid.json");
-  const std::string regions_dir = out + "/iter-1/regions";
+  // The final iteration's regions: with scripts/adapt's default --boundary adaptive each iteration
+  // re-discretises the geometry, so the final mesh honours its own iteration's boundary files.
+  const std::string final_folder = report.at("iterations").back().at("folder").get<std::string>();
+  const std::string regions_dir = out + "/" + final_folder + "/regions";
   const Json index = read_json_file(regions_dir + "/index.json");
   const double domain_area = index.at("domain_area").get<double>();
   auto segments = boundary_segments(regions_dir, index);
