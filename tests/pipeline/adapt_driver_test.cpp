@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "formats/boundary_file.hpp"
 #include "formats/grid_file.hpp"
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/json_file.hpp"
@@ -199,4 +200,29 @@ TEST(MakefilePipeline, BuildsTheGridAndRebuildsOnlyWhatChanged) {
   ASSERT_EQ(test::run_command(make, w + ".5.log"), 0);
   EXPECT_GT(fs::last_write_time(w + "/grid.json"), grid_time);
   EXPECT_EQ(read_file_text(w + ".5.log").find("data_input"), std::string::npos) << "the geometry was rebuilt needlessly";
+}
+
+TEST(MakefilePipeline, NextIterationWithTheBoundaryAdaptive) {
+  // One iteration with physics (make solve), then the next by hand as scripts/adapt's default
+  // --boundary adaptive runs it: data_input re-discretises the geometry to the density
+  // (BOUNDARY_DENSITY) and mesh2d meshes to it (DENSITY). The new boundary is finer where the
+  // density asks (the blade's coolant holes), and the grid is built on it.
+  const std::string base = test::scratch_dir("MakefilePipeline.BoundaryAdaptive");
+  const std::string w1 = base + "/iter-1", w2 = base + "/iter-2";
+  const std::string make = "make --no-print-directory -f '" + test::source_dir() + "/Makefile.pipeline' BIN='" + test::bin_dir() +
+                           "' PROBLEM='" + test::source_dir() + "/data/blade/problem.json' BOUNDARY_RESOLUTION=30";
+  ASSERT_EQ(test::run_command(make + " W='" + w1 + "' solve", base + ".1.log"), 0) << read_file_text(base + ".1.log");
+  ASSERT_TRUE(fs::exists(w1 + "/density.json"));
+  const std::string density = w1 + "/density.json";
+  ASSERT_EQ(test::run_command(make + " W='" + w2 + "' DENSITY='" + density + "' BOUNDARY_DENSITY='" + density + "'", base + ".2.log"), 0)
+      << read_file_text(base + ".2.log");
+  ASSERT_TRUE(fs::exists(w2 + "/grid.json"));
+  const auto boundary_points = [](const std::string& w) {
+    const BoundaryFile b = read_boundary_file(w + "/regions/region-1.boundary.json");
+    std::size_t n = 0;
+    for (const BoundaryLoop& l : b.loops) n += l.points.size();
+    return n;
+  };
+  EXPECT_GT(boundary_points(w2), boundary_points(w1) + 10) << "BOUNDARY_DENSITY did not refine the boundary";
+  EXPECT_NE(read_file_text(base + ".2.log").find("--density"), std::string::npos);
 }
