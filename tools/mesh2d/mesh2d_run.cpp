@@ -40,9 +40,7 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
   if (!options.size_expression.empty()) {
     physics = make_expression_size_field(options.size_expression);
   } else if (density != nullptr) {
-    DensityField seeded = *density;
-    if (options.boundary_grading) seed_boundary_spacing(seeded, *geometric, options.gradation - 1.0);
-    physics = make_density_size_field(limit_gradation(std::move(seeded), options.gradation));
+    physics = make_graded_density_field(*density, options.gradation, options.boundary_grading ? geometric.get() : nullptr);
   }
   BlendedSize size;
   size.geometric = geometric.get();

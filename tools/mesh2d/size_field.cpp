@@ -227,6 +227,13 @@ int P1SizeField::locate(Vec2 p, double l[3]) const {
   return t;
 }
 
+void P1SizeField::replace_values(std::vector<double> values) {
+  require(values.size() == nodes_.size(), "size field: one value per node is required");
+  values_ = std::move(values);
+  constant_.reset();
+  if (std::all_of(values_.begin(), values_.end(), [&](double v) { return v == values_.front(); })) constant_ = values_.front();
+}
+
 double P1SizeField::size_at(Vec2 p) const {
   if (constant_) return *constant_;
   double l[3];
@@ -310,25 +317,28 @@ std::unique_ptr<SizeField> make_geometric_size_field(const BoundaryFile& boundar
 // ---------------------------------------------------------------------------------------------
 // Density file field.
 
-std::unique_ptr<SizeField> make_density_size_field(const DensityField& density) {
+namespace {
+
+void check_density(const DensityField& density) {
   require(density.h.size() == density.nodes.size(), "density field: " + std::to_string(density.h.size()) +
                                                         " values of h for " + std::to_string(density.nodes.size()) + " nodes");
   require(!density.triangles.empty(), "density field: no triangles");
   for (std::size_t i = 0; i < density.h.size(); ++i)
     require(density.h[i] > 0 && std::isfinite(density.h[i]),
             "density field: node " + std::to_string(i) + " has h = " + std::to_string(density.h[i]) + "; h must be > 0");
-  return std::make_unique<P1SizeField>(density.nodes, density.triangles, density.h);
 }
 
-DensityField limit_gradation(DensityField density, double gradation) {
+// limit_gradation on nodal values h over (nodes, triangles), in place.
+void limit_gradation_of(const std::vector<Vec2>& nodes, const std::vector<Triangle>& triangles, std::vector<double>& h,
+                        double gradation) {
   require(gradation >= 1.0 && std::isfinite(gradation), "gradation limit must be >= 1, got " + std::to_string(gradation));
-  const std::size_t n = density.nodes.size();
-  if (density.h.size() != n) return density;
+  const std::size_t n = nodes.size();
+  if (h.size() != n) return;
   const double slope = gradation - 1.0;
   // Edges from the triangles, as sorted unique pairs, in CSR form.
   std::vector<std::pair<int, int>> edges;
-  edges.reserve(density.triangles.size() * 6);
-  for (const Triangle& t : density.triangles)
+  edges.reserve(triangles.size() * 6);
+  for (const Triangle& t : triangles)
     for (int e = 0; e < 3; ++e) {
       edges.emplace_back(t[e], t[(e + 1) % 3]);
       edges.emplace_back(t[(e + 1) % 3], t[e]);
@@ -341,36 +351,65 @@ DensityField limit_gradation(DensityField density, double gradation) {
   // Dijkstra from every node at once, keyed by h: the smallest sizes propagate first.
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  for (std::size_t i = 0; i < n; ++i) queue.emplace(density.h[i], static_cast<int>(i));
+  for (std::size_t i = 0; i < n; ++i) queue.emplace(h[i], static_cast<int>(i));
   std::vector<char> done(n, 0);
   while (!queue.empty()) {
-    const auto [h, i] = queue.top();
+    const auto [hi, i] = queue.top();
     queue.pop();
-    if (done[i] || h > density.h[i]) continue;
+    if (done[i] || hi > h[i]) continue;
     done[i] = 1;
     for (std::size_t k = start[i]; k < start[i + 1]; ++k) {
       const int j = edges[k].second;
-      const double limit = h + slope * distance(density.nodes[i], density.nodes[j]);
-      if (limit < density.h[j]) {
-        density.h[j] = limit;
+      const double limit = hi + slope * distance(nodes[i], nodes[j]);
+      if (limit < h[j]) {
+        h[j] = limit;
         queue.emplace(limit, j);
       }
     }
   }
+}
+
+// seed_boundary_spacing with a locator built on the density's triangulation.
+void seed_with(const P1SizeField& locator, std::vector<double>& h, const P1SizeField& boundary_spacing, double slope) {
+  const auto& nodes = boundary_spacing.nodes();
+  const auto& spacing = boundary_spacing.values();
+  const auto& density_nodes = locator.nodes();
+  for (std::size_t b = 0; b < nodes.size(); ++b) {
+    double l[3];
+    const Triangle& t = locator.triangles()[locator.locate(nodes[b], l)];
+    for (int k = 0; k < 3; ++k)
+      h[t[k]] = std::min(h[t[k]], spacing[b] + slope * distance(nodes[b], density_nodes[t[k]]));
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<SizeField> make_density_size_field(const DensityField& density) {
+  check_density(density);
+  return std::make_unique<P1SizeField>(density.nodes, density.triangles, density.h);
+}
+
+DensityField limit_gradation(DensityField density, double gradation) {
+  limit_gradation_of(density.nodes, density.triangles, density.h, gradation);
   return density;
 }
 
 void seed_boundary_spacing(DensityField& density, const P1SizeField& boundary_spacing, double slope) {
   if (density.h.size() != density.nodes.size() || density.triangles.empty()) return;
   const P1SizeField locator(density.nodes, density.triangles, density.h);
-  const auto& nodes = boundary_spacing.nodes();
-  const auto& spacing = boundary_spacing.values();
-  for (std::size_t b = 0; b < nodes.size(); ++b) {
-    double l[3];
-    const Triangle& t = density.triangles[locator.locate(nodes[b], l)];
-    for (int k = 0; k < 3; ++k)
-      density.h[t[k]] = std::min(density.h[t[k]], spacing[b] + slope * distance(nodes[b], density.nodes[t[k]]));
-  }
+  seed_with(locator, density.h, boundary_spacing, slope);
+}
+
+std::unique_ptr<P1SizeField> make_graded_density_field(const DensityField& density, double gradation,
+                                                       const P1SizeField* boundary_spacing) {
+  check_density(density);
+  require(gradation >= 1.0 && std::isfinite(gradation), "gradation limit must be >= 1, got " + std::to_string(gradation));
+  auto field = std::make_unique<P1SizeField>(density.nodes, density.triangles, density.h);
+  std::vector<double> h = density.h;
+  if (boundary_spacing != nullptr) seed_with(*field, h, *boundary_spacing, gradation - 1.0);
+  limit_gradation_of(field->nodes(), field->triangles(), h, gradation);
+  field->replace_values(std::move(h));
+  return field;
 }
 
 // ---------------------------------------------------------------------------------------------

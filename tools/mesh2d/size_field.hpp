@@ -78,6 +78,8 @@ class P1SizeField : public SizeField {
   const std::vector<Vec2>& nodes() const { return nodes_; }
   const std::vector<Triangle>& triangles() const { return triangles_; }
   const std::vector<double>& values() const { return values_; }
+  // New nodal values on the same triangulation (the point locator is kept). values #N.
+  void replace_values(std::vector<double> values);
 
  private:
   bool barycentric_in(int t, Vec2 p, double l[3]) const;
@@ -126,6 +128,13 @@ DensityField limit_gradation(DensityField density, double gradation);
 // the density after the first offset layer (a fine fixed boundary against a coarse physics field).
 // Values only decrease. O(B) point locations.
 void seed_boundary_spacing(DensityField& density, const P1SizeField& boundary_spacing, double slope);
+
+// The physics field of a density file as mesh2d queries it: validated as make_density_size_field,
+// seeded by the region's boundary spacing when `boundary_spacing` is given (seed_boundary_spacing,
+// slope g - 1), gradation-limited (limit_gradation, g), P1. One point locator serves the seeding
+// and the field.
+std::unique_ptr<P1SizeField> make_graded_density_field(const DensityField& density, double gradation,
+                                                       const P1SizeField* boundary_spacing);
 
 // Estimated number of triangles of the mesh the blended size would give on the region:
 // integral of 1 / (sqrt(3)/4 h^2) over the region's background triangles (each split into 16
