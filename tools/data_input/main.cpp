@@ -41,6 +41,11 @@ int main(int argc, char** argv) {
                        "resource guard: refuse a boundary resolution that would make more boundary points than this")
             ->check(CLI::PositiveNumber)
             ->capture_default_str();
+        app.add_option("--gap-spacings", options.discretisation.feature.gap_spacings,
+                       "every gap between boundary pieces (a thin wall, a narrow channel) is at least this many "
+                       "boundary spacings wide, down to the spacing floors")
+            ->check(CLI::Range(1.0, 10.0))
+            ->capture_default_str();
         app.add_option("--wedge-min-spacing", options.discretisation.feature.wedge_min_spacing_ratio,
                        "floor of the spacing in a gap between two sides of one nearby feature (a sharp wedge), "
                        "as a fraction of h0")

@@ -1,8 +1,10 @@
 // An independent, brute-force check of the local feature size of a discretised boundary (test
 // only, O(segments^2)): for every segment s of length L, every segment t whose closest point q is
-// nearer than 2 L to s's midpoint m must be reachable from m along the boundary within
-// path_ratio * |m q| (the same feature bending); otherwise the gap m-q is less than two spacings
-// wide. Segments at the spacing floor (wedges: 0.1 h0, separate features: 0.01 h0) are exempt.
+// nearer than G L to s's midpoint m (G = gap_spacings, data_input's --gap-spacings) must be
+// reachable from m along the boundary within path_ratio * |m q| (the same feature bending);
+// otherwise the gap m-q is less than G spacings wide. Segments at the spacing floor (wedges: 0.1 h0,
+// whose sides are joined within path_ratio * G h0, data_input's search cutoff; separate features:
+// 0.01 h0) are exempt.
 #pragma once
 
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "formats/geometry_file.hpp"
+#include "tools/data_input/feature_size.hpp"
 
 namespace offsetmesh::data_input::test {
 
@@ -21,7 +24,9 @@ struct GapViolation {
   double length = 0, gap = 0;
 };
 
-inline std::vector<GapViolation> find_gap_violations(const GeometryFile& g, double path_ratio = 2.5) {
+inline std::vector<GapViolation> find_gap_violations(const GeometryFile& g,
+                                                     double gap_spacings = FeatureSizeOptions{}.gap_spacings,
+                                                     double path_ratio = 2.5) {
   const std::size_t n = g.points.size();
   std::vector<std::vector<std::pair<int, double>>> adjacency(n);
   for (const auto& s : g.segments) {
@@ -82,10 +87,10 @@ inline std::vector<GapViolation> find_gap_violations(const GeometryFile& g, doub
       const auto& t = g.segments[j];
       const Vec2 c = g.points[t.a], d = g.points[t.b];
       const double gap = point_segment_distance(m, c, d);
-      if (!(gap < 2 * len * (1 - 1e-6))) continue;
+      if (!(gap < gap_spacings * len * (1 - 1e-6))) continue;
       if (!searched) {
-        // As data_input: sides joined within path_ratio * 2 h0 are one feature (the wedge floor).
-        const double cutoff = path_ratio * 2 * g.h0;
+        // As data_input: sides joined within path_ratio * G h0 are one feature (the wedge floor).
+        const double cutoff = path_ratio * gap_spacings * g.h0;
         from_a = dijkstra(s.a, cutoff);
         from_b = dijkstra(s.b, cutoff);
         searched = true;
@@ -101,7 +106,7 @@ inline std::vector<GapViolation> find_gap_violations(const GeometryFile& g, doub
           if (it != from->end()) path = std::min(path, 0.5 * len + it->second + distance(g.points[e], q));
         }
       if (path <= path_ratio * gap * (1 + 1e-9)) continue;
-      if (path <= path_ratio * 2 * g.h0 && len <= wedge_floor) continue;
+      if (path <= path_ratio * gap_spacings * g.h0 && len <= wedge_floor) continue;
       violations.push_back({int(i), len, gap});
     }
   }

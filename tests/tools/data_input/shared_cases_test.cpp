@@ -62,7 +62,7 @@ TEST(SharedCases, TrianglePolyFilesImportAt50And85) {
       EXPECT_EQ(result.kind, InputKind::poly);
       expect_valid_geometry(result.geometry, name);
       const auto violations = find_gap_violations(result.geometry);
-      EXPECT_TRUE(violations.empty()) << name << ": " << violations.size() << " gaps narrower than two spacings, e.g. segment "
+      EXPECT_TRUE(violations.empty()) << name << ": " << violations.size() << " gaps narrower than " << FeatureSizeOptions{}.gap_spacings << " spacings, e.g. segment "
                                       << violations.front().segment << " of length " << violations.front().length
                                       << " faces a gap of " << violations.front().gap;
       PolyImport imported = import_poly_file(file);
@@ -90,7 +90,7 @@ TEST(SharedCases, PolygonArchiveContoursImportAt50And85) {
       const GeometryFile& g = result.geometry;
       expect_valid_geometry(g, name);
       const auto violations = find_gap_violations(g);
-      EXPECT_TRUE(violations.empty()) << name << ": " << violations.size() << " gaps narrower than two spacings, e.g. segment "
+      EXPECT_TRUE(violations.empty()) << name << ": " << violations.size() << " gaps narrower than " << FeatureSizeOptions{}.gap_spacings << " spacings, e.g. segment "
                                       << violations.front().segment << " of length " << violations.front().length
                                       << " faces a gap of " << violations.front().gap;
       // The contours, y flipped: total perimeter kept, one hole seed inside each hole contour,

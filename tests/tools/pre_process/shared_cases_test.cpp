@@ -8,10 +8,10 @@
 //    from every hole point, the remaining triangles split into faces by the segments;
 //  - the region areas add up to the domain area to 1e-12 relative (contours: outer area minus hole
 //    areas from the raw file; .poly: the sum of the domain triangles);
-//  - every gap is at least two boundary spacings wide, with data_input's feature-size rule
+//  - every gap is at least gap_spacings (2.5) boundary spacings wide, with data_input's feature-size rule
 //    (tools/data_input/feature_size.hpp): a boundary point p and a boundary segment of the same
 //    region at distance d whose shortest path along the boundary graph is longer than
-//    path_ratio * d (a gap, not the same feature bending) satisfy d >= 2 * min(spacing of p and
+//    path_ratio * d (a gap, not the same feature bending) satisfy d >= 2.5 * min(spacing of p and
 //    of the segment's ends), unless that spacing sits at data_input's floor (0.1 h0 across a sharp
 //    wedge, whose sides meet within the path cutoff; 0.01 h0 otherwise), where no spacing fits;
 //    the count of such floor gaps goes into the test log.
@@ -45,13 +45,17 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double area_tolerance = 1e-12;  // relative, the figure
-constexpr double gap_spacings = 2.0;      // data_input FeatureSizeOptions::gap_spacings
+// data_input's FeatureSizeOptions::gap_spacings (its --gap-spacings default). It also sets the path
+// cutoff below (path_ratio * gap_spacings * h0) that tells a wedge at the 0.1 h0 floor from separate
+// features at 0.01 h0: left at 2.0 while data_input used 2.5, points at the wedge floor whose path
+// lay between 5 and 6.25 h0 read as unexempted gaps below 2 spacings (matisse-blue, la).
+constexpr double gap_spacings = 2.5;
 constexpr double path_ratio = 2.5;        // data_input FeatureSizeOptions::path_ratio
 constexpr double wedge_floor_ratio = 0.1;  // data_input FeatureSizeOptions::wedge_min_spacing_ratio
 constexpr double floor_ratio = 0.01;       // data_input FeatureSizeOptions::min_spacing_ratio
 constexpr double floor_tolerance = 1.05;   // a spacing within 5% of the floor counts as at the floor
-// Gaps must reach this fraction of two spacings (rounding only); the narrowest gap that falls
-// short of two spacings, if any, goes into the test log as narrowest_gap_in_spacings.
+// Gaps must reach this fraction of gap_spacings spacings (rounding only); the narrowest gap that falls
+// short of it, if any, goes into the test log as narrowest_gap_in_spacings.
 constexpr double gap_fraction_required = 1.0 - 1e-9;
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -196,7 +200,7 @@ class BoundaryPaths {
 
 struct GapResult {
   double worst_ratio = INFINITY;  // smallest d / (2 spacing) over the gaps not at the floor
-  int at_floor = 0;               // gaps narrower than 2 spacings where the spacing is at the floor
+  int at_floor = 0;               // gaps narrower than gap_spacings spacings where the spacing is at the floor
   std::string where;
 };
 
@@ -338,7 +342,7 @@ TEST_P(PreProcessSharedCases, RegionsReproduceTheDomain) {
     EXPECT_LE(std::fabs(ref.area - domain), 1e-11 * domain) << "CDT domain vs contours";
   }
 
-  // 3. Gaps at least two spacings wide, within each region.
+  // 3. Gaps at least gap_spacings spacings wide, within each region.
   const BoundaryPaths paths(g);
   int at_floor = 0;
   double worst_gap = INFINITY;
