@@ -56,6 +56,10 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(0.0, 1.0))->capture_default_str();
         app.add_option("--quality-mean-guard", options.quality.mean_guard_angle_deg, "quality pass: a mean-sweep move leaves no star triangle's smallest angle (deg) below this or below that triangle's smallest angle before, whichever is less")
             ->check(CLI::Range(0.0, 60.0))->capture_default_str();
+        app.add_option("--quality-fixed-sweeps", options.quality.fixed_sweeps, "quality pass: before the mean sweeps, sweeps moving every interior node near a fixed node to raise the radius ratios of its star, with Delaunay flips (0 = off)")
+            ->check(CLI::Range(0, 100))->capture_default_str();
+        app.add_option("--quality-fixed-rings", options.quality.fixed_rings, "quality pass: those sweeps visit the interior nodes at most this many edges from a fixed node")
+            ->check(CLI::Range(0, 100))->capture_default_str();
         app.add_option("--quality-max-inserted", options.quality.max_inserted_fraction, "quality pass: at most this many off-centres per mesh node")
             ->check(CLI::Range(0.0, 10.0))->capture_default_str();
         app.add_option("--geometry-weight-first", options.geometry_weight_first, "Wg on offset layer 1 (h = Wg hg + (1-Wg) hp)")
@@ -93,6 +97,8 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(0.0, 10.0))->capture_default_str();
         app.add_option("--staggered-fan-angle", d.staggered_fan_angle_deg, "staggered: extra points fanned per this turn (deg) at reflex vertices")
             ->check(CLI::Range(1.0, 180.0))->capture_default_str();
+        app.add_option("--fixed-fill", d.fixed_fill_max_edge, "triangles of three fixed nodes with no edge longer than this times h get their centroid as a node before the offsetting (0 = off)")
+            ->check(CLI::Range(0.0, 100.0))->capture_default_str();
         app.add_option("--max-layers", d.max_layers, "safety bound on the number of offset layers")
             ->check(CLI::PositiveNumber)->capture_default_str();
       },

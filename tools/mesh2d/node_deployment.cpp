@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "libcommon/error.hpp"
@@ -18,6 +19,7 @@
 #include "tools/mesh2d/row_termination.hpp"
 #include "tools/mesh2d/segment_grid.hpp"
 #include "tools/mesh2d/self_intersection.hpp"
+#include "tools/mesh2d/triangulate.hpp"
 
 namespace offsetmesh::mesh2d {
 
@@ -139,10 +141,10 @@ struct Deployer {
       : boundary(b), size(s), options(o), stats(st) {}
 
   // Nodes keep apart by the placement's snap distance (2.4): the same rule along a row and across
-  // rows or loops, which is what keeps the CDT well shaped where fronts collide.
+  // rows or loops, which is what keeps the CDT well shaped where fronts collide. Fixed nodes keep
+  // their own clearance (DeploymentOptions::fixed_node_clearance).
   double clearance_of_tag(int tag, double h) const {
-    const double snap = row_snap_fraction(options);
-    return (tag == tag_fixed ? std::max(options.fixed_node_clearance, snap) : snap) * h;
+    return (tag == tag_fixed ? options.fixed_node_clearance : row_snap_fraction(options)) * h;
   }
 
   // Places p as a node of `layer` when it is inside the region and clear of every node.
@@ -211,6 +213,39 @@ struct Deployer {
     node_grid = std::make_unique<PointGrid>(box, 0.5 * h_min, static_cast<std::size_t>(expected));
     for (const DeployedNode& n : nodes) node_grid->add(n.position, n.origin == NodeOrigin::fixed ? tag_fixed : tag_boundary);
   }
+
+  // The fill between fixed nodes (DeploymentOptions::fixed_fill_max_edge): the centroids of the
+  // region triangles of the boundary CDT whose three vertices are fixed nodes, each with the
+  // triangle's longest edge, in the CDT's face order (deterministic).
+  struct FixedTriangle {
+    Vec2 centroid;
+    double longest = 0;
+  };
+  std::vector<FixedTriangle> fixed_triangles;
+
+  void find_fixed_triangles() {
+    if (boundary.fixed_nodes.empty()) return;
+    const BoundaryTriangulation bt = triangulate_boundary(boundary);
+    std::vector<char> fixed(bt.nodes.size(), 0);
+    const std::size_t first_fixed = bt.input_to_node.size() - boundary.fixed_nodes.size();
+    for (std::size_t i = first_fixed; i < bt.input_to_node.size(); ++i) fixed[bt.input_to_node[i]] = 1;
+    for (std::size_t t = 0; t < bt.triangles.size(); ++t) {
+      const Triangle& tri = bt.triangles[t];
+      if (!bt.in_region[t] || !fixed[tri[0]] || !fixed[tri[1]] || !fixed[tri[2]]) continue;
+      const Vec2 a = bt.nodes[tri[0]], b = bt.nodes[tri[1]], c = bt.nodes[tri[2]];
+      fixed_triangles.push_back({{(a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0},
+                                 std::max({distance(a, b), distance(b, c), distance(c, a)})});
+    }
+  }
+
+  // Places the centroid of every fixed triangle whose longest edge is at most max_edge times h
+  // there (h of the interior: layer 2), where the clearances allow.
+  void fill_fixed_triangles(double max_edge) {
+    for (const FixedTriangle& t : fixed_triangles)
+      if (t.longest <= max_edge * size.at(t.centroid, fill_layer) && place(t.centroid, fill_layer, NodeOrigin::secondary))
+        ++stats.fixed_fill_points;
+  }
+  static constexpr int fill_layer = 2;
 
   // The previous row's segments, built on the first collapse of a step (most steps have none).
   const ActiveRow* previous_row = nullptr;
@@ -363,6 +398,13 @@ std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const Blend
   Deployer d(boundary, size, options, stats);
   ActiveRow row;
   d.add_boundary_nodes(row);
+  // Fixed nodes spaced like a lattice about sqrt(3) h apart: their triangles' centroids first, so
+  // that fixed and deployed nodes form one lattice (sqrt(3) refinement) and the offset rows, held
+  // off by the clearances, fill only what lies between that lattice and the boundary.
+  if (options.fixed_fill_max_edge > 0) {
+    d.find_fixed_triangles();
+    d.fill_fixed_triangles(options.fixed_fill_max_edge);
+  }
   const bool show_progress = progress_enabled();  // layers offset, on a terminal only
   for (int layer = 1; layer <= options.max_layers && !row.loops.empty(); ++layer) {
     row = d.step(row, layer);
@@ -383,6 +425,9 @@ std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const Blend
     stats.loops_after_layer.push_back(std::move(summary));
   }
   if (show_progress) log_progress_end();
+  // Fixed triangles the rows left empty (larger ones whose rows died against the filled ones):
+  // their centroids too, of any size, where the clearances allow.
+  if (options.fixed_fill_max_edge > 0) d.fill_fixed_triangles(std::numeric_limits<double>::infinity());
   if (!row.loops.empty())
     log_warning("region " + std::to_string(boundary.region_id) + ": node deployment stopped after " +
                 std::to_string(options.max_layers) + " layers with " + std::to_string(row.loops.size()) +

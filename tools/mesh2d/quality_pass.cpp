@@ -89,6 +89,7 @@ class QualityPass {
     poor.erase(std::unique(poor.begin(), poor.end()), poor.end());
     for (int sweep = 0; sweep < options_.global_sweeps; ++sweep)
       for (Vertex_handle v : poor) smooth_vertex(v, below);
+    if (options_.fixed_sweeps > 0 && options_.fixed_rings > 0) relax_near_fixed();
     if (mean) smooth_for_mean();
     // A move raises its star's smallest angle but may lower another star triangle below the
     // target: off-centres once more for those.
@@ -347,6 +348,111 @@ class QualityPass {
     }
     ++stats_.quality_moved;
     ++stats_.quality_mean_moved;
+    return true;
+  }
+
+  bool is_fixed(Vertex_handle v) const {
+    const std::size_t i = static_cast<std::size_t>(v->info().input);
+    return v->info().input < first_movable_ && i < nodes_.size() && nodes_[i].origin == NodeOrigin::fixed;
+  }
+
+  // The movable nodes at most fixed_rings edges from a fixed node, in input order (breadth-first
+  // from the fixed nodes; none when the region has none, without a scan of the CDT).
+  std::vector<Vertex_handle> nodes_near_fixed() const {
+    std::vector<Vertex_handle> frontier, found;
+    const std::size_t boundary_nodes = std::min(nodes_.size(), static_cast<std::size_t>(first_movable_));
+    if (std::none_of(nodes_.begin(), nodes_.begin() + static_cast<std::ptrdiff_t>(boundary_nodes),
+                     [](const DeployedNode& n) { return n.origin == NodeOrigin::fixed; }))
+      return found;
+    std::vector<char> seen(static_cast<std::size_t>(next_input_), 0);
+    for (Vertex_handle v : cdt_.finite_vertex_handles())
+      if (is_fixed(v)) {
+        frontier.push_back(v);
+        seen[static_cast<std::size_t>(v->info().input)] = 1;
+      }
+    for (int ring = 0; ring < options_.fixed_rings && !frontier.empty(); ++ring) {
+      std::vector<Vertex_handle> next;
+      for (Vertex_handle v : frontier) {
+        Cdt::Vertex_circulator vc = cdt_.incident_vertices(v), done = vc;
+        do {
+          if (cdt_.is_infinite(vc)) continue;
+          const std::size_t i = static_cast<std::size_t>(vc->info().input);
+          if (i >= seen.size() || seen[i]) continue;
+          seen[i] = 1;
+          next.push_back(vc);
+          if (movable(vc)) found.push_back(vc);
+        } while (++vc != done);
+      }
+      frontier.swap(next);
+    }
+    std::sort(found.begin(), found.end(), [](Vertex_handle x, Vertex_handle y) { return x->info().input < y->info().input; });
+    return found;
+  }
+
+  // The smoothing around fixed nodes (QualityOptions::fixed_sweeps): fixed nodes never move, so
+  // the deployed nodes beside them are the only freedom there; every one of them (not only those
+  // of poor triangles) goes, sweep after sweep, to its ODT point or the mean equilateral apex of
+  // its link, with Lawson flips after each move.
+  void relax_near_fixed() {
+    const std::vector<Vertex_handle> near = nodes_near_fixed();
+    const double guard_sin2 = sin2_of_deg(options_.mean_guard_angle_deg);
+    for (int sweep = 0; sweep < options_.fixed_sweeps; ++sweep) {
+      bool any = false;
+      for (Vertex_handle v : near) any = odt_move(v, guard_sin2) || any;
+      if (!any) break;
+    }
+  }
+
+  // Moves interior node v to the better (by the star's sum of 2r/R) of its ODT point (the
+  // area-weighted mean of its star's circumcentres) and the mean apex of equilateral triangles on
+  // its link edges, when the star's sum rises and its smallest angle stays at or above the smaller
+  // of what it was and the guard; then flips restore the Delaunay property (a Lawson flip never
+  // lowers the smaller angle of the two triangles it replaces). True when it moved.
+  bool odt_move(Vertex_handle v, double guard_sin2) {
+    if (!gather_interior_star(v)) return false;
+    const std::vector<Face_handle>& star = star_;
+    const Point& here = v->point();
+    double sum_before = 0, worst_before = 1;
+    double ox = 0, oy = 0, weight = 0, ex = 0, ey = 0;
+    for (Face_handle f : star) {
+      const int k = f->index(v);
+      const Point& a = f->vertex(Cdt::ccw(k))->point();
+      const Point& b = f->vertex(Cdt::cw(k))->point();
+      sum_before += radius_ratio(here, a, b);
+      worst_before = std::min(worst_before, smallest_angle_sin2(here, a, b));
+      const double area = (a.x() - here.x()) * (b.y() - here.y()) - (a.y() - here.y()) * (b.x() - here.x());
+      const Point centre = CGAL::circumcenter(here, a, b);
+      ox += area * centre.x();
+      oy += area * centre.y();
+      weight += area;
+      add_equilateral_apex(a, b, ex, ey);
+    }
+    if (!(weight > 0)) return false;
+    const double floor_sin2 = std::min(worst_before, guard_sin2);
+    const double n = double(star.size());
+    const Point candidates[2] = {Point(ox / weight, oy / weight), Point(ex / n, ey / n)};
+    constexpr double min_gain = 1e-6;  // per star: no churning on round-off
+    double best = sum_before + min_gain;
+    int chosen = -1;
+    for (int c = 0; c < 2; ++c) {
+      const Point& p = candidates[c];
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+      double sum = 0;
+      bool ok = true;
+      for (Face_handle f : star) {
+        const int k = f->index(v);
+        const Point& a = f->vertex(Cdt::ccw(k))->point();
+        const Point& b = f->vertex(Cdt::cw(k))->point();
+        if (CGAL::orientation(p, a, b) != CGAL::LEFT_TURN || smallest_angle_sin2(p, a, b) < floor_sin2) { ok = false; break; }
+        sum += radius_ratio(p, a, b);
+      }
+      if (ok && sum > best) { best = sum; chosen = c; }
+    }
+    if (chosen < 0) return false;
+    v->set_point(candidates[chosen]);
+    restore_delaunay(v);
+    ++stats_.quality_moved;
+    ++stats_.quality_fixed_moved;
     return true;
   }
 

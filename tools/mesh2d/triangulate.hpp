@@ -28,6 +28,7 @@ struct TriangulationStats {
   std::size_t quality_moved = 0;           // interior node moves made by the smoothing
   std::size_t quality_removed = 0;         // interior nodes removed (a bad triangle against a segment)
   std::size_t quality_mean_moved = 0;      // of those, the mean smoothing's (mean_sweeps)
+  std::size_t quality_fixed_moved = 0;     // of those, the smoothing's around fixed nodes (fixed_sweeps)
 };
 
 // The quality pass after the CDT (off by default here; mesh2d turns it on, see docs/tools/mesh2d.md).
@@ -63,6 +64,14 @@ struct QualityOptions {
   int mean_sweeps = 2;
   double mean_below_radius_ratio = 0.9;   // 0.97: +0.0007 mean, 3x the cost at 1M (docs/tools/mesh2d.md)
   double mean_guard_angle_deg = 35.0;
+  // Before the mean smoothing, the smoothing around fixed nodes: fixed_sweeps sweeps over every
+  // interior node at most fixed_rings edges from a fixed node, each moved to its ODT point or the
+  // mean equilateral apex of its link when that raises its star's sum of 2r/R and keeps the star's
+  // smallest angle >= min(before, mean_guard_angle_deg), with Lawson flips after each move (the
+  // fixed nodes cannot move, so the topology around them must be free to change). 0: off.
+  // square_circle_hole r85: mean 2r/R 0.968 -> 0.977 (docs/tools/mesh2d.md).
+  int fixed_sweeps = 2;
+  int fixed_rings = 2;
 };
 
 // `nodes` starts with the boundary nodes in boundary-file order (loops, slits, fixed nodes), as
