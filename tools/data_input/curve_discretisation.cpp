@@ -9,6 +9,10 @@
 #include <string>
 #include <unordered_map>
 
+#include <boost/function_output_iterator.hpp>
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "tools/data_input/region_seeds.hpp"
@@ -80,6 +84,9 @@ struct WedgeTip {
   double sin_angle = 0;     // 0: not a tip
   double reach = 0;         // the shorter side: the width estimate holds only that far
   double cut = 0;           // > 0: a sector tip (sector_tips): the points nearer the tip than this go
+  // A sector tip whose piece has a wide domain sector on its other side (sector_tips): +1 or -1, the
+  // side (left / right of the piece's direction away from the tip) where the graded fan goes; 0 none.
+  int fan_side = 0;
 };
 
 // Whether p lies inside the domain bounded by the segments (even-odd rule, a ray towards +x):
@@ -255,6 +262,10 @@ class FaceWalk {
 // more than half the width, the spacing grades down towards the cut in proportion to the width
 // (samples of h along both sides), so that every segment there faces a gap of gap_spacings
 // segments. The cut lies at min(h0, half the shorter side, where the floor spacing fits).
+// The sector on the other side of each cut piece gets a graded fan (tip_fans) when it is a domain face
+// at least fan_min_sector_deg wide, so that the fan's last point stays well inside it.
+constexpr double fan_min_sector_deg = 90.0;
+
 void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const Discrete& d, double h0,
                  double h_floor, double h_floor_wedge, PieceTips& tips, SizeFunction& h) {
   if (!(fs.wedge_tip_angle_deg > 0)) return;
@@ -272,11 +283,24 @@ void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const
       ends.push_back({i, end, first, std::atan2(u.y, u.x)});
     }
     std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) { return a.direction < b.direction; });
-    for (std::size_t j = 0; j < ends.size(); ++j) {
+    const std::size_t n_ends = ends.size();
+    // The sector counterclockwise from ends[j] to ends[j + 1].
+    auto sector_angle = [&](std::size_t j) {
+      double angle = ends[(j + 1) % n_ends].direction - ends[j].direction;
+      if (j + 1 == n_ends) angle += 2 * std::numbers::pi;
+      return angle;
+    };
+    const double fan_min_angle = fan_min_sector_deg * std::numbers::pi / 180.0;
+    // Whether the sector counterclockwise from ends[j] is wide enough for a fan and a domain face.
+    auto fan_sector = [&](std::size_t j) {
+      if (!(sector_angle(j) >= fan_min_angle)) return false;
+      if (!walk) walk.emplace(d.geometry, model.holes);
+      return walk->domain_face_left_of(int(v), ends[j].first_point);
+    };
+    for (std::size_t j = 0; j < n_ends; ++j) {
       const End& a = ends[j];  // the sector runs counterclockwise from a to b
-      const End& b = ends[(j + 1) % ends.size()];
-      double angle = b.direction - a.direction;
-      if (j + 1 == ends.size()) angle += 2 * std::numbers::pi;
+      const End& b = ends[(j + 1) % n_ends];
+      const double angle = sector_angle(j);
       if (!(angle > 0 && angle < max_angle)) continue;
       const Piece& pa = model.pieces[a.piece];
       const Piece& pb = model.pieces[b.piece];
@@ -294,12 +318,16 @@ void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const
       // r85 and the 4-piece test, 2026-12-15: 0.47 gives 22.9 / 24.2 / 25.0 degrees; with the
       // sector samples still added after the rounds, 0.47 gave 22.5 / 24.3 / 24.0, 0.7 19.4 / 27.0 /
       // 14.0 and 1.0 18.6 / 16.1 / 10.4.)
-      constexpr double tip_width_spacings = 0.47;
+      constexpr double tip_width_spacings = 0.5;
       const double cut = std::min({h0, short_side_fraction * reach, zone, tip_width_spacings * h_floor / sin_angle});
-      for (const End* e : {&a, &b}) {
+      // Side of the fan, relative to the piece's direction away from v: a's other sector lies clockwise
+      // from a (its right), b's counterclockwise from b (its left).
+      const int fan_a = fan_sector((j + n_ends - 1) % n_ends) ? -1 : 0;
+      const int fan_b = fan_sector((j + 1) % n_ends) ? +1 : 0;
+      for (const auto& [e, fan] : {std::pair{&a, fan_a}, std::pair{&b, fan_b}}) {
         WedgeTip& tip = tips[e->piece][e->end];
         if (tip.sin_angle > 0 && tip.sin_angle <= sin_angle) continue;
-        tip = {sin_angle, reach, cut};
+        tip = {sin_angle, reach, cut, fan};
       }
       // Spacing equal to the width (a strip of nearly square quads, two good triangles each)
       // between the cut and where the width reaches the wedge floor (beyond, the feature-size rounds
@@ -353,6 +381,72 @@ std::array<bool, 2> cut_wedge_tips(std::vector<double>& positions, const WedgeTi
   kept.push_back(length);
   positions = std::move(kept);
   return {first > 1, last < n - 1};
+}
+
+// Graded fans beside cut sector tips. A piece cut at a sharp sector (sector_tips) has its tip segment
+// T (length L, from the vertex v to the first kept point C) followed by segments of s, L / s = 5 to 7
+// on la.poly: the sector on the piece's other side sees that jump at C, where the boundary runs
+// straight on (180 degrees), and mesh2d, which may not split T, made flat triangles there (18.9
+// degrees on la r85, 23.7 on la r50 with the cut at 0.5 floor spacings). A fan of fan_triangles
+// triangles at C spans those 180 degrees: fixed points A_j = C + s r^j (cos(j pi / k) u + sin(j pi /
+// k) n), j = 1 .. k - 1, with r = (L / s)^(1 / k), u along the piece away from v and n towards the
+// other sector; the last fan triangle is C, A_(k-1), v. Its triangles have an apex of 180 / k degrees
+// and sides in the ratio r (k = 4 on la: 38 degrees at worst). A fan is left out where L is under
+// fan_min_ratio segments s (no jump), or where a point lies nearer than fan_clearance s r^j to a
+// boundary segment (the sector is too small for it).
+constexpr int fan_triangles = 4;       // measured on la.poly r50 / r85: 3 left 16.8 degrees, 4 and 5 none below 25
+constexpr double fan_min_ratio = 2.0;
+constexpr double fan_clearance = 0.5;
+
+std::vector<Vec2> tip_fans(const BoundaryModel& model, const PieceTips& tips, const Discrete& d) {
+  std::vector<Vec2> fans;
+  namespace bg = boost::geometry;
+  namespace bgi = boost::geometry::index;
+  using RPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+  using RBox = bg::model::box<RPoint>;
+  std::optional<bgi::rtree<std::pair<RBox, int>, bgi::rstar<16>>> segments;  // built at the first fan
+  const GeometryFile& g = d.geometry;
+  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    const auto& pos = d.piece_positions[i];
+    const std::size_t n = pos.size() - 1;  // segments
+    for (int end = 0; end < 2; ++end) {
+      const WedgeTip& tip = tips[i][end];
+      if (tip.fan_side == 0 || !(tip.cut > 0) || n < 2) continue;
+      const double length = pos[n];
+      const double tip_length = end == 0 ? pos[1] : length - pos[n - 1];
+      const double next = end == 0 ? pos[2] - pos[1] : pos[n - 1] - pos[n - 2];
+      if (!(tip_length > fan_min_ratio * next)) continue;
+      const Piece& piece = model.pieces[i];
+      const Vec2 v = model.vertices[end == 0 ? piece.start : piece.end];
+      const Vec2 c = g.points[d.piece_points[i][end == 0 ? 1 : n - 1]];
+      const Vec2 u = (c - v) * (1.0 / distance(c, v));
+      const Vec2 normal = Vec2(-u.y, u.x) * double(tip.fan_side);
+      const double r = std::pow(tip_length / next, 1.0 / fan_triangles);
+      std::vector<Vec2> fan;
+      bool clear = true;
+      for (int j = 1; j < fan_triangles && clear; ++j) {
+        const double phi = j * std::numbers::pi / fan_triangles, a = next * std::pow(r, j);
+        const Vec2 p = c + (u * std::cos(phi) + normal * std::sin(phi)) * a;
+        if (!segments) {
+          std::vector<std::pair<RBox, int>> boxes;
+          for (std::size_t k = 0; k < g.segments.size(); ++k) {
+            const Vec2 x = g.points[g.segments[k].a], y = g.points[g.segments[k].b];
+            boxes.push_back({RBox(RPoint(std::min(x.x, y.x), std::min(x.y, y.y)), RPoint(std::max(x.x, y.x), std::max(x.y, y.y))), int(k)});
+          }
+          segments.emplace(boxes.begin(), boxes.end());
+        }
+        const double reach = fan_clearance * a;
+        const RBox query(RPoint(p.x - reach, p.y - reach), RPoint(p.x + reach, p.y + reach));
+        segments->query(bgi::intersects(query), boost::make_function_output_iterator([&](const std::pair<RBox, int>& e) {
+          const GeometrySegment& sg = g.segments[e.second];
+          if (point_segment_distance(p, g.points[sg.a], g.points[sg.b]) < reach) clear = false;
+        }));
+        fan.push_back(p);
+      }
+      if (clear) fans.insert(fans.end(), fan.begin(), fan.end());
+    }
+  }
+  return fans;
 }
 
 Discrete build(const BoundaryModel& model, const SizeFunction& h, const DiscretisationOptions& options,
@@ -587,6 +681,7 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
       if (sectors[i][end].sin_angle > 0 && !(tips[i][end].sin_angle > 0)) tips[i][end] = sectors[i][end];
   if (std::any_of(tips.begin(), tips.end(), [](const auto& t) { return t[0].sin_angle > 0 || t[1].sin_angle > 0; }))
     d = build(model, h, options, &tips);
+  const std::vector<Vec2> fan_points = tip_fans(model, tips, d);
 
   GeometryFile& g = d.geometry;
   g.source = model.source;
@@ -600,6 +695,11 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   g.default_material = model.default_material;
   g.holes = model.holes;
   g.fixed_points = model.fixed_vertices;
+  // Fan points are free points after the boundary's: fixed mesh nodes (spacing h(p) below).
+  for (const Vec2& p : fan_points) {
+    g.fixed_points.push_back(int(g.points.size()));
+    g.points.push_back(p);
+  }
   g.convex_hull = model.convex_hull;
   // Per-point spacing: the mean length of the point's segments, or h(p) for a free point; a point
   // beside a cut wedge tip leaves that tip segment out (its spacing is the one along the wedge).
