@@ -1,6 +1,7 @@
 // The data_input executable: outputs, overrides, exit statuses 0 / 1 / 2 and messages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "libcommon/atomic_file.hpp"
@@ -28,11 +29,53 @@ TEST(DataInputCli, PlateExampleWithOverrides) {
   EXPECT_TRUE(g.convex_hull);
   EXPECT_EQ(s.physics_resolution, 3);
   EXPECT_EQ(g.holes.size(), 5u);
-  // The 2 mm slot is narrower than 2 h0: its straight sides get at most half its width.
+  // The 2 mm slot is narrower than 2.5 h0 (--gap-spacings' default): its straight sides get at most
+  // 1 / 2.5 of its width, away from its round ends (x from -32 to 2), where the path along the
+  // boundary to the other side is short (the same feature bending).
   for (const auto& seg : g.segments)
-    if (g.entities[seg.entity] == "polyline 'slot-bottom'") {
-      EXPECT_LE(segment_length(g, seg), 1.0 + 1e-9);
+    if (g.entities[seg.entity] == "polyline 'slot-bottom'" &&
+        std::min(g.points[seg.a].x, g.points[seg.b].x) >= -30 && std::max(g.points[seg.a].x, g.points[seg.b].x) <= 0) {
+      EXPECT_LE(segment_length(g, seg), 2.0 / 2.5 + 1e-9);
     }
+}
+
+// A strip 1 wide and 100 long at h0 = 2: with --gap-spacings G the long sides get segments of at most
+// 1 / G, so that G boundary spacings (about G elements) span the strip. Within about one width of the
+// strip's ends the other side is near along the boundary too (FeatureSizeOptions::path_ratio), so
+// the spacing grades up there.
+TEST(DataInputCli, GapSpacingsSetsTheSpacingsAcrossAThinStrip) {
+  const std::string dir = scratch_dir("data_input_cli_gap_spacings");
+  write_file_atomic(dir + "/strip.json", R"({"format": "offsetmesh-problem", "version": 1, "boundary_resolution": 50,
+    "entities": [{"name": "strip", "type": "rectangle", "min": [0, 0], "max": [100, 1]}]})");
+  for (const double gap_spacings : {2.5, 3.0}) {
+    const std::string w = dir + "/w" + std::to_string(int(gap_spacings * 10));
+    const std::string option = gap_spacings == 2.5 ? "" : " --gap-spacings 3";  // 2.5: the default
+    ASSERT_EQ(run_command(tool("data_input") + " " + dir + "/strip.json -o " + w + option + " -q", dir + "/log"), 0)
+        << read_file_text(dir + "/log");
+    const GeometryFile g = read_geometry_file(w + "/geometry.json");
+    ASSERT_DOUBLE_EQ(g.h0, 2.0);
+    int long_side_segments = 0;
+    double longest = 0;
+    for (const auto& seg : g.segments) {
+      const Vec2 a = g.points[seg.a], b = g.points[seg.b];
+      if (a.y != b.y) continue;  // the strip's two ends, 1 long
+      ++long_side_segments;
+      if (std::min(a.x, b.x) >= 2 && std::max(a.x, b.x) <= 98) longest = std::max(longest, segment_length(g, seg));
+    }
+    EXPECT_LE(longest, 1.0 / gap_spacings * (1 + 1e-9)) << "--gap-spacings " << gap_spacings;
+    // Not much finer than asked: the count follows G.
+    EXPECT_LE(long_side_segments, 2 * 100 * gap_spacings * 1.1) << "--gap-spacings " << gap_spacings;
+    EXPECT_GE(long_side_segments, 2 * 96 * gap_spacings) << "--gap-spacings " << gap_spacings;
+  }
+  // Usage errors (exit 2, the option named): below one spacing across, or not a number.
+  for (const char* bad : {"0.5", "many"}) {
+    EXPECT_EQ(run_command(tool("data_input") + " " + dir + "/strip.json -o " + dir + "/bad --gap-spacings " + bad,
+                          dir + "/usage.log"),
+              2)
+        << bad;
+    EXPECT_NE(read_file_text(dir + "/usage.log").find("--gap-spacings"), std::string::npos) << read_file_text(dir + "/usage.log");
+    EXPECT_FALSE(fs::exists(dir + "/bad/geometry.json"));
+  }
 }
 
 TEST(DataInputCli, ExitStatusesAndMessages) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <numbers>
 #include <numeric>
@@ -104,6 +105,39 @@ TEST(WedgeSpacing, FourPieceVertexGradesBothSidesOfEachSharpSector) {
   }
 }
 
+// Below the two cut tips (the line's two pieces have the ~170 degree domain sector on their other
+// side) each first kept point C gets a fan of three fixed points: at distances s r, s r^2, s r^3 from
+// C (s: the segment after C, r = (L / s)^(1/4), L: the tip segment), 45, 90 and 135 degrees round
+// from the piece, on the sector's side; none above the top side (outside) or in the wedges.
+TEST(WedgeSpacing, FourPieceVertexHasAGradedFanBelowEachCutTip) {
+  const GeometryFile g = discretised("four-piece.poly", four_piece_poly());
+  const Vec2 v{16, 0};
+  const Vec2 line_left{0, -16 * std::tan(4.0 * pi / 180)}, line_right{40, -24 * std::tan(5.6 * pi / 180)};
+  ASSERT_EQ(g.fixed_points.size(), 6u);
+  int matched = 0;
+  for (const Vec2 far : {line_left, line_right}) {
+    const auto side = along(g, v, far);
+    ASSERT_GE(side.size(), 3u);
+    const double tip = side[0].second, next = side[1].second;
+    const Vec2 u = (far - v) * (1.0 / distance(far, v));
+    const Vec2 c = v + u * tip;
+    const double r = std::pow(tip / next, 0.25);
+    for (int j = 1; j <= 3; ++j) {
+      const double a = next * std::pow(r, j);
+      // The expected point, on the side of the line away from the top side (below it).
+      Vec2 n{-u.y, u.x};
+      if (n.y > 0) n = n * -1.0;
+      const Vec2 expected = c + (u * std::cos(j * pi / 4) + n * std::sin(j * pi / 4)) * a;
+      for (const int f : g.fixed_points)
+        if (distance(g.points[f], expected) < 1e-9 * g.h0) ++matched;
+    }
+  }
+  EXPECT_EQ(matched, 6);
+  // Fixed points are points of no segment.
+  for (const auto& seg : g.segments)
+    for (const int f : g.fixed_points) EXPECT_TRUE(seg.a != f && seg.b != f);
+}
+
 TEST(WedgeSpacing, ShortStepBetweenLongPiecesGradesItsNeighbours) {
   const GeometryFile g = discretised("short-step.poly", short_step_poly());
   const std::vector<double> lengths = loop_segment_lengths(g);
@@ -131,16 +165,18 @@ double pipeline_min_angle(const std::string& name, const std::string& poly_text)
   const int status = offsetmesh::test::run_command(command, dir + "/log");
   EXPECT_EQ(status, 0) << command << "\n" << read_file_text(dir + "/log");
   if (status != 0) return 0;
-  return min_angle_outside_sharp_corners(read_grid_file(dir + "/out/grid.json"));
+  const double angle = min_angle_outside_sharp_corners(read_grid_file(dir + "/out/grid.json"));
+  std::cout << "[wedge] " << name << ": min angle outside sharp corners " << angle << " deg\n";
+  return angle;
 }
 
-// Not quite the 25 degree target: the tip segment of each wedge is 0.47 / sin(theta) times the
-// segments beyond it (a wedge narrower than its spacing cannot be met otherwise), and in the region
-// below the wedges mesh2d may neither split that segment nor insert off-centres inside its
-// diametral circle, so the interior triangles there grade fast (25.0 degrees measured 2026-12-15;
-// 4.0 before the sector rule, with slivers all along both wedges). Held to a floor with a margin
-// for mesh2d changes.
-constexpr double four_piece_floor_deg = 20.0;
+// The tip segment of each wedge is 0.5 / sin(theta) times the segments beyond it (a wedge narrower
+// than its spacing cannot be met otherwise), and in the region below the wedges mesh2d may neither
+// split that segment nor insert off-centres inside its diametral circle; the graded fans at the cut
+// points carry the grading there (25.9 degrees measured 2026-12-15 with the fans, 25.0 before them,
+// 4.0 before the sector rule, with slivers all along both wedges). Held a degree below the target,
+// a margin for mesh2d changes.
+constexpr double four_piece_floor_deg = 24.0;
 
 TEST(WedgeSpacing, FourPieceVertexMeshesOutsideTheSharpCornersWithoutSlivers) {
   EXPECT_GE(pipeline_min_angle("four-piece", four_piece_poly()), four_piece_floor_deg);
