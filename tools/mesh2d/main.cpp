@@ -2,11 +2,12 @@
 //
 // Purpose:  Module 3 of the pipeline (Sullivan & Zhang 1997, section 2). Builds the size field
 //           (geometric background mesh of the boundary nodes, optionally blended with a density
-//           file or an analytic expression), deploys nodes layer by layer from the boundary loops,
-//           triangulates them with every boundary segment a constraint (no node added on a
-//           segment), improves the triangles below --quality-angle by interior off-centres and
-//           smoothing (--quality improve, the default; --quality paper: the CDT alone), and
-//           writes the region mesh. -v prints per-phase timings and mesh quality.
+//           file or an analytic expression), deploys nodes layer by layer from the boundary loops
+//           (where fixed interior nodes lie about sqrt(3) h apart, the centroids of their triangles
+//           first: --fixed-fill), triangulates them with every boundary segment a constraint (no
+//           node added on a segment), improves the triangles below --quality-angle by interior
+//           off-centres and smoothing (--quality improve, the default; --quality paper: the CDT
+//           alone), and writes the region mesh. -v prints per-phase timings and mesh quality.
 // Reads:    W/regions/region-K.boundary.json (formats/boundary.md); optionally a density file
 //           (formats/density.md, from assess) given with --density.
 // Writes:   W/regions/region-K.mesh.json (formats/region_mesh.md), atomically.
@@ -114,8 +115,9 @@ int main(int argc, char** argv) {
         std::snprintf(line, sizeof line, "read %.3f s, size field %.3f s, deploy %.3f s, triangulate %.3f s, write %.3f s",
                       t.read_s, t.size_field_s, t.deploy_s, t.triangulate_s, t.write_s);
         offsetmesh::log_verbose(line);
-        std::snprintf(line, sizeof line, "%d layers, %zu secondary points, %zu Boolean operations", r.deployment.layers,
-                      r.deployment.secondary_points, r.deployment.boolean_operations);
+        std::snprintf(line, sizeof line, "%d layers, %zu secondary points, %zu Boolean operations, %zu fill points between fixed nodes",
+                      r.deployment.layers, r.deployment.secondary_points, r.deployment.boolean_operations,
+                      r.deployment.fixed_fill_points);
         offsetmesh::log_verbose(line);
         if (options.compute_quality) offsetmesh::log_verbose(r.quality.summary());
       });

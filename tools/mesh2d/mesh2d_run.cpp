@@ -89,7 +89,8 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
     log_verbose(label + ": quality pass: " + std::to_string(ts.quality_bad_before) + " -> " + std::to_string(ts.quality_bad_after) +
                 " triangles below " + format_count(options.quality.target_angle_deg) + " deg; " + std::to_string(ts.quality_inserted) +
                 " off-centres inserted, " + std::to_string(ts.quality_rejected) + " rejected, " + std::to_string(ts.quality_removed) +
-                " interior nodes removed, " + std::to_string(ts.quality_moved) + " node moves");
+                " interior nodes removed, " + std::to_string(ts.quality_moved) + " node moves (" +
+                std::to_string(ts.quality_mean_moved) + " mean, " + std::to_string(ts.quality_fixed_moved) + " near fixed nodes)");
   if (dropped > 0)
     log_verbose(label + ": dropped " + std::to_string(dropped) + " deployed nodes (" + std::to_string(ts.dropped_outside) +
                 " outside, " + std::to_string(ts.dropped_on_constraint) + " on a segment, " +
