@@ -312,12 +312,14 @@ void sector_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const
       const double zone = fs.gap_spacings * h_floor_wedge / sin_angle;  // the floor spacing fits from here
       constexpr double short_side_fraction = 0.5;  // the shorter side keeps points beyond the cut
       // The cut where the wedge is this many floor spacings wide: the first strip beyond it (points
-      // aligned on both sides, at the floor spacing) has triangles of atan(0.47) = 25 degrees, the
-      // target, and the tip segment is as short as that allows, 0.47 / sin(theta) times its
-      // neighbour: the jump the regions on the far sides of the two pieces see. (On la.poly r50 /
-      // r85 and the 4-piece test, 2026-12-15: 0.47 gives 22.9 / 24.2 / 25.0 degrees; with the
-      // sector samples still added after the rounds, 0.47 gave 22.5 / 24.3 / 24.0, 0.7 19.4 / 27.0 /
-      // 14.0 and 1.0 18.6 / 16.1 / 10.4.)
+      // aligned on both sides, at the floor spacing) has triangles of atan(0.5) = 26.6 degrees, above
+      // the 25 target, and the tip segment is 0.5 / sin(theta) times its neighbour: the jump the
+      // regions on the far sides of the two pieces see, which the graded fans (tip_fans) carry. (0.47,
+      // atan 25.2 degrees, left strip triangles of 24.5 on la r85 where the points of the two sides
+      // are not aligned; 0.55 and 0.6 gave la r50 21.0 / 19.6 with no fan, 16.9 with it. Before the
+      // fans, at --gap-spacings 2: 0.47 gave 22.9 / 24.2 / 25.0 degrees on la r50 / r85 / the 4-piece
+      // test, and with the sector samples still added after the rounds 0.7 19.4 / 27.0 / 14.0, 1.0
+      // 18.6 / 16.1 / 10.4.)
       constexpr double tip_width_spacings = 0.5;
       const double cut = std::min({h0, short_side_fraction * reach, zone, tip_width_spacings * h_floor / sin_angle});
       // Side of the fan, relative to the piece's direction away from v: a's other sector lies clockwise
@@ -387,14 +389,18 @@ std::array<bool, 2> cut_wedge_tips(std::vector<double>& positions, const WedgeTi
 // T (length L, from the vertex v to the first kept point C) followed by segments of s, L / s = 5 to 7
 // on la.poly: the sector on the piece's other side sees that jump at C, where the boundary runs
 // straight on (180 degrees), and mesh2d, which may not split T, made flat triangles there (18.9
-// degrees on la r85, 23.7 on la r50 with the cut at 0.5 floor spacings). A fan of fan_triangles
+// degrees on la r85 at --gap-spacings 2, 23.7 on la r50 at 2.5 with the cut at 0.5 floor spacings). A fan of fan_triangles
 // triangles at C spans those 180 degrees: fixed points A_j = C + s r^j (cos(j pi / k) u + sin(j pi /
 // k) n), j = 1 .. k - 1, with r = (L / s)^(1 / k), u along the piece away from v and n towards the
 // other sector; the last fan triangle is C, A_(k-1), v. Its triangles have an apex of 180 / k degrees
-// and sides in the ratio r (k = 4 on la: 38 degrees at worst). A fan is left out where L is under
+// and sides in the ratio r (k = 5, r about 1.4 on la: 36 degrees at worst). A fan is left out where L is under
 // fan_min_ratio segments s (no jump), or where a point lies nearer than fan_clearance s r^j to a
 // boundary segment (the sector is too small for it).
-constexpr int fan_triangles = 4;       // measured on la.poly r50 / r85: 3 left 16.8 degrees, 4 and 5 none below 25
+// Measured on la.poly r50 / r85 over --gap-spacings 2.0, 2.25, 2.4, 2.5, 2.6, 2.75 and 3.0 (2026-12-15):
+// 5 keeps both at 26.5 degrees or more everywhere, and the four-piece test at 25.9; 4 left 18.6 on
+// r85 at 2.4 (mesh2d's rows put a node inside a fan triangle), 6 fell to 19.5 at 2.25 and 22.9 on the
+// four-piece test, 3 to 16.8 at 2.5; with no fan r50 was 17.0 to 23.7 for every G.
+constexpr int fan_triangles = 5;
 constexpr double fan_min_ratio = 2.0;
 constexpr double fan_clearance = 0.5;
 

@@ -106,14 +106,15 @@ TEST(WedgeSpacing, FourPieceVertexGradesBothSidesOfEachSharpSector) {
 }
 
 // Below the two cut tips (the line's two pieces have the ~170 degree domain sector on their other
-// side) each first kept point C gets a fan of three fixed points: at distances s r, s r^2, s r^3 from
-// C (s: the segment after C, r = (L / s)^(1/4), L: the tip segment), 45, 90 and 135 degrees round
-// from the piece, on the sector's side; none above the top side (outside) or in the wedges.
+// side) each first kept point C gets a fan of four fixed points: at distances s r^j (j = 1..4) from C
+// (s: the segment after C, r = (L / s)^(1/5), L: the tip segment), 36 j degrees round from the
+// piece, on the sector's side; none above the top side (outside) or in the wedges.
 TEST(WedgeSpacing, FourPieceVertexHasAGradedFanBelowEachCutTip) {
   const GeometryFile g = discretised("four-piece.poly", four_piece_poly());
   const Vec2 v{16, 0};
   const Vec2 line_left{0, -16 * std::tan(4.0 * pi / 180)}, line_right{40, -24 * std::tan(5.6 * pi / 180)};
-  ASSERT_EQ(g.fixed_points.size(), 6u);
+  constexpr int fan_triangles = 5;  // curve_discretisation.cpp
+  ASSERT_EQ(g.fixed_points.size(), 2u * (fan_triangles - 1));
   int matched = 0;
   for (const Vec2 far : {line_left, line_right}) {
     const auto side = along(g, v, far);
@@ -121,18 +122,18 @@ TEST(WedgeSpacing, FourPieceVertexHasAGradedFanBelowEachCutTip) {
     const double tip = side[0].second, next = side[1].second;
     const Vec2 u = (far - v) * (1.0 / distance(far, v));
     const Vec2 c = v + u * tip;
-    const double r = std::pow(tip / next, 0.25);
-    for (int j = 1; j <= 3; ++j) {
+    const double r = std::pow(tip / next, 1.0 / fan_triangles);
+    for (int j = 1; j < fan_triangles; ++j) {
       const double a = next * std::pow(r, j);
       // The expected point, on the side of the line away from the top side (below it).
       Vec2 n{-u.y, u.x};
       if (n.y > 0) n = n * -1.0;
-      const Vec2 expected = c + (u * std::cos(j * pi / 4) + n * std::sin(j * pi / 4)) * a;
+      const Vec2 expected = c + (u * std::cos(j * pi / fan_triangles) + n * std::sin(j * pi / fan_triangles)) * a;
       for (const int f : g.fixed_points)
         if (distance(g.points[f], expected) < 1e-9 * g.h0) ++matched;
     }
   }
-  EXPECT_EQ(matched, 6);
+  EXPECT_EQ(matched, 2 * (fan_triangles - 1));
   // Fixed points are points of no segment.
   for (const auto& seg : g.segments)
     for (const int f : g.fixed_points) EXPECT_TRUE(seg.a != f && seg.b != f);
