@@ -14,6 +14,7 @@
 //   data_input data/lshape/problem.json -o work/ls-2 --density work/ls-1/density.json
 //   data_input big.json -o work/big --max-boundary-nodes 2e7   (the guard's limit raised)
 //   data_input ../shared/cases/polygon-archive/held-7a.json -o work/h7a --wedge-min-spacing 0.02
+//   data_input ../shared/cases/polygon-archive/held-7c.json -o work/h7c --gap-spacings 3   (3 spacings across thin walls)
 #include <optional>
 
 #include "libcommon/cli.hpp"
@@ -57,8 +58,9 @@ int main(int argc, char** argv) {
             ->capture_default_str();
         app.add_option("--wedge-tip-angle", options.discretisation.feature.wedge_tip_angle_deg,
                        "degrees: at a corner of two straight sides sharper than this, one segment spans the tip "
-                       "where the wedge is narrower than two spacings; at a vertex of 3+ pieces, sharper sectors "
-                       "are cut and graded to their width (0: off)")
+                       "where the wedge is narrower than --gap-spacings spacings; at a vertex of 3+ pieces, sharper "
+                       "sectors are cut and graded to their width, with a graded fan of fixed points beside each cut "
+                       "(0: off)")
             ->check(CLI::NonNegativeNumber)
             ->capture_default_str();
         app.add_option("--density", density_path,
