@@ -395,7 +395,7 @@ std::array<bool, 2> cut_wedge_tips(std::vector<double>& positions, const WedgeTi
 // other sector; the last fan triangle is C, A_(k-1), v. Its triangles have an apex of 180 / k degrees
 // and sides in the ratio r (k = 5, r about 1.4 on la: 36 degrees at worst). A fan is left out where L is under
 // fan_min_ratio segments s (no jump), or where a point lies nearer than fan_clearance s r^j to a
-// boundary segment (the sector is too small for it).
+// boundary segment (the sector is too small for it) or to a point of another fan.
 // Measured on la.poly r50 / r85 over --gap-spacings 2.0, 2.25, 2.4, 2.5, 2.6, 2.75 and 3.0 (2026-12-15):
 // 5 keeps both at 26.5 degrees or more everywhere, and the four-piece test at 25.9; 4 left 18.6 on
 // r85 at 2.4 (mesh2d's rows put a node inside a fan triangle), 6 fell to 19.5 at 2.25 and 22.9 on the
@@ -411,6 +411,7 @@ std::vector<Vec2> tip_fans(const BoundaryModel& model, const PieceTips& tips, co
   using RPoint = bg::model::point<double, 2, bg::cs::cartesian>;
   using RBox = bg::model::box<RPoint>;
   std::optional<bgi::rtree<std::pair<RBox, int>, bgi::rstar<16>>> segments;  // built at the first fan
+  bgi::rtree<RPoint, bgi::rstar<16>> placed;                                     // the fans kept so far
   const GeometryFile& g = d.geometry;
   for (std::size_t i = 0; i < model.pieces.size(); ++i) {
     const auto& pos = d.piece_positions[i];
@@ -447,9 +448,14 @@ std::vector<Vec2> tip_fans(const BoundaryModel& model, const PieceTips& tips, co
           const GeometrySegment& sg = g.segments[e.second];
           if (point_segment_distance(p, g.points[sg.a], g.points[sg.b]) < reach) clear = false;
         }));
+        placed.query(bgi::intersects(query), boost::make_function_output_iterator([&](const RPoint& q) {
+          if (distance(p, Vec2(bg::get<0>(q), bg::get<1>(q))) < reach) clear = false;
+        }));
         fan.push_back(p);
       }
-      if (clear) fans.insert(fans.end(), fan.begin(), fan.end());
+      if (!clear) continue;
+      for (const Vec2& p : fan) placed.insert(RPoint(p.x, p.y));
+      fans.insert(fans.end(), fan.begin(), fan.end());
     }
   }
   return fans;
