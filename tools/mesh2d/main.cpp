@@ -92,13 +92,15 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(0.0, 180.0))->capture_default_str();
         app.add_option("--collapse-tolerance", d.collapse_tolerance, "2.6.1: collapsed points within this times h of the previous row go")
             ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-        app.add_option("--fixed-node-clearance", d.fixed_node_clearance, "deployed points within this times h of a fixed node go")
+        app.add_option("--fixed-node-clearance", d.fixed_node_clearance, "deployed points within this times h of a fixed node go (at least the snap fraction: 0.7 with staggered placement)")
             ->check(CLI::Range(0.0, 10.0))->capture_default_str();
         app.add_option("--boundary-clearance", d.boundary_clearance, "deployed points within this times h of a boundary segment go")
             ->check(CLI::Range(0.0, 10.0))->capture_default_str();
         app.add_option("--staggered-fan-angle", d.staggered_fan_angle_deg, "staggered: extra points fanned per this turn (deg) at reflex vertices")
             ->check(CLI::Range(1.0, 180.0))->capture_default_str();
-        app.add_option("--fixed-fill", d.fixed_fill_max_edge, "triangles of three fixed nodes with no edge longer than this times h get their centroid as a node before the offsetting (0 = off)")
+        app.add_option("--fixed-fill-min", d.fixed_fill_min_edge, "fill between fixed nodes: groups of fixed-node triangles whose median edge is below this times h are left alone (the fixed nodes are the mesh there)")
+            ->check(CLI::Range(0.0, 100.0))->capture_default_str();
+        app.add_option("--fixed-fill", d.fixed_fill_max_edge, "groups of triangles of three fixed nodes with median edge up to this times h get each triangle's centroid as a node before the offsetting (0 = off)")
             ->check(CLI::Range(0.0, 100.0))->capture_default_str();
         app.add_option("--max-layers", d.max_layers, "safety bound on the number of offset layers")
             ->check(CLI::PositiveNumber)->capture_default_str();

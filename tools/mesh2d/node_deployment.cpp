@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 
@@ -29,6 +30,10 @@ namespace {
 // of the boundary it is. A front advances about h per step, so a point that left the region is
 // within this distance of the boundary it crossed.
 constexpr double boundary_search_radius = 3.0;
+// The fill between fixed nodes: before the rows, a filled group's triangles up to this times
+// fixed_fill_max_edge (longest edge over h); the larger ones only after the rows, where these left
+// them empty (a ring of fixed nodes around a wide empty area: its long triangles are the rows').
+constexpr double fill_triangle_max_edge = 1.5;
 // Size-field samples per side of the region's bounding box used to size the node grid's cells.
 constexpr int size_samples_per_side = 48;
 
@@ -142,9 +147,11 @@ struct Deployer {
 
   // Nodes keep apart by the placement's snap distance (2.4): the same rule along a row and across
   // rows or loops, which is what keeps the CDT well shaped where fronts collide. Fixed nodes keep
-  // their own clearance (DeploymentOptions::fixed_node_clearance).
+  // at least that too (fixed_node_clearance can only widen it: below it, la.poly r50's graded fans
+  // of fixed points beside its sharp sector tips got a 17.9 degree triangle at 0.6 h).
   double clearance_of_tag(int tag, double h) const {
-    return (tag == tag_fixed ? options.fixed_node_clearance : row_snap_fraction(options)) * h;
+    const double snap = row_snap_fraction(options);
+    return (tag == tag_fixed ? std::max(options.fixed_node_clearance, snap) : snap) * h;
   }
 
   // Places p as a node of `layer` when it is inside the region and clear of every node.
@@ -214,35 +221,81 @@ struct Deployer {
     for (const DeployedNode& n : nodes) node_grid->add(n.position, n.origin == NodeOrigin::fixed ? tag_fixed : tag_boundary);
   }
 
-  // The fill between fixed nodes (DeploymentOptions::fixed_fill_max_edge): the centroids of the
-  // region triangles of the boundary CDT whose three vertices are fixed nodes, each with the
-  // triangle's longest edge, in the CDT's face order (deterministic).
-  struct FixedTriangle {
-    Vec2 centroid;
-    double longest = 0;
-  };
-  std::vector<FixedTriangle> fixed_triangles;
+  // The fill between fixed nodes (DeploymentOptions::fixed_fill_min_edge, fixed_fill_max_edge):
+  // the centroids of the region triangles of the boundary CDT whose three vertices are fixed
+  // nodes, in the CDT's face order (deterministic), kept for the triangles of the connected
+  // groups (triangles sharing an edge) that are filled as a whole.
+  std::vector<Vec2> fill_centroids;
+  std::vector<double> fill_longest;
 
-  void find_fixed_triangles() {
+  // A group is filled when the median over its triangles of (mean edge / h at the centroid) lies
+  // in [fixed_fill_min_edge, fixed_fill_max_edge]: all of it or none, since a group filled in
+  // part mixes split and unsplit triangles (flat ones between them: a lattice 1.4 h apart fell
+  // from 0.946 to 0.890 with a per-triangle rule).
+  void find_fill_triangles() {
     if (boundary.fixed_nodes.empty()) return;
     const BoundaryTriangulation bt = triangulate_boundary(boundary);
     std::vector<char> fixed(bt.nodes.size(), 0);
     const std::size_t first_fixed = bt.input_to_node.size() - boundary.fixed_nodes.size();
     for (std::size_t i = first_fixed; i < bt.input_to_node.size(); ++i) fixed[bt.input_to_node[i]] = 1;
+    std::vector<int> tris;  // indices into bt.triangles
     for (std::size_t t = 0; t < bt.triangles.size(); ++t) {
       const Triangle& tri = bt.triangles[t];
-      if (!bt.in_region[t] || !fixed[tri[0]] || !fixed[tri[1]] || !fixed[tri[2]]) continue;
-      const Vec2 a = bt.nodes[tri[0]], b = bt.nodes[tri[1]], c = bt.nodes[tri[2]];
-      fixed_triangles.push_back({{(a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0},
-                                 std::max({distance(a, b), distance(b, c), distance(c, a)})});
+      if (bt.in_region[t] && fixed[tri[0]] && fixed[tri[1]] && fixed[tri[2]]) tris.push_back(static_cast<int>(t));
     }
+    if (tris.empty()) return;
+    // Groups: union-find over shared edges (sorted edge keys).
+    std::vector<int> parent(tris.size());
+    for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+    auto root = [&](int i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    std::vector<std::pair<std::uint64_t, int>> edges;
+    edges.reserve(3 * tris.size());
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        std::uint32_t u = bt.triangles[tris[i]][k], v = bt.triangles[tris[i]][(k + 1) % 3];
+        if (u > v) std::swap(u, v);
+        edges.emplace_back((static_cast<std::uint64_t>(u) << 32) | v, static_cast<int>(i));
+      }
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t e = 0; e + 1 < edges.size(); ++e)
+      if (edges[e].first == edges[e + 1].first) parent[root(edges[e].second)] = root(edges[e + 1].second);
+    std::vector<Vec2> centroid(tris.size());
+    std::vector<double> ratio(tris.size()), longest(tris.size());
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      const Triangle& tri = bt.triangles[tris[i]];
+      const Vec2 a = bt.nodes[tri[0]], b = bt.nodes[tri[1]], c = bt.nodes[tri[2]];
+      const double ab = distance(a, b), bc = distance(b, c), ca = distance(c, a);
+      centroid[i] = {(a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0};
+      longest[i] = std::max({ab, bc, ca});
+      ratio[i] = (ab + bc + ca) / (3.0 * size.at(centroid[i], fill_layer));
+    }
+    // Median ratio per group (group members gathered by root, in triangle order).
+    std::vector<std::vector<double>> by_root(tris.size());
+    for (std::size_t i = 0; i < tris.size(); ++i) by_root[root(static_cast<int>(i))].push_back(ratio[i]);
+    std::vector<char> filled(tris.size(), 0);
+    for (std::size_t r = 0; r < by_root.size(); ++r) {
+      std::vector<double>& v = by_root[r];
+      if (v.empty()) continue;
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      const double median = v[v.size() / 2];
+      filled[r] = median >= options.fixed_fill_min_edge && median <= options.fixed_fill_max_edge;
+    }
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      if (filled[root(static_cast<int>(i))]) {
+        fill_centroids.push_back(centroid[i]);
+        fill_longest.push_back(longest[i]);
+      }
   }
 
-  // Places the centroid of every fixed triangle whose longest edge is at most max_edge times h
-  // there (h of the interior: layer 2), where the clearances allow.
+  // Places the centroids of the filled groups' triangles whose longest edge is at most max_edge
+  // times h there (h of the interior: layer 2), where the clearances allow.
   void fill_fixed_triangles(double max_edge) {
-    for (const FixedTriangle& t : fixed_triangles)
-      if (t.longest <= max_edge * size.at(t.centroid, fill_layer) && place(t.centroid, fill_layer, NodeOrigin::secondary))
+    for (std::size_t i = 0; i < fill_centroids.size(); ++i)
+      if (fill_longest[i] <= max_edge * size.at(fill_centroids[i], fill_layer) &&
+          place(fill_centroids[i], fill_layer, NodeOrigin::secondary))
         ++stats.fixed_fill_points;
   }
   static constexpr int fill_layer = 2;
@@ -402,8 +455,8 @@ std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const Blend
   // that fixed and deployed nodes form one lattice (sqrt(3) refinement) and the offset rows, held
   // off by the clearances, fill only what lies between that lattice and the boundary.
   if (options.fixed_fill_max_edge > 0) {
-    d.find_fixed_triangles();
-    d.fill_fixed_triangles(options.fixed_fill_max_edge);
+    d.find_fill_triangles();
+    d.fill_fixed_triangles(fill_triangle_max_edge * options.fixed_fill_max_edge);
   }
   const bool show_progress = progress_enabled();  // layers offset, on a terminal only
   for (int layer = 1; layer <= options.max_layers && !row.loops.empty(); ++layer) {

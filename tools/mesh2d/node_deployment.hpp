@@ -34,18 +34,20 @@ struct DeploymentOptions {
   double secondary_angle_deg = 60.0;       // 2.5: vertex angle < 60 deg leaves the row
   double snap_angle_deg = 45.0;            // 2.5: < 45 deg also snaps the two neighbours
   double collapse_tolerance = 1.0 / 3.0;   // 2.6.1: collapsed points within h/3 of the previous row go
-  double fixed_node_clearance = 0.6;       // deployed points closer than 0.6 h to a fixed node go
-                                           // (until 2026-12-15 max(this, the snap fraction): with
-                                           // staggered placement 0.7 h whatever the option said)
+  double fixed_node_clearance = 0.5;       // deployed points closer than max(0.5, the snap
+                                           // fraction) h to a fixed node go: 0.7 h with staggered
+                                           // placement, so values up to 0.7 change nothing there
   double boundary_clearance = 0.5;         // deployed points closer than 0.5 h to a boundary/slit segment go
   double staggered_fan_angle_deg = 60.0;   // staggered: a reflex vertex turning by phi gets
                                            // round(phi / 60 deg) - 1 extra points fanned at h
-  double fixed_fill_max_edge = 2.6;        // fixed nodes' own triangles (the boundary CDT's, all
-                                           // three vertices fixed) with longest edge <= 2.6 h get their
-                                           // centroid as a node before the offsetting (sqrt(3)
-                                           // refinement: sub-edges ~ edge / sqrt(3) <= 1.5 h, the
-                                           // insert fraction); 0 = off. square_circle_hole r50:
-                                           // mean 2r/R 0.936 -> 0.98 (docs/tools/mesh2d.md)
+  // The fill between fixed nodes (sqrt(3) refinement): the region triangles of the boundary CDT
+  // whose three vertices are fixed nodes, in groups sharing edges; a group whose median of
+  // (mean edge / h) lies in [fixed_fill_min_edge, fixed_fill_max_edge] gets the centroid of each
+  // of its triangles as a node before the offsetting (sub-edges ~ edge / sqrt(3)), all of it or
+  // none. fixed_fill_max_edge 0 = off. square_circle_hole r50: mean 2r/R 0.941 -> 0.98; the
+  // bounds from a sweep of fixed lattices 1.2-4 h apart (docs/tools/mesh2d.md).
+  double fixed_fill_min_edge = 1.4;
+  double fixed_fill_max_edge = 2.6;
   int max_layers = 100000;                 // safety bound on the number of steps
 };
 

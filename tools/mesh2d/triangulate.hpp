@@ -69,7 +69,7 @@ struct QualityOptions {
   // mean equilateral apex of its link when that raises its star's sum of 2r/R and keeps the star's
   // smallest angle >= min(before, mean_guard_angle_deg), with Lawson flips after each move (the
   // fixed nodes cannot move, so the topology around them must be free to change). 0: off.
-  // square_circle_hole r85: mean 2r/R 0.960 -> 0.968, r50 0.982 -> 0.984 (docs/tools/mesh2d.md).
+  // square_circle_hole r85: mean 2r/R 0.955 -> 0.961 (docs/tools/mesh2d.md).
   int fixed_sweeps = 2;
   int fixed_rings = 2;
 };

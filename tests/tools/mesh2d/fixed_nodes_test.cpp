@@ -1,11 +1,12 @@
 // Regions with many fixed interior nodes (a .poly file's free vertices, which stay mesh nodes and
 // never move): the unit square with a jittered hex lattice of fixed nodes, dense (1.6 h apart, as
-// square_circle_hole.poly at boundary resolution 50) and sparse (2.7 h, as at 85). mesh2d's
+// square_circle_hole.poly at boundary resolution 50), sparse (2.7 h, as at 85) and very dense
+// (1.2 h, where the fixed nodes are the mesh). mesh2d's
 // defaults (the fill of the fixed nodes' own triangles, DeploymentOptions::fixed_fill_max_edge,
-// and the smoothing around them, QualityOptions::fixed_sweeps) against the same run with both off
-// and the old fixed-node clearance: the mean radius ratio must rise to the target, the smallest
-// angle stay >= 25 degrees, every fixed node be in the mesh once at its own coordinates, the
-// boundary segments stay unsplit, the mesh conform, and two runs give the same bytes.
+// and the smoothing around them, QualityOptions::fixed_sweeps) against the same run with both
+// off: the mean radius ratio must rise to the target, the smallest angle stay >= 25 degrees,
+// every fixed node be in the mesh once at its own coordinates, the boundary segments stay
+// unsplit, the mesh conform, and two runs give the same bytes.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -43,12 +44,10 @@ BoundaryFile square_with_fixed_lattice(double spacing) {
   return b;
 }
 
-// mesh2d's defaults but the fixed-node work off, as before 2026-12-15 (the fixed-node clearance
-// was then 0.7 h whatever --fixed-node-clearance said, the staggered snap fraction).
+// mesh2d's defaults but the fixed-node work off, as before 2026-12-15.
 Mesh2dOptions without_fixed_node_work() {
   Mesh2dOptions o;
   o.deployment.fixed_fill_max_edge = 0;
-  o.deployment.fixed_node_clearance = 0.7;
   o.quality.fixed_sweeps = 0;
   return o;
 }
@@ -74,6 +73,7 @@ void expect_fixed_nodes_kept(const BoundaryFile& b, const RegionMesh& m, const c
 
 struct Compared {
   MeshQuality before, after;
+  std::size_t fill_points = 0;
 };
 
 Compared mesh_both_ways(const BoundaryFile& b, const char* what) {
@@ -90,7 +90,7 @@ Compared mesh_both_ways(const BoundaryFile& b, const char* what) {
   const Mesh2dResult again = mesh_region(b, Mesh2dOptions{});
   EXPECT_EQ(again.mesh.nodes, after.mesh.nodes) << what << ": not deterministic";
   EXPECT_EQ(again.mesh.triangles, after.mesh.triangles) << what << ": not deterministic";
-  return {before.quality, after.quality};
+  return {before.quality, after.quality, after.deployment.fixed_fill_points};
 }
 
 TEST(FixedNodes, DenseLatticeIsFilledBetweenItsNodes) {
@@ -99,10 +99,20 @@ TEST(FixedNodes, DenseLatticeIsFilledBetweenItsNodes) {
   EXPECT_GT(q.after.mean_radius_ratio, q.before.mean_radius_ratio + 0.02);
 }
 
+// Too sparse for the fill (the rows pass between the fixed nodes): only the smoothing acts.
 TEST(FixedNodes, SparseLatticeIsSmoothedAround) {
   const BoundaryFile b = square_with_fixed_lattice(2.7 * h);
   const Compared q = mesh_both_ways(b, "fixed nodes 2.7 h apart");
+  EXPECT_EQ(q.fill_points, 0u);
   EXPECT_GT(q.after.mean_radius_ratio, q.before.mean_radius_ratio);
+}
+
+// So dense that the fixed nodes are the mesh (1.2 h apart): no fill, and no worse.
+TEST(FixedNodes, VeryDenseLatticeIsLeftToItself) {
+  const BoundaryFile b = square_with_fixed_lattice(1.2 * h);
+  const Compared q = mesh_both_ways(b, "fixed nodes 1.2 h apart");
+  EXPECT_EQ(q.fill_points, 0u);
+  EXPECT_GE(q.after.mean_radius_ratio, q.before.mean_radius_ratio);
 }
 
 }  // namespace
