@@ -7,10 +7,7 @@
 // same node and element counts. Quality per case (mean radius ratio 2r/R, minimum angle excluding
 // triangles at input corners sharper than 40 degrees, a corner being each sector between neighbouring
 // boundary or interface pieces at a node: tests/support/corner_quality) goes into the test log and into the table
-// <build>/pipeline-quality.tsv (targets: mean >= 0.95, min >= 25 deg). Every case is held to the
-// targets except those in quality_floors below, which are held to what mesh2d's quality pass reaches
-// on them (no regression), each with the reason; OFFSETMESH_STRICT_QUALITY=1 holds every case to the
-// targets.
+// <build>/pipeline-quality.tsv, and every case is held to the targets: mean >= 0.95, min >= 25 deg.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,30 +42,6 @@ constexpr double target_min_angle_deg = 25.0;
 constexpr int data_max_iterations = 2;          // data/ examples with physics: two iterations keep the test short
 // A case taking longer than this is a failure (a runaway mesh), not a reason to hold up the suite.
 constexpr int case_timeout_s = 180;
-
-// Cases below the targets with mesh2d's default quality pass (docs/tools/mesh2d.md), held to what
-// they reach (floors a little below the measured figures of 2026-12-15, with the mean smoothing),
-// and why. mesh2d may add no node on a boundary or interface segment and move no fixed node, so
-// where the boundary spacing or the input's own interior points forbid good triangles it cannot
-// do better; finer boundary spacing there (data_input) would. (Sharp wedges no longer are such a
-// case: data_input lets one segment span a wedge tip narrower than two spacings,
-// docs/tools/data_input.md.)
-constexpr const char* tip = "beside the 4.1 and 5.6 deg corners where four pieces meet (vertex (16.07, 0)): the tip segment must be ~0.47/sin(theta) times the next (data_input's sector rule) and mesh2d may not split it, so the interior grades fast there";
-constexpr const char* mean_fixed = "angles met; mean only: 691 of the .poly's interior points are fixed nodes (80% of the triangles touch one), which never move";
-constexpr const char* mean_coarse = "angles met; mean only: coarse at resolution 50, boundary triangles dominate";
-struct QualityFloor {
-  const char* name;
-  double min_angle_deg;
-  double mean_radius_ratio;
-  const char* reason;
-};
-constexpr QualityFloor quality_floors[] = {
-    {"la_r50", 21, 0.95, tip},
-    {"la_r85", 17, 0.95, tip},
-    {"square_circle_hole_r50", 25, 0.93, mean_fixed},
-    {"held_7c_r50", 25, 0.94, mean_coarse},
-    {"matisse_nuit_r50", 25, 0.935, mean_coarse},
-};
 
 struct PipelineCase {
   std::string name;        // test name: letters, digits, underscores
@@ -260,19 +233,9 @@ TEST_P(Pipeline, MeshIsConformingAndReloads) {
                 q.mean_radius_ratio, q.min_angle_deg, q.excluded_triangles, seconds, meets ? "yes" : "no");
   std::cout << "[quality] " << row << std::endl;
   record_quality(c.name, row);
-  // The targets, or the floor (no regression) where a case is known not to reach them.
-  double want_angle = target_min_angle_deg, want_mean = target_mean_radius_ratio;
-  const char* why = "";
-  const char* strict = std::getenv("OFFSETMESH_STRICT_QUALITY");
-  if (!(strict && std::string(strict) == "1"))
-    for (const QualityFloor& f : quality_floors)
-      if (c.name == f.name) {
-        want_angle = f.min_angle_deg;
-        want_mean = f.mean_radius_ratio;
-        why = f.reason;
-      }
-  EXPECT_GE(q.mean_radius_ratio, want_mean) << c.name << ": mean radius ratio below " << want_mean << " " << why;
-  EXPECT_GE(q.min_angle_deg, want_angle) << c.name << ": minimum angle (sharp input corners excluded) below " << want_angle << " " << why;
+  // Every case is held to the targets (since 2026-12-15 all 74 meet them).
+  EXPECT_GE(q.mean_radius_ratio, target_mean_radius_ratio) << c.name << ": mean radius ratio below " << target_mean_radius_ratio;
+  EXPECT_GE(q.min_angle_deg, target_min_angle_deg) << c.name << ": minimum angle (sharp input corners excluded) below " << target_min_angle_deg;
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Pipeline, ::testing::ValuesIn(all_cases()),
