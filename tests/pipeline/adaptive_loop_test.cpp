@@ -1,7 +1,8 @@
 // The adaptive loop of issue 6 through scripts/adapt, as a user runs it: the blade converges in at
 // most 4 iterations and its final mesh spreads the temperature change evenly over the elements
-// (95th percentile of the per-element dT over its mean), with the paper's fixed boundary and with
-// --boundary adaptive (data_input --density re-discretises the original geometry each iteration);
+// (95th percentile of the per-element dT over its mean), with the paper's fixed boundary
+// (--boundary fixed) and with --boundary adaptive (scripts/adapt's default: data_input --density
+// re-discretises the original geometry each iteration);
 // on the L-shape, --boundary adaptive re-places the boundary nodes and the
 // energy-norm error against the exact solution falls well below the first (uniform) iteration's.
 #include <gtest/gtest.h>
@@ -16,9 +17,9 @@ namespace {
 
 constexpr int blade_boundary_resolution = 30;  // low resolution: the whole loop runs in a few seconds
 constexpr std::size_t max_blade_iterations = 4;  // issue 6: the blade converges in <= 4 iterations
-// dT p95 / mean measured at boundary resolution 30 (data/blade/README.md): geometry only 2.41,
-// fixed boundary 2.70 (the holes' coarse boundary spacing caps it), boundary adaptive 1.40; the
-// bounds leave room for small changes in the meshers.
+// dT p95 / mean measured at boundary resolution 30 (2026-12-15): geometry only 2.28, fixed boundary
+// 2.23 (the holes' coarse boundary spacing caps it), boundary adaptive 1.42; the bounds leave room
+// for small changes in the meshers.
 constexpr double fixed_boundary_p95_over_mean_max = 3.0;
 constexpr double adaptive_boundary_p95_over_mean_max = 1.6;
 
@@ -46,7 +47,8 @@ std::size_t boundary_points(const std::string& regions_dir) {
 
 TEST(AdaptiveLoop, BladeConvergesWithFixedBoundary) {
   const Json report = run_adapt(test::source_dir() + "/data/blade/problem.json", test::scratch_dir("AdaptiveLoop.BladeFixed"),
-                                "--boundary-resolution " + std::to_string(blade_boundary_resolution));
+                                "--boundary fixed --boundary-resolution " + std::to_string(blade_boundary_resolution));
+  EXPECT_EQ(report.at("boundary"), "fixed");
   EXPECT_EQ(report.at("converged"), true);
   const Json& its = report.at("iterations");
   ASSERT_GE(its.size(), 2u);
