@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "libcommon/error.hpp"
+#include "libcommon/output_set.hpp"
 
 namespace offsetmesh {
 
@@ -30,7 +31,8 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
     out.flush();
     if (!out) throw InputError(path + ": write failed (disk full?)");
     out.close();
-    std::filesystem::rename(tmp, target);
+    // Inside an open OutputSet the rename waits for the whole set (output_set.hpp).
+    if (!OutputSet::defer_rename(tmp, path)) std::filesystem::rename(tmp, target);
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);

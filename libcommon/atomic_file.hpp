@@ -10,7 +10,8 @@
 namespace offsetmesh {
 
 // Writes via the callback into a temporary file, then renames it to path. On any exception the
-// temporary file is removed and the exception propagates. Path "-" writes to stdout.
+// temporary file is removed and the exception propagates. Path "-" writes to stdout. While an
+// OutputSet is open (libcommon/output_set.hpp) the rename is deferred to its commit().
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 void write_file_atomic(const std::string& path, std::string_view content);
 

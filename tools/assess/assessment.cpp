@@ -12,6 +12,7 @@
 #include "libcommon/error.hpp"
 #include "libcommon/json_file.hpp"
 #include "libcommon/log.hpp"
+#include "libcommon/output_set.hpp"
 #include "tools/assess/contour_plot.hpp"
 #include "tools/assess/density_transfer.hpp"
 #include "tools/assess/exact_error.hpp"
@@ -176,6 +177,10 @@ AssessResult run_assess(const AssessPaths& paths, const AssessOptions& options) 
         },
         [&] { write_density_file((dir / "density.json").string(), result.density); },
     };
+    // All or nothing: the three are renamed into place only when all are written; a failure
+    // removes the temporaries and this set's files from an earlier run (libcommon/output_set.hpp).
+    OutputSet output_set({(dir / "contours.png").string(), (dir / "density.png").string(),
+                          (dir / "density.json").string()});
     std::vector<std::exception_ptr> errors(tasks.size());
     auto run = [&](std::size_t k) {
       try {
@@ -194,7 +199,11 @@ AssessResult run_assess(const AssessPaths& paths, const AssessOptions& options) 
       for (std::size_t k = 0; k < tasks.size(); ++k) run(k);
     }
     for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
+      if (e) {
+        output_set.abort();
+        std::rethrow_exception(e);
+      }
+    output_set.commit();
   }
   log_verbose("nodes " + std::to_string(result.nodes) + ", dT mean " + format_number(result.dT.mean) + ", p95 " +
               format_number(result.dT.p95) + ", h " + format_number(result.h_min) + " .. " + format_number(result.h_max));

@@ -6,6 +6,7 @@
 #include "formats/grid_file.hpp"
 #include "formats/system_file.hpp"
 #include "libcommon/log.hpp"
+#include "libcommon/output_set.hpp"
 #include "tools/fem2d/phase_clock.hpp"
 #include "tools/fem2d/solution_vtu.hpp"
 
@@ -98,11 +99,25 @@ nlohmann::json run_stage(const StageOptions& options) {
   solution.steps = result.steps;
   {
     PhaseClock timer("write");
+    // All or nothing: solution.json and the VTK files are renamed into place together; a failure
+    // removes the temporaries and this set's files from an earlier run (libcommon/output_set.hpp).
+    std::vector<std::string> members;
+    if (options.output_path != "-") members.push_back(options.output_path);
+    if (!options.vtu_path.empty()) {
+      if (so.transient) {
+        const auto series = solution_vtu_series_paths(options.vtu_path, solution.steps.size());
+        members.insert(members.end(), series.begin(), series.end());
+      } else {
+        members.push_back(options.vtu_path);
+      }
+    }
+    OutputSet output_set(std::move(members));
     write_solution_file(options.output_path, solution);
     if (!options.vtu_path.empty()) {
       if (so.transient) write_solution_vtu_series(options.vtu_path, grid, solution);
       else write_solution_vtu(options.vtu_path, grid, solution.steps.back());
     }
+    output_set.commit();
   }
   return summarise(model, result);
 }

@@ -23,15 +23,32 @@ void write_solution_vtu(const std::string& path, const Grid& grid, const Solutio
   write_vtu_file(path, grid, content, encoding);
 }
 
+namespace {
+
+std::filesystem::path series_step_path(const std::filesystem::path& base, std::size_t k) {
+  char name[64];
+  std::snprintf(name, sizeof name, "-%04zu.vtu", k);
+  return base.parent_path() / (base.stem().string() + name);
+}
+
+}  // namespace
+
+std::vector<std::string> solution_vtu_series_paths(const std::string& vtu_path, std::size_t steps) {
+  const std::filesystem::path base(vtu_path);
+  std::vector<std::string> paths;
+  for (std::size_t k = 0; k < steps; ++k) paths.push_back(series_step_path(base, k).string());
+  paths.push_back((base.parent_path() / (base.stem().string() + ".pvd")).string());
+  paths.push_back(vtu_path);
+  return paths;
+}
+
 void write_solution_vtu_series(const std::string& vtu_path, const Grid& grid, const Solution& solution,
                                Encoding encoding) {
   const std::filesystem::path base(vtu_path);
   const std::string stem = base.stem().string();
   std::string collection;
   for (std::size_t k = 0; k < solution.steps.size(); ++k) {
-    char name[64];
-    std::snprintf(name, sizeof name, "-%04zu.vtu", k);
-    const std::filesystem::path file = base.parent_path() / (stem + name);
+    const std::filesystem::path file = series_step_path(base, k);
     write_solution_vtu(file.string(), grid, solution.steps[k], encoding);
     char line[256];
     std::snprintf(line, sizeof line, "<DataSet timestep=\"%.17g\" part=\"0\" file=\"%s\"/>\n", solution.steps[k].time,

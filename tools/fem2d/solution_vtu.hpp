@@ -4,7 +4,9 @@
 // appended raw binary for large ones, by Encoding / OFFSETMESH_ENCODING).
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "formats/encoding.hpp"
 #include "formats/grid_file.hpp"
@@ -18,5 +20,9 @@ void write_solution_vtu(const std::string& path, const Grid& grid, const Solutio
 // Writes <stem>-NNNN.vtu for every step and <stem>.pvd next to `vtu_path`, and the last step as vtu_path.
 void write_solution_vtu_series(const std::string& vtu_path, const Grid& grid, const Solution& solution,
                                Encoding encoding = Encoding::from_environment);
+
+// The files write_solution_vtu_series writes for `steps` kept steps: <stem>-NNNN.vtu, <stem>.pvd and
+// vtu_path (the members of fem2d's output set).
+std::vector<std::string> solution_vtu_series_paths(const std::string& vtu_path, std::size_t steps);
 
 }  // namespace offsetmesh::fem2d

@@ -18,6 +18,7 @@
 #include "libcommon/json_file.hpp"
 #include "libcommon/log.hpp"
 #include "libcommon/mesh_picture.hpp"
+#include "libcommon/output_set.hpp"
 #include "tools/post_process/medit_export.hpp"
 #include "tools/post_process/triangle_export.hpp"
 #include "tools/post_process/msh_export.hpp"
@@ -255,6 +256,17 @@ void write_outputs(const PostProcessOptions& options, const PostProcessResult& r
   }
   tasks.push_back({"write mesh-stats.json", [&] { write_mesh_stats((dir / "mesh-stats.json").string(), result); }});
 
+  // All or nothing: the files are renamed into place only when every task has written its own;
+  // a failure removes the temporaries and this set's files from an earlier run (output_set.hpp).
+  std::vector<std::string> members = {(dir / "grid.json").string(), (dir / "mesh-stats.json").string()};
+  if (exports.msh) members.push_back((dir / "mesh.msh").string());
+  if (exports.vtu) members.push_back((dir / "mesh.vtu").string());
+  if (exports.medit) members.push_back((dir / "mesh.mesh").string());
+  if (exports.triangle)
+    for (const char* ext : {".node", ".ele", ".poly"}) members.push_back((dir / "mesh").string() + ext);
+  if (options.write_picture) members.push_back((dir / "mesh.png").string());
+  OutputSet output_set(std::move(members));
+
   const auto wall = std::chrono::steady_clock::now();
   std::atomic<std::size_t> next{0};
   std::vector<std::exception_ptr> errors(tasks.size());
@@ -275,7 +287,11 @@ void write_outputs(const PostProcessOptions& options, const PostProcessResult& r
   worker();
   for (auto& t : pool) t.join();
   for (const auto& e : errors)  // the first failing task in the fixed order
-    if (e) std::rethrow_exception(e);
+    if (e) {
+      output_set.abort();
+      std::rethrow_exception(e);
+    }
+  output_set.commit();
   for (const auto& t : tasks) log_verbose(t.phase + ": " + format("%.3f", t.seconds) + " s");
   log_verbose("outputs on " + std::to_string(threads) + " thread(s): " +
               format("%.3f", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count()) + " s");

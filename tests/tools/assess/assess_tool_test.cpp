@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "formats/density_file.hpp"
+#include "libcommon/atomic_file.hpp"
 #include "formats/grid_file.hpp"
 #include "formats/solution_file.hpp"
 #include "formats/system_file.hpp"
@@ -168,6 +169,26 @@ TEST(AssessTool, ZzCriterionAndExitStatusForUsageAndBadInput) {
   EXPECT_NE(log.str().find("wrong.json"), std::string::npos) << log.str();
   EXPECT_NE(log.str().find("nodes"), std::string::npos) << log.str();
   EXPECT_FALSE(fs::exists(c.dir + "/E/density.json"));
+}
+
+// All or nothing (libcommon/output_set.hpp): after a full run, a second run whose density.png is
+// blocked by a directory exits 1 naming it, leaves no temporary and none of the first run's
+// density.json and contours.png (scripts/adapt's next mesh would follow a stale density).
+TEST(AssessTool, BlockedOutputLeavesNoMixedSet) {
+  const Case c = write_case("assess_blocked_output");
+  const std::string out = c.dir + "/W";
+  ASSERT_EQ(run_command(inputs(c) + " -o " + out + " -q > /dev/null"), 3);
+  for (const char* f : {"density.json", "contours.png", "density.png"}) ASSERT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
+  fs::remove(out + "/density.png");
+  fs::create_directory(out + "/density.png");
+  EXPECT_EQ(run_command(inputs(c) + " -o " + out + " -q --physics-resolution 20", c.dir + "/blocked.log"), 1);
+  const std::string log = read_file_text(c.dir + "/blocked.log");
+  EXPECT_NE(log.find(out + "/density.png"), std::string::npos) << log;
+  EXPECT_EQ(log.find("\"converged\""), std::string::npos) << "no result line after a failure: " << log;
+  for (const char* f : {"density.json", "contours.png"}) EXPECT_FALSE(fs::exists(out + "/" + f)) << f;
+  EXPECT_TRUE(fs::is_directory(out + "/density.png"));
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
 }
 
 }  // namespace

@@ -162,5 +162,27 @@ TEST(Fem2dModel, LibraryRejectsBadProperties) {
   EXPECT_THROW(build_heat_model(nan_grid, mixed_system(), ModelOptions{}), InputError);
 }
 
+// All or nothing (libcommon/output_set.hpp): after a full run, a second run whose solution.vtu is
+// blocked by a directory exits 1 naming it, leaves no temporary, and removes the first run's
+// solution.json (a new-looking solution beside no VTK file, or an old one, would mislead).
+TEST(Fem2dStage, BlockedOutputLeavesNoMixedSet) {
+  const std::string dir = scratch_dir("fem2d_blocked_output");
+  write_grid_file(dir + "/grid.json", two_material_grid(8));
+  write_system_file(dir + "/system.json", mixed_system());
+  const std::string args =
+      dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json --vtu " + dir + "/solution.vtu";
+  ASSERT_EQ(run_fem2d(dir, args).status, 0);
+  ASSERT_TRUE(fs::is_regular_file(dir + "/solution.json"));
+  fs::remove(dir + "/solution.vtu");
+  fs::create_directory(dir + "/solution.vtu");
+  const ToolRun r = run_fem2d(dir, args + " --source-scale 2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(dir + "/solution.vtu"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/solution.json")) << "the first run's solution is left beside the failure";
+  EXPECT_TRUE(fs::is_directory(dir + "/solution.vtu"));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
+
 }  // namespace
 }  // namespace offsetmesh::fem2d::test

@@ -5,3 +5,4 @@ offsetmesh_add_test(post_process_exports_test SOURCES exports_test.cpp LIBS post
 offsetmesh_add_test(post_process_tool_test SOURCES post_process_tool_test.cpp LIBS offsetmesh_formats)
 add_dependencies(post_process_tool_test post_process)
 offsetmesh_add_test(mesh_picture_test SOURCES mesh_picture_test.cpp LIBS offsetmesh_draw PkgConfig::CAIRO)
+offsetmesh_add_test(output_set_test SOURCES output_set_test.cpp LIBS offsetmesh_common)

@@ -134,3 +134,29 @@ TEST(PostProcessTool, ExportsOptionWritesOnlyTheChosenExports) {
   EXPECT_NE(read_file_text(w + "/log4").find("'stl'"), std::string::npos) << read_file_text(w + "/log4");
   EXPECT_FALSE(fs::exists(w + "/bad/grid.json"));
 }
+
+// All or nothing (libcommon/output_set.hpp): after a full run, a second run whose mesh.vtu is
+// blocked by a directory exits 1 naming mesh.vtu, leaves no temporary, and leaves none of the
+// first run's files beside the failure (they would look current).
+TEST(PostProcessTool, BlockedOutputLeavesNoMixedSet) {
+  const std::string w = write_two_region_case("PostProcessTool.BlockedOutput");
+  const std::string run = test::tool("post_process") + " " + w + "/regions/index.json -o " + w;
+  ASSERT_EQ(test::run_command(run, w + "/first.log"), 0) << read_file_text(w + "/first.log");
+  const std::vector<std::string> set = {"grid.json", "mesh-stats.json", "mesh.msh", "mesh.mesh", "mesh.png",
+                                        "mesh.node", "mesh.ele", "mesh.poly"};
+  for (const auto& f : set) ASSERT_TRUE(fs::is_regular_file(w + "/" + f)) << f;
+  fs::remove(w + "/mesh.vtu");
+  fs::create_directory(w + "/mesh.vtu");
+  ASSERT_EQ(test::run_command(run, w + "/second.log"), 1);
+  const std::string log = read_file_text(w + "/second.log");
+  EXPECT_NE(log.find(w + "/mesh.vtu"), std::string::npos) << log;
+  for (const auto& f : set) EXPECT_FALSE(fs::exists(w + "/" + f)) << f << " of the first run is left beside the failure";
+  EXPECT_TRUE(fs::is_directory(w + "/mesh.vtu"));
+  for (const auto& e : fs::directory_iterator(w))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  // Unblocked, the next run writes the whole set again.
+  fs::remove(w + "/mesh.vtu");
+  ASSERT_EQ(test::run_command(run, w + "/third.log"), 0) << read_file_text(w + "/third.log");
+  for (const auto& f : set) EXPECT_TRUE(fs::is_regular_file(w + "/" + f)) << f;
+  EXPECT_TRUE(fs::is_regular_file(w + "/mesh.vtu"));
+}
