@@ -61,8 +61,9 @@ void OutputSet::commit() {
   close();  // no further deferral; the lists are ours alone now
   for (const auto& p : pending_)
     if (is_directory(p.target)) {
+      const std::string message = p.target + ": cannot write: a directory is in the way";  // abort() clears p
       abort();
-      throw InputError(p.target + ": cannot write: a directory is in the way");
+      throw InputError(message);
     }
   for (const auto& p : pending_) {
     std::error_code ec;

@@ -69,3 +69,19 @@ TEST(OutputSet, OnlyOneSetAtATime) {
   first.commit();
   OutputSet third;  // after commit another may open
 }
+
+TEST(OutputSet, DirectoryAppearingBeforeCommitFailsTheWholeSet) {
+  const std::string d = test::scratch_dir("OutputSet.CommitCheck");
+  write_file_atomic(d + "/a.txt", "old a");
+  OutputSet set({d + "/a.txt", d + "/b.txt"});
+  write_file_atomic(d + "/a.txt", "new a");
+  write_file_atomic(d + "/b.txt", "new b");
+  fs::create_directory(d + "/b.txt");  // after b's write, before the renames
+  try {
+    set.commit();
+    FAIL() << "commit over a directory must fail";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(d + "/b.txt"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(names(d), (std::vector<std::string>{"b.txt"}));  // no new a, no old a, no temporaries
+}
