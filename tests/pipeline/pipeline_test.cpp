@@ -200,7 +200,9 @@ TEST_P(Pipeline, MeshIsConformingAndReloads) {
   const double domain_area = index.at("domain_area").get<double>();
   auto segments = boundary_segments(regions_dir, index);
   const auto original = input_segments(c.input);
-  if (c.boundary_resolution > 0) EXPECT_FALSE(original.empty()) << "could not read the segments of " << c.input;
+  if (c.boundary_resolution > 0) {
+    EXPECT_FALSE(original.empty()) << "could not read the segments of " << c.input;
+  }
   segments.insert(segments.end(), original.begin(), original.end());
 
   const test::ConformityReport r = test::check_conformity(g.nodes, g.triangles, segments);
