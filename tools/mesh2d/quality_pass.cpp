@@ -212,6 +212,57 @@ class QualityPass {
     ey += my + half_sqrt3 * dx;
   }
 
+  // The two positions the mean and fixed-node smoothings try for interior node v over star_ (as
+  // gather_interior_star left it): its ODT point (the area-weighted mean of the star's
+  // circumcentres) and the mean apex of equilateral triangles on its link edges. False when the
+  // star has no positive area.
+  bool odt_and_apex(Vertex_handle v, Point candidates[2]) const {
+    const Point& here = v->point();
+    double ox = 0, oy = 0, weight = 0, ex = 0, ey = 0;
+    for (Face_handle f : star_) {
+      const int k = f->index(v);
+      const Point& a = f->vertex(Cdt::ccw(k))->point();
+      const Point& b = f->vertex(Cdt::cw(k))->point();
+      const double area = (a.x() - here.x()) * (b.y() - here.y()) - (a.y() - here.y()) * (b.x() - here.x());
+      const Point centre = CGAL::circumcenter(here, a, b);
+      ox += area * centre.x();
+      oy += area * centre.y();
+      weight += area;
+      add_equilateral_apex(a, b, ex, ey);
+    }
+    if (!(weight > 0)) return false;
+    const double n = double(star_.size());
+    candidates[0] = Point(ox / weight, oy / weight);
+    candidates[1] = Point(ex / n, ey / n);
+    return true;
+  }
+
+  // Of the candidates for v, the one whose star (star_) has the largest sum of 2r/R above
+  // sum_before, with every star triangle positive and its smallest angle's sin^2 at or above
+  // floor_sin2[j] (one per star triangle); -1 when none gains.
+  int best_by_radius_ratio_sum(Vertex_handle v, const Point candidates[2], double sum_before,
+                               const std::vector<double>& floor_sin2) const {
+    constexpr double min_gain = 1e-6;  // per star: no churning on round-off
+    double best = sum_before + min_gain;
+    int chosen = -1;
+    for (int c = 0; c < 2; ++c) {
+      const Point& p = candidates[c];
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+      double sum = 0;
+      bool ok = true;
+      for (std::size_t j = 0; j < star_.size(); ++j) {
+        const Face_handle f = star_[j];
+        const int k = f->index(v);
+        const Point& a = f->vertex(Cdt::ccw(k))->point();
+        const Point& b = f->vertex(Cdt::cw(k))->point();
+        if (CGAL::orientation(p, a, b) != CGAL::LEFT_TURN || smallest_angle_sin2(p, a, b) < floor_sin2[j]) { ok = false; break; }
+        sum += radius_ratio(p, a, b);
+      }
+      if (ok && sum > best) { best = sum; chosen = c; }
+    }
+    return chosen;
+  }
+
   // Moves v to the best of its candidate positions (centroid of the link; the mean of the apexes
   // of equilateral triangles on the link edges; halfway to each) when that raises the star's
   // smallest angle. Returns true when it moved.
@@ -303,39 +354,9 @@ class QualityPass {
       if (floor_sin2.back() < target_sin2_) return false;
     }
     if (lowest_ratio >= options_.mean_below_radius_ratio) return false;
-    double ox = 0, oy = 0, weight = 0, ex = 0, ey = 0;
-    for (Face_handle f : star) {
-      const int k = f->index(v);
-      const Point& a = f->vertex(Cdt::ccw(k))->point();
-      const Point& b = f->vertex(Cdt::cw(k))->point();
-      const double area = (a.x() - here.x()) * (b.y() - here.y()) - (a.y() - here.y()) * (b.x() - here.x());
-      const Point centre = CGAL::circumcenter(here, a, b);
-      ox += area * centre.x();
-      oy += area * centre.y();
-      weight += area;
-      add_equilateral_apex(a, b, ex, ey);
-    }
-    if (!(weight > 0)) return false;
-    const double n = double(star.size());
-    const Point candidates[2] = {Point(ox / weight, oy / weight), Point(ex / n, ey / n)};
-    constexpr double min_gain = 1e-6;  // per star: no churning on round-off
-    double best = sum_before + min_gain;
-    int chosen = -1;
-    for (int c = 0; c < 2; ++c) {
-      const Point& p = candidates[c];
-      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
-      double sum = 0;
-      bool ok = true;
-      for (std::size_t j = 0; j < star.size(); ++j) {
-        const Face_handle f = star[j];
-        const int k = f->index(v);
-        const Point& a = f->vertex(Cdt::ccw(k))->point();
-        const Point& b = f->vertex(Cdt::cw(k))->point();
-        if (CGAL::orientation(p, a, b) != CGAL::LEFT_TURN || smallest_angle_sin2(p, a, b) < floor_sin2[j]) { ok = false; break; }
-        sum += radius_ratio(p, a, b);
-      }
-      if (ok && sum > best) { best = sum; chosen = c; }
-    }
+    Point candidates[2];
+    if (!odt_and_apex(v, candidates)) return false;
+    const int chosen = best_by_radius_ratio_sum(v, candidates, sum_before, floor_sin2);
     if (chosen < 0) return false;
     // A move that leaves the star non-Delaunay is undone rather than repaired by flips: a flip
     // with a face outside the star (a poor one at a sharp input corner) can make a triangle worse
@@ -410,44 +431,20 @@ class QualityPass {
   // lowers the smaller angle of the two triangles it replaces). True when it moved.
   bool odt_move(Vertex_handle v, double guard_sin2) {
     if (!gather_interior_star(v)) return false;
-    const std::vector<Face_handle>& star = star_;
     const Point& here = v->point();
     double sum_before = 0, worst_before = 1;
-    double ox = 0, oy = 0, weight = 0, ex = 0, ey = 0;
-    for (Face_handle f : star) {
+    for (Face_handle f : star_) {
       const int k = f->index(v);
       const Point& a = f->vertex(Cdt::ccw(k))->point();
       const Point& b = f->vertex(Cdt::cw(k))->point();
       sum_before += radius_ratio(here, a, b);
       worst_before = std::min(worst_before, smallest_angle_sin2(here, a, b));
-      const double area = (a.x() - here.x()) * (b.y() - here.y()) - (a.y() - here.y()) * (b.x() - here.x());
-      const Point centre = CGAL::circumcenter(here, a, b);
-      ox += area * centre.x();
-      oy += area * centre.y();
-      weight += area;
-      add_equilateral_apex(a, b, ex, ey);
     }
-    if (!(weight > 0)) return false;
-    const double floor_sin2 = std::min(worst_before, guard_sin2);
-    const double n = double(star.size());
-    const Point candidates[2] = {Point(ox / weight, oy / weight), Point(ex / n, ey / n)};
-    constexpr double min_gain = 1e-6;  // per star: no churning on round-off
-    double best = sum_before + min_gain;
-    int chosen = -1;
-    for (int c = 0; c < 2; ++c) {
-      const Point& p = candidates[c];
-      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
-      double sum = 0;
-      bool ok = true;
-      for (Face_handle f : star) {
-        const int k = f->index(v);
-        const Point& a = f->vertex(Cdt::ccw(k))->point();
-        const Point& b = f->vertex(Cdt::cw(k))->point();
-        if (CGAL::orientation(p, a, b) != CGAL::LEFT_TURN || smallest_angle_sin2(p, a, b) < floor_sin2) { ok = false; break; }
-        sum += radius_ratio(p, a, b);
-      }
-      if (ok && sum > best) { best = sum; chosen = c; }
-    }
+    Point candidates[2];
+    if (!odt_and_apex(v, candidates)) return false;
+    // One floor for the whole star: its smallest angle before, or the guard if that is less.
+    star_floor_sin2_.assign(star_.size(), std::min(worst_before, guard_sin2));
+    const int chosen = best_by_radius_ratio_sum(v, candidates, sum_before, star_floor_sin2_);
     if (chosen < 0) return false;
     v->set_point(candidates[chosen]);
     restore_delaunay(v);
@@ -646,7 +643,7 @@ class QualityPass {
   std::vector<int> inserted_layers_;
   std::unordered_set<const void*> removed_;  // slots of removed vertices not reused since
   std::vector<Face_handle> star_;             // smooth_vertex's and mean_move's buffer
-  std::vector<double> star_floor_sin2_;       // mean_move's per-triangle guard
+  std::vector<double> star_floor_sin2_;       // mean_move's and odt_move's per-triangle guard
   std::vector<char> mean_visit_;              // by input: nodes the next mean sweep visits
   double target_sin2_;
 };
