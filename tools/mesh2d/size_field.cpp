@@ -96,8 +96,7 @@ P1SizeField::P1SizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangle
         if (meets) visit(iy * nx_ + ix);
       }
   };
-  // A uniform field (the geometric field of a uniformly split boundary) needs no location.
-  if (std::all_of(values_.begin(), values_.end(), [&](double v) { return v == values_.front(); })) constant_ = values_.front();
+  note_if_constant();
 
   // Triangle adjacency by sorting directed edge keys.
   neighbours_.assign(triangles_.size() * 3, -1);
@@ -227,11 +226,16 @@ int P1SizeField::locate(Vec2 p, double l[3]) const {
   return t;
 }
 
+// A uniform field (the geometric field of a uniformly split boundary) needs no location.
+void P1SizeField::note_if_constant() {
+  constant_.reset();
+  if (std::all_of(values_.begin(), values_.end(), [&](double v) { return v == values_.front(); })) constant_ = values_.front();
+}
+
 void P1SizeField::replace_values(std::vector<double> values) {
   require(values.size() == nodes_.size(), "size field: one value per node is required");
   values_ = std::move(values);
-  constant_.reset();
-  if (std::all_of(values_.begin(), values_.end(), [&](double v) { return v == values_.front(); })) constant_ = values_.front();
+  note_if_constant();
 }
 
 double P1SizeField::size_at(Vec2 p) const {
@@ -369,7 +373,7 @@ void limit_gradation_of(const std::vector<Vec2>& nodes, const std::vector<Triang
   }
 }
 
-// seed_boundary_spacing with a locator built on the density's triangulation.
+// The boundary seeding of make_graded_density_field, with a locator on the density's triangulation.
 void seed_with(const P1SizeField& locator, std::vector<double>& h, const P1SizeField& boundary_spacing, double slope) {
   const auto& nodes = boundary_spacing.nodes();
   const auto& spacing = boundary_spacing.values();
@@ -394,16 +398,9 @@ DensityField limit_gradation(DensityField density, double gradation) {
   return density;
 }
 
-void seed_boundary_spacing(DensityField& density, const P1SizeField& boundary_spacing, double slope) {
-  if (density.h.size() != density.nodes.size() || density.triangles.empty()) return;
-  const P1SizeField locator(density.nodes, density.triangles, density.h);
-  seed_with(locator, density.h, boundary_spacing, slope);
-}
-
 std::unique_ptr<P1SizeField> make_graded_density_field(const DensityField& density, double gradation,
                                                        const P1SizeField* boundary_spacing) {
   check_density(density);
-  require(gradation >= 1.0 && std::isfinite(gradation), "gradation limit must be >= 1, got " + std::to_string(gradation));
   auto field = std::make_unique<P1SizeField>(density.nodes, density.triangles, density.h);
   std::vector<double> h = density.h;
   if (boundary_spacing != nullptr) seed_with(*field, h, *boundary_spacing, gradation - 1.0);

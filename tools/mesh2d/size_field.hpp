@@ -61,7 +61,7 @@ struct BlendedSize {
 // h_j <= h_i + (g - 1) * |x_i - x_j|, i.e. |grad h| <= g - 1, so an element of size h has
 // neighbours of size at most about g * h. 1.2: offset rows then widen by about 1.17 per row; at
 // 1.5 (the default until 2026-12-15) rows widened by 1.43 and the insert/snap seams between them
-// left the hyperthermia example at mean 2r/R 0.90 (0.95 at 1.2, with seed_boundary_spacing).
+// left the hyperthermia example at mean 2r/R 0.90 (0.95 at 1.2, with the boundary seeding of make_graded_density_field).
 inline constexpr double default_gradation = 1.2;
 
 // A P1 (piecewise linear) field on a triangulation, with a uniform bucket grid of triangles for
@@ -82,6 +82,7 @@ class P1SizeField : public SizeField {
   void replace_values(std::vector<double> values);
 
  private:
+  void note_if_constant();  // constant_ = the common value when all values are equal
   bool barycentric_in(int t, Vec2 p, double l[3]) const;
   int nearest_triangle(Vec2 p, int cx, int cy) const;
   int walk_from_hint(Vec2 p, double l[3]) const;
@@ -121,18 +122,13 @@ std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile
 // decrease; g >= 1 (1 makes the field the minimum everywhere on each connected piece). O(E log N).
 DensityField limit_gradation(DensityField density, double gradation);
 
-// Lets a region's boundary spacing bound the density before limit_gradation: every boundary node b
-// (boundary_spacing's nodes, with their spacing as values) lowers the nodal h of the density
-// triangle containing it to at most h_b + slope * |x_v - x_b|. After limit_gradation with the same
-// slope the field grows from the boundary's own spacing at |grad h| <= slope instead of jumping to
-// the density after the first offset layer (a fine fixed boundary against a coarse physics field).
-// Values only decrease. O(B) point locations.
-void seed_boundary_spacing(DensityField& density, const P1SizeField& boundary_spacing, double slope);
-
 // The physics field of a density file as mesh2d queries it: validated as make_density_size_field,
-// seeded by the region's boundary spacing when `boundary_spacing` is given (seed_boundary_spacing,
-// slope g - 1), gradation-limited (limit_gradation, g), P1. One point locator serves the seeding
-// and the field.
+// then, when `boundary_spacing` is given (the region's boundary nodes with their spacing as
+// values), every boundary node b lowers the nodal h of the density triangle containing it to at
+// most h_b + (g - 1) |x_v - x_b|; then gradation-limited (limit_gradation, g); P1. The field so
+// grows from the boundary's own spacing at |grad h| <= g - 1 instead of jumping to the density
+// after the first offset layer (a fine fixed boundary against a coarse physics field). Seeding
+// only lowers values; O(B) point locations, on the same locator as the field's.
 std::unique_ptr<P1SizeField> make_graded_density_field(const DensityField& density, double gradation,
                                                        const P1SizeField* boundary_spacing);
 

@@ -112,33 +112,31 @@ TEST(SizeField, ClampAndBlend) {
 }
 
 TEST(SizeField, BoundarySpacingSeedsTheGradation) {
-  // A coarse density (h = 0.25) over a unit square whose boundary is split at 0.01: after
-  // seed_boundary_spacing and limit_gradation with the same slope, h at every density node is at
+  // A coarse density (h = 0.25) over a unit square whose boundary is split at 0.01: in the field
+  // mesh2d queries (make_graded_density_field: seeded, then limited with the same slope), h at every density node is at
   // most the nearest boundary node's spacing plus slope times the distance to it (the interior
   // grows from the boundary's own spacing) and never above the density.
   const double g = 1.2, slope = g - 1, fine = 0.01, coarse = 0.25;
   BoundaryFile b = test::make_boundary({test::discretise_polygon({{0, 0}, {0, 1}, {1, 1}, {1, 0}}, [&](Vec2) { return fine; })});
   const auto boundary = make_geometric_background(b);
   DensityField d = grid_density(0, 1, 0, 1, 20, [&](Vec2) { return coarse; });
-  DensityField seeded = d;
-  seed_boundary_spacing(seeded, *boundary, slope);
-  const DensityField limited = limit_gradation(seeded, g);
+  const std::vector<double> limited = make_graded_density_field(d, g, boundary.get())->values();
+  ASSERT_EQ(limited.size(), d.nodes.size());
   for (std::size_t i = 0; i < d.nodes.size(); ++i) {
     const Vec2 p = d.nodes[i];
     const double wall = std::min({p.x, p.y, 1 - p.x, 1 - p.y});
-    EXPECT_LE(limited.h[i], coarse + 1e-15);
+    EXPECT_LE(limited[i], coarse + 1e-15);
     // Density nodes are 0.05 apart: the seeds sit on the boundary nodes' own triangles, so the
     // bound holds to within one density edge of the cone.
-    ASSERT_LE(limited.h[i], fine + slope * (wall + 0.05 * std::sqrt(2.0)) + 1e-12) << "node at " << p.x << ", " << p.y;
+    ASSERT_LE(limited[i], fine + slope * (wall + 0.05 * std::sqrt(2.0)) + 1e-12) << "node at " << p.x << ", " << p.y;
   }
   // The centre (0.5, 0.5) is 0.5 from every wall: 0.01 + 0.2 * 0.5 = 0.11 (graph distances along
   // the density's edges are no shorter than straight ones), well below the density's 0.25.
-  const double centre = limited.h[10 * 21 + 10];
+  const double centre = limited[10 * 21 + 10];
   EXPECT_GE(centre, fine + slope * 0.5 - 1e-12);
   EXPECT_LE(centre, fine + slope * (0.5 + 0.05 * std::sqrt(2.0)) + 1e-12);
   // Without seeding the coarse field stays as it was.
-  const DensityField plain = limit_gradation(d, g);
-  for (double h : plain.h) EXPECT_DOUBLE_EQ(h, coarse);
+  for (double h : make_graded_density_field(d, g, nullptr)->values()) EXPECT_DOUBLE_EQ(h, coarse);
 }
 
 TEST(SizeField, GradationLimitBoundsGrowthAlongEdges) {
