@@ -410,8 +410,9 @@ std::vector<Vec2> tip_fans(const BoundaryModel& model, const PieceTips& tips, co
   namespace bgi = boost::geometry::index;
   using RPoint = bg::model::point<double, 2, bg::cs::cartesian>;
   using RBox = bg::model::box<RPoint>;
-  std::optional<bgi::rtree<std::pair<RBox, int>, bgi::rstar<16>>> segments;  // built at the first fan
-  bgi::rtree<RPoint, bgi::rstar<16>> placed;                                     // the fans kept so far
+  std::optional<SegmentBoxes> segments;     // built at the first fan
+  bgi::rtree<RPoint, bgi::rstar<16>> placed;  // the fans kept so far
+  std::vector<int> near;
   const GeometryFile& g = d.geometry;
   for (std::size_t i = 0; i < model.pieces.size(); ++i) {
     const auto& pos = d.piece_positions[i];
@@ -435,19 +436,17 @@ std::vector<Vec2> tip_fans(const BoundaryModel& model, const PieceTips& tips, co
         const double phi = j * std::numbers::pi / fan_triangles, a = next * std::pow(r, j);
         const Vec2 p = c + (u * std::cos(phi) + normal * std::sin(phi)) * a;
         if (!segments) {
-          std::vector<std::pair<RBox, int>> boxes;
-          for (std::size_t k = 0; k < g.segments.size(); ++k) {
-            const Vec2 x = g.points[g.segments[k].a], y = g.points[g.segments[k].b];
-            boxes.push_back({RBox(RPoint(std::min(x.x, y.x), std::min(x.y, y.y)), RPoint(std::max(x.x, y.x), std::max(x.y, y.y))), int(k)});
-          }
-          segments.emplace(boxes.begin(), boxes.end());
+          std::vector<std::array<int, 2>> ends;
+          ends.reserve(g.segments.size());
+          for (const GeometrySegment& sg : g.segments) ends.push_back({sg.a, sg.b});
+          segments.emplace(g.points, ends);
         }
         const double reach = fan_clearance * a;
+        near.clear();
+        segments->boxes_near(p, reach, near);
+        for (const int k : near)
+          if (point_segment_distance(p, g.points[g.segments[k].a], g.points[g.segments[k].b]) < reach) clear = false;
         const RBox query(RPoint(p.x - reach, p.y - reach), RPoint(p.x + reach, p.y + reach));
-        segments->query(bgi::intersects(query), boost::make_function_output_iterator([&](const std::pair<RBox, int>& e) {
-          const GeometrySegment& sg = g.segments[e.second];
-          if (point_segment_distance(p, g.points[sg.a], g.points[sg.b]) < reach) clear = false;
-        }));
         placed.query(bgi::intersects(query), boost::make_function_output_iterator([&](const RPoint& q) {
           if (distance(p, Vec2(bg::get<0>(q), bg::get<1>(q))) < reach) clear = false;
         }));

@@ -284,26 +284,36 @@ namespace bg = boost::geometry;
 namespace bgi = boost::geometry::index;
 using RPoint = bg::model::point<double, 2, bg::cs::cartesian>;
 using RBox = bg::model::box<RPoint>;
-using SegmentTree = bgi::rtree<std::pair<RBox, int>, bgi::rstar<16>>;
 
 }  // namespace
+
+struct SegmentBoxes::Tree {
+  bgi::rtree<std::pair<RBox, int>, bgi::rstar<16>> rtree;
+};
+
+SegmentBoxes::SegmentBoxes(const std::vector<Vec2>& points, const std::vector<std::array<int, 2>>& segments) {
+  std::vector<std::pair<RBox, int>> boxes;
+  boxes.reserve(segments.size());
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const Vec2 a = points[segments[i][0]], b = points[segments[i][1]];
+    boxes.push_back({RBox(RPoint(std::min(a.x, b.x), std::min(a.y, b.y)), RPoint(std::max(a.x, b.x), std::max(a.y, b.y))), int(i)});
+  }
+  tree_ = std::make_unique<Tree>(Tree{{boxes.begin(), boxes.end()}});
+}
+
+SegmentBoxes::~SegmentBoxes() = default;
+
+void SegmentBoxes::boxes_near(Vec2 p, double radius, std::vector<int>& out) const {
+  const RBox query(RPoint(p.x - radius, p.y - radius), RPoint(p.x + radius, p.y + radius));
+  tree_->rtree.query(bgi::intersects(query), boost::make_function_output_iterator(
+                                                 [&](const std::pair<RBox, int>& v) { out.push_back(v.second); }));
+}
 
 std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vector<GapSample>& samples,
                                  double search_radius, const FeatureSizeOptions& options) {
   std::vector<GapWidth> widths(samples.size(), GapWidth{infinity, false});
   if (boundary.segments.empty()) return widths;
-  // An R-tree of segment boxes (bulk-loaded): a query costs O(log n + hits) whatever the ratio of
-  // the query radius to the segment lengths. (A uniform grid of a quarter of the search radius put
-  // 3,000 segments in each cell of a 10^6-vertex loop.)
-  std::vector<std::pair<RBox, int>> boxes;
-  boxes.reserve(boundary.segments.size());
-  for (std::size_t i = 0; i < boundary.segments.size(); ++i) {
-    const Vec2 a = boundary.points[boundary.segments[i][0]], b = boundary.points[boundary.segments[i][1]];
-    boxes.push_back({RBox(RPoint(std::min(a.x, b.x), std::min(a.y, b.y)), RPoint(std::max(a.x, b.x), std::max(a.y, b.y))), int(i)});
-  }
-  const SegmentTree tree(boxes.begin(), boxes.end());
-  boxes.clear();
-  boxes.shrink_to_fit();
+  const SegmentBoxes tree(boundary.points, boundary.segments);
   BoundaryPaths paths(boundary, options.path_ratio * search_radius);
   // Points this close along the boundary are the same point.
   constexpr double contact_tolerance_rel = 1e-9;
@@ -318,9 +328,7 @@ std::vector<GapWidth> gap_widths(const GapQueryInput& boundary, const std::vecto
     const GapSample& sample = samples[k];
     const double radius = std::min(search_radius, sample.radius);
     candidates.clear();
-    const RBox query(RPoint(sample.p.x - radius, sample.p.y - radius), RPoint(sample.p.x + radius, sample.p.y + radius));
-    tree.query(bgi::intersects(query), boost::make_function_output_iterator(
-                                           [&](const std::pair<RBox, int>& v) { candidates.push_back(v.second); }));
+    tree.boxes_near(sample.p, radius, candidates);
     // Segment order, so that ties between equally near segments go the same way on every machine.
     std::sort(candidates.begin(), candidates.end());
     double best = infinity, best2 = radius * radius;

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -86,6 +87,24 @@ struct BoundaryLocation {
 
 // The boundary as the gap search sees it: discrete segments with their piece and arc positions,
 // and the graph of pieces between corner vertices (for path lengths along the boundary).
+// The segments of a polyline set in an R-tree of their bounding boxes (bulk-loaded): a query costs
+// O(log n + hits) whatever the ratio of the query radius to the segment lengths. (A uniform grid of
+// a quarter of the search radius put 3,000 segments in each cell of a 10^6-vertex loop.)
+class SegmentBoxes {
+ public:
+  SegmentBoxes(const std::vector<Vec2>& points, const std::vector<std::array<int, 2>>& segments);
+  ~SegmentBoxes();
+  SegmentBoxes(const SegmentBoxes&) = delete;
+  SegmentBoxes& operator=(const SegmentBoxes&) = delete;
+  // Appends to `out` the segments whose box meets the square of half-side `radius` around p (in
+  // the tree's order; sort them for a machine-independent order).
+  void boxes_near(Vec2 p, double radius, std::vector<int>& out) const;
+
+ private:
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
+};
+
 struct GapQueryInput {
   std::vector<Vec2> points;
   std::vector<std::array<int, 2>> segments;
