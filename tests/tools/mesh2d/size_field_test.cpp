@@ -136,7 +136,8 @@ TEST(SizeField, BoundarySpacingSeedsTheGradation) {
   EXPECT_GE(centre, fine + slope * 0.5 - 1e-12);
   EXPECT_LE(centre, fine + slope * (0.5 + 0.05 * std::sqrt(2.0)) + 1e-12);
   // Without seeding the coarse field stays as it was.
-  for (double h : make_graded_density_field(d, g, nullptr)->values()) EXPECT_DOUBLE_EQ(h, coarse);
+  const auto plain = make_graded_density_field(d, g, nullptr);
+  for (double h : plain->values()) EXPECT_DOUBLE_EQ(h, coarse);
 }
 
 TEST(SizeField, GradationLimitBoundsGrowthAlongEdges) {
