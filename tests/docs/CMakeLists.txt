@@ -1,0 +1,16 @@
+# Every documented command is a test: docs_table checks tests/docs/expectations.json against the
+# pages (a new page, block or changed command without its entry fails); docs_<page> runs one page's
+# commands in a scratch folder and checks their exit statuses (tests/docs/doc_commands.py).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(_doc_commands ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.py)
+add_test(NAME docs_table COMMAND Python3::Interpreter ${_doc_commands} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} --check)
+set_tests_properties(docs_table PROPERTIES LABELS docs)
+file(GLOB _doc_pages RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/*.md ${PROJECT_SOURCE_DIR}/docs/tools/*.md
+  ${PROJECT_SOURCE_DIR}/data/README.md ${PROJECT_SOURCE_DIR}/data/*/README.md)
+foreach(page ${_doc_pages})
+  string(REGEX REPLACE "\\.md$" "" _name ${page})
+  string(REGEX REPLACE "[/.]" "_" _name ${_name})
+  add_test(NAME docs_${_name} COMMAND Python3::Interpreter ${_doc_commands} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} --run ${page})
+  set_tests_properties(docs_${_name} PROPERTIES LABELS docs)
+endforeach()
