@@ -50,7 +50,7 @@ endif()
 install(DIRECTORY scripts/ DESTINATION share/offsetmesh/scripts USE_SOURCE_PERMISSIONS)
 install(DIRECTORY docs/ DESTINATION share/doc/offsetmesh OPTIONAL)
 install(DIRECTORY formats/ DESTINATION share/doc/offsetmesh/formats FILES_MATCHING PATTERN "*.md" PATTERN "*.json")
-install(FILES formats/stage_file.py DESTINATION share/offsetmesh/formats)  # read by scripts/hyperthermia for binary stage files
+install(FILES formats/stage_file.py DESTINATION share/offsetmesh/formats)  # read by the drivers (driver_core.py) for binary stage files
 
 option(OFFSETMESH_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see fuzz/README.md)" OFF)
 if(OFFSETMESH_BUILD_FUZZ)
@@ -60,7 +60,8 @@ endif()
 # Install: the six tools and the driver in PREFIX/bin (cmake --install build --prefix P); a Debian
 # package with CPack (cd build && cpack -G DEB).
 install(TARGETS data_input pre_process mesh2d post_process fem2d assess RUNTIME DESTINATION bin)
-install(PROGRAMS scripts/adapt DESTINATION bin)
+install(PROGRAMS scripts/adapt scripts/hyperthermia DESTINATION bin)
+install(FILES scripts/driver_core.py DESTINATION bin)  # the drivers' shared module, imported from beside them
 install(DIRECTORY scripts/solvers DESTINATION bin USE_SOURCE_PERMISSIONS)
 install(DIRECTORY data/ DESTINATION share/offsetmesh/data)
 set(CPACK_PACKAGE_NAME offsetmesh)

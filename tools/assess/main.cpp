@@ -17,8 +17,9 @@
 //   one JSON line on stdout: {"converged", "size_change", "norm", "dT_max", "dT_mean", "dT_p95",
 //   "dT_cv", "dT_target", "nodes", "triangles", "h_min", "h_max", "criterion", "error_estimate",
 //   ["exact_error"]}, where dT is the per-element temperature change (max - min nodal T).
-// Exit status: 0 converged, 3 not converged (also every first iteration, without --previous),
-//   1 bad input or failed computation, 2 usage.
+// Exit status: 0 it ran (converged or not: the verdict is "converged" in the JSON line and the
+//   loop's driver reads it there, so a `set -e` script can run one iteration by hand), 1 bad
+//   input or failed computation, 2 usage.
 // Sample runs:
 //   assess W/grid.json W/solution.json W/system.json -o W
 //   assess W2/grid.json W2/solution.json W2/system.json -o W2 --previous W/density.json
@@ -30,13 +31,6 @@
 #include "libcommon/cli.hpp"
 #include "tools/assess/assessment.hpp"
 
-namespace {
-
-// Exit status when the loop has not converged yet (documented in the header above).
-constexpr int exit_not_converged = 3;
-
-}  // namespace
-
 int main(int argc, char** argv) {
   using namespace offsetmesh;
   assess::AssessPaths paths;
@@ -47,14 +41,14 @@ int main(int argc, char** argv) {
   long target_nodes = 0;
   CLI::Option *previous_opt = nullptr, *resolution_opt = nullptr, *min_opt = nullptr, *max_opt = nullptr,
               *gradation_opt = nullptr, *nodes_opt = nullptr, *error_opt = nullptr, *interval_opt = nullptr;
-  bool converged = false;
 
   const int status = run_tool(
       argc, argv, "assess", "Mesh assessment: the physics size field for the next mesh, convergence, contours",
       true,
       [&](CLI::App& app) {
-        app.footer("Exit status: 0 converged, 3 not converged (also the first iteration, without --previous), "
-                   "1 bad input, 2 usage. stdout: one JSON line (converged, size_change, dT_mean, dT_p95, ...).");
+        app.footer("Exit status: 0 ran (converged or not: see \"converged\" in the JSON line; the first "
+                   "iteration, without --previous, is never converged), 1 bad input, 2 usage. stdout: one JSON line "
+                   "(converged, size_change, dT_mean, dT_p95, ...).");
         app.add_option("grid", paths.grid, "grid file (W/grid.json)")->required();
         app.add_option("solution", paths.solution, "solution file (W/solution.json)")->required();
         app.add_option("system", paths.system, "system file (W/system.json)")->required();
@@ -97,8 +91,6 @@ int main(int argc, char** argv) {
         if (interval_opt->count()) options.contour_interval = contour_interval;
         const assess::AssessResult result = assess::run_assess(paths, options);
         std::cout << assess::result_json_line(result) << std::endl;
-        converged = result.converged;
       });
-  if (status != 0) return status;
-  return converged ? 0 : exit_not_converged;
+  return status;
 }
