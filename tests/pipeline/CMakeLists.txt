@@ -21,3 +21,9 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consumers/CMakeLists.txt)
   add_subdirectory(consumers)
 endif()
+# The drivers under faults and hostile input (Python stdlib unittest): ownership of OUTDIR, the
+# lock, signals, resume by content, warnings, non-UTF-8, solver commands, --method.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME driver_faults_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/driver_faults_test.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/bin ${PROJECT_BINARY_DIR}/test-scratch/driver_faults_test)

@@ -1,6 +1,6 @@
 // scripts/adapt and Makefile.pipeline as a user meets them: a geometry-only run publishes the
 // results and a report.json as formats/report.md says; a failing stage exits 1 with the stage's
-// message and leaves no mesh.msh; usage errors exit 2; make rebuilds only what changed; a rerun
+// message and leaves the earlier results as they were; usage errors exit 2; make rebuilds only what changed; a rerun
 // resumes from the last good stage (stage stamps by content) and gives the clean run's bytes; the
 // resource guards' options are forwarded.
 #include <gtest/gtest.h>
@@ -60,10 +60,13 @@ TEST(AdaptDriver, GeometryOnlyRunPublishesResultsAndReport) {
   EXPECT_LE(it.at("bandwidth_after").get<long>(), it.at("bandwidth_before").get<long>());
 }
 
-TEST(AdaptDriver, FailingStageExitsOneAndLeavesNoMesh) {
+// A failing stage exits 1 with its message; the earlier run's published results are left as
+// they were (the report beside them still describes them), and nothing of the failed run is published.
+TEST(AdaptDriver, FailingStageExitsOneAndKeepsTheEarlierResults) {
   const std::string out = test::scratch_dir("AdaptDriver.Failing");
   ASSERT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + out + "' --boundary-resolution 30"), out + ".ok.log"), 0);
   ASSERT_TRUE(fs::exists(out + "/mesh.msh"));
+  const std::string mesh = read_file_text(out + "/mesh.msh"), report = read_file_text(out + "/report.json");
   // A bow tie: its outer contour encloses no area; data_input rejects it.
   const std::string bad = out + ".bowtie.json";
   write_file_atomic(bad, "[[[0,0],[10,10],[10,0],[0,10]]]\n");
@@ -72,8 +75,13 @@ TEST(AdaptDriver, FailingStageExitsOneAndLeavesNoMesh) {
   const std::string text = read_file_text(log);
   EXPECT_NE(text.find("data_input"), std::string::npos) << text;
   EXPECT_NE(text.find("bowtie.json"), std::string::npos) << text;
-  EXPECT_FALSE(fs::exists(out + "/mesh.msh")) << "a failed run must not leave a mesh behind";
-  EXPECT_FALSE(fs::exists(out + "/report.json"));
+  EXPECT_TRUE(read_file_text(out + "/mesh.msh") == mesh) << "a failed run changed the earlier mesh";
+  EXPECT_TRUE(read_file_text(out + "/report.json") == report);
+  // A fresh folder: a failed run publishes nothing.
+  const std::string fresh = test::scratch_dir("AdaptDriver.FailingFresh");
+  EXPECT_EQ(test::run_command(adapt("'" + bad + "' -o '" + fresh + "'"), fresh + ".log"), 1);
+  EXPECT_FALSE(fs::exists(fresh + "/mesh.msh"));
+  EXPECT_FALSE(fs::exists(fresh + "/report.json"));
 }
 
 TEST(AdaptDriver, UsageErrorsExitTwo) {
@@ -87,7 +95,7 @@ TEST(AdaptDriver, UsageErrorsExitTwo) {
 
 // Make semantics by content: run; a broken option of a later stage (mesh2d's size expression)
 // fails at mesh2d with its message after skipping the good geometry stages, and leaves nothing of
-// mesh2d or after it; fixed, the rerun skips data_input and pre_process and gives the bytes of a
+// mesh2d or after it in the iteration (the published results stay the first run's); fixed, the rerun skips data_input and pre_process and gives the bytes of a
 // clean run; a third run skips everything; a tampered intermediate file is rebuilt by its stage
 // only (what follows sees the same content and stays skipped); --force redoes everything.
 TEST(AdaptDriver, RerunAfterAFixResumesFromTheLastGoodStage) {
@@ -97,6 +105,7 @@ TEST(AdaptDriver, RerunAfterAFixResumesFromTheLastGoodStage) {
   ASSERT_EQ(test::run_command(adapt(base + "'" + out + "'"), out + ".1.log"), 0) << read_file_text(out + ".1.log");
   const auto geometry_time = fs::last_write_time(out + "/iter-1/geometry.json");
   const auto boundary_time = fs::last_write_time(out + "/iter-1/regions/region-1.boundary.json");
+  const std::string first_report = read_file_text(out + "/report.json");
 
   EXPECT_EQ(test::run_command(adapt(base + "'" + out + "' --size-expr '1*'"), out + ".2.log"), 1);
   std::string log = read_file_text(out + ".2.log");
@@ -105,8 +114,9 @@ TEST(AdaptDriver, RerunAfterAFixResumesFromTheLastGoodStage) {
   EXPECT_TRUE(contains(log, "mesh2d (region 1")) << log;
   EXPECT_TRUE(contains(log, "size expression")) << log;
   EXPECT_FALSE(contains(log, "post_process")) << "the driver went past the failing stage: " << log;
-  for (const char* f : {"mesh.msh", "report.json", "iter-1/regions/region-1.mesh.json", "iter-1/grid.json", "iter-1/mesh.msh"})
+  for (const char* f : {"iter-1/regions/region-1.mesh.json", "iter-1/grid.json", "iter-1/mesh.msh"})
     EXPECT_FALSE(fs::exists(out + "/" + f)) << f << " left behind by the failed run";
+  EXPECT_TRUE(read_file_text(out + "/report.json") == first_report) << "the failed run changed the published report";
 
   ASSERT_EQ(test::run_command(adapt(base + "'" + out + "' --size-expr 1"), out + ".3.log"), 0) << read_file_text(out + ".3.log");
   log = read_file_text(out + ".3.log");
