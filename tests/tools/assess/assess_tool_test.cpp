@@ -105,7 +105,7 @@ Json last_json_line(const std::string& path) {
 TEST(AssessTool, FirstIterationWritesDensityAndPicturesAndIsNotConverged) {
   const Case c = write_case("assess_first_iteration");
   const std::string out = c.dir + "/W";
-  ASSERT_EQ(run_command(inputs(c) + " -o " + out + " -q > " + c.dir + "/line.json"), 3);
+  ASSERT_EQ(run_command(inputs(c) + " -o " + out + " -q > " + c.dir + "/line.json"), 0);  // ran: not converged is a verdict, not a failure
   const Json line = last_json_line(c.dir + "/line.json");
   EXPECT_FALSE(line["converged"].get<bool>());
   EXPECT_TRUE(line["size_change"].is_null());
@@ -128,7 +128,7 @@ TEST(AssessTool, FirstIterationWritesDensityAndPicturesAndIsNotConverged) {
 
 TEST(AssessTool, SameSolutionAgainstItsOwnDensityHasConverged) {
   const Case c = write_case("assess_converged");
-  ASSERT_EQ(run_command(inputs(c) + " -o " + c.dir + "/A -q > /dev/null"), 3);
+  ASSERT_EQ(run_command(inputs(c) + " -o " + c.dir + "/A -q > /dev/null"), 0);
   ASSERT_EQ(run_command(inputs(c) + " -o " + c.dir + "/B -q --previous " + c.dir + "/A/density.json > " + c.dir +
                         "/line.json"),
             0);
@@ -138,7 +138,8 @@ TEST(AssessTool, SameSolutionAgainstItsOwnDensityHasConverged) {
   // A much finer resolution moves the size by far more than the tolerance: not converged.
   ASSERT_EQ(run_command(inputs(c) + " -o " + c.dir + "/C -q --physics-resolution 40 --previous " + c.dir +
                         "/A/density.json > " + c.dir + "/line2.json"),
-            3);
+            0);
+  EXPECT_FALSE(last_json_line(c.dir + "/line2.json")["converged"].get<bool>());
   EXPECT_GT(last_json_line(c.dir + "/line2.json")["size_change"].get<double>(), 0.5);
 }
 
@@ -146,7 +147,7 @@ TEST(AssessTool, ZzCriterionAndExitStatusForUsageAndBadInput) {
   const Case c = write_case("assess_zz_and_errors");
   ASSERT_EQ(run_command(inputs(c) + " -o " + c.dir + "/Z -q --criterion zz --target-nodes 2000 > " + c.dir +
                         "/line.json"),
-            3);
+            0);
   const Json line = last_json_line(c.dir + "/line.json");
   EXPECT_EQ(line["criterion"], "zz");
   EXPECT_GT(line["error_estimate"].get<double>(), 0.0);
@@ -177,7 +178,7 @@ TEST(AssessTool, ZzCriterionAndExitStatusForUsageAndBadInput) {
 TEST(AssessTool, BlockedOutputLeavesNoMixedSet) {
   const Case c = write_case("assess_blocked_output");
   const std::string out = c.dir + "/W";
-  ASSERT_EQ(run_command(inputs(c) + " -o " + out + " -q > /dev/null"), 3);
+  ASSERT_EQ(run_command(inputs(c) + " -o " + out + " -q > /dev/null"), 0);
   for (const char* f : {"density.json", "contours.png", "density.png"}) ASSERT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
   fs::remove(out + "/density.png");
   fs::create_directory(out + "/density.png");
