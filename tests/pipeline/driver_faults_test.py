@@ -311,6 +311,21 @@ class Messages(unittest.TestCase):
         self.assertFalse(r["converged"])
         self.assertIn("not converged after --max-iterations 1", err)
 
+    def test_a_pre_process_warning_reaches_the_user_under_q(self):
+        w = scratch("warning-seed")
+        with open(os.path.join(SOURCE, "data", "plate", "problem.json"), encoding="utf-8") as f:
+            problem = json.load(f)
+        problem["regions"] = [{"name": "outside", "material": "steel", "seed": [500, 500]}]
+        problem.setdefault("materials", {"steel": {"k": 1, "c": 1}})
+        path = os.path.join(w, "problem.json")
+        with open(path, "w") as f:
+            json.dump(problem, f)
+        status, err = adapt(path, "-o", os.path.join(w, "out"), "--boundary-resolution", 20, "-q")
+        self.assertEqual(status, 0, err)
+        self.assertIn("lies outside every loop", err)
+        self.assertTrue(any(x["stage"] == "pre_process" and "outside every loop" in x["message"]
+                            for x in report(os.path.join(w, "out"))["warnings"]))
+
     def test_non_utf8_input_and_output_give_a_message_not_a_traceback(self):
         w = scratch("latin1")
         with open(SMALL, "rb") as f:
@@ -372,6 +387,22 @@ class Solvers(unittest.TestCase):
             self.assertIn(message, err, what)
             for n, data in good.items():
                 self.assertEqual(read(os.path.join(out, n)), data, f"{what}: {n} changed")
+
+
+class Physics(unittest.TestCase):
+    def test_an_unstable_explicit_solve_is_an_error_not_converged(self):
+        w = scratch("unstable")
+        with open(BLADE, encoding="utf-8") as f:
+            problem = json.load(f)
+        # theta 0 with a step far above the stable one: the field grows by orders of magnitude a step.
+        problem["time"] = {"mode": "transient", "theta": 0, "dt": 0.05, "steps": 40}
+        path = os.path.join(w, "problem.json")
+        with open(path, "w") as f:
+            json.dump(problem, f)
+        status, err = adapt(path, "-o", os.path.join(w, "out"), "--max-iterations", 2)
+        self.assertEqual(status, 1, err)
+        self.assertTrue("blew up" in err or "not finite" in err or "unstable" in err, err)
+        self.assertFalse(os.path.exists(os.path.join(w, "out", "report.json")))
 
 
 class Hyperthermia(unittest.TestCase):
