@@ -194,6 +194,7 @@ class StageRunner:
         self.running = set()
         self.guard = threading.RLock()
         self.stopped = None  # the signal that stopped the run
+        self.spawning = False  # the main thread is between starting a stage and registering it
 
     def install_signal_handlers(self):
         for s in (signal.SIGINT, signal.SIGTERM):
@@ -203,7 +204,9 @@ class StageRunner:
         first = self.stopped is None
         self.stopped = signum
         self.stop_all()
-        if first:
+        # While the main thread starts a stage the exception waits: the stage, once registered,
+        # is stopped and Interrupted raised there (never an unregistered orphan).
+        if first and not self.spawning:
             raise Interrupted(signum)
 
     def stop_all(self):
@@ -219,16 +222,25 @@ class StageRunner:
         with the stage's own message (its stderr) on failure."""
         self.log.detail("$ " + " ".join(shlex.quote(display_path(a)) for a in argv))
         start = time.monotonic()
+        main = threading.current_thread() is threading.main_thread()
         with self.guard:
-            if self.stopped is not None:
-                raise Interrupted(self.stopped)
+            if main:
+                self.spawning = True
             try:
-                proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                        start_new_session=True, pass_fds=self.keep_fds)
-            except OSError as e:
-                raise DriverError(f"{stage}: cannot run {display_path(argv[0])}: {e.strerror or e}")
-            self.running.add(proc)
+                if self.stopped is not None:
+                    raise Interrupted(self.stopped)
+                try:
+                    proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                            stderr=subprocess.PIPE, start_new_session=True, pass_fds=self.keep_fds)
+                except OSError as e:
+                    raise DriverError(f"{stage}: cannot run {display_path(argv[0])}: {e.strerror or e}")
+                self.running.add(proc)
+            finally:
+                if main:
+                    self.spawning = False
         try:
+            if self.stopped is not None:  # a signal came while the stage was being started
+                raise Interrupted(self.stopped)
             out, err = proc.communicate()
         except BaseException:
             try:
