@@ -4,7 +4,7 @@
 #   bench/fem2d_vs_freefem.sh BUILD_DIR [CELLS...]     (default cells: 99 315 999)
 # One process per size and solver, so peak memory belongs to that run. Prints one JSON line per run:
 # fem2d lines from build/bin/fem2d_bench (wall seconds per phase, cpu_s, peak_rss_mb); FreeFem++
-# lines with its own clock() over "problem; solve" (assembly + factorisation + solve, CPU seconds,
+# lines with its own clock() over the operator's assembly + factorisation + solve (CPU seconds,
 # UMFPACK through sparsesolver), the process wall time and peak memory from /usr/bin/time.
 set -euo pipefail
 build=${1:?usage: fem2d_vs_freefem.sh BUILD_DIR [CELLS...]}
@@ -19,7 +19,7 @@ for n in "${cells[@]}"; do
   mkdir -p "$dir"
   "$build/bin/fem2d_bench" --cells "$n" --solver direct --write "$dir"
   "$build/bin/fem2d_bench" --cells "$n" --solver amg
-  python3 "$here/scripts/solvers/freefem_system.py" edp "$dir/mesh.mesh" "$dir/system.json" "$dir/solve.edp" "$dir/T.txt"
+  python3 "$here/scripts/solvers/freefem_system.py" edp "$dir/mesh.mesh" "$dir/system.json" "$dir"
   /usr/bin/time -f "%e %M" -o "$dir/time.txt" FreeFem++ -nw -ne -v 0 "$dir/solve.edp" >"$dir/ff.log" 2>&1
   read -r wall rss_kb <"$dir/time.txt"
   solve=$(sed -n 's/.*freefem solve seconds \([0-9.e+-]*\).*/\1/p' "$dir/ff.log")

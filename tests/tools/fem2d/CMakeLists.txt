@@ -9,3 +9,10 @@ add_dependencies(fem2d_stage_test fem2d)
 offsetmesh_add_test(fem2d_freefem_test SOURCES test_freefem.cpp LIBS fem2d_test_grids)
 offsetmesh_add_test(fem2d_linear_solver_test SOURCES test_linear_solver.cpp LIBS fem2d_test_grids)
 offsetmesh_add_test(fem2d_assembly_test SOURCES test_assembly.cpp LIBS fem2d_test_grids)
+
+# FreeFem++ against fem2d on the data/ examples and the plate with physics of every kind (Python).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME fem2d_freefem_cases_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/freefem_cases_test.py ${PROJECT_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-scratch/fem2d_freefem_cases
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
