@@ -21,3 +21,10 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consumers/CMakeLists.txt)
   add_subdirectory(consumers)
 endif()
+
+# Makefile.pipeline's loop against scripts/adapt, its options stamps and its errors (Python).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME make_loop_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_loop_test.py ${PROJECT_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-scratch/make_loop
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
