@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Makefile.pipeline drives the whole loop: `make adapt` runs OUT/iter-K with assess --previous
 and stops on assess's verdict, giving byte-identical meshes to scripts/adapt on the blade (the
-adaptive boundary, and the fixed boundary with the paper's placement); a changed option reruns
-the stages it changes and nothing else; an input inside W's own outputs and two batch inputs
+adaptive boundary, and the fixed boundary with the paper's placement) and on the seven-region
+hyperthermia section under -j2; a changed option reruns the stages it changes and nothing else; an input inside W's own outputs and two batch inputs
 mapping to one folder are errors naming them; `batch solve` solves and adapts.
 
     make_loop_test.py BIN_DIR SOURCE_DIR SCRATCH_DIR
@@ -86,6 +86,16 @@ def blade_fixed_boundary_matches_adapt():
     make("adapt", f"PROBLEM={BLADE}", f"OUT={work}/make", "BOUNDARY=fixed", "PLACEMENT=paper")
     assert verdict(f"{work}/make")["final_iteration"] == adapt_report(f"{work}/adapt")["final_iteration"]
     same_meshes(f"{work}/make", f"{work}/adapt", "blade, fixed boundary, paper placement")
+
+
+def hyperthermia_loop_matches_adapt():
+    """Seven regions meshed in parallel (make -j2), disc sources: the same meshes as scripts/adapt."""
+    work = folder("hyperthermia")
+    problem = os.path.join(SOURCE, "data", "hyperthermia", "problem.json")
+    S.run([os.path.join(SOURCE, "scripts", "adapt"), problem, "-o", f"{work}/adapt", "-q"], ok=(0, 3))
+    make("-j2", "adapt", f"PROBLEM={problem}", f"OUT={work}/make")
+    assert verdict(f"{work}/make")["converged"] == adapt_report(f"{work}/adapt")["converged"]
+    same_meshes(f"{work}/make", f"{work}/adapt", "hyperthermia, make -j2")
 
 
 def max_iterations_stops_unconverged():
@@ -178,6 +188,7 @@ if __name__ == "__main__":
     sys.exit(stages.main([
         ("blade: make adapt = scripts/adapt", blade_loop_matches_adapt),
         ("blade: fixed boundary, paper placement = scripts/adapt", blade_fixed_boundary_matches_adapt),
+        ("hyperthermia: make -j2 adapt = scripts/adapt", hyperthermia_loop_matches_adapt),
         ("MAX_ITERATIONS stops unconverged", max_iterations_stops_unconverged),
         ("METHOD=paper", paper_method),
         ("options rerun what they change", options_rerun_what_they_change),
