@@ -2,8 +2,9 @@
 """Makefile.pipeline drives the whole loop: `make adapt` runs OUT/iter-K with assess --previous
 and stops on assess's verdict, giving byte-identical meshes to scripts/adapt on the blade (the
 adaptive boundary, and the fixed boundary with the paper's placement) and on the seven-region
-hyperthermia section under -j2; a changed option reruns the stages it changes and nothing else; an input inside W's own outputs and two batch inputs
-mapping to one folder are errors naming them; `batch solve` solves and adapts.
+hyperthermia section under -j2; a changed option reruns the stages it changes and nothing else;
+an input inside W's own outputs and two batch inputs mapping to one folder are errors naming
+them; `batch solve` solves and adapts.
 
     make_loop_test.py BIN_DIR SOURCE_DIR SCRATCH_DIR
 """
