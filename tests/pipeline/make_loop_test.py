@@ -173,6 +173,9 @@ def batch_same_folder_is_an_error():
     proc = make("batch", f"PROBLEMS={PLATE} {SOURCE}/data/plate/plate.igs", f"OUT={out}", ok=(2,))
     assert PLATE in proc.stderr and "plate.igs" in proc.stderr and "same folder" in proc.stderr, proc.stderr
     assert not os.path.exists(out), "the refused batch wrote something"
+    proc = make("batch", f"PROBLEMS={BLADE} {SOURCE}/data/no-such-problem.json", f"OUT={out}", ok=(2,))
+    assert "no-such-problem.json: no such input file" in proc.stderr, proc.stderr
+    assert not os.path.exists(out), "a batch with a missing input ran the others"
 
 
 def batch_solve_adapts():
