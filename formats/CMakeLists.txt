@@ -1,5 +1,6 @@
 add_library(offsetmesh_formats
   json_io.cpp
+  name_check.cpp
   encoding.cpp
   vtu_writer.cpp
   boundary_file.cpp

@@ -1,6 +1,8 @@
 // Geometry file reader and writer. Layout and constraints: formats/geometry.md.
 #include "formats/geometry_file.hpp"
 
+#include <set>
+
 #include "formats/json_io.hpp"
 #include "libcommon/atomic_file.hpp"
 
@@ -34,10 +36,23 @@ void validate_geometry(const GeometryFile& g, const std::string& file) {
       fail(file, item("segments", i), "entity index " + std::to_string(s.entity) + " out of range (" +
                                           std::to_string(g.entities.size()) + " entities)");
   }
+  check_unique_ids(file, "materials", g.materials);
+  std::set<std::string> material_names;
+  for (std::size_t i = 0; i < g.materials.size(); ++i) {
+    if (g.materials[i].name.empty()) fail(file, item("materials", i), "a material needs a name");
+    if (!material_names.insert(g.materials[i].name).second)
+      fail(file, item("materials", i), "material name '" + g.materials[i].name + "' appears twice");
+  }
+  auto check_listed = [&](const std::string& where, const std::string& name) {
+    if (!g.materials.empty() && !material_names.count(name))
+      fail(file, where, "material '" + name + "' is not listed in \"materials\"");
+  };
+  check_listed("default_material", g.default_material);
   for (std::size_t r = 0; r < g.regions.size(); ++r) {
     const RegionDef& def = g.regions[r];
     const std::string where = item("regions", r);
     if (def.material.empty()) fail(file, where + ".material", "a region needs a material name");
+    check_listed(where + ".material", def.material);
     if (!def.seed && !def.loop_entity) fail(file, where, "a region needs a \"seed\" point or a \"loop_entity\"");
     if (def.seed && (!std::isfinite(def.seed->x) || !std::isfinite(def.seed->y)))
       fail(file, where + ".seed", "coordinate is not finite");
@@ -113,6 +128,11 @@ GeometryFile read_geometry_file(const std::string& path) {
       }
     }
     g.default_material = root.string_or("default_material", "default");
+    if (root.has("materials")) {
+      const JsonCursor materials = root.at("materials");
+      g.materials.resize(materials.size());
+      for (std::size_t i = 0; i < g.materials.size(); ++i) g.materials[i] = read_material_ref(materials.at(i));
+    }
     if (root.has("holes")) g.holes = read_points(root.at("holes"));
     if (root.has("fixed_points")) g.fixed_points = read_ints(root.at("fixed_points"));
     if (root.has("convex_hull")) g.convex_hull = root.at("convex_hull").boolean();
@@ -141,6 +161,12 @@ void write_geometry_file(const std::string& path, const GeometryFile& geometry, 
     w.key("physics_resolution"); w.integer(geometry.physics_resolution);
     w.key("h0"); w.number(geometry.h0);
     w.key("default_material"); w.string(geometry.default_material);
+    w.key("materials");
+    {
+      Json materials = Json::array();
+      for (const MaterialRef& m : geometry.materials) materials.push_back(material_ref_json(m));
+      w.value(materials);
+    }
     w.key("convex_hull"); w.boolean(geometry.convex_hull);
     w.key("groups"); w.groups(geometry.groups);
     w.key("regions"); w.value(regions);

@@ -41,6 +41,11 @@ struct GeometryFile {
   std::vector<BoundaryGroup> groups;
   std::vector<RegionDef> regions;
   std::string default_material = "default";
+  // The material table: every material name the regions and default_material use, with the id
+  // the system file gives it (data_input writes both from one list). pre_process numbers the
+  // regions' materials by it, so the grid's ids are the system file's with or without --system.
+  // Empty in files written before the table existed.
+  std::vector<MaterialRef> materials;
   std::vector<Vec2> holes;            // hole seed points: the face containing one is not meshed
   std::vector<int> fixed_points;      // indices of points that must become mesh nodes (free vertices)
   bool convex_hull = false;           // Triangle's -c: the convex hull closes the domain

@@ -125,6 +125,10 @@ void validate_system(const SystemFile& s, const std::string& file) {
     const std::string where = item("boundary_conditions", i);
     if (!group_ids.count(bc.group))
       fail(file, where + ".group", "boundary group " + std::to_string(bc.group) + " is not listed in \"groups\"");
+    for (const BoundaryGroup& g : s.groups)
+      if (g.id == bc.group && !g.name.empty() && !bc.group_name.empty() && g.name != bc.group_name)
+        fail(file, where + ".group_name", "'" + bc.group_name + "', but group " + std::to_string(bc.group) + " is '" +
+                                              g.name + "' in \"groups\"");
     if (!bc_groups.insert(bc.group).second)
       fail(file, where + ".group", "boundary group " + std::to_string(bc.group) + " has a second boundary condition");
     if (bc.type == BcType::robin) {

@@ -37,6 +37,7 @@ GeometryFile sample_geometry() {
   by_loop.loop_entity = 0;
   g.regions = {plate, by_loop};
   g.default_material = "air";
+  g.materials = {{2, "steel"}, {1, "air"}};
   g.holes = {{0.5, 0.45}};
   g.fixed_points = {7};
   g.convex_hull = true;

@@ -105,6 +105,11 @@ TEST(FormatRoundTrip, Geometry) {
     }
   }
   EXPECT_EQ(a.default_material, b.default_material);
+  ASSERT_EQ(a.materials.size(), b.materials.size());
+  for (std::size_t i = 0; i < a.materials.size(); ++i) {
+    EXPECT_EQ(a.materials[i].id, b.materials[i].id);
+    EXPECT_EQ(a.materials[i].name, b.materials[i].name);
+  }
   expect_same(a.holes, b.holes);
   EXPECT_EQ(a.fixed_points, b.fixed_points);
   EXPECT_EQ(a.convex_hull, b.convex_hull);
