@@ -75,6 +75,8 @@ DataInputResult run_data_input(const DataInputOptions& options) {
     PhaseTimer timer("discretise boundary");
     result.geometry = discretise(model, options.discretisation, &result.report);
   }
+  // The geometry's material table is the system's: one numbering for every later stage.
+  for (const MaterialProps& m : result.system.materials) result.geometry.materials.push_back({m.id, m.name});
   log_verbose(std::to_string(result.geometry.points.size()) + " boundary points, " +
               std::to_string(result.geometry.segments.size()) + " segments, h0 " + std::to_string(result.geometry.h0) +
               ", " + std::to_string(result.report.iterations) + " feature-size rounds");

@@ -6,8 +6,11 @@
 //   counter-clockwise (region on the right); interface loops shared by two regions carry identical
 //   point ids; slits and free vertices go to the region holding them; sources are located.
 // Reads:  geometry file (formats/geometry_file.hpp): points, spacing, segments (group, entity),
-//   regions (seed / loop_entity, material, max_size), default_material, holes, fixed_points,
-//   convex_hull, h0. With --system: the system file's materials (ids) and disc/point sources.
+//   regions (seed / loop_entity, material, max_size), default_material, the material table
+//   (materials: the system file's ids, so the regions' material ids are the same with or without
+//   --system), holes, fixed_points, convex_hull, h0. With --system: the disc/point sources to
+//   locate; its materials and groups must agree with the geometry's by id and name (exit 1 naming
+//   both files otherwise).
 // Writes: OUT/region-K.boundary.json (K = 1..n, formats/boundary_file.hpp) and OUT/index.json
 //   (tools/pre_process/README.md). Invalid geometry (open loop, self-intersecting or crossing
 //   loops, zero-length or duplicate segment, duplicate point) exits 1 naming entity and coordinates.
@@ -30,7 +33,7 @@ int main(int argc, char** argv) {
       argc, argv, "pre_process", "Split a geometry file into one boundary file per material region", true,
       [&](CLI::App& app) {
         app.add_option("geometry", geometry_path, "geometry file written by data_input")->required();
-        app.add_option("--system", system_path, "system file: material ids and sources to locate");
+        app.add_option("--system", system_path, "system file: the sources to locate; its materials and groups must match the geometry's");
       },
       [&](const offsetmesh::CommonOptions& options) {
         using namespace offsetmesh;
@@ -44,7 +47,7 @@ int main(int argc, char** argv) {
           if (!system_path.empty()) system = read_system_file(system_path);
         }
         const pre_process::RegionSplit split =
-            pre_process::split_regions(geometry, geometry_path, system ? &*system : nullptr);
+            pre_process::split_regions(geometry, geometry_path, system ? &*system : nullptr, system_path);
         {
           PhaseTimer timer("write");
           pre_process::write_region_split(split, options.output);

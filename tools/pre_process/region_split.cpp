@@ -11,6 +11,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "formats/name_check.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "tools/pre_process/face_extraction.hpp"
@@ -171,7 +172,8 @@ std::vector<std::vector<int>> slit_chains(const SegmentGraph& g, const std::vect
 
 }  // namespace
 
-RegionSplit split_regions(const GeometryFile& geometry, const std::string& path, const SystemFile* system) {
+RegionSplit split_regions(const GeometryFile& geometry, const std::string& path, const SystemFile* system,
+                          const std::string& system_path) {
   std::unique_ptr<SegmentGraph> graph_ptr;
   {
     PhaseTimer timer("segment graph");
@@ -253,20 +255,35 @@ RegionSplit split_regions(const GeometryFile& geometry, const std::string& path,
     return resolved[f] = face_def[f] >= 0 && in_domain[f] ? face_def[f] : resolve(faces.face_parent(f));
   };
 
-  // 3. Material ids: the system file's when given, else the order of first mention.
+  // 3. Material ids: the geometry's material table (the system file's numbering, written beside
+  // it by data_input), so the ids are the same with or without --system; a system file given
+  // must agree with it. A geometry without the table: the system file's, else the order of
+  // first mention (which need not be the system file's: fem2d then refuses the grid).
   std::map<std::string, int> material_id;
-  if (system)
+  if (system) {
+    const std::string remedy = "pass the system file data_input wrote beside " + path + ", or rerun data_input";
+    std::vector<NamedId> system_materials;
+    for (const MaterialProps& m : system->materials) system_materials.push_back({m.id, m.name});
+    check_names_agree("material", path, named_ids(geometry.materials), system_path, system_materials, remedy);
+    check_names_agree("boundary group", path, named_ids(geometry.groups), system_path, named_ids(system->groups), remedy);
+  }
+  if (!geometry.materials.empty())
+    for (const MaterialRef& m : geometry.materials) material_id.emplace(m.name, m.id);
+  else if (system)
     for (const MaterialProps& m : system->materials) material_id.emplace(m.name, m.id);
+  else
+    log_warning(path + ": no \"materials\" table (an older data_input wrote it): material ids follow the order of "
+                       "first mention; pass --system W/system.json to number them as the system file does");
   auto id_of_material = [&](const std::string& name) {
     if (auto it = material_id.find(name); it != material_id.end()) return it->second;
-    if (system && !system->materials.empty())
-      log_warning(path + ": material '" + name + "' is not in the system file; given a new id");
+    if (!geometry.materials.empty() || (system && !system->materials.empty()))
+      log_warning(path + ": material '" + name + "' is not in the material table; given a new id");
     int next = 1;
     for (const auto& [n, id] : material_id) next = std::max(next, id + 1);
     material_id.emplace(name, next);
     return next;
   };
-  if (!system || system->materials.empty()) {
+  if (geometry.materials.empty() && (!system || system->materials.empty())) {
     for (const RegionDef& def : geometry.regions) id_of_material(def.material);
     id_of_material(geometry.default_material);
   }

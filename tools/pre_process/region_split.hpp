@@ -27,10 +27,13 @@ struct RegionSplit {
   RegionIndex index;
 };
 
-// `geometry_path` names the file in messages; `system` (optional) gives material ids and the
-// sources to locate.
+// `geometry_path` names the file in messages; `system` (optional, named `system_path` in
+// messages) gives the sources to locate, and its materials and groups must agree with the
+// geometry's by id and name. Material ids come from the geometry's material table (the system
+// file's numbering); a geometry without one takes the system's ids, else the order of first
+// mention.
 RegionSplit split_regions(const GeometryFile& geometry, const std::string& geometry_path,
-                          const SystemFile* system = nullptr);
+                          const SystemFile* system = nullptr, const std::string& system_path = "the system file");
 
 // Writes region-K.boundary.json for every region and index.json into `folder` (created if needed).
 void write_region_split(const RegionSplit& split, const std::string& folder);

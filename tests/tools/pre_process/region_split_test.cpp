@@ -294,6 +294,37 @@ TEST(PreProcessRegions, SourcesAndMaterialIdsFromSystem) {
   EXPECT_EQ(split.index.sources[2].region, 0);
 }
 
+// The geometry's material table numbers the materials, with or without a system file; a system
+// file that numbers them otherwise is refused naming both files and the material.
+TEST(PreProcessRegions, MaterialIdsFromGeometryTableAndSystemMustAgree) {
+  GeometryBuilder b;
+  b.square(0, 0, 10, "outer");
+  b.square(4, 4, 2, "inner", 0);
+  b.g.regions = {{"core", "tumour", Vec2{5, 5}, std::nullopt, std::nullopt}};
+  b.g.materials = {{7, "default"}, {3, "tumour"}};
+  const auto alone = split_regions(b.g, "g.json");
+  ASSERT_EQ(alone.regions.size(), 2u);
+  EXPECT_EQ(alone.regions[0].material.id, 7);
+  EXPECT_EQ(alone.regions[1].material.id, 3);
+  EXPECT_EQ(alone.index.regions[1].material_id, 3);
+  SystemFile system;
+  system.materials = {{7, "default"}, {3, "tumour"}};
+  const auto with = split_regions(b.g, "g.json", &system, "s.json");
+  EXPECT_EQ(with.regions[1].material.id, 3);
+  system.materials = {{3, "default"}, {7, "tumour"}};
+  try {
+    split_regions(b.g, "g.json", &system, "s.json");
+    ADD_FAILURE() << "a system numbering the materials otherwise must be refused";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("g.json and s.json disagree on material"), std::string::npos) << m;
+  }
+  system.materials = {{7, "default"}, {3, "tumour"}};
+  system.groups = {{1, "rim"}};
+  b.g.groups = {{1, "outer"}};
+  EXPECT_THROW(split_regions(b.g, "g.json", &system, "s.json"), InputError);
+}
+
 TEST(PreProcessRegions, WritesBoundaryFilesAndIndex) {
   GeometryBuilder b;
   b.square(0, 0, 10, "outer");
