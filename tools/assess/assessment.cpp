@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "formats/name_check.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/json_file.hpp"
 #include "libcommon/log.hpp"
@@ -151,6 +152,13 @@ AssessResult run_assess(const AssessPaths& paths, const AssessOptions& options) 
     solution = read_solution_file(paths.solution);
     system = read_system_file(paths.system);
     if (paths.previous) previous = read_density_file(*paths.previous);
+    // The system's materials and groups are the grid's (the solution was solved with them).
+    std::vector<NamedId> system_materials;
+    for (const MaterialProps& m : system.materials) system_materials.push_back({m.id, m.name});
+    const std::string remedy = "the grid and the system file come from different data_input runs; pass the "
+                               "system.json written with the grid's geometry, or remake the grid and the solution";
+    check_names_agree("material", paths.grid, named_ids(grid.materials), paths.system, system_materials, remedy);
+    check_names_agree("boundary group", paths.grid, named_ids(grid.groups), paths.system, named_ids(system.groups), remedy);
   }
   AssessResult result;
   {

@@ -5,7 +5,9 @@
 //           checked), renumbers the nodes with reverse Cuthill-McKee (bandwidth before/after with
 //           -v and in the grid file), attaches boundary groups, and writes the grid and exports.
 // Reads:    W/regions/index.json (offsetmesh-region-index) and the region-K.mesh.json files it
-//           lists; optionally W/system.json (--system) for group and material names.
+//           lists (each mesh's material and groups must be its index entry's); optionally
+//           W/system.json (--system), whose material and group ids and names must be the grid's
+//           (exit 1 naming both files otherwise) and which names groups the meshes left unnamed.
 // Writes:   W/grid.json (formats/grid.md), W/mesh.msh (Gmsh MSH 4.1 ASCII, physical groups named
 //           after materials and boundary groups), W/mesh.vtu (VTK XML, cell data material and
 //           region), W/mesh.mesh (medit, for FreeFem++ readmesh), W/mesh.png (the mesh drawn),
@@ -31,7 +33,7 @@ int main(int argc, char** argv) {
         app.add_option("index", options.index_path, "region index written by pre_process (W/regions/index.json)")
             ->required()
             ->check(CLI::ExistingFile);
-        app.add_option("--system", options.system_path, "system file (W/system.json): names of groups and materials")
+        app.add_option("--system", options.system_path, "system file (W/system.json): checked against the grid's material and group names; names unnamed groups")
             ->check(CLI::ExistingFile);
         app.add_option("--picture-width", options.picture_width_px, "width of mesh.png in pixels")
             ->check(CLI::Range(16, 20000));

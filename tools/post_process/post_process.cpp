@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "formats/region_mesh_file.hpp"
+#include "formats/name_check.hpp"
 #include "formats/system_file.hpp"
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/error.hpp"
@@ -35,9 +36,17 @@ std::string format(const char* fmt, double a) {
   return buf;
 }
 
-// Names from the system file fill groups and materials the meshes left unnamed.
-void attach_system_names(Grid& grid, const std::string& system_path) {
+// The system file's materials and groups must agree with the grid's by id and name (fem2d joins
+// the two by id); its names fill groups and materials the meshes left unnamed.
+void attach_system_names(Grid& grid, const std::string& system_path, const std::string& index_path) {
   const SystemFile system = read_system_file(system_path);
+  std::vector<NamedId> system_materials;
+  for (const MaterialProps& m : system.materials) system_materials.push_back({m.id, m.name});
+  const std::string remedy = "the regions and the system file come from different data_input runs; pass the "
+                             "system.json written with the regions' geometry, or remake the regions (pre_process --system " +
+                             system_path + ", mesh2d)";
+  check_names_agree("material", index_path, named_ids(grid.materials), system_path, system_materials, remedy);
+  check_names_agree("boundary group", index_path, named_ids(grid.groups), system_path, named_ids(system.groups), remedy);
   for (const auto& sg : system.groups) {
     if (sg.id <= 0) continue;
     auto it = std::find_if(grid.groups.begin(), grid.groups.end(), [&](const BoundaryGroup& g) { return g.id == sg.id; });
@@ -136,6 +145,13 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
       if (mesh.region_id != entry.id)
         throw InputError(entry.mesh_path + ": holds region " + std::to_string(mesh.region_id) + " but " +
                          options.index_path + " lists it as region " + std::to_string(entry.id));
+      // The mesh carries its region's material and groups (copied from the boundary file); they
+      // must be the index's.
+      check_names_agree("material", entry.mesh_path, named_ids(std::vector<MaterialRef>{mesh.material}), options.index_path,
+                        {{entry.material_id != 0 ? entry.material_id : mesh.material.id, entry.material}},
+                        "the mesh was made from another pre_process run; rerun mesh2d on " + entry.boundary_path);
+      check_names_agree("boundary group", entry.mesh_path, named_ids(mesh.groups), options.index_path, named_ids(index.groups),
+                        "the mesh was made from another pre_process run; rerun mesh2d on " + entry.boundary_path);
       meshes.push_back(std::move(mesh));
       sources.push_back(entry.mesh_path);
     }
@@ -162,7 +178,7 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
       else if (it->name.empty()) it->name = g.name;
     }
     std::sort(result.grid.groups.begin(), result.grid.groups.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
-    if (!options.system_path.empty()) attach_system_names(result.grid, options.system_path);
+    if (!options.system_path.empty()) attach_system_names(result.grid, options.system_path, options.index_path);
   }
 
   // 3. Bandwidth reduction.

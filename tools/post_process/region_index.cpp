@@ -11,8 +11,8 @@ RegionIndex read_region_index(const std::string& path) {
   RegionIndex index;
   index.path = path;
   for (const offsetmesh::RegionIndexEntry& r : file.regions)
-    index.regions.push_back({r.id, r.name, r.material, resolve_region_file(path, r.boundary), resolve_region_file(path, r.mesh),
-                             r.area});
+    index.regions.push_back({r.id, r.name, r.material, r.material_id, resolve_region_file(path, r.boundary),
+                             resolve_region_file(path, r.mesh), r.area});
   index.domain_area = file.domain_area;
   index.groups = file.groups;
   for (const LocatedSource& s : file.sources) {

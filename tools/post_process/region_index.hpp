@@ -16,6 +16,7 @@ struct RegionIndexEntry {
   int id = 0;
   std::string name;
   std::string material;        // the system file's material name
+  int material_id = 0;         // its id there (0: not given)
   std::string boundary_path;   // resolved against the index's folder
   std::string mesh_path;       // resolved against the index's folder
   double area = 0;
