@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "formats/name_check.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 
@@ -92,6 +93,19 @@ HeatModel build_heat_model(const Grid& grid, const SystemFile& system, const Mod
   require(std::isfinite(options.source_scale), "--source-scale must be a finite number");
   check_grid(grid, gpath, model.triangle_area);
 
+  // 0. The grid and the system must number materials and groups alike: the join below is by id.
+  {
+    const std::string remedy = "the grid and the system file come from different data_input runs; pass the "
+                               "system.json written with the grid's geometry, or remake the grid (pre_process --system " +
+                               spath + ", mesh2d, post_process)";
+    std::vector<NamedId> system_materials, condition_groups;
+    for (const MaterialProps& p : system.materials) system_materials.push_back({p.id, p.name});
+    for (const BoundaryCondition& bc : system.boundary_conditions) condition_groups.push_back({bc.group, bc.group_name});
+    check_names_agree("material", gpath, named_ids(grid.materials), spath, system_materials, remedy);
+    check_names_agree("boundary group", gpath, named_ids(grid.groups), spath, named_ids(system.groups), remedy);
+    check_names_agree("boundary group", gpath, named_ids(grid.groups), spath, condition_groups, remedy);
+  }
+
   // 1. Materials: every material a triangle uses needs properties in the system file (by id).
   std::map<int, int> index_of_id;
   for (const MaterialProps& p : system.materials) {
@@ -122,6 +136,7 @@ HeatModel build_heat_model(const Grid& grid, const SystemFile& system, const Mod
     bc_of_group[bc.group] = &bc;
   }
   std::map<int, std::vector<int>> edges_of_group;
+  std::string insulated;  // the groups without a condition, for the warning
   for (std::size_t i = 0; i < grid.boundary_edges.size(); ++i)
     if (grid.boundary_edges[i].group > 0) edges_of_group[grid.boundary_edges[i].group].push_back(static_cast<int>(i));
   for (auto& [group, edges] : edges_of_group) {
@@ -129,10 +144,10 @@ HeatModel build_heat_model(const Grid& grid, const SystemFile& system, const Mod
     for (const BoundaryGroup& g : grid.groups)
       if (g.id == group) name = g.name;
     auto it = bc_of_group.find(group);
-    if (it == bc_of_group.end())
-      throw InputError(spath + ": boundary group " + std::to_string(group) + (name.empty() ? "" : " ('" + name + "')") +
-                       " of " + gpath + " (" + std::to_string(edges.size()) +
-                       " edges) has no boundary condition; give it one (an insulated boundary is neumann with q0 = 0)");
+    if (it == bc_of_group.end()) {  // insulated: zero flux adds nothing to the system
+      insulated += (insulated.empty() ? "" : ", ") + std::to_string(group) + (name.empty() ? "" : " ('" + name + "')");
+      continue;
+    }
     const BoundaryCondition& bc = *it->second;
     BoundaryModel b;
     b.group = group;
@@ -151,6 +166,9 @@ HeatModel build_heat_model(const Grid& grid, const SystemFile& system, const Mod
     b.edges = std::move(edges);
     model.boundaries.push_back(std::move(b));
   }
+  if (!insulated.empty())
+    log_warning(spath + ": boundary group(s) " + insulated + " of " + gpath +
+                " have no boundary condition and are insulated (zero flux)");
   for (const auto& [group, bc] : bc_of_group)
     if (!edges_of_group.count(group))
       log_warning(spath + ": boundary group " + std::to_string(group) + " has a condition but no edges on " + gpath);
@@ -185,8 +203,10 @@ HeatModel build_heat_model(const Grid& grid, const SystemFile& system, const Mod
     bool anchored = false;
     for (const BoundaryModel& b : model.boundaries) anchored |= b.type == BcType::robin;
     for (const MaterialModel& m : model.materials) anchored |= m.omega > 0;
-    require(anchored, spath + ": the steady problem has only Neumann boundaries and no perfusion, so the temperature "
-                              "is fixed only up to a constant; give one boundary group a Dirichlet or Robin condition");
+    require(anchored, spath + ": the steady problem has no Dirichlet or Robin condition" +
+                          (insulated.empty() ? std::string() : " (groups without one are insulated: " + insulated + ")") +
+                          " and no perfusion, so the temperature is fixed only up to a constant; give one boundary "
+                          "group a Dirichlet or Robin condition");
   }
   return model;
 }

@@ -2,10 +2,14 @@
 //
 // Purpose: solves  c dT/dt = div(k grad T) - omega (T - Ta) + S  with linear triangles on the grid,
 //   steady or with the theta-method in time; Dirichlet / Neumann / Robin conditions per boundary
-//   group; area, disc and point sources scaled by --source-scale. Direct solver CHOLMOD, or CG with
-//   hypre BoomerAMG for large grids (--solver auto picks by size).
+//   group (a group without one is insulated, zero flux, with a warning naming it; a steady problem
+//   with no Dirichlet or Robin condition and no perfusion is refused); area, disc and point
+//   sources scaled by --source-scale. Direct solver CHOLMOD, or CG with hypre BoomerAMG for large
+//   grids (--solver auto picks by size).
 // Reads:  W/grid.json (nodes, triangles, triangle materials, boundary edges by group),
 //         W/system.json (materials c, k, omega, Ta; boundary conditions; sources; time settings).
+//         The two are joined by id after checking that they give every material and group the
+//         same id and name (exit 1 naming both files and the entity otherwise).
 // Writes: W/solution.json (nodal T per kept step, recovered nodal gradients),
 //         --vtu W/solution.vtu (temperature, gradient, material; transient: solution-NNNN.vtu + .pvd),
 //         --json: a summary on stdout (min/max T per material, heat flow per group, energy balance).

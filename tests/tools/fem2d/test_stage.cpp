@@ -1,6 +1,7 @@
 // The fem2d executable end to end: files in, solution / VTU / JSON summary out, and bad input
-// (missing properties, a boundary group without condition, k <= 0, NaN, inverted triangles) gives
-// a clear message and exit status 1; a usage error exit status 2.
+// (missing properties, grid and system naming a material or group differently, a steady problem
+// fixed only up to a constant, k <= 0, NaN, inverted triangles) gives a clear message and exit
+// status 1; a usage error exit status 2; a group without a condition is insulated.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -111,9 +112,23 @@ TEST(Fem2dStage, BadInputIsAClearErrorWithExitStatus1) {
   missing_material.sources.pop_back();
   expect_bad_input("missing_material", missing_material, none, "material 2");
 
-  SystemFile missing_bc = mixed_system();
-  missing_bc.boundary_conditions.pop_back();  // bottom
-  expect_bad_input("missing_condition", missing_bc, none, "boundary group 1");
+  // The grid and the system numbering the materials differently (the grid's 1 is "a", the
+  // system's 1 is "b"): joined by id this would solve with swapped properties.
+  expect_bad_input("swapped_materials", mixed_system(),
+                   [](json&, json& s) { std::swap(s["materials"][0]["name"], s["materials"][1]["name"]); },
+                   "disagree on material 1: it is 'a' in ");
+  expect_bad_input("renamed_group", mixed_system(),
+                   [](json&, json& s) {
+                     s["groups"][0]["name"] = "floor";
+                     for (json& bc : s["boundary_conditions"])
+                       if (bc["group"] == 1) bc["group_name"] = "floor";
+                   },
+                   "disagree on boundary group 1: it is 'bottom' in ");
+  // A steady problem with no Dirichlet or Robin condition and no perfusion: T only up to a constant.
+  SystemFile floating = mixed_system();
+  floating.boundary_conditions = {neumann(top, constant(0.3))};
+  floating.materials[1].omega = 0;
+  expect_bad_input("floating", floating, none, "only up to a constant");
 
   expect_bad_input("k_zero", mixed_system(), [](json&, json& s) { s["materials"][1]["k"] = 0.0; }, "conductivity");
   expect_bad_input("k_negative", mixed_system(), [](json&, json& s) { s["materials"][0]["k"] = -2.0; }, "conductivity");
@@ -131,6 +146,28 @@ TEST(Fem2dStage, BadInputIsAClearErrorWithExitStatus1) {
   const ToolRun r = run_fem2d(dir, dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("system.json"), std::string::npos) << r.err;
+}
+
+// A boundary group without a condition is insulated (zero flux), as formats/system.md says: the
+// run succeeds, warns naming the group, and gives the solution of an explicit q = 0 condition.
+TEST(Fem2dStage, GroupWithoutConditionIsInsulatedWithAWarning) {
+  const std::string dir = scratch_dir("fem2d_insulated");
+  write_grid_file(dir + "/grid.json", two_material_grid(8));
+  SystemFile implicit = mixed_system();
+  implicit.boundary_conditions.pop_back();  // bottom: neumann 0
+  write_system_file(dir + "/explicit.json", mixed_system());
+  write_system_file(dir + "/implicit.json", implicit);
+  const ToolRun a = run_fem2d(dir, dir + "/grid.json " + dir + "/explicit.json -o " + dir + "/explicit-solution.json");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.err.find("insulated"), std::string::npos) << a.err;
+  const ToolRun b = run_fem2d(dir, dir + "/grid.json " + dir + "/implicit.json -o " + dir + "/implicit-solution.json");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(b.err.find("boundary group(s) 1 ('bottom')"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("insulated (zero flux)"), std::string::npos) << b.err;
+  const Solution sa = read_solution_file(dir + "/explicit-solution.json");
+  const Solution sb = read_solution_file(dir + "/implicit-solution.json");
+  ASSERT_EQ(sa.steps.at(0).T.size(), sb.steps.at(0).T.size());
+  for (std::size_t i = 0; i < sa.steps[0].T.size(); ++i) EXPECT_NEAR(sa.steps[0].T[i], sb.steps[0].T[i], 1e-12) << i;
 }
 
 TEST(Fem2dStage, UsageErrorIsExitStatus2) {
