@@ -6,6 +6,7 @@
 // leaving the earlier outputs as they were.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -146,6 +147,27 @@ TEST_F(HyperthermiaNames, OldGeometryWithoutTableCannotSolveWithTheWrongMaterial
   EXPECT_EQ(solve.status, 1) << solve.err;
   EXPECT_NE(solve.err.find("disagree on material"), std::string::npos) << solve.err;
   EXPECT_FALSE(fs::exists(w + "/solution.json"));
+}
+
+// The plate's physics commands of docs/quick-start.md: the geometry-only default stays geometry
+// only (physics resolution 0) although the problem now has conditions, and the first physics
+// command solves (it stopped on the insulated holes' missing condition).
+TEST(PlateDocCommands, GeometryOnlyByDefaultAndThePhysicsLoopRuns) {
+  const std::string dir = scratch_dir("names_join_plate");
+  const std::string adapt = source_dir() + "/scripts/adapt " + source_dir() +
+                            "/data/plate/problem.json -q -o ";
+  const ToolRun geometry = run(dir, adapt + dir + "/geometry");
+  ASSERT_EQ(geometry.status, 0) << geometry.err;
+  EXPECT_FALSE(json::parse(read_file_text(dir + "/geometry/report.json"))["physics"].get<bool>());
+  EXPECT_FALSE(fs::exists(dir + "/geometry/solution.json"));
+  const ToolRun physics = run(dir, adapt + dir + "/physics --physics-resolution 20 --max-iterations 2");
+  ASSERT_EQ(physics.status, 0) << physics.err;
+  EXPECT_TRUE(json::parse(read_file_text(dir + "/physics/report.json"))["physics"].get<bool>());
+  const Solution s = read_solution_file(dir + "/physics/solution.json");
+  ASSERT_EQ(s.steps.size(), 1u);
+  double hottest = 0;
+  for (double t : s.steps[0].T) hottest = std::max(hottest, t);
+  EXPECT_GT(hottest, 0.0) << "the uniform source heats the plate above the rim's T = 0";
 }
 
 }  // namespace
