@@ -267,6 +267,32 @@ def ff_path(path):
     return path
 
 
+def check_names_agree(mesh, grid_path, system, system_path):
+    """The grid and the system join by id; each id must carry the same name in both files
+    (formats/README.md, "Names and ids"), or the properties of one material would be solved on
+    another's triangles."""
+    def table(entries):
+        return {int(e["id"]): e.get("name", "") for e in entries if "id" in e}
+    pairs = [("material", mesh.material_names, table(system.get("materials", []))),
+             ("boundary group", mesh.group_names, table(system.get("groups", [])))]
+    bc_names = {int(b["group"]): b["group_name"] for b in system.get("boundary_conditions", [])
+                if "group" in b and b.get("group_name")}
+    pairs.append(("boundary group", mesh.group_names, bc_names))
+    for what, in_grid, in_system in pairs:
+        for i, name in sorted(in_grid.items()):
+            other = in_system.get(i)
+            if name and other and other != name:
+                fail(f"{grid_path} and {system_path} disagree on {what} {i}: it is '{name}' in the grid "
+                     f"but '{other}' in the system file; make both from the same problem (rerun data_input, "
+                     f"pre_process and post_process)")
+        by_name = {n: i for i, n in in_system.items() if n}
+        for i, name in sorted(in_grid.items()):
+            j = by_name.get(name)
+            if name and j is not None and j != i:
+                fail(f"{grid_path} and {system_path} disagree on {what} '{name}': it is id {i} in the grid "
+                     f"but id {j} in the system file; make both from the same problem")
+
+
 def write_edp(grid_path, system_path, workdir):
     try:
         with open(system_path) as f:
@@ -287,6 +313,8 @@ def write_edp(grid_path, system_path, workdir):
         if not a2 > 0:
             fail(f"{grid_path}: triangle {e} is inverted or degenerate")
         area.append(0.5 * a2)
+
+    check_names_agree(mesh, grid_path, system, system_path)
 
     # 1. Materials by id.
     materials = {}

@@ -105,7 +105,25 @@ def rejects_transient():
     assert not os.path.exists(os.path.join(work, "s.json")), "a failed solve left a solution file"
 
 
+def rejects_swapped_material_names():
+    """A system file that numbers the materials otherwise than the grid (muscle and antenna-1
+    swapped) is refused naming both files, not solved with one tissue's properties on another's."""
+    work = folder("swapped")
+    grid = S.mesh(os.path.join(SOURCE, "data", "hyperthermia", "problem.json"), work)
+    with open(os.path.join(work, "system.json")) as f:
+        system = json.load(f)
+    names = {m["name"]: m for m in system["materials"]}
+    names["muscle"]["name"], names["antenna-1"]["name"] = "antenna-1", "muscle"
+    with open(os.path.join(work, "swapped.json"), "w") as f:
+        json.dump(system, f)
+    proc = S.run([FREEFEM, grid, os.path.join(work, "swapped.json"), "-o", os.path.join(work, "s.json")], ok=(1,))
+    assert "disagree on material" in proc.stderr and "grid.json" in proc.stderr and "swapped.json" in proc.stderr, \
+        proc.stderr
+    assert not os.path.exists(os.path.join(work, "s.json")), "a refused solve left a solution file"
+
+
 if __name__ == "__main__":
     sys.exit(stages.main([("blade", data_case("blade")), ("hyperthermia", data_case("hyperthermia")),
                           ("lshape", data_case("lshape")), ("plate with physics", plate_with_physics),
-                          ("rejects a transient system", rejects_transient)]))
+                          ("rejects a transient system", rejects_transient),
+                          ("rejects a system whose material names disagree with the grid", rejects_swapped_material_names)]))
