@@ -115,8 +115,10 @@ LoopBooleanResult combine_loops(const std::vector<RowLoop>& group) {
   if (any_unmeshed) unmeshed.join(unmeshed_polygons.begin(), unmeshed_polygons.end());
   if (any_meshed) meshed.join(meshed_polygons.begin(), meshed_polygons.end());
   // Area advanced twice by two meshed loops: pairwise intersections, for pairs whose boxes meet
-  // (sweep over boxes sorted by min x, so a group of many holes costs no quadratic set copies).
+  // (sweep over boxes sorted by min x), gathered and joined once at the end: a join per pair
+  // would copy the growing set each time, quadratic in the number of colliding holes.
   {
+    std::vector<ExactPolygonWithHoles> twice_parts;
     std::vector<int> order(meshed_boxes.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return meshed_boxes[a].min.x < meshed_boxes[b].min.x; });
@@ -127,8 +129,9 @@ LoopBooleanResult combine_loops(const std::vector<RowLoop>& group) {
         if (b.min.y > a.max.y || a.min.y > b.max.y) continue;
         ExactPolygonSet twice(meshed_polygons[order[i]]);
         twice.intersection(meshed_polygons[order[j]]);
-        doubly.join(twice);
+        twice.polygons_with_holes(std::back_inserter(twice_parts));
       }
+    if (!twice_parts.empty()) doubly.join(twice_parts.begin(), twice_parts.end());
   }
   ExactPolygonSet region;
   if (any_unmeshed) {

@@ -1,6 +1,8 @@
 // Multi-loop intersection (2.6.2) with CGAL's Booleans: union of holes, difference outer - hole.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "deploy_test_support.hpp"
 #include "tools/mesh2d/loop_boolean.hpp"
 
@@ -53,6 +55,43 @@ TEST(DeploymentLoopBoolean, UnitedHolesEncloseAnIsland) {
     }
   }
   EXPECT_EQ(islands, 1);
+}
+
+TEST(DeploymentLoopBoolean, GridOfCollidingHolesGivesOneLensPerNeighbourPair) {
+  // n x n discs (32-gons) of radius 1.2 on a pitch of 2: each overlaps its 4 neighbours in a lens
+  // (its diagonal neighbours, 2.83 apart, not), and every 4 discs leave an island between them
+  // (the cell centre is 1.41 from the discs' centres). Every lens comes back as one overlap.
+  constexpr int n = 12, sides = 32;
+  constexpr double radius = 1.2, pitch = 2.0;
+  std::vector<RowLoop> loops;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      std::vector<Vec2> pts;
+      for (int k = 0; k < sides; ++k) {
+        const double t = 2 * M_PI * (k + 0.5) / sides;
+        pts.push_back({pitch * i + radius * std::cos(t), pitch * j + radius * std::sin(t)});
+      }
+      loops.push_back(make_row_loop(pts, false));
+    }
+  const double disc = signed_area(loops[0].points);
+  const auto groups = find_colliding_loops(loops);
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_EQ(groups[0].size(), static_cast<std::size_t>(n * n));
+  const LoopBooleanResult r = combine_loops(loops);
+  ASSERT_TRUE(r.ok);
+  const std::size_t pairs = 2 * n * (n - 1);
+  ASSERT_EQ(r.overlaps.size(), pairs);
+  const double lens = total_area(r.overlaps) / static_cast<double>(pairs);
+  for (const auto& o : r.overlaps) EXPECT_NEAR(std::fabs(signed_area(o)), lens, 1e-9);
+  int islands = 0;
+  double area = 0;
+  for (const RowLoop& l : r.loops) {
+    islands += l.encloses_unmeshed ? 1 : 0;
+    area += signed_area(l.points);  // islands are clockwise: the union's area
+  }
+  EXPECT_EQ(islands, (n - 1) * (n - 1));
+  EXPECT_EQ(r.loops.size(), static_cast<std::size_t>((n - 1) * (n - 1) + 1));
+  EXPECT_NEAR(area, n * n * disc - static_cast<double>(pairs) * lens, 1e-8);
 }
 
 TEST(DeploymentLoopBoolean, HoleCollidingWithTheOuterLoopIsSubtracted) {
