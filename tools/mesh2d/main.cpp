@@ -19,8 +19,10 @@
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --quality paper
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "libcommon/cli.hpp"
+#include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "tools/mesh2d/mesh2d_run.hpp"
 
@@ -31,6 +33,12 @@ int main(int argc, char** argv) {
   std::string placement_name = d.placement == Placement::staggered ? "staggered" : "paper";
   std::string quality_name = options.quality.improve ? "improve" : "paper";
   std::string boundary_grading_name = options.boundary_grading ? "on" : "off";
+  // Options that act only under one placement or quality mode: given under another, they are
+  // refused (exit 2) rather than silently ignored.
+  std::vector<CLI::Option*> quality_only;
+  CLI::Option* snap_fraction_option = nullptr;
+  CLI::Option* fan_angle_option = nullptr;
+  CLI::Option* fill_min_option = nullptr;
   return offsetmesh::run_tool(
       argc, argv, "mesh2d", "Mesh one region: normal-offsetting node deployment + constrained Delaunay triangulation.",
       true,
@@ -47,22 +55,22 @@ int main(int argc, char** argv) {
         app.add_option("--quality", quality_name, "after the CDT: improve (off-centres inside, smoothing; no boundary node added or moved) or paper (the CDT alone)")
             ->check(CLI::IsMember({"improve", "paper"}))
             ->capture_default_str();
-        app.add_option("--quality-angle", options.quality.target_angle_deg, "quality pass: triangles with a smaller angle (deg) are improved")
-            ->check(CLI::Range(1.0, 34.0))->capture_default_str();
-        app.add_option("--quality-sweeps", options.quality.global_sweeps, "quality pass: then max-min-angle smoothing sweeps over the interior nodes of triangles below 40 deg")
-            ->check(CLI::Range(0, 100))->capture_default_str();
-        app.add_option("--quality-mean-sweeps", options.quality.mean_sweeps, "quality pass: then sweeps moving interior nodes of triangles with 2r/R below --quality-mean-below to raise the mean radius ratio (0 = off)")
-            ->check(CLI::Range(0, 100))->capture_default_str();
-        app.add_option("--quality-mean-below", options.quality.mean_below_radius_ratio, "quality pass: the mean sweeps visit nodes of triangles with 2r/R below this")
-            ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-        app.add_option("--quality-mean-guard", options.quality.mean_guard_angle_deg, "quality pass: a mean-sweep move leaves no star triangle's smallest angle (deg) below this or below that triangle's smallest angle before, whichever is less")
-            ->check(CLI::Range(0.0, 60.0))->capture_default_str();
-        app.add_option("--quality-fixed-sweeps", options.quality.fixed_sweeps, "quality pass: before the mean sweeps, sweeps moving every interior node near a fixed node to raise the radius ratios of its star, with Delaunay flips (0 = off)")
-            ->check(CLI::Range(0, 100))->capture_default_str();
-        app.add_option("--quality-fixed-rings", options.quality.fixed_rings, "quality pass: those sweeps visit the interior nodes at most this many edges from a fixed node")
-            ->check(CLI::Range(0, 100))->capture_default_str();
-        app.add_option("--quality-max-inserted", options.quality.max_inserted_fraction, "quality pass: at most this many off-centres per mesh node")
-            ->check(CLI::Range(0.0, 10.0))->capture_default_str();
+        quality_only.push_back(app.add_option("--quality-angle", options.quality.target_angle_deg, "quality pass: triangles with a smaller angle (deg) are improved")
+            ->check(CLI::Range(1.0, 34.0))->capture_default_str());
+        quality_only.push_back(app.add_option("--quality-sweeps", options.quality.global_sweeps, "quality pass: then max-min-angle smoothing sweeps over the interior nodes of triangles below 40 deg")
+            ->check(CLI::Range(0, 100))->capture_default_str());
+        quality_only.push_back(app.add_option("--quality-mean-sweeps", options.quality.mean_sweeps, "quality pass: then sweeps moving interior nodes of triangles with 2r/R below --quality-mean-below to raise the mean radius ratio (0 = off)")
+            ->check(CLI::Range(0, 100))->capture_default_str());
+        quality_only.push_back(app.add_option("--quality-mean-below", options.quality.mean_below_radius_ratio, "quality pass: the mean sweeps visit nodes of triangles with 2r/R below this")
+            ->check(CLI::Range(0.0, 1.0))->capture_default_str());
+        quality_only.push_back(app.add_option("--quality-mean-guard", options.quality.mean_guard_angle_deg, "quality pass: a mean-sweep move leaves no star triangle's smallest angle (deg) below this or below that triangle's smallest angle before, whichever is less")
+            ->check(CLI::Range(0.0, 60.0))->capture_default_str());
+        quality_only.push_back(app.add_option("--quality-fixed-sweeps", options.quality.fixed_sweeps, "quality pass: before the mean sweeps, sweeps moving every interior node near a fixed node to raise the radius ratios of its star, with Delaunay flips (0 = off)")
+            ->check(CLI::Range(0, 100))->capture_default_str());
+        quality_only.push_back(app.add_option("--quality-fixed-rings", options.quality.fixed_rings, "quality pass: those sweeps visit the interior nodes at most this many edges from a fixed node")
+            ->check(CLI::Range(0, 100))->capture_default_str());
+        quality_only.push_back(app.add_option("--quality-max-inserted", options.quality.max_inserted_fraction, "quality pass: at most this many off-centres per mesh node")
+            ->check(CLI::Range(0.0, 10.0))->capture_default_str());
         app.add_option("--geometry-weight-first", options.geometry_weight_first, "Wg on offset layer 1 (h = Wg hg + (1-Wg) hp)")
             ->check(CLI::Range(0.0, 1.0))->capture_default_str();
         app.add_option("--geometry-weight-later", options.geometry_weight_later, "Wg after offset layer 1")
@@ -82,7 +90,7 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
         app.add_option("--offset-max-iterations", d.offset_max_iterations, "2.3: at most this many re-evaluations")
             ->check(CLI::Range(1, 1000))->capture_default_str();
-        app.add_option("--snap-fraction", d.snap_fraction, "2.4: neighbours closer than this times h are merged")
+        snap_fraction_option = app.add_option("--snap-fraction", d.snap_fraction, "2.4, --placement paper: neighbours closer than this times h are merged (staggered: 0.7)")
             ->check(CLI::Range(0.0, 1.0))->capture_default_str();
         app.add_option("--insert-fraction", d.insert_fraction, "2.4: gaps wider than this times h get a midpoint")
             ->check(CLI::Range(1.0, 10.0))->capture_default_str();
@@ -96,9 +104,9 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(0.0, 10.0))->capture_default_str();
         app.add_option("--boundary-clearance", d.boundary_clearance, "deployed points within this times h of a boundary segment go")
             ->check(CLI::Range(0.0, 10.0))->capture_default_str();
-        app.add_option("--staggered-fan-angle", d.staggered_fan_angle_deg, "staggered: extra points fanned per this turn (deg) at reflex vertices")
+        fan_angle_option = app.add_option("--staggered-fan-angle", d.staggered_fan_angle_deg, "staggered: extra points fanned per this turn (deg) at reflex vertices")
             ->check(CLI::Range(1.0, 180.0))->capture_default_str();
-        app.add_option("--fixed-fill-min", d.fixed_fill_min_edge, "fill between fixed nodes: groups of fixed-node triangles whose median edge is below this times h are left alone (the fixed nodes are the mesh there)")
+        fill_min_option = app.add_option("--fixed-fill-min", d.fixed_fill_min_edge, "fill between fixed nodes: groups of fixed-node triangles whose median edge is below this times h are left alone (the fixed nodes are the mesh there)")
             ->check(CLI::Range(0.0, 100.0))->capture_default_str();
         app.add_option("--fixed-fill", d.fixed_fill_max_edge, "groups of triangles of three fixed nodes with median edge up to this times h get each triangle's centroid as a node before the offsetting (0 = off)")
             ->check(CLI::Range(0.0, 100.0))->capture_default_str();
@@ -111,6 +119,21 @@ int main(int argc, char** argv) {
         options.quality.improve = quality_name == "improve";
         options.boundary_grading = boundary_grading_name == "on";
         options.compute_quality = common.verbose;
+        if (snap_fraction_option->count() > 0 && d.placement != Placement::paper)
+          throw offsetmesh::UsageError(
+              "--snap-fraction acts only with --placement paper (the staggered placement, the default, snaps "
+              "neighbours closer than 0.7 h: one point per edge); add --placement paper or leave it out");
+        if (fan_angle_option->count() > 0 && d.placement != Placement::staggered)
+          throw offsetmesh::UsageError("--staggered-fan-angle acts only with --placement staggered (the default); "
+                                       "leave it out with --placement paper");
+        if (!options.quality.improve)
+          for (const CLI::Option* o : quality_only)
+            if (o->count() > 0)
+              throw offsetmesh::UsageError(o->get_name() + " acts only with --quality improve (the default); "
+                                           "--quality paper is the CDT alone: leave it out");
+        if (fill_min_option->count() > 0 && d.fixed_fill_max_edge <= 0)
+          throw offsetmesh::UsageError("--fixed-fill-min acts only when the fill between fixed nodes is on; "
+                                       "--fixed-fill 0 turns it off: leave one of them out");
         const Mesh2dResult r = run_mesh2d(options);
         const Mesh2dTimes& t = r.times;
         char line[256];

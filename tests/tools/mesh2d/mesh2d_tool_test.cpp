@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "formats/density_file.hpp"
 #include "tests/support/test_paths.hpp"
@@ -75,6 +76,32 @@ TEST(Mesh2dTool, ExitCodes) {
   // A broken boundary file.
   std::ofstream(dir + "/broken.json") << "{\"format\": \"nonsense\"}";
   EXPECT_EQ(run_command(tool("mesh2d") + " " + dir + "/broken.json -o " + dir + "/m.json", dir + "/log.txt"), 1);
+}
+
+TEST(Mesh2dTool, OptionsWithoutEffectUnderTheChosenModeAreRefused) {
+  const std::string dir = scratch_dir("mesh2d_tool_no_effect");
+  write_boundary_file(dir + "/b.json", test::plate_region(0.1));
+  const std::string base = tool("mesh2d") + " " + dir + "/b.json -o " + dir + "/m.json ";
+  struct Case {
+    std::string options, named;
+  };
+  const std::vector<Case> refused{{"--snap-fraction 0.2", "--snap-fraction"},
+                                  {"--placement staggered --snap-fraction 0.9", "--snap-fraction"},
+                                  {"--placement paper --staggered-fan-angle 30", "--staggered-fan-angle"},
+                                  {"--quality paper --quality-angle 20", "--quality-angle"},
+                                  {"--quality paper --quality-mean-sweeps 3", "--quality-mean-sweeps"},
+                                  {"--fixed-fill 0 --fixed-fill-min 1", "--fixed-fill-min"}};
+  for (const Case& c : refused) {
+    EXPECT_EQ(run_command(base + c.options, dir + "/log.txt"), 2) << c.options;
+    const std::string log = slurp(dir + "/log.txt");
+    EXPECT_NE(log.find(c.named + " acts only"), std::string::npos) << c.options << ": " << log;
+    EXPECT_FALSE(fs::exists(dir + "/m.json")) << c.options;
+  }
+  // Where it acts, the snap fraction changes the mesh.
+  ASSERT_EQ(run_command(base + "--placement paper --snap-fraction 0.2 -q", dir + "/log.txt"), 0) << slurp(dir + "/log.txt");
+  const std::size_t fine = read_region_mesh_file(dir + "/m.json").nodes.size();
+  ASSERT_EQ(run_command(base + "--placement paper --snap-fraction 0.9 -q", dir + "/log.txt"), 0) << slurp(dir + "/log.txt");
+  EXPECT_NE(read_region_mesh_file(dir + "/m.json").nodes.size(), fine);
 }
 
 }  // namespace
