@@ -8,6 +8,7 @@
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "tools/mesh2d/laplacian_smoothing.hpp"
+#include "tools/mesh2d/loop_layout.hpp"
 
 namespace offsetmesh::mesh2d {
 
@@ -106,6 +107,7 @@ Mesh2dResult run_mesh2d(const Mesh2dOptions& options) {
     throw UsageError("give either --density or --size-expr, not both");
   auto start = std::chrono::steady_clock::now();
   const BoundaryFile boundary = read_boundary_file(options.boundary_path);
+  check_loop_layout(boundary, options.boundary_path);
   std::optional<DensityField> density;
   if (!options.density_path.empty()) density = read_density_file(options.density_path);
   const double read_s = seconds_since(start);

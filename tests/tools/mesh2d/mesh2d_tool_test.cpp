@@ -104,5 +104,35 @@ TEST(Mesh2dTool, OptionsWithoutEffectUnderTheChosenModeAreRefused) {
   EXPECT_NE(read_region_mesh_file(dir + "/m.json").nodes.size(), fine);
 }
 
+TEST(Mesh2dTool, LoopsThatBreakTheLayoutAreRefusedNamingFileAndLoop) {
+  // A hand-edited boundary file: each loop is valid on its own (the reader's checks), the layout
+  // is not. Exit 1, the message names the file and the loop, no mesh is written.
+  const std::string dir = scratch_dir("mesh2d_tool_layout");
+  const auto square = [](double x0, double y0, double x1, double y1) {
+    return test::discretise_polygon({{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}}, [](Vec2) { return 0.1; });
+  };
+  const auto hole = [](Vec2 c, double r) { return test::circle(c, r, 0.1, false); };
+  struct Case {
+    std::string name;
+    BoundaryFile boundary;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {"outside", test::make_boundary({square(0, 0, 1, 1), hole({0.5, 0.5}, 0.2), hole({2.5, 0.5}, 0.2)}),
+       "loops[2] (a hole, first point (2.7"},  // and "lies outside the outer loop loops[0]"
+      {"nested", test::make_boundary({square(0, 0, 1, 1), hole({0.5, 0.5}, 0.35), hole({0.5, 0.5}, 0.1)}),
+       "lies inside the hole loops[1]"},
+      {"crossing", test::make_boundary({square(0, 0, 1, 1), hole({0.95, 0.5}, 0.2)}), "loops[0] and loops[1] cross at"}};
+  for (const Case& c : cases) {
+    const std::string in = dir + "/" + c.name + ".boundary.json", out = dir + "/" + c.name + ".mesh.json";
+    write_boundary_file(in, c.boundary);
+    EXPECT_EQ(run_command(tool("mesh2d") + " " + in + " -o " + out, dir + "/log.txt"), 1) << c.name;
+    const std::string log = slurp(dir + "/log.txt");
+    EXPECT_NE(log.find(in + ": "), std::string::npos) << c.name << ": " << log;
+    EXPECT_NE(log.find(c.message), std::string::npos) << c.name << ": " << log;
+    EXPECT_FALSE(fs::exists(out)) << c.name;
+  }
+}
+
 }  // namespace
 }  // namespace offsetmesh::mesh2d

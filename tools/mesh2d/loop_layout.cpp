@@ -1,0 +1,90 @@
+#include "tools/mesh2d/loop_layout.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "libcommon/error.hpp"
+#include "tools/mesh2d/segment_grid.hpp"
+
+namespace offsetmesh::mesh2d {
+
+namespace {
+
+std::string point_text(Vec2 p) {
+  char s[96];
+  std::snprintf(s, sizeof s, "(%.9g, %.9g)", p.x, p.y);
+  return s;
+}
+
+std::string loop_name(std::size_t k) { return "loops[" + std::to_string(k) + "]"; }
+
+}  // namespace
+
+void check_loop_layout(const BoundaryFile& boundary, const std::string& file) {
+  const auto& loops = boundary.loops;
+  if (loops.empty()) return;
+  std::vector<GridSegment> segs;
+  std::size_t total = 0;
+  for (const BoundaryLoop& l : loops) total += l.points.size();
+  segs.reserve(total);
+  for (std::size_t k = 0; k < loops.size(); ++k) {
+    const auto& p = loops[k].points;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      segs.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
+  }
+  const SegmentGrid grid(std::move(segs));
+  const auto crossings = grid.crossings([&](const GridSegment& s, const GridSegment& u) {
+    if (s.loop != u.loop) return false;
+    const int d = std::abs(s.index - u.index), n = static_cast<int>(loops[s.loop].points.size());
+    return d == 1 || d == n - 1;  // neighbours share a vertex
+  });
+  if (!crossings.empty()) {
+    const SegmentCrossing& c = crossings.front();
+    const GridSegment &s = grid.segments()[c.first], &u = grid.segments()[c.second];
+    const std::string where = " at " + point_text(c.point) + " (segments " + std::to_string(s.index) + " and " +
+                              std::to_string(u.index) + ")";
+    if (s.loop == u.loop)
+      throw InputError(file + ": " + loop_name(s.loop) + " crosses itself" + where +
+                       ": a loop must be simple (remake the boundary files with pre_process)");
+    throw InputError(file + ": " + loop_name(s.loop) + " and " + loop_name(u.loop) + " cross" + where +
+                     ": the loops of a region must be disjoint (remake the boundary files with pre_process)");
+  }
+  // The loops are disjoint, so a point just inside a hole (left of its first segment: holes are
+  // counter-clockwise) is inside the outer loop exactly when the whole hole is, and inside
+  // another hole exactly when the whole hole is.
+  std::vector<int> hits;  // the loops the probe's ray crosses, once per crossing
+  for (std::size_t k = 1; k < loops.size(); ++k) {
+    const auto& p = loops[k].points;
+    if (p.size() < 2) continue;
+    const Vec2 a = p[0], b = p[1], along = b - a;
+    const Vec2 probe = (a + b) * 0.5 + Vec2{-along.y, along.x} * 1e-7;
+    hits.clear();
+    grid.ray_crossings(probe, [&](int s) {
+      const int loop = grid.segments()[s].loop;
+      if (loop != static_cast<int>(k)) hits.push_back(loop);
+      return true;
+    });
+    std::sort(hits.begin(), hits.end());
+    bool inside_outer = false;
+    for (std::size_t i = 0; i < hits.size();) {
+      std::size_t j = i;
+      while (j < hits.size() && hits[j] == hits[i]) ++j;
+      const bool odd = (j - i) % 2 == 1;
+      if (hits[i] == 0) {
+        inside_outer = odd;
+      } else if (odd) {
+        throw InputError(file + ": " + loop_name(k) + " (a hole, first point " + point_text(a) +
+                         ") lies inside the hole " + loop_name(static_cast<std::size_t>(hits[i])) +
+                         ": holes must not nest");
+      }
+      i = j;
+    }
+    if (!inside_outer)
+      throw InputError(file + ": " + loop_name(k) + " (a hole, first point " + point_text(a) +
+                       ") lies outside the outer loop loops[0]: every hole must lie inside the outer loop");
+  }
+}
+
+}  // namespace offsetmesh::mesh2d
