@@ -19,7 +19,7 @@ int run_tool(int argc, char** argv, const std::string& tool_name, const std::str
   auto* out = app.add_option("-o,--output", common.output, "output file or folder ('-' for stdout)");
   if (output_required) out->required();
   app.add_flag("-v,--verbose", common.verbose, "per-phase timings and details on stderr");
-  app.add_flag("-q,--quiet", common.quiet, "no messages except errors");
+  app.add_flag("-q,--quiet", common.quiet, "no messages except warnings and errors");
   std::string encoding;
   app.add_option("--encoding", encoding,
                  "large arrays of the stage files written: text, binary (raw little-endian blocks) or auto "

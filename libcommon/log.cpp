@@ -22,8 +22,10 @@ void log_info(const std::string& message) {
 void log_verbose(const std::string& message) {
   if (g_verbosity >= Verbosity::verbose) std::cerr << "[" << g_tool << "] " << message << "\n";
 }
+// Warnings are printed under -q too: a quiet run (the drivers') must still say what it ignored or
+// could not honour.
 void log_warning(const std::string& message) {
-  if (g_verbosity >= Verbosity::normal) std::cerr << "[" << g_tool << "] warning: " << message << "\n";
+  std::cerr << "[" << g_tool << "] warning: " << message << "\n";
 }
 void log_progress(const std::string& message) {
   if (progress_enabled()) std::cerr << "\r[" << g_tool << "] " << message << "\033[K" << std::flush;

@@ -17,6 +17,15 @@ std::string number_text(double v) {
   return std::string(buffer, result.ptr);
 }
 std::string point_text(Vec2 p) { return "(" + number_text(p.x) + ", " + number_text(p.y) + ")"; }
+
+// True when the contour `hole` lies wholly outside `outer` (no vertex inside it, and `outer`
+// not inside the hole): contours that cross are left to pre_process, which names the crossing.
+bool lies_outside(const std::vector<Vec2>& hole, const std::vector<Vec2>& outer) {
+  if (point_in_polygon(hole[0], outer)) return false;
+  for (const Vec2& p : hole)
+    if (point_in_polygon(p, outer)) return false;
+  return !point_in_polygon(outer[0], hole);
+}
 }  // namespace
 
 ContoursImport import_contours(const std::string& path, const Json& document) {
@@ -28,6 +37,7 @@ ContoursImport import_contours(const std::string& path, const Json& document) {
   require(contour_count > 0, path + ": the contours array is empty; the first contour is the outer boundary");
 
   m.groups.push_back({1, "outer"});
+  std::vector<Vec2> outer;  // contour 0, y up
   for (std::size_t c = 0; c < contour_count; ++c) {
     const JsonCursor contour = root.at(c);
     const std::string name = c == 0 ? "contour 0 (outer)" : "contour " + std::to_string(c) + " (hole " + std::to_string(c) + ")";
@@ -58,6 +68,15 @@ ContoursImport import_contours(const std::string& path, const Json& document) {
     }
     const double area = signed_area(points);
     if (!(std::fabs(area) > 0)) contour.fail(name + " encloses no area (all its vertices are collinear)");
+    if (c == 0) outer = points;
+    if (c > 0 && lies_outside(points, outer)) {
+      // Not a hole of this domain: meshing it would add a region the user did not draw.
+      log_warning(path + ": " + name + " lies outside contour 0 (outer): its first vertex at (" +
+                  number_text(points[0].x) + ", " + number_text(-points[0].y) +
+                  ") (pixel coordinates) is outside it; dropped");
+      result.reversed.push_back(false);
+      continue;
+    }
     // Outer counter-clockwise, holes clockwise (in the y-up frame), whatever the file's order.
     const bool want_ccw = c == 0;
     const bool reversed = (area > 0) != want_ccw;
@@ -82,7 +101,7 @@ ContoursImport import_contours(const std::string& path, const Json& document) {
       m.pieces.push_back({std::make_shared<LineCurve>(m.vertices[a], m.vertices[b]), a, b, entity, group});
     }
     m.loops.push_back(loop);
-    if (c > 0) m.seed_requests.push_back({int(c), -1});
+    if (c > 0) m.seed_requests.push_back({int(m.loops.size()) - 1, -1});
   }
   RegionDef domain;
   domain.name = "domain";

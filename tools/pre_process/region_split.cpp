@@ -220,13 +220,23 @@ RegionSplit split_regions(const GeometryFile& geometry, const std::string& path,
   }
 
   // 2. Region definitions name faces.
+  auto def_place = [&](int d) {  // " (seed point (x, y))" or " (entity ...)", for messages
+    const RegionDef& def = geometry.regions[d];
+    if (def.seed) return " (seed point " + format_point(*def.seed) + ")";
+    if (def.loop_entity) return " (" + graph.entity_label(*def.loop_entity) + ")";
+    return std::string();
+  };
   std::vector<int> face_def(n_faces, -1);
   for (int d = 0; d < static_cast<int>(geometry.regions.size()); ++d) {
     const RegionDef& def = geometry.regions[d];
     std::vector<int> named;
     if (def.seed) {
       const int f = faces.locate(*def.seed);
-      if (f >= 0) named.push_back(f);
+      if (f >= 0 && !in_domain[f])
+        log_warning(path + ": region '" + def.name + "': seed point " + format_point(*def.seed) + " lies in a hole (" +
+                    face_label(f) + ", removed by a hole point); region ignored");
+      else if (f >= 0)
+        named.push_back(f);
       else
         log_warning(path + ": region '" + def.name + "': seed point " + format_point(*def.seed) +
                     (f == on_segment ? " lies on a segment" : " lies outside every loop") + "; region ignored");
@@ -240,8 +250,9 @@ RegionSplit split_regions(const GeometryFile& geometry, const std::string& path,
     }
     for (int f : named) {
       if (face_def[f] >= 0 && face_def[f] != d)
-        log_warning(path + ": regions '" + geometry.regions[face_def[f]].name + "' and '" + def.name +
-                    "' name the same face; '" + def.name + "' wins");
+        log_warning(path + ": regions '" + geometry.regions[face_def[f]].name + "'" + def_place(face_def[f]) + " and '" +
+                    def.name + "'" + def_place(d) + " name the same face (" + face_label(f) + "); '" + def.name +
+                    "' wins");
       face_def[f] = d;
     }
   }

@@ -15,3 +15,6 @@ offsetmesh_add_test(pre_process_tool_test SOURCES pre_process_tool_test.cpp LIBS
 if(TARGET pre_process)
   add_dependencies(pre_process_tool_test pre_process)
 endif()
+if(TARGET data_input)
+  add_dependencies(pre_process_tool_test data_input)  # the seed and contour warnings start from a .poly and a contours file
+endif()

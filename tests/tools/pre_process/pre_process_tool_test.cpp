@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "formats/geometry_file.hpp"
 #include "libcommon/atomic_file.hpp"
@@ -31,6 +34,54 @@ GeometryFile two_squares(double offset) {
     for (int i = 0; i < 4; ++i) g.segments.push_back({first + i, first + (i + 1) % 4, 1, k});
   }
   return g;
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Seeds and hole points that do not do what they say: each is a warning naming the seed or the
+// hole point and its coordinates, printed under -q too (the drivers run every stage with -q).
+TEST(PreProcessTool, MisplacedSeedsAndHolePointsAreWarnedAboutEvenWhenQuiet) {
+  const std::string w = test::scratch_dir("PreProcessTool.MisplacedSeeds");
+  // The square [0, 10]^2 around a hole [4, 6]^2; hole points: in the hole, and on the left side;
+  // region seeds: outside, two in the same face, one in the hole.
+  std::ofstream(w + "/s.poly") << "8 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n5 4 4\n6 6 4\n7 6 6\n8 4 6\n"
+                                  "8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n"
+                                  "2\n1 5 5\n2 0 5\n"
+                                  "4\n1 20 20 1 0\n2 2 2 2 0\n3 2.5 2.5 3 0\n4 5.2 5.2 4 0\n";
+  ASSERT_EQ(test::run_command(test::tool("data_input") + " " + w + "/s.poly -o " + w + " -q", w + "/data_input.log"), 0)
+      << read_all(w + "/data_input.log");
+  ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + w + "/geometry.json -o " + w + "/regions -q", w + "/log"), 0)
+      << read_all(w + "/log");
+  const std::string log = read_all(w + "/log");
+  for (const std::string expected :
+       {"hole point 2 of 2 at (0, 5) lies on a segment and removes nothing",
+        "region 'region-1': seed point (20, 20) lies outside every loop; region ignored",
+        "regions 'region-2' (seed point (2, 2)) and 'region-3' (seed point (2.5, 2.5)) name the same face",
+        "region 'region-4': seed point (5.2, 5.2) lies in a hole"})
+    EXPECT_NE(log.find(expected), std::string::npos) << expected << "\n" << log;
+}
+
+// A hole contour of a contours file lying outside the outer contour is dropped, with a warning
+// naming the contour and its first vertex, under -q too.
+TEST(PreProcessTool, HoleContourOutsideTheOuterContourIsDroppedWithAWarning) {
+  const std::string w = test::scratch_dir("PreProcessTool.HoleContourOutside");
+  std::ofstream(w + "/c.json") << "[[[0,0],[100,0],[100,100],[0,100]], [[40,40],[60,40],[60,60],[40,60]],"
+                                  " [[150,40],[170,40],[170,60],[150,60]]]";
+  ASSERT_EQ(test::run_command(test::tool("data_input") + " " + w + "/c.json -o " + w + " -q", w + "/log"), 0)
+      << read_all(w + "/log");
+  EXPECT_NE(read_all(w + "/log").find("contour 2 (hole 2) lies outside contour 0 (outer): its first vertex at (150, 40)"),
+            std::string::npos)
+      << read_all(w + "/log");
+  ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + w + "/geometry.json -o " + w + "/regions -q", w + "/log"), 0)
+      << read_all(w + "/log");
+  const auto index = pre_process::read_region_index(w + "/regions/index.json");
+  ASSERT_EQ(index.regions.size(), 1u);
+  EXPECT_NEAR(index.domain_area, 100.0 * 100.0 - 20.0 * 20.0, 1e-9);  // the square minus hole 1 only
 }
 
 TEST(PreProcessTool, UsageErrorsExitTwo) {
