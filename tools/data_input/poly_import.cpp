@@ -1,5 +1,6 @@
 #include "tools/data_input/poly_import.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +15,10 @@
 namespace offsetmesh::data_input {
 
 namespace {
+// A vertex within this fraction of a segment's length from the segment (strictly between its
+// ends) lies on it: a few thousand ulps, the rounding of coordinates written as decimals, far
+// below any spacing a mesh could resolve.
+constexpr double collinear_tolerance = 1e-12;
 
 std::string number_text(double v) {
   char buffer[64];
@@ -166,6 +171,52 @@ PolyImport import_poly(const std::string& path, const std::string& text) {
       continue;
     }
     segments.push_back({number, a, b, marker});
+  }
+  // 2b. As Triangle: a segment through a vertex is split there, so collinear segments that overlap
+  // share the overlap once (the later one's copy is dropped) instead of running over each other.
+  {
+    std::vector<int> by_x(m.vertices.size());
+    for (std::size_t v = 0; v < by_x.size(); ++v) by_x[v] = int(v);
+    std::sort(by_x.begin(), by_x.end(), [&](int u, int v) { return m.vertices[u].x < m.vertices[v].x; });
+    std::set<std::pair<int, int>> kept;
+    std::vector<RawSegment> split;
+    split.reserve(segments.size());
+    for (const RawSegment& s : segments) {
+      const Vec2 a = m.vertices[s.a], b = m.vertices[s.b], ab = b - a;
+      const double len2 = dot(ab, ab);
+      std::vector<std::pair<double, int>> inner;  // (parameter along s, vertex)
+      const auto lo = std::lower_bound(by_x.begin(), by_x.end(), std::min(a.x, b.x),
+                                       [&](int v, double x) { return m.vertices[v].x < x; });
+      for (auto it = lo; it != by_x.end() && m.vertices[*it].x <= std::max(a.x, b.x); ++it) {
+        const int v = *it;
+        if (v == s.a || v == s.b) continue;
+        const Vec2 p = m.vertices[v];
+        const double t = dot(p - a, ab) / len2;
+        if (!(t > 0 && t < 1)) continue;
+        if (std::fabs(orient2d(a, b, p)) > collinear_tolerance * len2) continue;  // |cross| <= tol |ab|^2: distance <= tol |ab|
+        inner.emplace_back(t, v);
+      }
+      if (!inner.empty()) {
+        std::sort(inner.begin(), inner.end());
+        std::string through;
+        for (std::size_t i = 0; i < inner.size() && i < 3; ++i)
+          through += (i ? ", " : "") + point_text(m.vertices[inner[i].second]);
+        if (inner.size() > 3) through += " and " + std::to_string(inner.size() - 3) + " more";
+        log_warning(path + ": segment " + std::to_string(s.number) + " passes through the vertices at " + through +
+                    "; split there, as Triangle does");
+      }
+      int from = s.a;
+      inner.emplace_back(1.0, s.b);
+      for (const auto& [t, v] : inner) {
+        if (kept.insert({std::min(from, v), std::max(from, v)}).second)
+          split.push_back({s.number, from, v, s.marker});
+        else
+          log_warning(path + ": segment " + std::to_string(s.number) + " overlaps another segment from " +
+                      point_text(m.vertices[from]) + " to " + point_text(m.vertices[v]) + "; merged, as Triangle does");
+        from = v;
+      }
+    }
+    segments.swap(split);
   }
 
   // 3. Holes, then the optional regional attributes and area constraints.

@@ -101,6 +101,29 @@ TEST(PolyImport, OneBasedWithoutMarkersAndVerticesInNodeFile) {
   expect_input_error([&] { import_poly_file(dir + "/lonely.poly"); }, {"lonely.poly", "lonely.node"});
 }
 
+TEST(PolyImport, OverlappingCollinearSegmentsAreMergedAsTriangleMergesThem) {
+  // The square's bottom side 1-2 and segment 5 (3, 0)-(7, 0) on it: Triangle splits 1-2 at the
+  // vertices 5 and 6 and keeps the overlap once. Without that the outer loop ran back over
+  // itself along y = 0 (a 0.01 degree mesh).
+  const PolyImport imported = import_poly(
+      "overlap.poly", "6 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n5 3 0\n6 7 0\n5 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n");
+  const BoundaryModel& m = imported.model;
+  ASSERT_EQ(m.pieces.size(), 6u);  // 1-5, 5-6, 6-2, 2-3, 3-4, 4-1
+  EXPECT_TRUE(m.fixed_vertices.empty());  // 5 and 6 are segment ends now
+  double length = 0;
+  for (const Piece& p : m.pieces) length += distance(m.vertices[p.start], m.vertices[p.end]);
+  EXPECT_NEAR(length, 40.0, 1e-12);  // the perimeter: nothing doubled
+  // Two segments overlapping in part, neither through the other's vertices at first: 1-2 over
+  // (0,0)-(10,0) and 5 over (6,0)-(14,0) with (14,0) outside: each splits the other.
+  const PolyImport partial = import_poly(
+      "partial.poly",
+      "6 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n5 6 0\n6 14 0\n5 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n");
+  double partial_length = 0;
+  for (const Piece& p : partial.model.pieces)
+    partial_length += distance(partial.model.vertices[p.start], partial.model.vertices[p.end]);
+  EXPECT_NEAR(partial_length, 40.0 + 4.0, 1e-12);  // the square and the dangling (10,0)-(14,0)
+}
+
 TEST(PolyImport, Errors) {
   expect_input_error([] { import_poly("bad.poly", "3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n3 0\n0 0 1\n1 1 7\n2 2 0\n"); },
                      {"bad.poly:7", "segment 1", "vertex 7 does not exist"});
