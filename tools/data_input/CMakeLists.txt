@@ -12,6 +12,7 @@ add_library(data_input_lib STATIC
   poly_import.cpp
   problem_reader.cpp
   region_seeds.cpp
+  shared_edges.cpp
   svg_import.cpp
 )
 target_link_libraries(data_input_lib PUBLIC offsetmesh_formats)

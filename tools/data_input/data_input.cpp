@@ -12,6 +12,7 @@
 #include "tools/data_input/svg_import.hpp"
 #include "tools/data_input/poly_import.hpp"
 #include "tools/data_input/problem_reader.hpp"
+#include "tools/data_input/shared_edges.hpp"
 
 namespace offsetmesh::data_input {
 
@@ -71,6 +72,7 @@ DataInputResult run_data_input(const DataInputOptions& options) {
   }
   if (options.convex_hull) model.convex_hull = true;
   result.system.physics_resolution = model.physics_resolution;
+  merge_shared_edges(model);
   {
     PhaseTimer timer("discretise boundary");
     result.geometry = discretise(model, options.discretisation, &result.report);

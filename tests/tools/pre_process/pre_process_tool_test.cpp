@@ -84,6 +84,27 @@ TEST(PreProcessTool, HoleContourOutsideTheOuterContourIsDroppedWithAWarning) {
   EXPECT_NEAR(index.domain_area, 100.0 * 100.0 - 20.0 * 20.0, 1e-9);  // the square minus hole 1 only
 }
 
+// Two squares given as separate closed outlines sharing the side x = 1: one interface between two
+// regions (before: the two copies of the side were discretised apart and pre_process refused a
+// T-junction at a point the user never wrote).
+TEST(PreProcessTool, AdjacentOutlinesSharingAnEdgeAreTwoRegions) {
+  const std::string w = test::scratch_dir("PreProcessTool.AdjacentOutlines");
+  std::ofstream(w + "/sq.json")
+      << R"({"format": "offsetmesh-problem", "version": 1, "boundary_resolution": 20,
+ "entities": [
+  {"name": "left", "type": "polyline", "closed": true, "group": "wall", "points": [[0,0],[1,0],[1,1],[0,1]]},
+  {"name": "right", "type": "polyline", "closed": true, "group": "wall", "points": [[1,0],[2,0],[2,1],[1,1]]}],
+ "materials": {"m": {"k": 1.0}},
+ "boundary_conditions": [{"group": "wall", "type": "dirichlet", "T": "0"}]})";
+  ASSERT_EQ(test::run_command(test::tool("data_input") + " " + w + "/sq.json -o " + w + " -q", w + "/log"), 0)
+      << read_all(w + "/log");
+  ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + w + "/geometry.json -o " + w + "/regions -q", w + "/log"), 0)
+      << read_all(w + "/log");
+  const auto index = pre_process::read_region_index(w + "/regions/index.json");
+  ASSERT_EQ(index.regions.size(), 2u);
+  for (const auto& r : index.regions) EXPECT_NEAR(r.area, 1.0, 1e-12) << r.name;
+}
+
 TEST(PreProcessTool, UsageErrorsExitTwo) {
   const std::string w = test::scratch_dir("PreProcessTool.Usage");
   EXPECT_EQ(test::run_command(test::tool("pre_process"), w + "/log"), 2);
