@@ -46,6 +46,8 @@ class ArcCurve final : public Curve {
   std::vector<Vec2> extent_points() const override;
   Vec2 center() const { return center_; }
   double radius() const { return radius_; }
+  double start_rad() const { return start_; }
+  double sweep_rad() const { return sweep_; }
 
  private:
   Vec2 center_;

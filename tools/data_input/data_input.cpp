@@ -73,6 +73,7 @@ DataInputResult run_data_input(const DataInputOptions& options) {
   if (options.convex_hull) model.convex_hull = true;
   result.system.physics_resolution = model.physics_resolution;
   merge_shared_edges(model);
+  align_tangent_circles(model);
   {
     PhaseTimer timer("discretise boundary");
     result.geometry = discretise(model, options.discretisation, &result.report);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <numeric>
 #include <cstdint>
 #include <unordered_map>
 
@@ -55,6 +57,92 @@ int merge_shared_edges(BoundaryModel& model) {
       if (flip[old]) loop.reversed[k] = !loop.reversed[k];
     }
   return dropped;
+}
+
+int align_tangent_circles(BoundaryModel& model) {
+  constexpr double tangent_tolerance = 1e-12;
+  struct Circle {
+    int piece;
+    const ArcCurve* arc;
+    BoundingBox box;
+  };
+  std::vector<Circle> circles;
+  for (std::size_t i = 0; i < model.pieces.size(); ++i) {
+    const Piece& p = model.pieces[i];
+    const auto* arc = dynamic_cast<const ArcCurve*>(p.curve.get());
+    if (!arc || p.start != p.end || std::fabs(std::fabs(arc->sweep_rad()) - 2 * M_PI) > 1e-12) continue;
+    const double r = arc->radius() * (1 + 4 * tangent_tolerance);
+    BoundingBox box;
+    box.add(arc->center() - Vec2{r, r});
+    box.add(arc->center() + Vec2{r, r});
+    circles.push_back({static_cast<int>(i), arc, box});
+  }
+  if (circles.size() < 2) return 0;
+  std::vector<int> order(circles.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return circles[a].box.min.x != circles[b].box.min.x ? circles[a].box.min.x < circles[b].box.min.x : a < b;
+  });
+  std::vector<std::pair<int, int>> pairs;  // (first, second) in model order
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      const BoundingBox &a = circles[order[i]].box, &b = circles[order[j]].box;
+      if (b.min.x > a.max.x) break;
+      if (b.min.y > a.max.y || a.min.y > b.max.y) continue;
+      pairs.emplace_back(std::min(order[i], order[j]), std::max(order[i], order[j]));
+    }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<char> aligned(circles.size(), 0);
+  std::vector<char> vertex_used(model.vertices.size(), 0);
+  int count = 0;
+  for (const auto& [i, j] : pairs) {
+    if (aligned[i] || aligned[j]) continue;
+    const ArcCurve &a = *circles[i].arc, &b = *circles[j].arc;
+    const Vec2 d = b.center() - a.center();
+    const double dist = norm(d), ra = a.radius(), rb = b.radius();
+    if (!(dist > 0)) continue;
+    const Vec2 u = d / dist;
+    Vec2 touch;
+    if (std::fabs(dist - (ra + rb)) <= tangent_tolerance * (ra + rb)) {
+      touch = a.center() + u * ra;  // externally tangent
+    } else if (std::fabs(dist - std::fabs(ra - rb)) <= tangent_tolerance * std::max(ra, rb)) {
+      touch = ra > rb ? a.center() + u * ra : b.center() - u * rb;  // internally: on the larger one
+    } else {
+      continue;
+    }
+    Piece &pa = model.pieces[circles[i].piece], &pb = model.pieces[circles[j].piece];
+    const auto realign = [&](Piece& p, const ArcCurve& arc) {
+      const Vec2 r = touch - arc.center();
+      p.curve = std::make_shared<ArcCurve>(arc.center(), arc.radius(), std::atan2(r.y, r.x), arc.sweep_rad());
+    };
+    realign(pa, a);
+    realign(pb, b);
+    model.vertices[pa.start] = touch;
+    pb.start = pb.end = pa.start;
+    aligned[i] = aligned[j] = 1;
+    count += 2;
+    log_verbose(model.source + ": " + model.entities[pa.entity] + " and " + model.entities[pb.entity] + " touch at " +
+                point_text(touch) + "; both start there, so they meet at one node");
+  }
+  if (count == 0) return 0;
+  // Vertices no piece uses any more (the second circles' old corners) go; indices are compacted.
+  for (const Piece& p : model.pieces) vertex_used[p.start] = vertex_used[p.end] = 1;
+  for (int v : model.fixed_vertices) vertex_used[v] = 1;
+  std::vector<int> new_index(model.vertices.size(), -1);
+  std::vector<Vec2> kept;
+  for (std::size_t v = 0; v < model.vertices.size(); ++v)
+    if (vertex_used[v]) {
+      new_index[v] = static_cast<int>(kept.size());
+      kept.push_back(model.vertices[v]);
+    }
+  if (kept.size() == model.vertices.size()) return count;
+  model.vertices.swap(kept);
+  for (Piece& p : model.pieces) {
+    p.start = new_index[p.start];
+    p.end = new_index[p.end];
+  }
+  for (int& v : model.fixed_vertices) v = new_index[v];
+  return count;
 }
 
 }  // namespace offsetmesh::data_input

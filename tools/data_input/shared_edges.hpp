@@ -14,4 +14,12 @@ namespace offsetmesh::data_input {
 // (verbose). Returns how many copies were dropped. Linear in the number of pieces.
 int merge_shared_edges(BoundaryModel& model);
 
+// Circles that touch (internally or externally tangent, to 1e-12 of their radii): each circle's
+// one corner (its start_deg) is moved to the touching point and the two share that vertex, so
+// their discretisations meet there at a common node whatever start_deg the user gave (a corner
+// elsewhere gave chords that cross near the touching point). A circle touching several others is
+// aligned with the first (in the model's order) only. Pairs are found by a sweep over their boxes.
+// Returns how many circles were aligned.
+int align_tangent_circles(BoundaryModel& model);
+
 }  // namespace offsetmesh::data_input

@@ -3,10 +3,12 @@
 // files for the same geometry.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "formats/geometry_file.hpp"
 #include "libcommon/atomic_file.hpp"
@@ -103,6 +105,34 @@ TEST(PreProcessTool, AdjacentOutlinesSharingAnEdgeAreTwoRegions) {
   const auto index = pre_process::read_region_index(w + "/regions/index.json");
   ASSERT_EQ(index.regions.size(), 2u);
   for (const auto& r : index.regions) EXPECT_NEAR(r.area, 1.0, 1e-12) << r.name;
+}
+
+// Internally tangent circles: the same regions whatever their start_deg (before: 0 meshed, 45,
+// 90 and 180 were refused as crossing loops near the touching point).
+TEST(PreProcessTool, TangentCirclesGiveTheSameRegionsWhateverTheirStartAngle) {
+  const std::string w = test::scratch_dir("PreProcessTool.TangentCircles");
+  std::vector<std::string> boundaries;
+  for (const char* start : {"0", "45", "90", "180"}) {
+    const std::string dir = w + "/start-" + start;
+    fs::create_directories(dir);
+    std::ofstream(dir + "/tc.json")
+        << R"({"format": "offsetmesh-problem", "version": 1, "boundary_resolution": 20,
+ "entities": [
+  {"name": "big", "type": "circle", "center": [0,0], "radius": 1, "group": "wall", "start_deg": 30},
+  {"name": "small", "type": "circle", "center": [0.5,0], "radius": 0.5, "group": "wall", "start_deg": )"
+        << start << R"(}],
+ "materials": {"m": {"k": 1.0}},
+ "boundary_conditions": [{"group": "wall", "type": "dirichlet", "T": "0"}]})";
+    ASSERT_EQ(test::run_command(test::tool("data_input") + " " + dir + "/tc.json -o " + dir + " -q", dir + "/log"), 0)
+        << read_all(dir + "/log");
+    ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + dir + "/geometry.json -o " + dir + "/regions -q", dir + "/log"), 0)
+        << start << ": " << read_all(dir + "/log");
+    const auto index = pre_process::read_region_index(dir + "/regions/index.json");
+    ASSERT_EQ(index.regions.size(), 2u) << start;
+    EXPECT_NEAR(index.domain_area, M_PI, 0.01) << start;
+    boundaries.push_back(read_all(dir + "/regions/region-1.boundary.json") + read_all(dir + "/regions/region-2.boundary.json"));
+  }
+  for (std::size_t i = 1; i < boundaries.size(); ++i) EXPECT_EQ(boundaries[i], boundaries[0]) << "start " << i;
 }
 
 TEST(PreProcessTool, UsageErrorsExitTwo) {
