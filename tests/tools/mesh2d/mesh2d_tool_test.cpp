@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "formats/density_file.hpp"
 #include "tests/support/test_paths.hpp"
@@ -75,6 +76,62 @@ TEST(Mesh2dTool, ExitCodes) {
   // A broken boundary file.
   std::ofstream(dir + "/broken.json") << "{\"format\": \"nonsense\"}";
   EXPECT_EQ(run_command(tool("mesh2d") + " " + dir + "/broken.json -o " + dir + "/m.json", dir + "/log.txt"), 1);
+}
+
+TEST(Mesh2dTool, OptionsWithoutEffectUnderTheChosenModeAreRefused) {
+  const std::string dir = scratch_dir("mesh2d_tool_no_effect");
+  write_boundary_file(dir + "/b.json", test::plate_region(0.1));
+  const std::string base = tool("mesh2d") + " " + dir + "/b.json -o " + dir + "/m.json ";
+  struct Case {
+    std::string options, named;
+  };
+  const std::vector<Case> refused{{"--snap-fraction 0.2", "--snap-fraction"},
+                                  {"--placement staggered --snap-fraction 0.9", "--snap-fraction"},
+                                  {"--placement paper --staggered-fan-angle 30", "--staggered-fan-angle"},
+                                  {"--quality paper --quality-angle 20", "--quality-angle"},
+                                  {"--quality paper --quality-mean-sweeps 3", "--quality-mean-sweeps"},
+                                  {"--fixed-fill 0 --fixed-fill-min 1", "--fixed-fill-min"}};
+  for (const Case& c : refused) {
+    EXPECT_EQ(run_command(base + c.options, dir + "/log.txt"), 2) << c.options;
+    const std::string log = slurp(dir + "/log.txt");
+    EXPECT_NE(log.find(c.named + " acts only"), std::string::npos) << c.options << ": " << log;
+    EXPECT_FALSE(fs::exists(dir + "/m.json")) << c.options;
+  }
+  // Where it acts, the snap fraction changes the mesh.
+  ASSERT_EQ(run_command(base + "--placement paper --snap-fraction 0.2 -q", dir + "/log.txt"), 0) << slurp(dir + "/log.txt");
+  const std::size_t fine = read_region_mesh_file(dir + "/m.json").nodes.size();
+  ASSERT_EQ(run_command(base + "--placement paper --snap-fraction 0.9 -q", dir + "/log.txt"), 0) << slurp(dir + "/log.txt");
+  EXPECT_NE(read_region_mesh_file(dir + "/m.json").nodes.size(), fine);
+}
+
+TEST(Mesh2dTool, LoopsThatBreakTheLayoutAreRefusedNamingFileAndLoop) {
+  // A hand-edited boundary file: each loop is valid on its own (the reader's checks), the layout
+  // is not. Exit 1, the message names the file and the loop, no mesh is written.
+  const std::string dir = scratch_dir("mesh2d_tool_layout");
+  const auto square = [](double x0, double y0, double x1, double y1) {
+    return test::discretise_polygon({{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}}, [](Vec2) { return 0.1; });
+  };
+  const auto hole = [](Vec2 c, double r) { return test::circle(c, r, 0.1, false); };
+  struct Case {
+    std::string name;
+    BoundaryFile boundary;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {"outside", test::make_boundary({square(0, 0, 1, 1), hole({0.5, 0.5}, 0.2), hole({2.5, 0.5}, 0.2)}),
+       "loops[2] (a hole, first point (2.7"},  // and "lies outside the outer loop loops[0]"
+      {"nested", test::make_boundary({square(0, 0, 1, 1), hole({0.5, 0.5}, 0.35), hole({0.5, 0.5}, 0.1)}),
+       "lies inside the hole loops[1]"},
+      {"crossing", test::make_boundary({square(0, 0, 1, 1), hole({0.95, 0.5}, 0.2)}), "loops[0] and loops[1] cross at"}};
+  for (const Case& c : cases) {
+    const std::string in = dir + "/" + c.name + ".boundary.json", out = dir + "/" + c.name + ".mesh.json";
+    write_boundary_file(in, c.boundary);
+    EXPECT_EQ(run_command(tool("mesh2d") + " " + in + " -o " + out, dir + "/log.txt"), 1) << c.name;
+    const std::string log = slurp(dir + "/log.txt");
+    EXPECT_NE(log.find(in + ": "), std::string::npos) << c.name << ": " << log;
+    EXPECT_NE(log.find(c.message), std::string::npos) << c.name << ": " << log;
+    EXPECT_FALSE(fs::exists(out)) << c.name;
+  }
 }
 
 }  // namespace

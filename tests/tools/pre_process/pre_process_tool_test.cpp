@@ -3,7 +3,12 @@
 // files for the same geometry.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "formats/geometry_file.hpp"
 #include "libcommon/atomic_file.hpp"
@@ -31,6 +36,103 @@ GeometryFile two_squares(double offset) {
     for (int i = 0; i < 4; ++i) g.segments.push_back({first + i, first + (i + 1) % 4, 1, k});
   }
   return g;
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Seeds and hole points that do not do what they say: each is a warning naming the seed or the
+// hole point and its coordinates, printed under -q too (the drivers run every stage with -q).
+TEST(PreProcessTool, MisplacedSeedsAndHolePointsAreWarnedAboutEvenWhenQuiet) {
+  const std::string w = test::scratch_dir("PreProcessTool.MisplacedSeeds");
+  // The square [0, 10]^2 around a hole [4, 6]^2; hole points: in the hole, and on the left side;
+  // region seeds: outside, two in the same face, one in the hole.
+  std::ofstream(w + "/s.poly") << "8 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n5 4 4\n6 6 4\n7 6 6\n8 4 6\n"
+                                  "8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n"
+                                  "2\n1 5 5\n2 0 5\n"
+                                  "4\n1 20 20 1 0\n2 2 2 2 0\n3 2.5 2.5 3 0\n4 5.2 5.2 4 0\n";
+  ASSERT_EQ(test::run_command(test::tool("data_input") + " " + w + "/s.poly -o " + w + " -q", w + "/data_input.log"), 0)
+      << read_all(w + "/data_input.log");
+  ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + w + "/geometry.json -o " + w + "/regions -q", w + "/log"), 0)
+      << read_all(w + "/log");
+  const std::string log = read_all(w + "/log");
+  for (const std::string expected :
+       {"hole point 2 of 2 at (0, 5) lies on a segment and removes nothing",
+        "region 'region-1': seed point (20, 20) lies outside every loop; region ignored",
+        "regions 'region-2' (seed point (2, 2)) and 'region-3' (seed point (2.5, 2.5)) name the same face",
+        "region 'region-4': seed point (5.2, 5.2) lies in a hole"})
+    EXPECT_NE(log.find(expected), std::string::npos) << expected << "\n" << log;
+}
+
+// A hole contour of a contours file lying outside the outer contour is dropped, with a warning
+// naming the contour and its first vertex, under -q too.
+TEST(PreProcessTool, HoleContourOutsideTheOuterContourIsDroppedWithAWarning) {
+  const std::string w = test::scratch_dir("PreProcessTool.HoleContourOutside");
+  std::ofstream(w + "/c.json") << "[[[0,0],[100,0],[100,100],[0,100]], [[40,40],[60,40],[60,60],[40,60]],"
+                                  " [[150,40],[170,40],[170,60],[150,60]]]";
+  ASSERT_EQ(test::run_command(test::tool("data_input") + " " + w + "/c.json -o " + w + " -q", w + "/log"), 0)
+      << read_all(w + "/log");
+  EXPECT_NE(read_all(w + "/log").find("contour 2 (hole 2) lies outside contour 0 (outer): its first vertex at (150, 40)"),
+            std::string::npos)
+      << read_all(w + "/log");
+  ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + w + "/geometry.json -o " + w + "/regions -q", w + "/log"), 0)
+      << read_all(w + "/log");
+  const auto index = pre_process::read_region_index(w + "/regions/index.json");
+  ASSERT_EQ(index.regions.size(), 1u);
+  EXPECT_NEAR(index.domain_area, 100.0 * 100.0 - 20.0 * 20.0, 1e-9);  // the square minus hole 1 only
+}
+
+// Two squares given as separate closed outlines sharing the side x = 1: one interface between two
+// regions (before: the two copies of the side were discretised apart and pre_process refused a
+// T-junction at a point the user never wrote).
+TEST(PreProcessTool, AdjacentOutlinesSharingAnEdgeAreTwoRegions) {
+  const std::string w = test::scratch_dir("PreProcessTool.AdjacentOutlines");
+  std::ofstream(w + "/sq.json")
+      << R"({"format": "offsetmesh-problem", "version": 1, "boundary_resolution": 20,
+ "entities": [
+  {"name": "left", "type": "polyline", "closed": true, "group": "wall", "points": [[0,0],[1,0],[1,1],[0,1]]},
+  {"name": "right", "type": "polyline", "closed": true, "group": "wall", "points": [[1,0],[2,0],[2,1],[1,1]]}],
+ "materials": {"m": {"k": 1.0}},
+ "boundary_conditions": [{"group": "wall", "type": "dirichlet", "T": "0"}]})";
+  ASSERT_EQ(test::run_command(test::tool("data_input") + " " + w + "/sq.json -o " + w + " -q", w + "/log"), 0)
+      << read_all(w + "/log");
+  ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + w + "/geometry.json -o " + w + "/regions -q", w + "/log"), 0)
+      << read_all(w + "/log");
+  const auto index = pre_process::read_region_index(w + "/regions/index.json");
+  ASSERT_EQ(index.regions.size(), 2u);
+  for (const auto& r : index.regions) EXPECT_NEAR(r.area, 1.0, 1e-12) << r.name;
+}
+
+// Internally tangent circles: the same regions whatever their start_deg (before: 0 meshed, 45,
+// 90 and 180 were refused as crossing loops near the touching point).
+TEST(PreProcessTool, TangentCirclesGiveTheSameRegionsWhateverTheirStartAngle) {
+  const std::string w = test::scratch_dir("PreProcessTool.TangentCircles");
+  std::vector<std::string> boundaries;
+  for (const char* start : {"0", "45", "90", "180"}) {
+    const std::string dir = w + "/start-" + start;
+    fs::create_directories(dir);
+    std::ofstream(dir + "/tc.json")
+        << R"({"format": "offsetmesh-problem", "version": 1, "boundary_resolution": 20,
+ "entities": [
+  {"name": "big", "type": "circle", "center": [0,0], "radius": 1, "group": "wall", "start_deg": 30},
+  {"name": "small", "type": "circle", "center": [0.5,0], "radius": 0.5, "group": "wall", "start_deg": )"
+        << start << R"(}],
+ "materials": {"m": {"k": 1.0}},
+ "boundary_conditions": [{"group": "wall", "type": "dirichlet", "T": "0"}]})";
+    ASSERT_EQ(test::run_command(test::tool("data_input") + " " + dir + "/tc.json -o " + dir + " -q", dir + "/log"), 0)
+        << read_all(dir + "/log");
+    ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + dir + "/geometry.json -o " + dir + "/regions -q", dir + "/log"), 0)
+        << start << ": " << read_all(dir + "/log");
+    const auto index = pre_process::read_region_index(dir + "/regions/index.json");
+    ASSERT_EQ(index.regions.size(), 2u) << start;
+    EXPECT_NEAR(index.domain_area, M_PI, 0.01) << start;
+    boundaries.push_back(read_all(dir + "/regions/region-1.boundary.json") + read_all(dir + "/regions/region-2.boundary.json"));
+  }
+  for (std::size_t i = 1; i < boundaries.size(); ++i) EXPECT_EQ(boundaries[i], boundaries[0]) << "start " << i;
 }
 
 TEST(PreProcessTool, UsageErrorsExitTwo) {
