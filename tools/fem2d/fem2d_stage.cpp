@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "formats/grid_file.hpp"
 #include "formats/system_file.hpp"
+#include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "libcommon/output_set.hpp"
 #include "tools/fem2d/phase_clock.hpp"
@@ -21,6 +23,24 @@ const char* bc_name(BcType t) {
     case BcType::robin: return "robin";
   }
   return "?";
+}
+
+// A solution with a non-finite value is never written: names the step, the node and the field.
+void check_finite_solution(const Grid& grid, const std::vector<SolutionStep>& steps) {
+  for (const SolutionStep& s : steps) {
+    for (std::size_t i = 0; i < s.T.size(); ++i) {
+      const bool bad_T = !std::isfinite(s.T[i]);
+      const bool bad_grad = i < s.grad.size() && !(std::isfinite(s.grad[i].x) && std::isfinite(s.grad[i].y));
+      if (!bad_T && !bad_grad) continue;
+      const Vec2 p = grid.nodes[i];
+      char where[96];
+      std::snprintf(where, sizeof where, "node %zu (%.6g, %.6g), t = %.6g", i, p.x, p.y, s.time);
+      throw InputError(std::string("the computed ") + (bad_T ? "temperature" : "temperature gradient") +
+                       " is not finite at " + where +
+                       " (a source, boundary value or material property too large, or an unstable time step); "
+                       "no solution written");
+    }
+  }
 }
 
 }  // namespace
@@ -91,6 +111,7 @@ nlohmann::json run_stage(const StageOptions& options) {
   log_verbose("grid: " + std::to_string(grid.nodes.size()) + " nodes, " + std::to_string(grid.triangles.size()) +
               " triangles; " + (so.transient ? std::to_string(so.steps) + " time steps" : std::string("steady")));
   const SolveResult result = solve_heat(model, so);
+  check_finite_solution(grid, result.steps);
 
   Solution solution;
   solution.node_count = grid.nodes.size();

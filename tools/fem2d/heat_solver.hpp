@@ -36,8 +36,13 @@ struct SolveResult {
 SolveResult solve_heat(const HeatModel& model, const SolveOptions& options);
 
 // Command-line values that override the system file's time settings.
+// The resource guard on the number of time steps (fem2d --max-steps): a run of more steps is
+// refused before any is taken.
+inline constexpr double default_max_steps = 1e6;
+
 struct TimeOverrides {
   bool steady = false;
+  double max_steps = default_max_steps;
   std::optional<double> theta, dt, fourier, end_time;
   std::optional<int> steps, output_every;
   std::optional<std::string> initial;  // constant, expression or solution file path

@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
         steps_opt = app.add_option("--steps", steps, "number of time steps");
         end_opt = app.add_option("--end-time", end_time, "end time (steps = ceil(end / dt))");
         every_opt = app.add_option("--output-every", every, "keep every N-th time step in the solution");
+        app.add_option("--max-steps", o.time.max_steps,
+                       "resource guard: refuse a transient run of more time steps than this")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
         initial_opt = app.add_option("--initial", initial, "initial field: a number, an expression of x, y or a solution file");
       },
       [&](const CommonOptions& common) {

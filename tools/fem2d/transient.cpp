@@ -1,6 +1,9 @@
 #include "tools/fem2d/transient.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <sstream>
 
 #include "formats/solution_file.hpp"
@@ -15,6 +18,75 @@ namespace {
 
 Vector full_load(const HeatModel& model, const Vector& Fp, double t) {
   return assemble_source_load(model, t) + assemble_boundary_load(model, t) + Fp;
+}
+
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+// The largest eigenvalue mu of A^-1 K on the free nodes (A = M/dt + theta K, factored in `solver`),
+// by power iteration from a fixed pseudo-random start. Each Rayleigh quotient x'Kx / x'Ax is at most
+// the true mu, so an estimate above the stable limit proves the step unstable. The iteration stops
+// when the estimate settles (relative change below 1e-3) or after `max_iterations`.
+double largest_step_eigenvalue(const SparseMatrix& K, const SparseMatrix& A, const DirichletNodes& dirichlet,
+                               LinearSolver& solver, int max_iterations) {
+  const Eigen::Index n = K.rows();
+  const Vector zero = Vector::Zero(n);
+  Vector x = Vector::Zero(n);
+  std::uint64_t state = 0x9e3779b97f4a7c15ull;
+  for (int i : dirichlet.free_nodes) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    x[i] = double(state >> 11) / double(1ull << 53) - 0.5;
+  }
+  double mu = 0;
+  for (int k = 0; k < max_iterations; ++k) {
+    const Vector Kx = K * x;
+    const double xAx = x.dot(A * x);
+    if (!(xAx > 0)) break;
+    const double next = x.dot(Kx) / xAx;
+    const bool settled = k > 2 && std::fabs(next - mu) <= 1e-3 * std::fabs(next);
+    mu = next;
+    if (settled) break;
+    Vector y = zero;
+    scatter_free(solver.solve(reduced_rhs(A, Kx, zero, dirichlet)), dirichlet, y);
+    const double norm = y.norm();
+    if (!(norm > 0) || !std::isfinite(norm)) break;
+    x = y / norm;
+  }
+  return mu;
+}
+
+// The theta-method with theta < 1/2 amplifies the mode of A^-1 K's eigenvalue mu by |1 - mu| per
+// step: stable while mu <= 2, i.e. dt <= 2 / ((1 - 2 theta) lambda_max), lambda_max the largest
+// eigenvalue of M^-1 K. Throws InputError naming dt and the bound when the estimate exceeds it.
+void check_step_stability(const SparseMatrix& K, const SparseMatrix& A, const DirichletNodes& dirichlet,
+                          LinearSolver& solver, double theta, double dt, double& dt_bound) {
+  if (theta >= 0.5 || dirichlet.free_nodes.empty()) return;
+  const double mu = largest_step_eigenvalue(K, A, dirichlet, solver, stability_power_iterations);
+  if (!(mu > 0)) return;
+  const double lambda_max = mu / (dt * (1 - theta * mu));
+  dt_bound = 2 / ((1 - 2 * theta) * lambda_max);
+  log_verbose("stability: lambda_max(M^-1 K) >= " + number_text(lambda_max) + ", stable dt <= " + number_text(dt_bound));
+  if (mu > 2)
+    throw InputError("time: the step dt = " + number_text(dt) + " is unstable for theta = " + number_text(theta) +
+                     ": the stable bound is dt <= 2 / ((1 - 2 theta) lambda_max) = " + number_text(dt_bound) +
+                     " (lambda_max = " + number_text(lambda_max) +
+                     ", the largest eigenvalue of M^-1 K); use a smaller --dt or --fourier, or theta >= 0.5 "
+                     "(unconditionally stable)");
+}
+
+// Max |T| and the node holding it; a non-finite value wins.
+std::pair<double, Eigen::Index> largest_magnitude(const Vector& T) {
+  double worst = 0;
+  Eigen::Index at = 0;
+  for (Eigen::Index i = 0; i < T.size(); ++i) {
+    const double a = std::fabs(T[i]);
+    if (!std::isfinite(a)) return {a, i};
+    if (a > worst) worst = a, at = i;
+  }
+  return {worst, at};
 }
 
 }  // namespace
@@ -57,13 +129,27 @@ SolveResult solve_transient(const HeatModel& model, const SolveOptions& options)
     ++r.factorizations;
   };
   r.assemble_s = seconds_since(clock);
-  if (!model.time_dependent_operator) refactor(K0);
+  double dt_bound = INFINITY;
+  auto check_stability = [&](const SparseMatrix& K) {
+    if (r.unknowns > 0) check_step_stability(K, A, dirichlet, *solver, theta, dt, dt_bound);
+  };
+  if (!model.time_dependent_operator) {
+    refactor(K0);
+    check_stability(K0);
+  }
+  // Growth guard: max |T| beyond growth_guard_factor times the largest of the first steps means
+  // an instability the estimate missed (a Robin h(t), a barely unstable step).
+  double reference = std::fmax(largest_magnitude(T0).first, 1e-300);
 
   Vector T1 = T0;
+  const int progress_every = std::max(1, options.steps / 1000);
   for (int step = 1; step <= options.steps; ++step) {
     const double t0 = (step - 1) * dt, t1 = step * dt;
     SparseMatrix K1 = model.time_dependent_operator ? with_robin(model, K_int, t1) : K0;
-    if (model.time_dependent_operator) refactor(K1);
+    if (model.time_dependent_operator) {
+      refactor(K1);
+      if (step == 1) check_stability(K1);
+    }
     const Vector F1 = full_load(model, Fp, t1);
     const Vector rhs = M * T0 / dt - (1 - theta) * (K0 * T0) + theta * F1 + (1 - theta) * F0;
     T1 = T0;
@@ -72,6 +158,18 @@ SolveResult solve_transient(const HeatModel& model, const SolveOptions& options)
     if (r.unknowns > 0) scatter_free(solver->solve(reduced_rhs(A, rhs, T1, dirichlet)), dirichlet, T1);
     r.solve_s += seconds_since(c);
     r.iterations = solver->last_iterations;
+    const auto [magnitude, node] = largest_magnitude(T1);
+    if (step <= growth_reference_steps) reference = std::fmax(reference, magnitude);
+    if (!std::isfinite(magnitude) || magnitude > growth_guard_factor * reference) {
+      log_progress_end();
+      const Vec2 p = grid.nodes[static_cast<std::size_t>(node)];
+      throw InputError("time: step " + std::to_string(step) + " (t = " + number_text(t1) + "): the temperature " +
+                       (std::isfinite(magnitude) ? "grew to " + number_text(T1[node]) : std::string("is not finite")) +
+                       " at node " + std::to_string(node) + " (" + number_text(p.x) + ", " + number_text(p.y) +
+                       "): the run is unstable (dt = " + number_text(dt) + ", theta = " + number_text(theta) +
+                       (std::isfinite(dt_bound) ? ", estimated stable dt <= " + number_text(dt_bound) : std::string()) +
+                       "); no solution written");
+    }
     if (step % options.output_every == 0 || step == options.steps) r.steps.push_back(make_step(grid, t1, T1));
     if (step == options.steps) {
       StepState state;
@@ -83,11 +181,13 @@ SolveResult solve_transient(const HeatModel& model, const SolveOptions& options)
       state.dt = dt;
       r.balance = compute_heat_balance(model, pattern, K_int, &M, state);
     }
-    if (progress_enabled()) log_progress("step " + std::to_string(step) + " of " + std::to_string(options.steps));
+    if (progress_enabled() && (step % progress_every == 0 || step == options.steps))
+      log_progress("time step " + std::to_string(step) + " of " + std::to_string(options.steps));
     T0 = T1;
     F0 = F1;
     if (model.time_dependent_operator) K0 = std::move(K1);
   }
+  log_progress_end();
   return r;
 }
 
@@ -137,16 +237,25 @@ void resolve_time_settings(const HeatModel& model, const TimeSettings& time, con
   require(options.dt > 0 && std::isfinite(options.dt), system_path + ": time: dt must be > 0");
   const std::optional<int> steps = o.steps ? o.steps : (o.end_time ? std::nullopt : time.steps);
   const std::optional<double> end_time = o.end_time ? o.end_time : time.end_time;
+  double step_count = 0;
+  std::string counted;
   if (steps) {
-    options.steps = *steps;
+    step_count = *steps;
+    counted = "steps";
   } else if (end_time) {
-    require(*end_time > 0, system_path + ": time: end_time must be > 0");
-    options.steps = static_cast<int>(std::ceil(*end_time / options.dt - 1e-9));
-    options.dt = *end_time / options.steps;
+    require(*end_time > 0 && std::isfinite(*end_time), system_path + ": time: end_time must be > 0");
+    step_count = std::ceil(*end_time / options.dt - 1e-9);
+    counted = "end_time / dt = " + number_text(*end_time) + " / " + number_text(options.dt);
   } else {
     throw InputError(system_path + ": time: a transient run needs steps or end_time (or --steps / --end-time)");
   }
-  require(options.steps >= 1, system_path + ": time: steps must be >= 1");
+  require(step_count >= 1, system_path + ": time: steps must be >= 1, got " + number_text(step_count));
+  if (!(step_count <= o.max_steps))
+    throw InputError(system_path + ": time: " + number_text(step_count) + " time steps (" + counted +
+                     ") is above --max-steps " + number_text(o.max_steps) +
+                     "; use a larger dt or fewer steps, or raise --max-steps");
+  options.steps = static_cast<int>(step_count);
+  if (!steps) options.dt = *end_time / options.steps;
 
   // Initial field: --initial (number, expression or solution file), else the system's.
   std::string initial_file = time.initial_solution;

@@ -3,6 +3,7 @@
 // a clear message and exit status 1; a usage error exit status 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -131,6 +132,55 @@ TEST(Fem2dStage, BadInputIsAClearErrorWithExitStatus1) {
   const ToolRun r = run_fem2d(dir, dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("system.json"), std::string::npos) << r.err;
+}
+
+TEST(Fem2dStage, UnstableExplicitStepIsRefusedWithTheStableBound) {
+  const std::string dir = scratch_dir("fem2d_stage_unstable");
+  write_grid_file(dir + "/grid.json", two_material_grid(8));
+  write_system_file(dir + "/system.json", mixed_system());
+  const std::string files = dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json";
+  for (const char* theta : {"0", "0.25"}) {
+    // About 100 times the stable step of this grid: the run would reach 1e100 and more.
+    const ToolRun r = run_fem2d(dir, files + " --theta " + theta + " --dt 0.2 --steps 50");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("dt = 0.2 is unstable"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("stable bound is dt <= "), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/solution.json"));
+  }
+  // Below the bound the explicit run goes through, and stays within its data's range.
+  const ToolRun ok = run_fem2d(dir, files + " --theta 0 --dt 1e-4 --steps 50 --initial 0.5 --json");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  for (const json& m : json::parse(ok.out)["materials"]) EXPECT_LT(std::fabs(m["T_max"].get<double>()), 100);
+}
+
+TEST(Fem2dStage, TooManyTimeStepsAreRefusedNamingTheCountAndTheOption) {
+  const std::string dir = scratch_dir("fem2d_stage_max_steps");
+  write_grid_file(dir + "/grid.json", two_material_grid(4));
+  write_system_file(dir + "/system.json", mixed_system());
+  const std::string files = dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json";
+  const ToolRun by_dt = run_fem2d(dir, files + " --dt 1e-7 --end-time 1");
+  EXPECT_EQ(by_dt.status, 1) << by_dt.err;
+  EXPECT_NE(by_dt.err.find("1e+07 time steps"), std::string::npos) << by_dt.err;
+  EXPECT_NE(by_dt.err.find("--max-steps"), std::string::npos) << by_dt.err;
+  const ToolRun huge = run_fem2d(dir, files + " --dt 1e-300 --end-time 1");  // 1e300 steps: no int overflow
+  EXPECT_EQ(huge.status, 1) << huge.err;
+  EXPECT_NE(huge.err.find("1e+300 time steps"), std::string::npos) << huge.err;
+  const ToolRun by_steps = run_fem2d(dir, files + " --dt 0.01 --steps 1000000000");
+  EXPECT_EQ(by_steps.status, 1) << by_steps.err;
+  EXPECT_NE(by_steps.err.find("1e+09 time steps"), std::string::npos) << by_steps.err;
+  const ToolRun raised = run_fem2d(dir, files + " --dt 0.01 --steps 20 --max-steps 10");
+  EXPECT_EQ(raised.status, 1) << raised.err;
+  EXPECT_EQ(run_fem2d(dir, files + " --dt 0.01 --steps 20 --max-steps 20").status, 0);
+}
+
+TEST(Fem2dStage, NonFiniteSolutionIsNeverWritten) {
+  const std::string dir = scratch_dir("fem2d_stage_non_finite");
+  write_grid_file(dir + "/grid.json", two_material_grid(4));
+  write_system_file(dir + "/system.json", mixed_system());
+  const ToolRun r = run_fem2d(dir, dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json --source-scale 1e308");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("not finite"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/solution.json"));
 }
 
 TEST(Fem2dStage, UsageErrorIsExitStatus2) {

@@ -108,13 +108,15 @@ TEST(Fem2dTransient, TimeDependentBoundaryDataAreExactForALinearSolution) {
   for (double theta : {0.0, 0.5, 1.0}) {
     TimeOverrides o;
     o.theta = theta;
-    o.dt = 0.01;
-    o.steps = 7;
+    // Explicit: within the stable bound (about 0.0032 on this grid); the others: 10x larger.
+    const int steps = theta < 0.5 ? 70 : 7;
+    o.dt = 0.07 / steps;
+    o.steps = steps;
     SolveOptions options;
     resolve_time_settings(model, system.time, o, "system", options);
     const SolveResult r = solve_heat(model, options);
-    EXPECT_EQ(r.factorizations, 7) << "h depends on t: one factorisation per step";
-    ASSERT_EQ(r.steps.size(), 8u);
+    EXPECT_EQ(r.factorizations, steps) << "h depends on t: one factorisation per step";
+    ASSERT_EQ(r.steps.size(), std::size_t(steps) + 1);
     double err = 0;
     for (std::size_t i = 0; i < grid.nodes.size(); ++i)
       err = std::max(err, std::fabs(r.steps.back().T[i] - (0.07 + grid.nodes[i].x)));
