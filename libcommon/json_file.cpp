@@ -1,5 +1,6 @@
 #include "libcommon/json_file.hpp"
 
+#include <climits>
 #include <cmath>
 
 #include "libcommon/atomic_file.hpp"
@@ -34,8 +35,9 @@ void check_format_header(const Json& doc, const std::string& path, const std::st
   auto v = doc.find("version");
   if (v == doc.end() || !v->is_number_integer())
     throw InputError(path + ": missing integer \"version\" in the " + format + " header");
-  if (v->get<int>() < 1 || v->get<int>() > max_version)
-    throw InputError(path + ": " + format + " version " + std::to_string(v->get<int>()) +
+  const bool too_large = v->is_number_unsigned() && v->get<unsigned long long>() > (unsigned long long)max_version;
+  if (too_large || v->get<long long>() < 1 || v->get<long long>() > max_version)
+    throw InputError(path + ": " + format + " version " + v->dump() +
                      " is not supported (this build reads versions 1.." + std::to_string(max_version) + ")");
 }
 
@@ -76,7 +78,17 @@ double JsonCursor::number() const {
 
 long long JsonCursor::integer() const {
   if (!value_->is_number_integer()) fail("expected an integer");
+  if (value_->is_number_unsigned() && value_->get<unsigned long long>() > (unsigned long long)LLONG_MAX)
+    fail("integer " + value_->dump() + " is too large (at most " + std::to_string(LLONG_MAX) + ")");
   return value_->get<long long>();
+}
+
+long long JsonCursor::integer_in(long long lo, long long hi) const {
+  const long long x = integer();
+  if (x < lo || x > hi)
+    fail("integer " + std::to_string(x) + " is out of range (expected " + std::to_string(lo) + " to " +
+         std::to_string(hi) + ")");
+  return x;
 }
 
 std::string JsonCursor::string() const {

@@ -34,7 +34,8 @@ class JsonCursor {
   JsonCursor at(std::size_t index) const;            // array element
   std::size_t size() const;                          // array size; error if not an array
   double number() const;                             // finite number
-  long long integer() const;
+  long long integer() const;                         // an integer that fits in 64 bits
+  long long integer_in(long long lo, long long hi) const;  // and lies in [lo, hi]
   std::string string() const;
   bool boolean() const;
   double number_or(const std::string& key, double fallback) const;

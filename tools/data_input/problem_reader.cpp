@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <map>
 #include <set>
@@ -137,7 +138,7 @@ EntityShape read_entity(const JsonCursor& e) {
     }
     s.curves = {arc};
   } else if (s.type == "bspline") {
-    const int degree = e.has("degree") ? int(e.at("degree").integer()) : 3;
+    const int degree = e.has("degree") ? int(e.at("degree").integer_in(INT_MIN, INT_MAX)) : 3;
     if (degree < 1 || degree > max_bspline_degree)
       e.at("degree").fail(s.label + ": degree " + std::to_string(degree) + " is not supported (1, 2 or 3)");
     if (e.has("knots") || e.has("weights"))
@@ -230,8 +231,8 @@ ProblemImport read_problem(const std::string& path, const Json& document) {
   m.source = path;
   const JsonCursor root(document, path);
   m.units = root.string_or("units", "1");
-  if (root.has("boundary_resolution")) m.boundary_resolution = int(root.at("boundary_resolution").integer());
-  if (root.has("physics_resolution")) m.physics_resolution = int(root.at("physics_resolution").integer());
+  if (root.has("boundary_resolution")) m.boundary_resolution = int(root.at("boundary_resolution").integer_in(1, INT_MAX));
+  if (root.has("physics_resolution")) m.physics_resolution = int(root.at("physics_resolution").integer_in(0, INT_MAX));
   if (m.boundary_resolution <= 0) root.at("boundary_resolution").fail("must be a positive integer");
   if (m.physics_resolution < 0) root.at("physics_resolution").fail("must be >= 0 (0: no physics)");
   if (root.has("convex_hull")) m.convex_hull = root.at("convex_hull").boolean();
@@ -604,11 +605,11 @@ ProblemImport read_problem(const std::string& path, const Json& document) {
     if (!(ts.theta >= 0 && ts.theta <= 1)) t.at("theta").fail("theta must lie in [0, 1]");
     if (t.has("dt")) ts.dt = t.at("dt").number();
     if (t.has("fourier")) ts.fourier = t.at("fourier").number();
-    if (t.has("steps")) ts.steps = int(t.at("steps").integer());
+    if (t.has("steps")) ts.steps = int(t.at("steps").integer_in(1, INT_MAX));
     if (t.has("end_time")) ts.end_time = t.at("end_time").number();
     if (t.has("initial")) ts.initial = parse_scalar(t.at("initial"));
     ts.initial_solution = t.string_or("initial_solution", "");
-    if (t.has("output_every")) ts.output_every = int(t.at("output_every").integer());
+    if (t.has("output_every")) ts.output_every = int(t.at("output_every").integer_in(1, INT_MAX));
     if (ts.output_every < 1) t.at("output_every").fail("output_every must be >= 1");
     if (ts.dt && !(*ts.dt > 0)) t.at("dt").fail("dt must be > 0");
     if (ts.fourier && !(*ts.fourier > 0)) t.at("fourier").fail("fourier must be > 0");

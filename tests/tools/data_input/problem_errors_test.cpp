@@ -65,6 +65,20 @@ TEST(ProblemErrors, DegenerateGeometry) {
                        {"bspline 's'", "too few"});
 }
 
+TEST(ProblemErrors, IntegersBeyond32BitsAreRefusedNotTruncated) {
+  // 2^32 + 20 would become 20, 2^32 + 5 steps 5, and 3e9 steps a negative count.
+  expect_problem_error(R"({"format": "offsetmesh-problem", "version": 1, "boundary_resolution": 4294967316, "entities": [)" +
+                           square + "]}",
+                       {"boundary_resolution", "4294967316", "out of range", "2147483647"});
+  const std::string transient = R"(, "time": {"mode": "transient", "dt": 0.1, "steps": )";
+  expect_problem_error(problem(square, transient + "4294967301}"), {"steps", "4294967301", "out of range"});
+  expect_problem_error(problem(square, transient + "3000000000}"), {"steps", "3000000000", "out of range"});
+  expect_problem_error(problem(square, transient + "18446744073709551615}"), {"steps", "too large"});
+  expect_problem_error(problem(square, R"(, "time": {"mode": "transient", "dt": 0.1, "steps": 3, "output_every": 4294967297})"),
+                       {"output_every", "4294967297"});
+  expect_problem_error(R"({"format": "offsetmesh-problem", "version": 4294967297, "entities": []})", {"version 4294967297"});
+}
+
 TEST(ProblemErrors, NamesOfMaterialsGroupsAndExpressions) {
   expect_problem_error(problem(square, R"(, "regions": [{"name": "plate", "material": "steel", "loop": "sq"}])"),
                        {"region 'plate'", "material 'steel' is not defined"});
