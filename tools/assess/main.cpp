@@ -47,11 +47,11 @@ int main(int argc, char** argv) {
   long target_nodes = 0;
   CLI::Option *previous_opt = nullptr, *resolution_opt = nullptr, *min_opt = nullptr, *max_opt = nullptr,
               *gradation_opt = nullptr, *nodes_opt = nullptr, *error_opt = nullptr, *interval_opt = nullptr;
-  bool converged = false;
+  bool ran = false, converged = false;  // --help and --version do not run
 
   const int status = run_tool(
       argc, argv, "assess", "Mesh assessment: the physics size field for the next mesh, convergence, contours",
-      true,
+      offsetmesh::OutputKind::folder,
       [&](CLI::App& app) {
         app.footer("Exit status: 0 converged, 3 not converged (also the first iteration, without --previous), "
                    "1 bad input, 2 usage. stdout: one JSON line (converged, size_change, dT_mean, dT_p95, ...).");
@@ -97,8 +97,9 @@ int main(int argc, char** argv) {
         if (interval_opt->count()) options.contour_interval = contour_interval;
         const assess::AssessResult result = assess::run_assess(paths, options);
         std::cout << assess::result_json_line(result) << std::endl;
+        ran = true;
         converged = result.converged;
       });
-  if (status != 0) return status;
+  if (status != 0 || !ran) return status;
   return converged ? 0 : exit_not_converged;
 }

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   std::string density_path;
   return run_tool(
       argc, argv, "data_input", "Reads a 2D problem and writes its discretised boundary and system definition.",
-      true,
+      offsetmesh::OutputKind::folder,
       [&](CLI::App& app) {
         app.add_option("INPUT", options.input, "problem JSON, Triangle .poly, contours JSON, IGES .igs/.iges, SVG .svg or Gmsh 1D .msh")->required();
         br = app.add_option("--boundary-resolution", boundary_resolution,
@@ -67,7 +67,6 @@ int main(int argc, char** argv) {
                        "a previous density.json: the boundary spacing is also at most its h (boundary adaptive)");
       },
       [&](const CommonOptions& common) {
-        if (common.output == "-") throw UsageError("-o names the output folder (geometry.json, system.json), not '-'");
         if (br->count()) options.boundary_resolution = boundary_resolution;
         if (pr->count()) options.physics_resolution = physics_resolution;
         if (!density_path.empty())

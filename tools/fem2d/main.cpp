@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   std::string initial;
   CLI::Option *theta_opt, *dt_opt, *fo_opt, *end_opt, *steps_opt, *every_opt, *initial_opt;
   return run_tool(
-      argc, argv, "fem2d", "Heat conduction on the grid: steady or theta-method transient, P1 finite elements.", true,
+      argc, argv, "fem2d", "Heat conduction on the grid: steady or theta-method transient, P1 finite elements.", offsetmesh::OutputKind::file,
       [&](CLI::App& app) {
         app.add_option("grid", o.grid_path, "grid file (post_process)")->required();
         app.add_option("system", o.system_path, "system file (data_input)")->required();

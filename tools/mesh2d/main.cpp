@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   std::string boundary_grading_name = options.boundary_grading ? "on" : "off";
   return offsetmesh::run_tool(
       argc, argv, "mesh2d", "Mesh one region: normal-offsetting node deployment + constrained Delaunay triangulation.",
-      true,
+      offsetmesh::OutputKind::file,
       [&](CLI::App& app) {
         app.add_option("boundary", options.boundary_path, "region boundary file (W/regions/region-K.boundary.json)")
             ->required()

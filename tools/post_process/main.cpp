@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   std::string exports = "all";
   return offsetmesh::run_tool(
       argc, argv, "post_process", "Merge region meshes into one renumbered grid and export it (msh, vtu, medit, png).",
-      true,
+      offsetmesh::OutputKind::folder,
       [&](CLI::App& app) {
         app.add_option("index", options.index_path, "region index written by pre_process (W/regions/index.json)")
             ->required()

@@ -27,15 +27,13 @@
 int main(int argc, char** argv) {
   std::string geometry_path, system_path;
   return offsetmesh::run_tool(
-      argc, argv, "pre_process", "Split a geometry file into one boundary file per material region", true,
+      argc, argv, "pre_process", "Split a geometry file into one boundary file per material region", offsetmesh::OutputKind::folder,
       [&](CLI::App& app) {
         app.add_option("geometry", geometry_path, "geometry file written by data_input")->required();
         app.add_option("--system", system_path, "system file: material ids and sources to locate");
       },
       [&](const offsetmesh::CommonOptions& options) {
         using namespace offsetmesh;
-        if (options.output == "-")
-          throw UsageError("-o names the output folder for the region files; '-' (stdout) cannot hold them");
         GeometryFile geometry;
         std::optional<SystemFile> system;
         {
