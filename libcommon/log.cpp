@@ -23,7 +23,7 @@ void log_verbose(const std::string& message) {
   if (g_verbosity >= Verbosity::verbose) std::cerr << "[" << g_tool << "] " << message << "\n";
 }
 void log_warning(const std::string& message) {
-  if (g_verbosity >= Verbosity::normal) std::cerr << "[" << g_tool << "] warning: " << message << "\n";
+  std::cerr << "[" << g_tool << "] warning: " << message << "\n";  // even under -q
 }
 void log_progress(const std::string& message) {
   if (progress_enabled()) std::cerr << "\r[" << g_tool << "] " << message << "\033[K" << std::flush;

@@ -16,7 +16,8 @@ bool progress_enabled();  // normal verbosity and stderr is a terminal
 
 void log_info(const std::string& message);     // shown unless -q
 void log_verbose(const std::string& message);  // shown with -v
-void log_warning(const std::string& message);  // shown unless -q
+// "[tool] warning: message" on stderr, always: -q silences information, never a warning.
+void log_warning(const std::string& message);
 void log_progress(const std::string& message); // overwritten line, only on a terminal
 void log_progress_end();                       // ends a progress line (newline), only on a terminal
 

@@ -36,6 +36,11 @@ int main(int argc, char** argv) {
         app.add_option("--picture-width", options.picture_width_px, "width of mesh.png in pixels")
             ->check(CLI::Range(16, 20000));
         app.add_flag("!--no-picture", options.write_picture, "do not draw mesh.png");
+        app.add_option("--quality-warning-angle", options.quality_warning_angle_deg,
+                       "warn (even under -q) when the final mesh has an angle below this (deg), naming the place "
+                       "and the likely cause; also in mesh-stats.json \"warnings\"")
+            ->check(CLI::Range(0.0, 60.0))
+            ->capture_default_str();
         app.add_option("--exports", exports,
                        "exports besides grid.json and mesh-stats.json: all, none, or a comma list of msh, vtu, "
                        "medit, triangle (mesh.node/.ele/.poly); one left out is removed from the output folder")

@@ -69,7 +69,8 @@ void write_mesh_stats(const std::string& path, const PostProcessResult& r) {
                     {"bandwidth_after", r.grid.bandwidth_after},
                     {"coalesced_nodes", r.merge.coalesced_nodes},
                     {"interface_edges", r.merge.interface_edges},
-                    {"dropped_nodes", r.merge.dropped_nodes}};
+                    {"dropped_nodes", r.merge.dropped_nodes},
+                    {"warnings", r.warnings}};
   write_file_atomic(path, doc.dump(2) + "\n");
 }
 
@@ -100,26 +101,69 @@ std::size_t output_threads() {
   return std::clamp<std::size_t>(hw == 0 ? 1 : hw, 1, max_output_threads);
 }
 
-MeshQuality mesh_quality(const Grid& grid) {
+MeshQuality mesh_quality(const Grid& grid, double warning_angle_deg) {
   MeshQuality q;
   if (grid.triangles.empty()) return q;
   q.min_angle_deg = 180;
   q.min_radius_ratio = 1;
   double sum = 0;
-  for (const auto& t : grid.triangles) {
+  for (std::size_t i = 0; i < grid.triangles.size(); ++i) {
+    const Triangle& t = grid.triangles[i];
     const Vec2 a = grid.nodes[std::size_t(t[0])], b = grid.nodes[std::size_t(t[1])], c = grid.nodes[std::size_t(t[2])];
     const double rr = radius_ratio(a, b, c);
     sum += rr;
     q.min_radius_ratio = std::min(q.min_radius_ratio, rr);
-    q.min_angle_deg = std::min(q.min_angle_deg, min_angle_deg(a, b, c));
+    const double angle = min_angle_deg(a, b, c);
+    if (angle < q.min_angle_deg) q.min_angle_deg = angle, q.worst_triangle = i;
+    if (angle < warning_angle_deg) ++q.below_warning;
     q.area += 0.5 * orient2d(a, b, c);
   }
   q.mean_radius_ratio = sum / double(grid.triangles.size());
   return q;
 }
 
+std::string quality_warning(const Grid& grid, const MeshQuality& q, double warning_angle_deg) {
+  if (grid.triangles.empty() || !(q.min_angle_deg < warning_angle_deg)) return {};
+  const Triangle& t = grid.triangles[q.worst_triangle];
+  const Vec2 a = grid.nodes[std::size_t(t[0])], b = grid.nodes[std::size_t(t[1])], c = grid.nodes[std::size_t(t[2])];
+  const Vec2 centroid{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
+  std::vector<char> on_boundary(grid.nodes.size(), 0);
+  for (const GroupedEdge& e : grid.boundary_edges) on_boundary[std::size_t(e.a)] = on_boundary[std::size_t(e.b)] = 1;
+  int boundary_nodes = 0;
+  for (int v : t) boundary_nodes += on_boundary[std::size_t(v)];
+  const double longest = std::max({distance(a, b), distance(b, c), distance(c, a)});
+  const double height = std::fabs(orient2d(a, b, c)) / longest;  // the smallest altitude
+  auto named = [](const std::vector<MaterialRef>& refs, int id) {
+    for (const MaterialRef& r : refs)
+      if (r.id == id) return std::to_string(id) + (r.name.empty() ? "" : " '" + r.name + "'");
+    return std::to_string(id);
+  };
+  std::string where = "at (" + format("%.9g", centroid.x) + ", " + format("%.9g", centroid.y) + ") in region " +
+                      named(grid.regions, grid.triangle_region[q.worst_triangle]) + " (material " +
+                      named(grid.materials, grid.triangle_material[q.worst_triangle]) + ")";
+  std::string cause;
+  if (boundary_nodes == 3) {
+    cause = "all its nodes are boundary nodes: the boundary pieces there are " + format("%.3g", height) +
+            " apart against a boundary spacing of " + format("%.3g", longest) + " (" + format("%.3g", longest / height) +
+            ":1): likely a thin strip, a hole very near an edge, or overlapping or nearly touching segments; refine "
+            "the boundary there (--boundary-resolution, a region max_size) or widen the gap";
+  } else {
+    cause = std::to_string(boundary_nodes) + " of its nodes are boundary nodes (height " + format("%.3g", height) +
+            ", longest edge " + format("%.3g", longest) +
+            "): likely a hole or segment very near the boundary, fixed points very close together, or a size field "
+            "that grades faster than the mesh can follow (--gradation)";
+  }
+  return "mesh quality: " + std::to_string(q.below_warning) + " triangle(s) have an angle below " +
+         format("%g", warning_angle_deg) + " deg; the smallest, " + format("%.3g", q.min_angle_deg) +
+         " deg, is in the triangle " + where + ": " + cause;
+}
+
 PostProcessResult build_grid(const PostProcessOptions& options) {
   PostProcessResult result;
+  auto warn = [&result](const std::string& message) {
+    log_warning(message);
+    result.warnings.push_back(message);
+  };
 
   // 1. The index and the region meshes it lists.
   std::vector<RegionMesh> meshes;
@@ -146,7 +190,7 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
   for (std::size_t i = 0; i < index.sources.size(); ++i) {
     const Json& src = index.sources[i];
     if (src.is_object() && src.contains("region") && src["region"].is_number_integer() && src["region"].get<int>() == 0)
-      log_warning(options.index_path + ": source " + std::to_string(i) + " (" + src.value("name", std::string("unnamed")) +
+      warn(options.index_path + ": source " + std::to_string(i) + " (" + src.value("name", std::string("unnamed")) +
                   ") lies outside every region and heats nothing");
   }
   if (!index.sources.empty()) log_verbose(std::to_string(index.sources.size()) + " located source(s) in the index");
@@ -170,7 +214,7 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
     PhaseTimer timer("reverse Cuthill-McKee");
     reduce_bandwidth(result.grid);
   }
-  result.quality = mesh_quality(result.grid);
+  result.quality = mesh_quality(result.grid, options.quality_warning_angle_deg);
 
   const Grid& g = result.grid;
   log_verbose("merged " + std::to_string(meshes.size()) + " regions: " + std::to_string(result.merge.input_nodes) +
@@ -178,16 +222,18 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
               std::to_string(result.merge.interface_edges) + " interface edges written once");
   log_verbose("bandwidth before RCM " + std::to_string(g.bandwidth_before) + ", after " + std::to_string(g.bandwidth_after));
   if (result.merge.dropped_nodes)
-    log_warning(std::to_string(result.merge.dropped_nodes) + " region mesh nodes are in no triangle and were dropped");
+    warn(std::to_string(result.merge.dropped_nodes) + " region mesh nodes are in no triangle and were dropped");
   if (result.domain_area > 0) {
     const double rel = std::abs(result.quality.area - result.domain_area) / result.domain_area;
     log_verbose("mesh area " + format("%.15g", result.quality.area) + ", domain area " + format("%.15g", result.domain_area) +
                 ", relative difference " + format("%.2e", rel));
     if (rel > options.area_tolerance)
-      log_warning("mesh area " + format("%.15g", result.quality.area) + " differs from the domain area " +
+      warn("mesh area " + format("%.15g", result.quality.area) + " differs from the domain area " +
                   format("%.15g", result.domain_area) + " (relative " + format("%.2e", rel) +
                   "): a hole is meshed or part of a region is missing");
   }
+  const std::string quality = quality_warning(result.grid, result.quality, options.quality_warning_angle_deg);
+  if (!quality.empty()) warn(quality);
   return result;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "formats/grid_file.hpp"
 #include "tools/post_process/merge_regions.hpp"
@@ -36,6 +37,9 @@ struct PostProcessOptions {
   // Mesh area and domain area (from the index) differing by more than this, relative, is warned
   // about: a hole meshed or a region missing.
   double area_tolerance = 1e-9;
+  // A final mesh with an angle below this (degrees) is warned about, naming the place and the
+  // likely cause (--quality-warning-angle; decisions.md, "Quality warning").
+  double quality_warning_angle_deg = 10;
 };
 
 struct MeshQuality {
@@ -43,6 +47,8 @@ struct MeshQuality {
   double mean_radius_ratio = 0;
   double min_radius_ratio = 0;
   double area = 0;
+  std::size_t worst_triangle = 0;   // the triangle with the smallest angle
+  std::size_t below_warning = 0;    // triangles with an angle below the warning angle
 };
 
 struct PostProcessResult {
@@ -50,9 +56,15 @@ struct PostProcessResult {
   MergeStats merge;
   MeshQuality quality;
   double domain_area = 0;        // from the index (0 when it gives none)
+  std::vector<std::string> warnings;  // every warning printed, also in mesh-stats.json
 };
 
-MeshQuality mesh_quality(const Grid& grid);
+MeshQuality mesh_quality(const Grid& grid, double warning_angle_deg = 10);
+
+// The warning for a mesh whose smallest angle is below the warning angle: how many triangles,
+// the smallest angle, where (coordinates, region, material) and the likely cause. Empty when the
+// mesh is above it.
+std::string quality_warning(const Grid& grid, const MeshQuality& quality, double warning_angle_deg);
 
 // Phases 1-3: read, merge, renumber. No files written.
 PostProcessResult build_grid(const PostProcessOptions& options);
