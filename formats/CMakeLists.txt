@@ -1,5 +1,6 @@
 add_library(offsetmesh_formats
   json_io.cpp
+  mesh_topology.cpp
   encoding.cpp
   vtu_writer.cpp
   boundary_file.cpp

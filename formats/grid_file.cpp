@@ -2,6 +2,7 @@
 #include "formats/grid_file.hpp"
 
 #include "formats/json_io.hpp"
+#include "formats/mesh_topology.hpp"
 #include "libcommon/atomic_file.hpp"
 
 namespace offsetmesh {
@@ -28,6 +29,7 @@ void validate_grid(const Grid& g, const std::string& file) {
       fail(file, item("triangle_region", i), "region id " + std::to_string(g.triangle_region[i]) +
                                                  " is not listed in \"regions\"");
   check_edges(file, "boundary_edges", g.boundary_edges, g.nodes.size(), group_ids);
+  check_mesh_topology(file, g.nodes, g.triangles, g.boundary_edges, {.edges_listed_once = true});
   if (g.bandwidth_before < 0) fail(file, "bandwidth_before", "must be >= 0");
   if (g.bandwidth_after < 0) fail(file, "bandwidth_after", "must be >= 0");
 }

@@ -2,6 +2,7 @@
 #include "formats/region_mesh_file.hpp"
 
 #include "formats/json_io.hpp"
+#include "formats/mesh_topology.hpp"
 #include "libcommon/atomic_file.hpp"
 
 namespace offsetmesh {
@@ -28,6 +29,7 @@ void validate_region_mesh(const RegionMesh& m, const std::string& file) {
   check_triangles(file, "triangles", m.triangles, n);
   const std::set<int> group_ids = check_groups(file, "groups", m.groups);
   check_edges(file, "boundary_edges", m.boundary_edges, n, group_ids);
+  check_mesh_topology(file, m.nodes, m.triangles, m.boundary_edges);
 }
 
 }  // namespace

@@ -99,7 +99,7 @@ Grid sample_grid() {
   g.materials = {{1, "fat"}, {7, "muscle"}};
   g.regions = {{1, "left"}, {2, "right"}};
   g.groups = {{1, "skin"}, {4, "bone"}};
-  g.boundary_edges = {{0, 1, 1}, {1, 2, 4}, {2, 4, 0}};
+  g.boundary_edges = {{0, 1, 1}, {1, 2, 4}, {2, 4, 0}, {2, 3, 1}, {3, 0, 1}};  // every border edge listed
   g.bandwidth_before = 5;
   g.bandwidth_after = 2;
   return g;

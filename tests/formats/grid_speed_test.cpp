@@ -27,7 +27,13 @@ Grid structured_grid(int n) {
   g.triangle_material.resize(g.triangles.size());
   g.triangle_region.resize(g.triangles.size());
   for (std::size_t t = 0; t < g.triangles.size(); ++t) g.triangle_material[t] = g.triangle_region[t] = 1 + int(t % 2);
-  for (int i = 0; i + 1 < n; ++i) g.boundary_edges.push_back({i, i + 1, 1});
+  // The four sides (node i + n j): every border edge is a boundary edge.
+  for (int i = 0; i + 1 < n; ++i) {
+    g.boundary_edges.push_back({i, i + 1, 1});
+    g.boundary_edges.push_back({n * (n - 1) + i, n * (n - 1) + i + 1, 1});
+    g.boundary_edges.push_back({n * i, n * (i + 1), 1});
+    g.boundary_edges.push_back({n * i + n - 1, n * (i + 1) + n - 1, 1});
+  }
   return g;
 }
 

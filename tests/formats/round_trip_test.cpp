@@ -314,7 +314,7 @@ TEST(FormatReading, HandWrittenTextWithEscapesExponentsAndOddSpacing) {
     "materials":[{"id":1,"name":"f\u00e4t \"x\"\n"}], "regions":[{"id":1,"name":"r\u00e9gion"}],"groups":[ ],
     "nodes":[ [0,0] , [1E0,0.0],[ 1 , 1e-0 ],[-0.0,1],	[0.1e1,2.5E+0]],
     "triangles":[[0,1,2],[0,2,3],[ 2 ,4, 3]],"triangle_material":[1,1,1],"triangle_region":[1,1,1],
-    "boundary_edges":[],"bandwidth_before":3, "ignored_future_key": {"a": [1, 2, null]}})"));
+    "boundary_edges":[[0,1,0],[1,2,0],[2,4,0],[4,3,0],[3,0,0]],"bandwidth_before":3, "ignored_future_key": {"a": [1, 2, null]}})"));
   const Grid g = read_grid_file(path);
   ASSERT_EQ(g.nodes.size(), 5u);
   EXPECT_EQ(g.materials[0].name, "f\xc3\xa4t \"x\"\n");

@@ -154,7 +154,10 @@ int pattern_slot(const SparseMatrix& pattern, int row, int col) {
   const int* begin = pattern.innerIndexPtr() + pattern.outerIndexPtr()[col];
   const int* end = pattern.innerIndexPtr() + pattern.outerIndexPtr()[col + 1];
   const int* it = std::lower_bound(begin, end, row);
-  if (it == end || *it != row) throw std::logic_error("fem2d: sparsity pattern lacks an entry");
+  // The grid reader refuses a boundary edge that is no triangle's edge; a grid built in memory may not.
+  if (it == end || *it != row)
+    throw InputError("the boundary edge between nodes " + std::to_string(row) + " and " + std::to_string(col) +
+                     " is not an edge of any triangle of the grid");
   return static_cast<int>(it - pattern.innerIndexPtr());
 }
 

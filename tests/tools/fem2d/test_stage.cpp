@@ -120,6 +120,18 @@ TEST(Fem2dStage, BadInputIsAClearErrorWithExitStatus1) {
   expect_bad_input("k_negative", mixed_system(), [](json&, json& s) { s["materials"][0]["k"] = -2.0; }, "conductivity");
   expect_bad_input("inverted", mixed_system(), [](json& g, json&) { std::swap(g["triangles"][3][0], g["triangles"][3][1]); },
                    "triangle");
+  // A grid that breaks what post_process promises: a duplicated triangle; a Robin edge (group 2,
+  // right) that is no triangle's edge, which reached the assembly as "sparsity pattern lacks an entry".
+  expect_bad_input("duplicate_triangle", mixed_system(),
+                   [](json& g, json&) {
+                     g["triangles"].push_back(g["triangles"][5]);
+                     g["triangle_material"].push_back(g["triangle_material"][5]);
+                     g["triangle_region"].push_back(g["triangle_region"][5]);
+                   },
+                   "repeats triangles[5]");
+  expect_bad_input("edge_not_on_a_triangle", mixed_system(),
+                   [](json& g, json&) { g["boundary_edges"].push_back(json::array({0, 24, right})); },
+                   "not an edge of any triangle");
   // NaN cannot be written as JSON: the file is edited as text.
   const std::string dir = scratch_dir("fem2d_bad_nan");
   write_grid_file(dir + "/grid.json", two_material_grid(4));

@@ -77,6 +77,25 @@ TEST(PostProcessTool, MissingRegionMeshExitsOneNamingTheFile) {
   for (const char* f : {"grid.json", "mesh.msh", "mesh.vtu", "mesh.mesh", "mesh.png"}) EXPECT_FALSE(fs::exists(w + "/" + f)) << f;
 }
 
+// Region meshes that break what mesh2d promises: no boundary edges, a duplicated triangle.
+TEST(PostProcessTool, RegionMeshBreakingItsSpecExitsOneNamingFileAndEntity) {
+  const std::string bad[][2] = {{"boundary_edges", "is not listed"}, {"triangles", "repeats triangles[0]"}};
+  for (const auto& [key, expected] : bad) {
+    const std::string w = write_two_region_case("PostProcessTool.Broken_" + key);
+    const std::string mesh = w + "/regions/region-2.mesh.json";
+    Json doc = Json::parse(read_file_text(mesh));
+    if (key == "boundary_edges") doc["boundary_edges"] = Json::array();
+    else doc["triangles"].push_back(doc["triangles"][0]);
+    write_file_atomic(mesh, doc.dump());
+    const std::string log = w + "/log.txt";
+    EXPECT_EQ(test::run_command(test::tool("post_process") + " " + w + "/regions/index.json -o " + w + " -q", log), 1);
+    const std::string message = read_file_text(log);
+    EXPECT_NE(message.find("region-2.mesh.json: " + key), std::string::npos) << message;
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
+    EXPECT_FALSE(fs::exists(w + "/grid.json"));
+  }
+}
+
 TEST(PostProcessTool, UsageErrorsExitTwo) {
   const std::string w = write_two_region_case("PostProcessTool.Usage");
   EXPECT_EQ(test::run_command(test::tool("post_process") + " " + w + "/regions/index.json", w + "/log1.txt"), 2);  // no -o
