@@ -101,3 +101,39 @@ TEST(DataInputCli, ExitStatusesAndMessages) {
 
 }  // namespace
 }  // namespace offsetmesh::data_input::test
+
+namespace offsetmesh::data_input::test {
+namespace {
+
+// Coordinates near 1e300 or 1e-300 gave "the segment graph is inconsistent" from pre_process (or a
+// crash of mesh2d near 1e150): data_input refuses them, naming the file and the entity, and says
+// to rescale. Coordinates of 1e20 and a domain of extent 1e-20 stay accepted.
+TEST(DataInputCli, CoordinatesBeyondTheComputedRangeAreRefusedNamingTheEntity) {
+  const std::string dir = scratch_dir("data_input_cli_coordinate_range");
+  auto run = [&](const std::string& name, double lo, double hi) {
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  R"({"format": "offsetmesh-problem", "version": 1, "entities": [{"name": "sq", "type": "rectangle", "min": [%.17g, %.17g], "max": [%.17g, %.17g]}]})",
+                  lo, lo, hi, hi);
+    write_file_atomic(dir + "/" + name + ".json", text);
+    const int status = run_command(tool("data_input") + " " + dir + "/" + name + ".json -o " + dir + "/" + name + " -q",
+                                   dir + "/" + name + ".log");
+    return std::make_pair(status, read_file_text(dir + "/" + name + ".log"));
+  };
+  const auto huge = run("huge", 0, 1e300);
+  EXPECT_EQ(huge.first, 1) << huge.second;
+  for (const char* part : {"huge.json", "rectangle 'sq'", "1e+300", "1e+30", "rescale"})
+    EXPECT_NE(huge.second.find(part), std::string::npos) << part << " in " << huge.second;
+  const auto tiny = run("tiny", 0, 1e-300);
+  EXPECT_EQ(tiny.first, 1) << tiny.second;
+  for (const char* part : {"tiny.json", "extent 1e-300", "rescale"})
+    EXPECT_NE(tiny.second.find(part), std::string::npos) << part << " in " << tiny.second;
+  const auto offset = run("offset", 1e12, 1e12 + 1e-3);  // the digits of the points would be lost
+  EXPECT_EQ(offset.first, 1) << offset.second;
+  EXPECT_NE(offset.second.find("times its largest coordinate"), std::string::npos) << offset.second;
+  EXPECT_EQ(run("large", 0, 1e20).first, 0);
+  EXPECT_EQ(run("small", 0, 1e-20).first, 0);
+}
+
+}  // namespace
+}  // namespace offsetmesh::data_input::test
