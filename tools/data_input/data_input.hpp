@@ -19,7 +19,7 @@ enum class InputKind { problem, poly, contours, iges, svg, gmsh };
 // domain extent of at least min_domain_extent and at least min_relative_extent times the largest
 // |coordinate|. Beyond it, products of four coordinates (circumcircles, areas squared) overflow or
 // underflow and the digits of the points are lost; 1e+-30 leaves a factor 1e30 of headroom below
-// what was seen to fail (1e+-100 to 1e+-150; docs/decisions.md, "Coordinate range").
+// what was seen to fail (1e+-100 to 1e+-150; docs/tools/data_input.md, "Coordinate range").
 inline constexpr double max_coordinate_magnitude = 1e30;
 inline constexpr double min_domain_extent = 1e-30;
 inline constexpr double min_relative_extent = 1e-9;

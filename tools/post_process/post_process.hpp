@@ -38,7 +38,7 @@ struct PostProcessOptions {
   // about: a hole meshed or a region missing.
   double area_tolerance = 1e-9;
   // A final mesh with an angle below this (degrees) is warned about, naming the place and the
-  // likely cause (--quality-warning-angle; decisions.md, "Quality warning").
+  // likely cause (--quality-warning-angle; docs/tools/post_process.md, "Quality warning").
   double quality_warning_angle_deg = 10;
 };
 

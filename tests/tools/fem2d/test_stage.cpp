@@ -152,7 +152,7 @@ TEST(Fem2dStage, UnstableExplicitStepIsRefusedWithTheStableBound) {
   write_system_file(dir + "/system.json", mixed_system());
   const std::string files = dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json";
   for (const char* theta : {"0", "0.25"}) {
-    // About 100 times the stable step of this grid: the run would reach 1e100 and more.
+    // About 900 times the stable step of this grid (2.2e-4): the run would reach 1e100 and more.
     const ToolRun r = run_fem2d(dir, files + " --theta " + theta + " --dt 0.2 --steps 50");
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_NE(r.err.find("dt = 0.2 is unstable"), std::string::npos) << r.err;
