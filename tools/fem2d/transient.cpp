@@ -137,9 +137,12 @@ SolveResult solve_transient(const HeatModel& model, const SolveOptions& options)
     refactor(K0);
     check_stability(K0);
   }
-  // Growth guard: max |T| beyond growth_guard_factor times the largest of the first steps means
-  // an instability the estimate missed (a Robin h(t), a barely unstable step).
-  double reference = std::fmax(largest_magnitude(T0).first, 1e-300);
+  // Growth guard (theta < 1/2): max |T| beyond growth_guard_factor times the largest of the
+  // initial field and the first nonzero steps means an instability the estimate missed (a Robin
+  // h(t), a barely unstable step). Steps with T = 0 everywhere (a source that starts later) do not
+  // count towards the reference.
+  double reference = largest_magnitude(T0).first;
+  int reference_steps = reference > 0 ? 1 : 0;
 
   Vector T1 = T0;
   const int progress_every = std::max(1, options.steps / 1000);
@@ -159,8 +162,11 @@ SolveResult solve_transient(const HeatModel& model, const SolveOptions& options)
     r.solve_s += seconds_since(c);
     r.iterations = solver->last_iterations;
     const auto [magnitude, node] = largest_magnitude(T1);
-    if (step <= growth_reference_steps) reference = std::fmax(reference, magnitude);
-    if (!std::isfinite(magnitude) || magnitude > growth_guard_factor * reference) {
+    if (reference_steps <= growth_reference_steps && magnitude > 0) {
+      reference = std::fmax(reference, magnitude);
+      ++reference_steps;
+    }
+    if (!std::isfinite(magnitude) || (theta < 0.5 && magnitude > growth_guard_factor * reference)) {
       log_progress_end();
       const Vec2 p = grid.nodes[static_cast<std::size_t>(node)];
       throw InputError("time: step " + std::to_string(step) + " (t = " + number_text(t1) + "): the temperature " +

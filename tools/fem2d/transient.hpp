@@ -13,9 +13,10 @@ namespace offsetmesh::fem2d {
 // Power iterations that estimate the largest eigenvalue of the step operator when theta < 1/2
 // (the estimate only grows with more; the stepping's growth guard catches what it misses).
 inline constexpr int stability_power_iterations = 30;
-// The growth guard: max |T| above this factor times the largest max |T| of the initial field and
-// the first growth_reference_steps steps stops the run as unstable. A stable run from T = 0 with a
-// source reaches about (time constant / dt) times its first step: 1e12 leaves that room.
+// The growth guard (theta < 1/2): max |T| above this factor times the largest max |T| of the
+// initial field and the first growth_reference_steps nonzero steps stops the run as unstable. A
+// stable run from T = 0 with a source reaches about (time constant / dt) times its first step:
+// 1e12 leaves that room.
 inline constexpr double growth_guard_factor = 1e12;
 inline constexpr int growth_reference_steps = 10;
 
