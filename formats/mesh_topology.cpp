@@ -83,7 +83,7 @@ void check_mesh_topology(const std::string& file, const std::vector<Vec2>& nodes
       // The same triangle twice: two uses of the edge with the same third node.
       auto third = [&](std::size_t use) {
         const Triangle& t = triangles[std::size_t(uses[use].triangle)];
-        return t[0] + t[1] + t[2] - int(u) - v;
+        return (long long)t[0] + t[1] + t[2] - (long long)u - v;
       };
       for (std::size_t a = j; a < k; ++a)
         for (std::size_t b = a + 1; b < k; ++b)
