@@ -1,6 +1,7 @@
 add_library(offsetmesh_formats
   json_io.cpp
   name_check.cpp
+  mesh_topology.cpp
   encoding.cpp
   vtu_writer.cpp
   boundary_file.cpp

@@ -25,7 +25,7 @@ void log_verbose(const std::string& message) {
 // Warnings are printed under -q too: a quiet run (the drivers') must still say what it ignored or
 // could not honour.
 void log_warning(const std::string& message) {
-  std::cerr << "[" << g_tool << "] warning: " << message << "\n";
+  std::cerr << "[" << g_tool << "] warning: " << message << "\n";  // even under -q
 }
 void log_progress(const std::string& message) {
   if (progress_enabled()) std::cerr << "\r[" << g_tool << "] " << message << "\033[K" << std::flush;

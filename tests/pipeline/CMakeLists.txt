@@ -39,3 +39,10 @@ add_test(NAME make_loop_test
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_loop_test.py ${PROJECT_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-scratch/make_loop
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+offsetmesh_add_test(common_options_test SOURCES common_options_test.cpp LIBS offsetmesh_common)
+foreach(stage data_input pre_process mesh2d post_process fem2d assess)
+  if(TARGET ${stage})
+    add_dependencies(common_options_test ${stage})
+  endif()
+endforeach()

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
 
   const int status = run_tool(
       argc, argv, "assess", "Mesh assessment: the physics size field for the next mesh, convergence, contours",
-      true,
+      offsetmesh::OutputKind::folder,
       [&](CLI::App& app) {
         app.footer("Exit status: 0 ran (converged or not: see \"converged\" in the JSON line; the first "
                    "iteration, without --previous, is never converged), 1 bad input, 2 usage. stdout: one JSON line "

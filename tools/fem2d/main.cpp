@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   std::string initial;
   CLI::Option *theta_opt, *dt_opt, *fo_opt, *end_opt, *steps_opt, *every_opt, *initial_opt;
   return run_tool(
-      argc, argv, "fem2d", "Heat conduction on the grid: steady or theta-method transient, P1 finite elements.", true,
+      argc, argv, "fem2d", "Heat conduction on the grid: steady or theta-method transient, P1 finite elements.", offsetmesh::OutputKind::file,
       [&](CLI::App& app) {
         app.add_option("grid", o.grid_path, "grid file (post_process)")->required();
         app.add_option("system", o.system_path, "system file (data_input)")->required();
@@ -54,6 +54,10 @@ int main(int argc, char** argv) {
         steps_opt = app.add_option("--steps", steps, "number of time steps");
         end_opt = app.add_option("--end-time", end_time, "end time (steps = ceil(end / dt))");
         every_opt = app.add_option("--output-every", every, "keep every N-th time step in the solution");
+        app.add_option("--max-steps", o.time.max_steps,
+                       "resource guard: refuse a transient run of more time steps than this")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
         initial_opt = app.add_option("--initial", initial, "initial field: a number, an expression of x, y or a solution file");
       },
       [&](const CommonOptions& common) {

@@ -4,6 +4,7 @@
 // status 1; a usage error exit status 2; a group without a condition is insulated.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -134,6 +135,18 @@ TEST(Fem2dStage, BadInputIsAClearErrorWithExitStatus1) {
   expect_bad_input("k_negative", mixed_system(), [](json&, json& s) { s["materials"][0]["k"] = -2.0; }, "conductivity");
   expect_bad_input("inverted", mixed_system(), [](json& g, json&) { std::swap(g["triangles"][3][0], g["triangles"][3][1]); },
                    "triangle");
+  // A grid that breaks what post_process promises: a duplicated triangle; a Robin edge (group 2,
+  // right) that is no triangle's edge, which reached the assembly as "sparsity pattern lacks an entry".
+  expect_bad_input("duplicate_triangle", mixed_system(),
+                   [](json& g, json&) {
+                     g["triangles"].push_back(g["triangles"][5]);
+                     g["triangle_material"].push_back(g["triangle_material"][5]);
+                     g["triangle_region"].push_back(g["triangle_region"][5]);
+                   },
+                   "repeats triangles[5]");
+  expect_bad_input("edge_not_on_a_triangle", mixed_system(),
+                   [](json& g, json&) { g["boundary_edges"].push_back(json::array({0, 24, right})); },
+                   "not an edge of any triangle");
   // NaN cannot be written as JSON: the file is edited as text.
   const std::string dir = scratch_dir("fem2d_bad_nan");
   write_grid_file(dir + "/grid.json", two_material_grid(4));
@@ -168,6 +181,55 @@ TEST(Fem2dStage, GroupWithoutConditionIsInsulatedWithAWarning) {
   const Solution sb = read_solution_file(dir + "/implicit-solution.json");
   ASSERT_EQ(sa.steps.at(0).T.size(), sb.steps.at(0).T.size());
   for (std::size_t i = 0; i < sa.steps[0].T.size(); ++i) EXPECT_NEAR(sa.steps[0].T[i], sb.steps[0].T[i], 1e-12) << i;
+}
+
+TEST(Fem2dStage, UnstableExplicitStepIsRefusedWithTheStableBound) {
+  const std::string dir = scratch_dir("fem2d_stage_unstable");
+  write_grid_file(dir + "/grid.json", two_material_grid(8));
+  write_system_file(dir + "/system.json", mixed_system());
+  const std::string files = dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json";
+  for (const char* theta : {"0", "0.25"}) {
+    // About 900 times the stable step of this grid (2.2e-4): the run would reach 1e100 and more.
+    const ToolRun r = run_fem2d(dir, files + " --theta " + theta + " --dt 0.2 --steps 50");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("dt = 0.2 is unstable"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("stable bound is dt <= "), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/solution.json"));
+  }
+  // Below the bound the explicit run goes through, and stays within its data's range.
+  const ToolRun ok = run_fem2d(dir, files + " --theta 0 --dt 1e-4 --steps 50 --initial 0.5 --json");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  for (const json& m : json::parse(ok.out)["materials"]) EXPECT_LT(std::fabs(m["T_max"].get<double>()), 100);
+}
+
+TEST(Fem2dStage, TooManyTimeStepsAreRefusedNamingTheCountAndTheOption) {
+  const std::string dir = scratch_dir("fem2d_stage_max_steps");
+  write_grid_file(dir + "/grid.json", two_material_grid(4));
+  write_system_file(dir + "/system.json", mixed_system());
+  const std::string files = dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json";
+  const ToolRun by_dt = run_fem2d(dir, files + " --dt 1e-7 --end-time 1");
+  EXPECT_EQ(by_dt.status, 1) << by_dt.err;
+  EXPECT_NE(by_dt.err.find("1e+07 time steps"), std::string::npos) << by_dt.err;
+  EXPECT_NE(by_dt.err.find("--max-steps"), std::string::npos) << by_dt.err;
+  const ToolRun huge = run_fem2d(dir, files + " --dt 1e-300 --end-time 1");  // 1e300 steps: no int overflow
+  EXPECT_EQ(huge.status, 1) << huge.err;
+  EXPECT_NE(huge.err.find("1e+300 time steps"), std::string::npos) << huge.err;
+  const ToolRun by_steps = run_fem2d(dir, files + " --dt 0.01 --steps 1000000000");
+  EXPECT_EQ(by_steps.status, 1) << by_steps.err;
+  EXPECT_NE(by_steps.err.find("1e+09 time steps"), std::string::npos) << by_steps.err;
+  const ToolRun raised = run_fem2d(dir, files + " --dt 0.01 --steps 20 --max-steps 10");
+  EXPECT_EQ(raised.status, 1) << raised.err;
+  EXPECT_EQ(run_fem2d(dir, files + " --dt 0.01 --steps 20 --max-steps 20").status, 0);
+}
+
+TEST(Fem2dStage, NonFiniteSolutionIsNeverWritten) {
+  const std::string dir = scratch_dir("fem2d_stage_non_finite");
+  write_grid_file(dir + "/grid.json", two_material_grid(4));
+  write_system_file(dir + "/system.json", mixed_system());
+  const ToolRun r = run_fem2d(dir, dir + "/grid.json " + dir + "/system.json -o " + dir + "/solution.json --source-scale 1e308");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("not finite"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/solution.json"));
 }
 
 TEST(Fem2dStage, UsageErrorIsExitStatus2) {
