@@ -158,13 +158,9 @@ problem = {
         "antenna-1": dict(materials_tumor),
         "antenna-2": dict(materials_tumor),
     },
-    # Workaround: data_input gives every entity a boundary group (its own name when it is in none),
-    # so the tissue interfaces reach the grid as named groups and fem2d wants a condition for each.
-    # A zero-flux Neumann condition on an interior edge adds nothing to the system: T and the flux
-    # stay continuous across the interface, exactly as for an unnamed interface (group 0).
-    "groups": {"interfaces": ["bladder", "bone-left", "bone-right", "tumor", "antenna-1", "antenna-2"]},
-    "boundary_conditions": [{"group": "skin", "type": "dirichlet", "T": 0.0},
-                            {"group": "interfaces", "type": "neumann", "q": 0.0}],
+    # Only the skin is a boundary: the tissue outlines are interfaces between two materials (group 0
+    # on the grid, T and the flux continuous) and take no condition.
+    "boundary_conditions": [{"group": "skin", "type": "dirichlet", "T": 0.0}],
     # Disc sources on the antennas' circles: the deposited power pi r^2 S does not depend on how
     # finely the antenna outline is discretised (an area source over the antenna's polygon would).
     "sources": [{"name": f"antenna-{i + 1}", "type": "disc", "center": c, "radius": ANTENNA_RADIUS, "strength": 1.0}
