@@ -33,3 +33,8 @@ add_test(NAME make_loop_test
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_loop_test.py ${PROJECT_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-scratch/make_loop
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Physics resolution 0 is geometry only, boundary conditions or not: scripts/adapt and make (Python).
+add_test(NAME geometry_only_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/geometry_only_test.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/bin ${PROJECT_BINARY_DIR}/test-scratch/geometry_only_test)
