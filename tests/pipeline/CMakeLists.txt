@@ -46,3 +46,8 @@ foreach(stage data_input pre_process mesh2d post_process fem2d assess)
     add_dependencies(common_options_test ${stage})
   endif()
 endforeach()
+
+# Physics resolution 0 is geometry only, boundary conditions or not: scripts/adapt and make (Python).
+add_test(NAME geometry_only_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/geometry_only_test.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/bin ${PROJECT_BINARY_DIR}/test-scratch/geometry_only_test)
