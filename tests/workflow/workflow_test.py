@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The batch workflow (workflow/Snakefile) on a small batch: three external cases and one broken input.
+"""The batch workflow (workflow/Snakefile) on a small batch: two external cases, the hyperthermia loop
+(physics: its meshes depend on the solve) and one broken input.
 
 Holds: every good problem's final mesh files equal scripts/adapt's on the same input byte for byte;
 the broken input is a 'failed' row of summary.tsv with its error while the others are 'ok'; a batch
@@ -18,8 +19,8 @@ import sys
 import time
 
 MESH_FILES = ["mesh.msh", "mesh.vtu", "mesh.mesh", "mesh.node", "mesh.ele", "mesh.poly", "grid.json",
-              "mesh-stats.json", "mesh.png"]
-GOOD = ["triangle-poly/A.poly", "triangle-poly/double_hex.poly", "polygon-archive/eberly-10.json"]
+              "mesh-stats.json", "mesh.png", "solution.vtu"]  # solution.json names its grid path
+GOOD = ["triangle-poly/A.poly", "polygon-archive/eberly-10.json"]  # ../shared/cases; and data/hyperthermia (physics)
 
 
 def fail(msg):
@@ -59,7 +60,7 @@ def main():
         cases = os.path.join(src, "..", "shared", "cases")
     shutil.rmtree(scratch, ignore_errors=True)
     os.makedirs(scratch)
-    inputs = [os.path.join(cases, c) for c in GOOD]
+    inputs = [os.path.join(cases, c) for c in GOOD] + [os.path.join(src, "data", "hyperthermia", "problem.json")]
     for p in inputs:
         if not os.path.isfile(p):
             fail(f"{p}: test input missing")
@@ -69,8 +70,8 @@ def main():
     with open(broken, "w") as f:
         f.write("3 2 0 0\n1 0 0\n2 1 zero\n")  # a vertex coordinate that is not a number
     with open(os.path.join(scratch, "list.txt"), "w") as f:
-        f.write("# three cases and a broken input\n" + "\n".join(inputs + [broken]) + "\n")
-    ids = ["A", "double_hex", "eberly-10"]
+        f.write("# three problems and a broken input\n" + "\n".join(inputs + [broken]) + "\n")
+    ids = ["A", "eberly-10", "hyperthermia"]
     status = os.path.join(scratch, "batch", "status")
 
     # 1. Interrupted mid-batch: one core, so the problems run one after another; Ctrl-C once

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """run_problem: one problem of the batch workflow (workflow/Snakefile) through scripts/adapt.
 
-Runs  ADAPT INPUT -o FOLDER OPTIONS...  with its messages in LOG, then writes STATUS (JSON,
+Runs  ADAPT INPUT -o FOLDER OPTIONS...  with its messages in LOG (and the environment variables of
+--env set or unset: the workflow passes the solver thread variables Snakemake overrides), then writes STATUS (JSON,
 atomically: temp file + rename, so a killed job leaves no status and Snakemake reruns it):
   {"id", "input", "folder", "ok": true,  "exit": 0, "report": {nodes, triangles, ...}}   on success
   {"id", "input", "folder", "ok": false, "exit": 1, "error": "adapt's error message"}    on exit 1
@@ -68,6 +69,8 @@ def main(argv):
     p.add_argument("--folder", required=True)
     p.add_argument("--status", required=True)
     p.add_argument("--log", required=True)
+    p.add_argument("--env", default="{}", metavar="JSON",
+                   help='environment variables to set for adapt ({"NAME": "value"}; null: unset)')
     p.add_argument("options", nargs=argparse.REMAINDER, help="-- then scripts/adapt's options")
     args = p.parse_args(argv)
     options = args.options[1:] if args.options[:1] == ["--"] else args.options
@@ -75,10 +78,16 @@ def main(argv):
     os.makedirs(os.path.dirname(args.log) or ".", exist_ok=True)
     os.makedirs(args.folder, exist_ok=True)
     argv_adapt = [sys.executable, args.adapt, args.input, "-o", args.folder] + options
+    env = dict(os.environ)
+    for name, value in json.loads(args.env).items():
+        if value is None:
+            env.pop(name, None)
+        else:
+            env[name] = str(value)
     with open(args.log, "w", encoding="utf-8") as log:
         log.write("$ " + " ".join(argv_adapt) + "\n")
         log.flush()
-        status = subprocess.run(argv_adapt, stdout=log, stderr=subprocess.STDOUT).returncode
+        status = subprocess.run(argv_adapt, stdout=log, stderr=subprocess.STDOUT, env=env).returncode
 
     record = {"id": args.id, "input": args.input, "folder": args.folder, "exit": status}
     if status == 0:
