@@ -57,7 +57,10 @@ def error_message(log_path, status):
         lines = []
     errors = [l for l in lines if "error:" in l]
     if errors:
-        return "; ".join(errors[-3:])
+        text = ""
+        for line in errors[-3:]:
+            text += (" " if text.endswith(":") else "; " if text else "") + line
+        return text
     return lines[-1] if lines else f"scripts/adapt exited with status {status}"
 
 
