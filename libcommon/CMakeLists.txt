@@ -4,6 +4,7 @@ add_library(offsetmesh_common
   encoding.cpp
   expression.cpp
   geometry.cpp
+  number_text.cpp
   json_file.cpp
   log.cpp
   output_set.cpp

@@ -1,4 +1,5 @@
 #include "libcommon/expression.hpp"
+#include "libcommon/number_text.hpp"
 
 #include <muParser.h>
 
@@ -10,13 +11,6 @@
 
 namespace offsetmesh {
 
-namespace {
-std::string number_text(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-}  // namespace
 
 struct Expression::Parser {
   mu::Parser parser;

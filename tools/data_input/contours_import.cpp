@@ -7,16 +7,11 @@
 
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
+#include "libcommon/number_text.hpp"
 
 namespace offsetmesh::data_input {
 
 namespace {
-std::string number_text(double v) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
-std::string point_text(Vec2 p) { return "(" + number_text(p.x) + ", " + number_text(p.y) + ")"; }
 
 // True when the contour `hole` lies wholly outside `outer` (no vertex inside it, and `outer`
 // not inside the hole): contours that cross are left to pre_process, which names the crossing.

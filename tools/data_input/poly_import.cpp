@@ -11,6 +11,7 @@
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
+#include "libcommon/number_text.hpp"
 
 namespace offsetmesh::data_input {
 
@@ -19,14 +20,6 @@ namespace {
 // ends) lies on it: a few thousand ulps, the rounding of coordinates written as decimals, far
 // below any spacing a mesh could resolve.
 constexpr double collinear_tolerance = 1e-12;
-
-std::string number_text(double v) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
-
-std::string point_text(Vec2 p) { return "(" + number_text(p.x) + ", " + number_text(p.y) + ")"; }
 
 // Triangle's reading rules: blank lines and lines starting with '#' are skipped, '#' starts a
 // comment anywhere, fields are separated by white space.

@@ -10,18 +10,12 @@
 
 #include "libcommon/error.hpp"
 #include "libcommon/expression.hpp"
+#include "libcommon/number_text.hpp"
 #include "tools/data_input/bspline.hpp"
 
 namespace offsetmesh::data_input {
 
 namespace {
-
-std::string number_text(double v) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
-std::string point_text(Vec2 p) { return "(" + number_text(p.x) + ", " + number_text(p.y) + ")"; }
 
 Vec2 read_xy(const JsonCursor& c) {
   if (!c.value().is_array() || c.size() != 2) c.fail("expected a point [x, y]");

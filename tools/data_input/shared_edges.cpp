@@ -8,17 +8,9 @@
 #include <unordered_map>
 
 #include "libcommon/log.hpp"
+#include "libcommon/number_text.hpp"
 
 namespace offsetmesh::data_input {
-
-namespace {
-std::string number_text(double v) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
-std::string point_text(Vec2 p) { return "(" + number_text(p.x) + ", " + number_text(p.y) + ")"; }
-}  // namespace
 
 int merge_shared_edges(BoundaryModel& model) {
   const std::size_t n = model.pieces.size();
