@@ -6,6 +6,10 @@
 #include <map>
 #include <unordered_map>
 
+#include <boost/function_output_iterator.hpp>
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
 #include "libcommon/error.hpp"
 
 namespace offsetmesh::data_input {
@@ -77,6 +81,24 @@ std::vector<Vec2> loop_polygon(const ImportedLoop& loop) {
   return polygon;
 }
 
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using LoopPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using LoopBox = bg::model::box<LoopPoint>;
+
+// The polygon's bounding box, widened by a few units in the last place so that no rounding in
+// point_in_polygon's crossing test can put a point it counts as inside outside the box.
+LoopBox loop_box(const std::vector<Vec2>& polygon) {
+  Vec2 lo = polygon.front(), hi = polygon.front();
+  for (const Vec2 q : polygon) {
+    lo = {std::fmin(lo.x, q.x), std::fmin(lo.y, q.y)};
+    hi = {std::fmax(hi.x, q.x), std::fmax(hi.y, q.y)};
+  }
+  const double pad = 1e-12 * std::fmax(std::fmax(std::fabs(lo.x), std::fabs(hi.x)), std::fmax(std::fabs(lo.y), std::fabs(hi.y))) +
+                     1e-12 * std::fmax(hi.x - lo.x, hi.y - lo.y);
+  return LoopBox(LoopPoint(lo.x - pad, lo.y - pad), LoopPoint(hi.x + pad, hi.y + pad));
+}
+
 }  // namespace
 
 std::vector<ImportedLoop> chain_loops(const std::string& path, std::vector<ImportedPiece> pieces, double tolerance) {
@@ -140,14 +162,26 @@ BoundaryModel build_loop_model(const std::string& path, const std::vector<Import
     areas[i] = signed_area(polygons[i]);
     require(std::fabs(areas[i]) > 0, path + ": the loop through " + loops[i].front().entity + " encloses no area");
   }
-  // parent: the smallest loop containing this one (loops do not cross: a sample point decides).
+  // parent: the smallest loop containing this one (loops do not cross: a sample point decides; among loops
+  // of equal area the first). Only loops whose bounding box holds the sample point can contain it.
+  std::vector<std::pair<LoopBox, int>> boxes;
+  boxes.reserve(n);
+  for (std::size_t j = 0; j < n; ++j) boxes.push_back({loop_box(polygons[j]), int(j)});
+  const bgi::rtree<std::pair<LoopBox, int>, bgi::rstar<16>> tree(boxes.begin(), boxes.end());
   std::vector<int> parent(n, -1);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) {
-      if (i == j || std::fabs(areas[j]) <= std::fabs(areas[i])) continue;
-      if (!point_in_polygon(polygons[i].front(), polygons[j])) continue;
-      if (parent[i] < 0 || std::fabs(areas[j]) < std::fabs(areas[parent[i]])) parent[i] = int(j);
+  std::vector<int> candidates;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = polygons[i].front();
+    candidates.clear();
+    tree.query(bgi::intersects(LoopPoint(p.x, p.y)),
+               boost::make_function_output_iterator([&](const std::pair<LoopBox, int>& v) { candidates.push_back(v.second); }));
+    std::sort(candidates.begin(), candidates.end());
+    for (const int j : candidates) {
+      if (j == int(i) || std::fabs(areas[j]) <= std::fabs(areas[i])) continue;
+      if (parent[i] >= 0 && std::fabs(areas[j]) >= std::fabs(areas[parent[i]])) continue;
+      if (point_in_polygon(p, polygons[j])) parent[i] = j;
     }
+  }
   std::vector<int> depth(n, 0), winding(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     for (int k = int(i); k >= 0; k = parent[k]) {

@@ -3,6 +3,7 @@ offsetmesh_add_test(data_input_test
     curve_discretisation_test.cpp
     feature_size_test.cpp
     import_test.cpp
+    loop_nesting_test.cpp
     problem_errors_test.cpp
     shared_cases_test.cpp
     data_input_cli_test.cpp
