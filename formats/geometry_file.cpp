@@ -1,10 +1,12 @@
 // Geometry file reader and writer. Layout and constraints: formats/geometry.md.
 #include "formats/geometry_file.hpp"
 
+#include <optional>
 #include <set>
 
 #include "formats/json_io.hpp"
 #include "libcommon/atomic_file.hpp"
+#include "libcommon/coordinate_range.hpp"
 
 namespace offsetmesh {
 
@@ -20,6 +22,20 @@ void validate_geometry(const GeometryFile& g, const std::string& file) {
   if (g.physics_resolution < 0)
     fail(file, "physics_resolution", "must be >= 0 (0: no physics), got " + std::to_string(g.physics_resolution));
   check_finite(file, "points", g.points);
+  auto point_name = [&](std::size_t i) {
+    std::string name = item("points", i);
+    for (std::size_t k = 0; k < g.segments.size(); ++k)
+      if (std::size_t(g.segments[k].a) == i || std::size_t(g.segments[k].b) == i) {
+        name += " (" + item("segments", k);
+        const int e = g.segments[k].entity;
+        if (e >= 0 && std::size_t(e) < g.entities.size()) name += ", " + g.entities[std::size_t(e)];
+        return name + ")";
+      }
+    return name;
+  };
+  std::optional<BoundingBox> domain;
+  if (!g.points.empty()) domain = bounding_box(g.points);
+  check_coordinate_range(file, g.points, domain, point_name);
   check_length(file, "spacing", g.spacing.size(), n, "one boundary spacing per point");
   for (std::size_t i = 0; i < n; ++i)
     if (!(g.spacing[i] > 0) || !std::isfinite(g.spacing[i]))

@@ -1,6 +1,7 @@
 add_library(offsetmesh_common
   atomic_file.cpp
   cli.cpp
+  coordinate_range.cpp
   encoding.cpp
   expression.cpp
   geometry.cpp

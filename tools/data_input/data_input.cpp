@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "libcommon/atomic_file.hpp"
+#include "libcommon/coordinate_range.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "tools/data_input/contours_import.hpp"
@@ -32,41 +34,15 @@ InputKind detect_input_kind(const std::string& path, const std::string& text) {
 }
 
 void check_coordinate_range(const BoundaryModel& model, const std::string& input) {
-  auto text = [](double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", x);
-    return std::string(buf);
-  };
   auto entity_at = [&](std::size_t vertex) {
     for (const Piece& p : model.pieces)
       if ((std::size_t(p.start) == vertex || std::size_t(p.end) == vertex) && std::size_t(p.entity) < model.entities.size())
         return model.entities[std::size_t(p.entity)];  // "rectangle 'sq'"
     return "point " + std::to_string(vertex);
   };
-  const std::string rescale = ": rescale the problem (its units) into that range";
-  double largest = 0;
-  for (std::size_t i = 0; i < model.vertices.size(); ++i) {
-    const Vec2 p = model.vertices[i];
-    const double m = std::fmax(std::fabs(p.x), std::fabs(p.y));
-    largest = std::fmax(largest, m);
-    if (!(m <= max_coordinate_magnitude))
-      throw InputError(input + ": " + entity_at(i) + ": the point (" + text(p.x) + ", " + text(p.y) +
-                       ") lies beyond |x|, |y| <= " + text(max_coordinate_magnitude) +
-                       ", the coordinate range offsetmesh computes in" + rescale);
-  }
-  if (model.vertices.empty() && model.pieces.empty()) return;
-  const BoundingBox box = model_bounding_box(model);
-  const double extent = box.largest_extent();
-  for (const Vec2 c : {box.min, box.max}) largest = std::fmax(largest, std::fmax(std::fabs(c.x), std::fabs(c.y)));
-  if (!(largest <= max_coordinate_magnitude))
-    throw InputError(input + ": the domain reaches (" + text(box.max.x) + ", " + text(box.max.y) + "), beyond |x|, |y| <= " +
-                     text(max_coordinate_magnitude) + ", the coordinate range offsetmesh computes in" + rescale);
-  if (!(extent >= min_domain_extent) || !(extent >= min_relative_extent * largest))
-    throw InputError(input + ": the domain's extent " + text(extent) + " (from (" + text(box.min.x) + ", " + text(box.min.y) +
-                     ") to (" + text(box.max.x) + ", " + text(box.max.y) + ")) is below " +
-                     (extent < min_domain_extent ? text(min_domain_extent)
-                                                 : text(min_relative_extent) + " times its largest coordinate " + text(largest)) +
-                     ": the points' digits would be lost" + rescale);
+  std::optional<BoundingBox> domain;
+  if (!model.vertices.empty() || !model.pieces.empty()) domain = model_bounding_box(model);
+  offsetmesh::check_coordinate_range(input, model.vertices, domain, entity_at);
 }
 
 DataInputResult run_data_input(const DataInputOptions& options) {

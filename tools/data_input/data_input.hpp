@@ -15,17 +15,8 @@ namespace offsetmesh::data_input {
 
 enum class InputKind { problem, poly, contours, iges, svg, gmsh };
 
-// The coordinate range the stages compute in: |x|, |y| at most max_coordinate_magnitude and a
-// domain extent of at least min_domain_extent and at least min_relative_extent times the largest
-// |coordinate|. Beyond it, products of four coordinates (circumcircles, areas squared) overflow or
-// underflow and the digits of the points are lost; 1e+-30 leaves a factor 1e30 of headroom below
-// what was seen to fail (1e+-100 to 1e+-150; docs/tools/data_input.md, "Coordinate range").
-inline constexpr double max_coordinate_magnitude = 1e30;
-inline constexpr double min_domain_extent = 1e-30;
-inline constexpr double min_relative_extent = 1e-9;
-
-// Throws InputError naming the input file and the entity when the model's coordinates leave that
-// range, and saying to rescale.
+// Throws InputError naming the input file and the entity when the model's coordinates leave the
+// range the stages compute in (libcommon/coordinate_range.hpp), and saying to rescale.
 void check_coordinate_range(const BoundaryModel& model, const std::string& input);
 
 struct DataInputOptions {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "formats/geometry_file.hpp"
@@ -155,6 +156,62 @@ TEST(PreProcessTool, CrossingLoopsExitOneWithoutOutput) {
     EXPECT_NE(message.find(part), std::string::npos) << message << "\nlacks " << part;
   EXPECT_FALSE(fs::exists(w + "/regions/index.json"));
   EXPECT_EQ(test::run_command(test::tool("pre_process") + " " + w + "/missing.json -o " + w + "/regions", log), 1);
+}
+
+// A hand-written geometry file: the square of side `side` with its lower-left corner at `corner`,
+// as text (the writer refuses what the reader must refuse).
+std::string square_geometry_text(double corner, double side) {
+  auto num = [](double x) {
+    std::ostringstream s;
+    s.precision(17);
+    s << x;
+    return s.str();
+  };
+  const std::string a = num(corner), b = num(corner + side), h = num(side / 4), c = num(corner + side / 2);
+  return "{\"format\":\"offsetmesh-geometry\",\"version\":1,\"source\":\"sq.json\",\"h0\":" + h +
+         ",\"groups\":[{\"id\":1,\"name\":\"wall\"}],\"entities\":[\"rectangle 'sq'\"],\"points\":[[" + a + "," + a + "],[" + b +
+         "," + a + "],[" + b + "," + b + "],[" + a + "," + b + "]],\"spacing\":[" + h + "," + h + "," + h + "," + h +
+         "],\"segments\":[[0,1,1,0],[1,2,1,0],[2,3,1,0],[3,0,1,0]],\"regions\":[{\"name\":\"r\",\"material\":\"default\",\"seed\":[" +
+         c + "," + c + "]}]}\n";
+}
+
+// The coordinate range data_input refuses to leave (|x|, |y| <= 1e30, extent >= 1e-30 and >= 1e-9
+// times the largest coordinate) holds for a geometry file handed straight to pre_process: exit 1,
+// the file, the point and its entity named, a request to rescale, and no output.
+TEST(PreProcessTool, CoordinatesBeyondTheComputedRangeAreRefusedNamingThePointAndEntity) {
+  const std::string w = test::scratch_dir("PreProcessTool.Range");
+  struct Case {
+    double corner, side;
+    std::vector<std::string> parts;
+  };
+  const std::vector<Case> cases = {
+      {0.0, 1e300, {"points[1]", "rectangle 'sq'", "(1e+300, 0)", "1e+30", "rescale"}},
+      {-1e300, 1.0, {"points[0]", "rectangle 'sq'", "(-1e+300, -1e+300)", "rescale"}},
+      {0.0, 1e-31, {"extent 1e-31", "below 1e-30", "rescale"}},
+      {1e12, 0.1, {"extent 0.1", "1e-09 times its largest coordinate 1e+12", "rescale"}},
+  };
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const std::string dir = w + "/" + std::to_string(k);
+    fs::create_directories(dir);
+    std::ofstream(dir + "/geometry.json") << square_geometry_text(cases[k].corner, cases[k].side);
+    const std::string log = dir + "/log";
+    EXPECT_EQ(test::run_command(test::tool("pre_process") + " " + dir + "/geometry.json -o " + dir + "/regions", log), 1) << k;
+    const std::string message = read_file_text(log);
+    EXPECT_NE(message.find(dir + "/geometry.json"), std::string::npos) << message;
+    for (const std::string& part : cases[k].parts) EXPECT_NE(message.find(part), std::string::npos) << message << "\nlacks " << part;
+    EXPECT_EQ(message.find("inconsistent"), std::string::npos) << message;
+    EXPECT_FALSE(fs::exists(dir + "/regions/index.json")) << k;
+  }
+  // Just inside the range, the same square is split into its region.
+  for (const auto& [corner, side] : {std::pair{0.0, 1e25}, std::pair{0.0, 1e-25}, std::pair{1e8, 1.0}}) {
+    const std::string dir = w + "/inside";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir + "/geometry.json") << square_geometry_text(corner, side);
+    EXPECT_EQ(test::run_command(test::tool("pre_process") + " " + dir + "/geometry.json -o " + dir + "/regions -q", dir + "/log"), 0)
+        << corner << " " << side << ": " << read_file_text(dir + "/log");
+    EXPECT_TRUE(fs::exists(dir + "/regions/index.json"));
+  }
 }
 
 TEST(PreProcessTool, WritesRegionsDeterministically) {
