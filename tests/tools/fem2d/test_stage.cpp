@@ -199,7 +199,8 @@ TEST(Fem2dStage, UnstableExplicitStepIsRefusedWithTheStableBound) {
   // Below the bound the explicit run goes through, and stays within its data's range.
   const ToolRun ok = run_fem2d(dir, files + " --theta 0 --dt 1e-4 --steps 50 --initial 0.5 --json");
   ASSERT_EQ(ok.status, 0) << ok.err;
-  for (const json& m : json::parse(ok.out)["materials"]) EXPECT_LT(std::fabs(m["T_max"].get<double>()), 100);
+  const json summary = json::parse(ok.out);  // held: a range-for over a temporary's member dangles
+  for (const json& m : summary["materials"]) EXPECT_LT(std::fabs(m["T_max"].get<double>()), 100);
 }
 
 TEST(Fem2dStage, TooManyTimeStepsAreRefusedNamingTheCountAndTheOption) {
