@@ -31,6 +31,10 @@ class Stages:
         return path
 
     def run(self, argv, ok=(0,), env=None, cwd=None):
+        # The drivers (scripts/adapt, make's BIN) must run this build's tools, not whatever
+        # build/bin holds: a sanitizer build's results differ in the last bits from a Release one's.
+        env = dict(os.environ if env is None else env)
+        env.setdefault("OFFSETMESH_BIN", self.bin_dir)
         proc = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
                               cwd=cwd or self.source_dir)
         if proc.returncode not in ok:
