@@ -58,16 +58,7 @@ int find_root(std::vector<int>& parent, int i) {
 }  // namespace
 
 std::vector<std::vector<int>> find_colliding_loops(const std::vector<RowLoop>& loops) {
-  std::vector<GridSegment> segs;
-  std::size_t total = 0;
-  for (const RowLoop& l : loops) total += l.size();
-  segs.reserve(total);
-  for (std::size_t k = 0; k < loops.size(); ++k) {
-    const auto& p = loops[k].points;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      segs.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
-  }
-  const SegmentGrid grid(std::move(segs));
+  const SegmentGrid grid(closed_loop_segments(loops));
   std::vector<std::pair<int, int>> pairs;
   for (const SegmentCrossing& c : grid.crossings([](const GridSegment& s, const GridSegment& u) { return s.loop == u.loop; }))
     pairs.emplace_back(grid.segments()[c.first].loop, grid.segments()[c.second].loop);

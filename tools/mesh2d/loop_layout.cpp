@@ -25,16 +25,7 @@ std::string loop_name(std::size_t k) { return "loops[" + std::to_string(k) + "]"
 void check_loop_layout(const BoundaryFile& boundary, const std::string& file) {
   const auto& loops = boundary.loops;
   if (loops.empty()) return;
-  std::vector<GridSegment> segs;
-  std::size_t total = 0;
-  for (const BoundaryLoop& l : loops) total += l.points.size();
-  segs.reserve(total);
-  for (std::size_t k = 0; k < loops.size(); ++k) {
-    const auto& p = loops[k].points;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      segs.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
-  }
-  const SegmentGrid grid(std::move(segs));
+  const SegmentGrid grid(closed_loop_segments(loops));
   const auto crossings = grid.crossings([&](const GridSegment& s, const GridSegment& u) {
     if (s.loop != u.loop) return false;
     const int d = std::abs(s.index - u.index), n = static_cast<int>(loops[s.loop].points.size());

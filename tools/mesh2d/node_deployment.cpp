@@ -351,16 +351,7 @@ struct Deployer {
     }
     // One grid over the whole new row finds both the self-crossings (2.6.1) and the crossings
     // between loops (2.6.2).
-    std::size_t segment_count = 0;
-    for (const RowLoop& l : advancing) segment_count += l.size();
-    std::vector<GridSegment> segs;
-    segs.reserve(segment_count);
-    for (std::size_t k = 0; k < advancing.size(); ++k) {
-      const auto& p = advancing[k].points;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        segs.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
-    }
-    const SegmentGrid grid(std::move(segs));
+    const SegmentGrid grid(closed_loop_segments(advancing));
     std::vector<std::vector<LoopCrossing>> self(advancing.size());
     std::vector<std::pair<int, int>> pairs;
     for (const SegmentCrossing& c : grid.crossings([&](const GridSegment& s, const GridSegment& u) {

@@ -35,6 +35,23 @@ struct SegmentCrossing {
 // touch (an endpoint on the other segment, collinear overlap) do not cross. On success fills ta, tb.
 bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double* ta, double* tb);
 
+// The segments of closed loops in loop order, segment i of loop k joining points[i] and
+// points[(i + 1) % n], tagged (k, i). LOOPS: a range of anything with a `points` vector.
+template <class Loops>
+std::vector<GridSegment> closed_loop_segments(const Loops& loops) {
+  std::size_t total = 0;
+  for (const auto& l : loops) total += l.points.size();
+  std::vector<GridSegment> segs;
+  segs.reserve(total);
+  int k = 0;
+  for (const auto& l : loops) {
+    const auto& p = l.points;
+    for (std::size_t i = 0; i < p.size(); ++i) segs.push_back({p[i], p[(i + 1) % p.size()], k, static_cast<int>(i)});
+    ++k;
+  }
+  return segs;
+}
+
 // Segments bucketed into square cells; cell size chosen from the mean segment length, bounded so
 // that the grid has at most a few cells per segment.
 class SegmentGrid {
