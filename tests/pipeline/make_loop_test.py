@@ -12,7 +12,6 @@ import filecmp
 import glob
 import json
 import os
-import shutil
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
@@ -27,10 +26,7 @@ MAKE = ["make", "--no-print-directory", "-f", os.path.join(SOURCE, "Makefile.pip
 
 
 def folder(name):
-    path = os.path.join(SCRATCH, name)
-    shutil.rmtree(path, ignore_errors=True)
-    os.makedirs(path)
-    return path
+    return stages.fresh_folder(os.path.join(SCRATCH, name))
 
 
 def make(*args, ok=(0,)):

@@ -11,7 +11,6 @@ the page lists as required, is what the solution reader demands.
 import ast
 import json
 import os
-import shutil
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
@@ -25,10 +24,7 @@ BLADE = os.path.join(SOURCE, "data", "blade", "problem.json")
 
 
 def folder(name):
-    path = os.path.join(SCRATCH, name)
-    shutil.rmtree(path, ignore_errors=True)
-    os.makedirs(path)
-    return path
+    return stages.fresh_folder(os.path.join(SCRATCH, name))
 
 
 def relative(a, b):

@@ -6,6 +6,7 @@
     s.run([s.tool("fem2d"), ...])          # a command; stops the test with its output on failure
     stages.temperatures(path)              # steps[0].T of a solution file (either encoding)
     stages.relative_difference(a, b)       # max |a - b| / max |b|
+    stages.fresh_folder(path)              # PATH emptied for one test case
 
 Python 3 standard library only; the stage files are read with formats/stage_file.py.
 """
@@ -16,6 +17,14 @@ import sys
 
 class TestFailure(Exception):
     pass
+
+
+def fresh_folder(path):
+    """PATH emptied (or made) for one test case; returns PATH."""
+    import shutil
+    shutil.rmtree(path, ignore_errors=True)
+    os.makedirs(path)
+    return path
 
 
 class Stages:

@@ -9,7 +9,6 @@ a group left without a condition), the temperatures agree to 1e-6 relative in ma
 """
 import json
 import os
-import shutil
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
@@ -23,10 +22,7 @@ FREEFEM = os.path.join(SOURCE, "scripts", "solvers", "freefem.sh")
 
 
 def folder(name):
-    path = os.path.join(SCRATCH, name)
-    shutil.rmtree(path, ignore_errors=True)
-    os.makedirs(path)
-    return path
+    return stages.fresh_folder(os.path.join(SCRATCH, name))
 
 
 def compare(name, grid, system, fem2d_system=None):
