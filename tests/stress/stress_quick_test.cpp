@@ -12,6 +12,7 @@ using namespace offsetmesh;
 
 namespace {
 constexpr int k_quick_domains = 40;
+constexpr int k_chunk_domains = 10;
 }
 
 TEST(StressDomains, GeneratorIsReproducibleAndVaried) {
@@ -47,11 +48,16 @@ TEST(StressDomains, GeneratorIsReproducibleAndVaried) {
   EXPECT_EQ(walks, 50);
 }
 
-TEST(StressDomains, QuickSubsetAllValid) {
-  const std::string work = test::scratch_dir("StressDomains.Quick");
+// Four chunks of ten seeds, one ctest test each, so that `ctest -j` spreads the subset over the
+// cores (under the sanitizers the whole subset is the suite's slowest test).
+class StressQuickChunk : public ::testing::TestWithParam<int> {};
+
+TEST_P(StressQuickChunk, AllValid) {
+  const int first = GetParam() * k_chunk_domains;
+  const std::string work = test::scratch_dir("StressDomains.Quick." + std::to_string(GetParam()));
   int valid = 0;
   std::size_t triangles = 0;
-  for (int s = 0; s < k_quick_domains; ++s) {
+  for (int s = first; s < first + k_chunk_domains; ++s) {
     const auto d = stress::make_domain(s);
     const auto r = stress::run_case(d, work + "/seed-" + std::to_string(s), test::bin_dir());
     EXPECT_TRUE(r.ok) << "seed " << s << " (" << d.kind << ", N " << d.boundary_resolution << ", " << d.holes.size()
@@ -60,5 +66,8 @@ TEST(StressDomains, QuickSubsetAllValid) {
     valid += r.ok;
     triangles += r.triangles;
   }
-  std::cout << "[stress] quick subset: " << valid << "/" << k_quick_domains << " valid, " << triangles << " triangles\n";
+  std::cout << "[stress] quick subset seeds " << first << ".." << first + k_chunk_domains - 1 << ": " << valid << "/"
+            << k_chunk_domains << " valid, " << triangles << " triangles\n";
 }
+
+INSTANTIATE_TEST_SUITE_P(StressDomains, StressQuickChunk, ::testing::Range(0, k_quick_domains / k_chunk_domains));
