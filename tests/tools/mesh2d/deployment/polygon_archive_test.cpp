@@ -100,16 +100,21 @@ void run_archive(double size_fraction_of_extent, Placement placement, bool check
             << "\n";
 }
 
-TEST(DeploymentPolygonArchive, EveryPolygonIsFilledInsideWithWellSpacedNodes) {
+// One test per placement and size group, so that `ctest -j` runs them side by side.
+TEST(DeploymentPolygonArchive, EveryPolygonIsFilledInsideWithWellSpacedNodesStaggered) {
   run_archive(0.015, Placement::staggered, true);
+}
+
+TEST(DeploymentPolygonArchive, EveryPolygonIsFilledInsideWithWellSpacedNodesPaper) {
   run_archive(0.015, Placement::paper, true);
 }
 
-TEST(DeploymentPolygonArchive, CoarseSizesKeepTheInvariants) {
-  for (double fraction : {0.04, 0.1}) {
-    run_archive(fraction, Placement::staggered, false);
-    run_archive(fraction, Placement::paper, false);
-  }
+TEST(DeploymentPolygonArchive, CoarseSizesKeepTheInvariantsStaggered) {
+  for (double fraction : {0.04, 0.1}) run_archive(fraction, Placement::staggered, false);
+}
+
+TEST(DeploymentPolygonArchive, CoarseSizesKeepTheInvariantsPaper) {
+  for (double fraction : {0.04, 0.1}) run_archive(fraction, Placement::paper, false);
 }
 
 }  // namespace
