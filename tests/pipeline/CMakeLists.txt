@@ -30,9 +30,16 @@ endif()
 # The drivers under faults and hostile input (Python stdlib unittest): ownership of OUTDIR, the
 # lock, signals, resume by content, warnings, non-UTF-8, solver commands, --method.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
-add_test(NAME driver_faults_test
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/driver_faults_test.py ${PROJECT_SOURCE_DIR}
-                 ${PROJECT_BINARY_DIR}/bin ${PROJECT_BINARY_DIR}/test-scratch/driver_faults_test)
+# One ctest test per test class (read from the file, so a new class is never left out), so that
+# `ctest -j` runs them side by side.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/driver_faults_test.py _fault_classes REGEX "^class [A-Za-z]+\\(unittest")
+string(REGEX REPLACE "class ([A-Za-z]+)\\(unittest[^;]*" "\\1" _fault_classes "${_fault_classes}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/driver_faults_test.py)
+foreach(group ${_fault_classes})
+  add_test(NAME driver_faults_test.${group}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/driver_faults_test.py ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR}/bin ${PROJECT_BINARY_DIR}/test-scratch/driver_faults_test ${group})
+endforeach()
 
 # Makefile.pipeline's loop against scripts/adapt, its options stamps and its errors (Python).
 add_test(NAME make_loop_test
