@@ -13,7 +13,7 @@
 #include "libcommon/error.hpp"
 #include "libcommon/json_file.hpp"
 #include "libcommon/log.hpp"
-#include "libcommon/output_set.hpp"
+#include "libcommon/output_tasks.hpp"
 #include "tools/assess/contour_plot.hpp"
 #include "tools/assess/density_transfer.hpp"
 #include "tools/assess/exact_error.hpp"
@@ -166,52 +166,35 @@ AssessResult run_assess(const AssessPaths& paths, const AssessOptions& options) 
     result = assess_solution(grid, solution, system, previous, options, paths.solution);
   }
   {
-    // The three outputs are independent: density.json and the two pictures are written on up to
-    // three threads at once (the second core draws while the first writes); a failure is
-    // rethrown in this fixed order.
+    // The outputs are independent: density.json and the two pictures are written on up to three
+    // threads at once (the second core draws while the first writes) and published together
+    // (libcommon/output_tasks.hpp). Pictures not asked for must not survive from an earlier run.
     PhaseTimer timer("write");
     std::filesystem::create_directories(paths.output_dir);
     const std::filesystem::path dir(paths.output_dir);
+    const std::string contours = (dir / "contours.png").string(), density_png = (dir / "density.png").string(),
+                      density = (dir / "density.json").string();
     const std::vector<double>& T = solution.steps.back().T;
-    std::vector<std::function<void()>> tasks = {
-        [&] {
-          draw_contours_png((dir / "contours.png").string(), grid, T, result.contour_interval,
-                            "temperature, isolines every " + format_number(result.contour_interval));
-        },
-        [&] {
-          draw_density_png((dir / "density.png").string(), grid, result.density.h,
-                           "log10 of the target edge length (" + criterion_name(options.criterion) + "), h from " +
-                               format_number(result.h_min) + " to " + format_number(result.h_max));
-        },
-        [&] { write_density_file((dir / "density.json").string(), result.density); },
-    };
-    // All or nothing: the three are renamed into place only when all are written; a failure
-    // removes the temporaries and this set's files from an earlier run (libcommon/output_set.hpp).
-    OutputSet output_set({(dir / "contours.png").string(), (dir / "density.png").string(),
-                          (dir / "density.json").string()});
-    std::vector<std::exception_ptr> errors(tasks.size());
-    auto run = [&](std::size_t k) {
-      try {
-        tasks[k]();
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    };
-    const unsigned hw = std::thread::hardware_concurrency();
-    if (hw > 1) {
-      std::vector<std::thread> pool;
-      for (std::size_t k = 1; k < tasks.size(); ++k) pool.emplace_back(run, k);
-      run(0);
-      for (auto& t : pool) t.join();
+    std::vector<OutputTask> tasks;
+    if (paths.write_pictures) {
+      tasks.push_back({"draw contours.png", {contours}, [&] {
+                         draw_contours_png(contours, grid, T, result.contour_interval,
+                                           "temperature, isolines every " + format_number(result.contour_interval));
+                       }});
+      tasks.push_back({"draw density.png", {density_png}, [&] {
+                         draw_density_png(density_png, grid, result.density.h,
+                                          "log10 of the target edge length (" + criterion_name(options.criterion) +
+                                              "), h from " + format_number(result.h_min) + " to " + format_number(result.h_max));
+                       }});
     } else {
-      for (std::size_t k = 0; k < tasks.size(); ++k) run(k);
-    }
-    for (const auto& e : errors)
-      if (e) {
-        output_set.abort();
-        std::rethrow_exception(e);
+      for (const std::string& stale : {contours, density_png}) {
+        std::error_code ec;
+        std::filesystem::remove(stale, ec);
+        if (ec) throw InputError(stale + ": cannot remove an earlier run's picture: " + ec.message());
       }
-    output_set.commit();
+    }
+    tasks.push_back({"write density.json", {density}, [&] { write_density_file(density, result.density); }});
+    run_output_tasks(tasks, output_threads(3));
   }
   log_verbose("nodes " + std::to_string(result.nodes) + ", dT mean " + format_number(result.dT.mean) + ", p95 " +
               format_number(result.dT.p95) + ", h " + format_number(result.h_min) + " .. " + format_number(result.h_max));

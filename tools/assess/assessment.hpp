@@ -68,10 +68,12 @@ std::string result_json_line(const AssessResult& result);
 struct AssessPaths {
   std::string grid, solution, system, output_dir;
   std::optional<std::string> previous;
+  bool write_pictures = true;  // contours.png and density.png (--no-pictures: only density.json)
 };
 
 // Reads the inputs, runs assess_solution, writes output_dir/density.json, contours.png and
-// density.png (creating output_dir), logs per-phase timings with -v.
+// density.png (creating output_dir; the pictures only with write_pictures, else an earlier run's
+// are removed), logs per-phase timings with -v.
 AssessResult run_assess(const AssessPaths& paths, const AssessOptions& options);
 
 }  // namespace offsetmesh::assess

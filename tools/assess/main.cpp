@@ -14,6 +14,7 @@
 //   (SystemFile: physics_resolution, exact), optionally PREV/density.json (DensityField).
 // Writes: W/density.json (DensityField: h at the current grid's nodes), W/contours.png (mesh,
 //   materials shaded, isolines every --contour-interval, default dT*), W/density.png (h filled);
+//   --no-pictures: density.json only (a loop's intermediate iterations need nothing else);
 //   one JSON line on stdout: {"converged", "size_change", "norm", "dT_max", "dT_mean", "dT_p95",
 //   "dT_cv", "dT_target", "nodes", "triangles", "h_min", "h_max", "criterion", "error_estimate",
 //   ["exact_error"]}, where dT is the per-element temperature change (max - min nodal T).
@@ -73,6 +74,8 @@ int main(int argc, char** argv) {
         error_opt = app.add_option("--target-error", target_error, "zz: relative energy error of the next mesh")
                         ->check(CLI::PositiveNumber);
         nodes_opt->excludes(error_opt);
+        app.add_flag("!--no-pictures", paths.write_pictures,
+                     "write density.json only: no contours.png, no density.png (an earlier run's are removed)");
         interval_opt = app.add_option("--contour-interval", contour_interval,
                                       "temperature step between isolines (default dT*)")
                            ->check(CLI::PositiveNumber);

@@ -13,7 +13,10 @@
 //           region), W/mesh.mesh (medit, for FreeFem++ readmesh), W/mesh.png (the mesh drawn),
 //           W/mesh-stats.json (counts, quality, bandwidths, areas: what scripts/adapt reports);
 //           W/mesh.node/.ele/.poly (Triangle). --exports picks which of msh, vtu, medit, triangle
-//           are written (default all; a loop's intermediate iterations need only grid.json).
+//           are written (default all; a loop's intermediate iterations need only grid.json);
+//           --no-picture: no mesh.png. An output left out is removed from W (never a stale one
+//           beside the new grid). scripts/adapt passes --exports and --no-picture from its own
+//           --exports (default msh,vtu, no picture).
 // Sample runs:
 //   post_process out/plate/regions/index.json -o out/plate
 //   post_process out/plate/regions/index.json -o out/plate --system out/plate/system.json -v
@@ -37,7 +40,7 @@ int main(int argc, char** argv) {
             ->check(CLI::ExistingFile);
         app.add_option("--picture-width", options.picture_width_px, "width of mesh.png in pixels")
             ->check(CLI::Range(16, 20000));
-        app.add_flag("!--no-picture", options.write_picture, "do not draw mesh.png");
+        app.add_flag("!--no-picture", options.write_picture, "do not draw mesh.png (an earlier run's is removed)");
         app.add_option("--quality-warning-angle", options.quality_warning_angle_deg,
                        "warn (even under -q) when the final mesh has an angle below this (deg), naming the place "
                        "and the likely cause; also in mesh-stats.json \"warnings\"")

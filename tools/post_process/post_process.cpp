@@ -19,7 +19,7 @@
 #include "libcommon/json_file.hpp"
 #include "libcommon/log.hpp"
 #include "libcommon/mesh_picture.hpp"
-#include "libcommon/output_set.hpp"
+#include "libcommon/output_tasks.hpp"
 #include "tools/post_process/medit_export.hpp"
 #include "tools/post_process/triangle_export.hpp"
 #include "tools/post_process/msh_export.hpp"
@@ -83,6 +83,43 @@ void write_mesh_stats(const std::string& path, const PostProcessResult& r) {
   write_file_atomic(path, doc.dump(2) + "\n");
 }
 
+
+// An export (or the picture) left out must not survive from an earlier run beside the new grid.
+void remove_left_out_outputs(const std::filesystem::path& dir, const ExportSet& exports, bool picture) {
+  std::vector<std::pair<std::string, const char*>> stale;
+  if (!picture) stale.emplace_back("mesh.png", "--no-picture");
+  if (!exports.vtu) stale.emplace_back("mesh.vtu", "not in --exports");
+  if (!exports.msh) stale.emplace_back("mesh.msh", "not in --exports");
+  if (!exports.medit) stale.emplace_back("mesh.mesh", "not in --exports");
+  if (!exports.triangle)
+    for (const char* name : {"mesh.node", "mesh.ele", "mesh.poly"}) stale.emplace_back(name, "not in --exports");
+  for (const auto& [name, why] : stale) {
+    std::error_code ec;
+    if (std::filesystem::remove(dir / name, ec)) log_verbose("removed " + (dir / name).string() + " (" + why + ")");
+    else if (ec) throw InputError((dir / name).string() + ": cannot remove an earlier run's output: " + ec.message());
+  }
+}
+
+// mesh.png: the grid drawn, materials shaded, boundary edges in black, its counts and quality in
+// the title.
+void draw_grid_picture(const std::string& path, const PostProcessResult& result, const PostProcessOptions& options) {
+  const Grid& grid = result.grid;
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(grid.boundary_edges.size());
+  for (const auto& e : grid.boundary_edges) edges.emplace_back(e.a, e.b);
+  MeshDrawing drawing;
+  drawing.nodes = grid.nodes;
+  drawing.triangles = grid.triangles;
+  drawing.triangle_material = grid.triangle_material;
+  drawing.boundary_edges = edges;
+  PictureOptions picture;
+  picture.width_px = options.picture_width_px;
+  picture.title = std::to_string(grid.nodes.size()) + " nodes, " + std::to_string(grid.triangles.size()) +
+                  " triangles, min angle " + format("%.1f", result.quality.min_angle_deg) + " deg, mean radius ratio " +
+                  format("%.3f", result.quality.mean_radius_ratio);
+  draw_mesh_png(path, drawing, picture);
+}
+
 }  // namespace
 
 ExportSet parse_export_set(const std::string& list) {
@@ -105,10 +142,7 @@ ExportSet parse_export_set(const std::string& list) {
   return set;
 }
 
-std::size_t output_threads() {
-  const unsigned hw = std::thread::hardware_concurrency();
-  return std::clamp<std::size_t>(hw == 0 ? 1 : hw, 1, max_output_threads);
-}
+std::size_t output_threads() { return offsetmesh::output_threads(max_output_threads); }
 
 MeshQuality mesh_quality(const Grid& grid, double warning_angle_deg) {
   MeshQuality q;
@@ -257,106 +291,34 @@ void write_outputs(const PostProcessOptions& options, const PostProcessResult& r
   const std::filesystem::path dir(options.output_dir);
   std::filesystem::create_directories(dir);
   const Grid& grid = result.grid;
-
-  // The output files are independent (each reads the finished grid only): they are written by
-  // up to output_threads workers at once, so the second core formats numbers and draws the picture
-  // while the first writes. Each task's time is logged after all have finished, in a fixed order
-  // (log lines from several threads could interleave).
-  struct OutputTask {
-    std::string phase;
-    std::function<void()> run;
-    double seconds = 0;
-  };
-  std::vector<OutputTask> tasks;
   const ExportSet& exports = options.exports;
-  // The node lines are formatted once for the three text exports that hold them, by whichever
-  // needs them first (the others wait for it).
+  remove_left_out_outputs(dir, exports, options.write_picture);
+  auto path = [&dir](const char* name) { return (dir / name).string(); };
+
+  // The output files are independent (each reads the finished grid only): one task each, run on up
+  // to output_threads() workers and published together (libcommon/output_tasks.hpp). The node
+  // lines are formatted once for the three text exports that hold them, by whichever needs them
+  // first (the others wait for it). Roughly the longest first, so that the last to start are short.
   const std::shared_future<NodeLines> node_lines =
       std::async(std::launch::deferred, [&grid] { return NodeLines(grid); }).share();
-  // Roughly the longest first, so that the last to start are short.
+  std::vector<OutputTask> tasks;
   if (exports.msh)
-    tasks.push_back({"write mesh.msh", [&grid, &dir, node_lines] {
-                       write_msh_file((dir / "mesh.msh").string(), grid, node_lines.get());
-                     }});
+    tasks.push_back({"write mesh.msh", {path("mesh.msh")},
+                     [&, node_lines] { write_msh_file(path("mesh.msh"), grid, node_lines.get()); }});
   if (exports.triangle)
-    tasks.push_back({"write mesh.node, mesh.ele, mesh.poly", [&grid, &dir, node_lines] {
-                       write_triangle_files((dir / "mesh").string(), grid, node_lines.get());
-                     }});
+    tasks.push_back({"write mesh.node, mesh.ele, mesh.poly", {path("mesh.node"), path("mesh.ele"), path("mesh.poly")},
+                     [&, node_lines] { write_triangle_files(path("mesh"), grid, node_lines.get()); }});
   if (exports.medit)
-    tasks.push_back({"write mesh.mesh", [&grid, &dir, node_lines] {
-                       write_medit_file((dir / "mesh.mesh").string(), grid, node_lines.get());
-                     }});
-  tasks.push_back({"write grid.json", [&] { write_grid_file((dir / "grid.json").string(), grid); }});
-  if (exports.vtu) tasks.push_back({"write mesh.vtu", [&] { write_vtu_file((dir / "mesh.vtu").string(), grid); }});
+    tasks.push_back({"write mesh.mesh", {path("mesh.mesh")},
+                     [&, node_lines] { write_medit_file(path("mesh.mesh"), grid, node_lines.get()); }});
+  tasks.push_back({"write grid.json", {path("grid.json")}, [&] { write_grid_file(path("grid.json"), grid); }});
+  if (exports.vtu)
+    tasks.push_back({"write mesh.vtu", {path("mesh.vtu")}, [&] { write_vtu_file(path("mesh.vtu"), grid); }});
   if (options.write_picture)
-    tasks.push_back({"draw mesh.png", [&] {
-                       std::vector<std::pair<int, int>> edges;
-                       edges.reserve(grid.boundary_edges.size());
-                       for (const auto& e : grid.boundary_edges) edges.emplace_back(e.a, e.b);
-                       MeshDrawing drawing;
-                       drawing.nodes = grid.nodes;
-                       drawing.triangles = grid.triangles;
-                       drawing.triangle_material = grid.triangle_material;
-                       drawing.boundary_edges = edges;
-                       PictureOptions picture;
-                       picture.width_px = options.picture_width_px;
-                       picture.title = std::to_string(grid.nodes.size()) + " nodes, " + std::to_string(grid.triangles.size()) +
-                                       " triangles, min angle " + format("%.1f", result.quality.min_angle_deg) +
-                                       " deg, mean radius ratio " + format("%.3f", result.quality.mean_radius_ratio);
-                       draw_mesh_png((dir / "mesh.png").string(), drawing, picture);
-                     }});
-  // An export left out must not survive from an earlier run beside the new grid.
-  std::vector<std::string> stale;
-  if (!exports.vtu) stale.push_back("mesh.vtu");
-  if (!exports.msh) stale.push_back("mesh.msh");
-  if (!exports.medit) stale.push_back("mesh.mesh");
-  if (!exports.triangle) stale.insert(stale.end(), {"mesh.node", "mesh.ele", "mesh.poly"});
-  for (const auto& name : stale) {
-    std::error_code ec;
-    if (std::filesystem::remove(dir / name, ec)) log_verbose("removed " + (dir / name).string() + " (not in --exports)");
-    else if (ec) throw InputError((dir / name).string() + ": cannot remove an earlier run's export: " + ec.message());
-  }
-  tasks.push_back({"write mesh-stats.json", [&] { write_mesh_stats((dir / "mesh-stats.json").string(), result); }});
-
-  // All or nothing: the files are renamed into place only when every task has written its own;
-  // a failure removes the temporaries and this set's files from an earlier run (output_set.hpp).
-  std::vector<std::string> members = {(dir / "grid.json").string(), (dir / "mesh-stats.json").string()};
-  if (exports.msh) members.push_back((dir / "mesh.msh").string());
-  if (exports.vtu) members.push_back((dir / "mesh.vtu").string());
-  if (exports.medit) members.push_back((dir / "mesh.mesh").string());
-  if (exports.triangle)
-    for (const char* ext : {".node", ".ele", ".poly"}) members.push_back((dir / "mesh").string() + ext);
-  if (options.write_picture) members.push_back((dir / "mesh.png").string());
-  OutputSet output_set(std::move(members));
-
-  const auto wall = std::chrono::steady_clock::now();
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(tasks.size());
-  auto worker = [&] {
-    for (std::size_t k; (k = next++) < tasks.size();) {
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        tasks[k].run();
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-      tasks[k].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-  };
-  const std::size_t threads = std::min(tasks.size(), output_threads());
-  std::vector<std::thread> pool;
-  for (std::size_t i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors)  // the first failing task in the fixed order
-    if (e) {
-      output_set.abort();
-      std::rethrow_exception(e);
-    }
-  output_set.commit();
-  for (const auto& t : tasks) log_verbose(t.phase + ": " + format("%.3f", t.seconds) + " s");
-  log_verbose("outputs on " + std::to_string(threads) + " thread(s): " +
-              format("%.3f", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count()) + " s");
+    tasks.push_back({"draw mesh.png", {path("mesh.png")}, [&] { draw_grid_picture(path("mesh.png"), result, options); }});
+  tasks.push_back({"write mesh-stats.json", {path("mesh-stats.json")},
+                   [&] { write_mesh_stats(path("mesh-stats.json"), result); }});
+  run_output_tasks(tasks, std::min(output_threads(), tasks.size()));
 }
 
 PostProcessResult run_post_process(const PostProcessOptions& options) {

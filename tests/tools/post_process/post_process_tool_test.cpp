@@ -154,6 +154,19 @@ TEST(PostProcessTool, ExportsOptionWritesOnlyTheChosenExports) {
   EXPECT_FALSE(fs::exists(w + "/bad/grid.json"));
 }
 
+// --no-picture into a folder holding an earlier run's mesh.png removes it: a picture of another
+// mesh must not stand beside the new grid.
+TEST(PostProcessTool, NoPictureRemovesAnEarlierPicture) {
+  const std::string w = write_two_region_case("PostProcessTool.NoPicture");
+  const std::string post = test::tool("post_process") + " " + w + "/regions/index.json -o " + w + "/out --exports none";
+  ASSERT_EQ(test::run_command(post, w + "/log1"), 0) << read_file_text(w + "/log1");
+  ASSERT_TRUE(fs::exists(w + "/out/mesh.png"));
+  ASSERT_EQ(test::run_command(post + " --no-picture -v", w + "/log2"), 0) << read_file_text(w + "/log2");
+  EXPECT_FALSE(fs::exists(w + "/out/mesh.png"));
+  EXPECT_TRUE(fs::exists(w + "/out/grid.json"));
+  EXPECT_NE(read_file_text(w + "/log2").find("mesh.png (--no-picture)"), std::string::npos) << read_file_text(w + "/log2");
+}
+
 // All or nothing (libcommon/output_set.hpp): after a full run, a second run whose mesh.vtu is
 // blocked by a directory exits 1 naming mesh.vtu, leaves no temporary, and leaves none of the
 // first run's files beside the failure (they would look current).
