@@ -11,11 +11,13 @@
   the names it writes that it did not write.
 - solver_command, check_solution: any solver by command (docs/solver-stage.md), and a solution
   that is for another grid or holds non-finite or absurd values is an error, never a result.
+- publish_file: a final result linked into OUTDIR (a hard link: the same bytes, no copy), and a
+  stage's outputs detached from OUTDIR before it runs (a stage writing in place must not change
+  the published results).
 - load_json, load_stage_file, write_atomic, copy_atomic, finite_float, mesh_regions.
 """
 
 import argparse
-import concurrent.futures
 import errno
 import fcntl
 import hashlib
@@ -46,7 +48,7 @@ MANIFEST_FORMAT = "offsetmesh-driver-manifest"
 MANIFEST_VERSION = 1
 STAMP_DIR = ".stamps"
 STAMP_FORMAT = "offsetmesh-stage-stamp"
-STAMP_VERSION = 2
+STAMP_VERSION = 3  # 3: file contents hashed with BLAKE2b (2: SHA-256)
 HASH_CHUNK = 1 << 20
 # A solution value beyond this magnitude is taken for a blow-up (an unstable time step, a singular
 # system), never for a temperature: no problem of the project's units comes near it.
@@ -272,8 +274,10 @@ class StageRunner:
 # ---------------------------------------------------------------------------------------------
 # Resume by content
 
-def file_sha256(path):
-    h = hashlib.sha256()
+def file_digest(path):
+    """The file's contents hashed (BLAKE2b, 256 bits: about twice SHA-256's speed here, and the
+    driver hashes every stage's inputs and outputs)."""
+    h = hashlib.blake2b(digest_size=32)
     with open(path, "rb") as f:
         while True:
             block = f.read(HASH_CHUNK)
@@ -281,6 +285,27 @@ def file_sha256(path):
                 break
             h.update(block)
     return h.hexdigest()
+
+
+class DigestCache:
+    """file_digest once per file version within a run: a stage's output is hashed when its stamp
+    is written and found again, unchanged, as the next stage's input (the key: device, inode, size,
+    modification time in ns; any change to the file hashes it again)."""
+
+    def __init__(self):
+        self.known = {}
+        self.lock = threading.Lock()
+
+    def __call__(self, path):
+        st = os.stat(path)
+        version = (st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns)
+        with self.lock:
+            digest = self.known.get(version)
+        if digest is None:
+            digest = file_digest(path)
+            with self.lock:
+                self.known[version] = digest
+        return digest
 
 
 def inside(path, folder):
@@ -303,11 +328,12 @@ class Stamps:
         self.force = force
         self.tool_hashes = {}
         self.lock = threading.Lock()
+        self.digest = DigestCache()
 
     def tool_hash(self, path):
         with self.lock:
             if path not in self.tool_hashes:
-                self.tool_hashes[path] = file_sha256(path) if os.path.isfile(path) else path
+                self.tool_hashes[path] = self.digest(path) if os.path.isfile(path) else path
             return self.tool_hashes[path]
 
     def canonical(self, arg, inputs):
@@ -322,7 +348,7 @@ class Stamps:
         record = {
             "tool": [self.tool_hash(a) if os.path.isfile(a) else a for a in argv[:program_args]],
             "argv": [self.canonical(a, inputs) for a in argv[program_args:] if a not in self.VERBOSITY_FLAGS],
-            "inputs": [file_sha256(p) if os.path.isfile(p) else None for p in inputs],
+            "inputs": [self.digest(p) if os.path.isfile(p) else None for p in inputs],
             # The stage files' encoding changes the outputs' bytes (formats/README.md).
             "encoding": os.environ.get("OFFSETMESH_ENCODING", ""),
         }
@@ -345,7 +371,7 @@ class Stamps:
             return None
         for rel, digest in stamp.get("outputs", {}).items():
             p = os.path.join(folder, rel)
-            if not os.path.isfile(p) or file_sha256(p) != digest:
+            if not os.path.isfile(p) or self.digest(p) != digest:
                 return None
         return stamp
 
@@ -357,7 +383,7 @@ class Stamps:
 
     def record(self, folder, name, key, outputs, status, stdout, warnings):
         stamp = {"format": STAMP_FORMAT, "version": STAMP_VERSION, "stage": name, "key": key,
-                 "outputs": {os.path.relpath(p, folder): file_sha256(p) for p in outputs if os.path.isfile(p)},
+                 "outputs": {os.path.relpath(p, folder): self.digest(p) for p in outputs if os.path.isfile(p)},
                  "status": status, "stdout": stdout, "warnings": warnings}
         os.makedirs(os.path.join(folder, STAMP_DIR), exist_ok=True)
         write_atomic(self.path(folder, name), json.dumps(stamp, indent=1) + "\n")
@@ -387,6 +413,8 @@ def run_recorded(runner, stamps, folder, name, stage, argv, inputs, outputs, ite
         return stamp.get("status", 0), stamp.get("stdout", ""), 0.0, True
     stamps.forget(folder, name)
     try:
+        if not callable(outputs):  # (a function lists what its stage wrote, known only after it ran)
+            detach_published(outputs)
         status, out, warnings, seconds = runner.run(stage, argv, iteration, ok_codes)
         if check is not None:
             check()
@@ -434,6 +462,37 @@ def copy_atomic(src, dst):
     tmp = os.path.join(os.path.dirname(dst) or ".", f".{os.path.basename(dst)}.tmp.{os.getpid()}")
     shutil.copyfile(src, tmp)
     os.replace(tmp, dst)
+
+
+def publish_file(src, dst):
+    """DST (in OUTDIR) becomes SRC's bytes, atomically: a hard link to SRC (no copy, whatever the
+    size), or a copy where the file system has no links or DST lies on another one. The iteration
+    file and the published one are then one file: every tool writes a new file and renames it
+    (never in place), and run_recorded detaches an output before its stage runs, so a later run
+    never changes a published result through the link."""
+    tmp = os.path.join(os.path.dirname(dst) or ".", f".{os.path.basename(dst)}.tmp.{os.getpid()}")
+    try:
+        os.remove(tmp)
+    except FileNotFoundError:
+        pass
+    try:
+        os.link(src, tmp)
+    except OSError:
+        copy_atomic(src, dst)
+        return
+    os.replace(tmp, dst)
+
+
+def detach_published(paths):
+    """Unlinks each of PATHS that has another name (a result published by publish_file): the stage
+    about to run writes a new file there, and one writing in place (any solver command) must not
+    change the published result of an earlier run."""
+    for p in paths:
+        try:
+            if os.lstat(p).st_nlink > 1:
+                os.remove(p)
+        except FileNotFoundError:
+            pass
 
 
 def check_solution(solution_path, grid_nodes, what="solution"):
@@ -582,21 +641,61 @@ def mesh_regions(runner, stamps, iter_dir, regions_dir, index, mesh2d_args, dens
                             f"mesh2d (region {region['id']}, {region.get('name', '')})", argv,
                             [boundary] + ([density] if density else []), [mesh], iteration=iteration)
 
-    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        futures = [pool.submit(one, r) for r in index["regions"]]
-        errors, skipped, interrupted = [], 0, None
-        for f in futures:
-            try:
-                skipped += 1 if f.result()[3] else 0
-            except DriverError as e:
-                errors.append(str(e))
-            except Interrupted as e:
-                interrupted = e
-        if interrupted is not None:
-            raise interrupted
-        if errors:
-            raise DriverError("\n".join(errors))
+    outcomes = run_parallel(one, index["regions"], jobs)
+    errors, skipped, interrupted = [], 0, None
+    for result, error in outcomes:
+        if isinstance(error, DriverError):
+            errors.append(str(error))
+        elif isinstance(error, Interrupted):
+            interrupted = error
+        elif error is not None:
+            raise error
+        else:
+            skipped += 1 if result[3] else 0
+    if interrupted is not None:
+        raise interrupted
+    if errors:
+        raise DriverError("\n".join(errors))
     return time.monotonic() - start, skipped
+
+
+def run_parallel(fn, items, jobs):
+    """FN on every item, JOBS at a time (one item: on this thread, no thread started); returns
+    [(result, exception)] in ITEMS' order. Plain threads: concurrent.futures costs its import on
+    every run of the driver."""
+    items = list(items)
+    outcomes = [(None, None)] * len(items)
+    next_item = iter(range(len(items)))
+    lock = threading.Lock()
+
+    def worker():
+        while True:
+            with lock:
+                k = next(next_item, None)
+            if k is None:
+                return
+            try:
+                outcomes[k] = (fn(items[k]), None)
+            except BaseException as e:  # handed to the caller in ITEMS' order
+                outcomes[k] = (None, e)
+
+    threads = [threading.Thread(target=worker) for _ in range(min(max(1, jobs), len(items)) - 1)]
+    for t in threads:
+        t.start()
+    stopped = None
+    try:
+        worker()
+    except Interrupted as e:  # a signal between two items
+        stopped = e
+    for t in threads:  # every stage has ended (a signal stops them) before the caller goes on
+        while t.is_alive():
+            try:
+                t.join()
+            except Interrupted as e:
+                stopped = e
+    if stopped is not None:
+        raise stopped
+    return outcomes
 
 
 def signal_exit_status(signum):

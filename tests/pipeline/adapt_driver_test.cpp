@@ -1,5 +1,6 @@
 // scripts/adapt and Makefile.pipeline as a user meets them: a geometry-only run publishes the
-// results and a report.json as formats/report.md says; a failing stage exits 1 with the stage's
+// results (the default exports, linked into OUTDIR; --exports all: every file of the earlier
+// default) and a report.json as formats/report.md says; a failing stage exits 1 with the stage's
 // message and leaves the earlier results as they were; usage errors exit 2; make rebuilds only what changed; a rerun
 // resumes from the last good stage (stage stamps by content) and gives the clean run's bytes; the
 // resource guards' options are forwarded.
@@ -34,9 +35,16 @@ TEST(AdaptDriver, GeometryOnlyRunPublishesResultsAndReport) {
   const std::string log = out + ".log";
   ASSERT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + out + "' --boundary-resolution 30"), log), 0)
       << read_file_text(log);
-  for (const char* f : {"mesh.msh", "mesh.vtu", "mesh.png", "mesh.mesh", "grid.json", "report.json"})
+  // The default exports (msh, vtu) and what is always published; the rest only when asked.
+  for (const char* f : {"mesh.msh", "mesh.vtu", "grid.json", "mesh-stats.json", "report.json"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  for (const char* f : {"mesh.png", "mesh.mesh", "mesh.node", "mesh.ele", "mesh.poly"}) {
+    EXPECT_FALSE(fs::exists(out + "/" + f)) << f << ": not a default export";
+    EXPECT_FALSE(fs::exists(out + "/iter-1/" + f)) << f << ": not a default export";
+  }
   EXPECT_TRUE(fs::exists(out + "/iter-1/regions/index.json"));
+  // Published by a link, not a copy: the iteration's file and OUTDIR's are one.
+  EXPECT_TRUE(fs::equivalent(out + "/mesh.msh", out + "/iter-1/mesh.msh"));
 
   const Json report = read_json_file(out + "/report.json");
   EXPECT_EQ(report.at("format"), "offsetmesh-report");
@@ -58,6 +66,26 @@ TEST(AdaptDriver, GeometryOnlyRunPublishesResultsAndReport) {
   for (const char* stage : {"data_input", "pre_process", "mesh2d", "post_process"})
     EXPECT_GE(it.at("seconds").at(stage).get<double>(), 0) << stage;
   EXPECT_LE(it.at("bandwidth_after").get<long>(), it.at("bandwidth_before").get<long>());
+  EXPECT_EQ(report.at("outputs"), Json::array({"mesh.msh", "mesh.vtu", "grid.json", "mesh-stats.json", "report.json"}));
+
+  // --exports all: every file of the earlier default, the mesh exports the same bytes.
+  const std::string all = test::scratch_dir("AdaptDriver.GeometryOnlyAll");
+  ASSERT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + all + "' --boundary-resolution 30 --exports all"), log), 0)
+      << read_file_text(log);
+  for (const char* f : {"mesh.msh", "mesh.vtu", "mesh.png", "mesh.mesh", "mesh.node", "mesh.ele", "mesh.poly", "grid.json"})
+    EXPECT_TRUE(fs::exists(all + "/" + f)) << f << " with --exports all";
+  for (const char* f : {"mesh.msh", "mesh.vtu", "grid.json"})
+    EXPECT_TRUE(read_file_text(all + "/" + f) == read_file_text(out + "/" + f)) << f << " differs with --exports all";
+  // Back to one export in that folder: what is no longer asked for goes, from OUTDIR and the iteration.
+  ASSERT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + all + "' --boundary-resolution 30 --exports vtu"), log), 0)
+      << read_file_text(log);
+  EXPECT_TRUE(fs::exists(all + "/mesh.vtu"));
+  for (const char* f : {"mesh.msh", "mesh.png", "mesh.mesh", "mesh.node"}) {
+    EXPECT_FALSE(fs::exists(all + "/" + f)) << f << " left from --exports all";
+    EXPECT_FALSE(fs::exists(all + "/iter-1/" + f)) << f << " left from --exports all";
+  }
+  EXPECT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + all + "' --exports msh,stl"), log), 2);
+  EXPECT_TRUE(contains(read_file_text(log), "'stl'")) << read_file_text(log);
 }
 
 // A failing stage exits 1 with its message; the earlier run's published results are left as
@@ -129,7 +157,7 @@ TEST(AdaptDriver, RerunAfterAFixResumesFromTheLastGoodStage) {
   EXPECT_EQ(report.at("iterations").at(0).at("skipped"), Json::array({"data_input", "pre_process"}));
 
   ASSERT_EQ(test::run_command(adapt(base + "'" + clean + "' --size-expr 1"), clean + ".log"), 0);
-  for (const char* f : {"grid.json", "mesh.msh", "mesh.vtu", "mesh.mesh", "mesh.node", "mesh.ele", "mesh.png"})
+  for (const char* f : {"grid.json", "mesh.msh", "mesh.vtu", "mesh-stats.json"})
     EXPECT_TRUE(read_file_text(out + "/" + f) == read_file_text(clean + "/" + f)) << f << " differs from a clean run's";
 
   const auto grid_time = fs::last_write_time(out + "/iter-1/grid.json");

@@ -71,7 +71,8 @@ class GeometryOnly(unittest.TestCase):
         self.assertIsNone(r.get("solver"))
         self.assertEqual(r["warnings"], [])
         self.assert_geometry_only(geometry)
-        self.assertEqual(read(os.path.join(geometry, "mesh.msh")), read(os.path.join(physics, "iter-1", "mesh.msh")))
+        # (an intermediate iteration writes no exports: its grid is the mesh)
+        self.assertEqual(read(os.path.join(geometry, "grid.json")), read(os.path.join(physics, "iter-1", "grid.json")))
 
         # The physics run's folder, rerun geometry only: its solution and later iterations go.
         status, out = adapt("-o", physics, "--physics-resolution", 0, "-q")

@@ -41,11 +41,12 @@ def same_meshes(a, b, what):
     ka, kb = iterations(a), iterations(b)
     assert ka == kb, f"{what}: iterations {ka} against {kb}"
     for k in ka:
-        for name in ("mesh.msh", "grid.json"):
-            pa, pb = os.path.join(a, f"iter-{k}", name), os.path.join(b, f"iter-{k}", name)
-            assert filecmp.cmp(pa, pb, shallow=False), f"{what}: {pa} and {pb} differ"
-    assert filecmp.cmp(os.path.join(a, "mesh.msh"), os.path.join(b, "mesh.msh"), shallow=False), f"{what}: final meshes differ"
-    print(f"  {what}: iterations {ka}, every mesh.msh and grid.json byte-identical")
+        # Every iteration's grid (scripts/adapt writes the exports in the final iteration only).
+        pa, pb = os.path.join(a, f"iter-{k}", "grid.json"), os.path.join(b, f"iter-{k}", "grid.json")
+        assert filecmp.cmp(pa, pb, shallow=False), f"{what}: {pa} and {pb} differ"
+    for name in ("mesh.msh", "grid.json"):
+        assert filecmp.cmp(os.path.join(a, name), os.path.join(b, name), shallow=False), f"{what}: final {name} differ"
+    print(f"  {what}: iterations {ka}, every grid.json and the final mesh.msh byte-identical")
 
 
 def verdict(out):

@@ -188,7 +188,7 @@ TEST_P(Pipeline, MeshIsConformingAndReloads) {
 
   // The final mesh and the geometry it must honour.
   ASSERT_TRUE(fs::exists(out + "/mesh.msh"));
-  ASSERT_TRUE(fs::exists(out + "/mesh.png"));
+  ASSERT_TRUE(fs::exists(out + "/mesh.vtu"));  // the default exports: msh, vtu
   const Json report = read_json_file(out + "/report.json");
   ASSERT_FALSE(report.at("iterations").empty());
   const Grid g = read_grid_file(out + "/grid.json");

@@ -38,7 +38,7 @@ TEST(StressDeterminism, AdaptRunsParallelSerialAndStagesAreByteIdentical) {
   for (const char* run : {"j2-a", "j2-b", "j1"}) {
     const std::string jobs = std::string(run) == "j1" ? "1" : "2";
     const std::string log = work + "/" + run + ".log";
-    ASSERT_EQ(test::run_command(adapt("'" + problem + "' -o '" + work + "/" + run + "' -q -j " + jobs), log), 0)
+    ASSERT_EQ(test::run_command(adapt("'" + problem + "' -o '" + work + "/" + run + "' -q --exports all -j " + jobs), log), 0)
         << read_file_text(log);
   }
   for (const char* f : {"grid.json", "mesh.msh", "mesh.vtu", "mesh.mesh"}) {
