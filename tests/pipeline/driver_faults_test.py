@@ -389,6 +389,24 @@ class Solvers(unittest.TestCase):
                 self.assertEqual(read(os.path.join(out, n)), data, f"{what}: {n} changed")
 
 
+    def test_a_solver_writing_in_place_never_changes_the_published_results(self):
+        """The final results are hard links to the iteration's files: a failing solver that writes
+        its outputs in place (open 'w') must not reach the published ones through the link."""
+        w = scratch("solver-in-place")
+        out = os.path.join(w, "out")
+        status, err = adapt(BLADE, "-o", out, "--max-iterations", 1, "--boundary-resolution", 30)
+        self.assertEqual(status, 0, err)
+        self.assertEqual(os.stat(os.path.join(out, "solution.json")).st_ino,
+                         os.stat(os.path.join(out, "iter-1", "solution.json")).st_ino, "published by a link")
+        good = {n: read(os.path.join(out, n)) for n in ("solution.json", "solution.vtu", "grid.json", "report.json")}
+        scribbler = write_solver(w, "scribbles.py", "for p in (solution, sys.argv[sys.argv.index('--vtu') + 1]):\n"
+                                 "    open(p, 'w').write('half a solution')\nsys.exit(1)\n")
+        status, err = adapt(BLADE, "-o", out, "--max-iterations", 1, "--boundary-resolution", 30, "--solver", scribbler)
+        self.assertEqual(status, 1, err)
+        for n, data in good.items():
+            self.assertEqual(read(os.path.join(out, n)), data, f"{n}: changed by a failing solver")
+
+
 class Physics(unittest.TestCase):
     def test_an_unstable_explicit_solve_is_an_error_not_converged(self):
         w = scratch("unstable")
