@@ -1,24 +1,31 @@
 #!/usr/bin/python3
-"""mesh2d beside its peers on the same domains and size fields (issue 9).
+"""mesh2d and the user's path (scripts/adapt) beside their peers on the same domains and size fields.
 
 For each domain (data/plate, data/blade, data/hyperthermia: the largest region) and each target
 triangle count, the domain's boundary (from data_input + pre_process, as a fine polyline) is
 resampled once at the size field h(x, y) and handed, identical, to
+  - adapt: scripts/adapt DOMAIN.poly -o DIR, its defaults (the user's path: data_input, pre_process,
+    mesh2d, post_process and the driver; uniform cases only: the .poly's spacing sets the size),
+    adapt-python: the same under this script's interpreter (without a wrapper on PATH's python3),
   - mesh2d (a boundary file, --size-expr E),
   - Gmsh 2-D, Mesh.Algorithm 6 (Frontal-Delaunay) and 5 (Delaunay), a .geo with the same points and
     lines and a MathEval background field F = E, `gmsh -2 -nt 1`,
   - CGAL 5.5 Mesh_2 (bench/cgal_mesh2_poly, a .poly; uniform fields only: Mesh_2's size criterion
     is an edge-length bound, edge bound 1.386 h as in mesh2d_bench so that the counts are close),
-  - Triangle (`triangle -q30 -a`), when a `triangle` executable is on PATH (Debian bookworm has no
-    triangle-bin in main: the row is left out otherwise).
-Every run is one process under /usr/bin/time -v: wall, CPU (user + sys), peak RSS. The meshes are read
-back (mesh2d's region mesh JSON, MSH 2.2, .node/.ele) and measured by the same code: mean radius
-ratio 2r/R, minimum angle, share of edges with length / h(midpoint) in [0.71, 1.41]. Rates are
-triangles per CPU second of the whole process (file writing included: the peers write their file
-too), ratios are against mesh2d's row of the same case.
+  - Triangle 1.6 (`triangle -p -q30 -a A -Q`), built by this script from ../shared/peers/triangle
+    into OUT/peers/ (`cc -O2 -DLINUX -DNO_TIMER`; Debian has no package; never a project dependency),
+    or the `triangle` on PATH when that source is missing.
+Every run is one process (tree) under /usr/bin/time -v: wall, CPU (user + sys, children included),
+peak RSS (the largest process). The meshes are read back (mesh2d's region mesh JSON, the grid file,
+MSH 2.2, .node/.ele) and measured by the same code: mean radius ratio 2r/R, minimum angle, share of
+edges with length / h(midpoint) in [0.71, 1.41]. Rates are triangles per wall second and per CPU
+second of the whole process (file writing included: the peers write their file too), ratios are
+against Triangle's row of the same case (wall).
 
 Usage: bench/compare_meshers.py [--bin build/bin] [--cgal PATH] [--out DIR] [--sizes 1e4,1e5,1e6]
                                 [--cases plate,plate-graded,blade,hyperthermia] [--skip gmsh-frontal@1e6 ...]
+                                [--meshers adapt,mesh2d,triangle,cgal,gmsh-frontal,gmsh-delaunay]
+       bench/compare_meshers.py --loop [--target-nodes 15000]   (one adaptive iteration, all stages)
 Writes DIR/results.json and prints a markdown table. Needs python3-numpy.
 """
 import argparse
@@ -305,6 +312,39 @@ def quality(nodes, tris, h_of):
             "min_angle": float(min_angle), "edge_share": float(share)}
 
 
+def build_triangle(out):
+    """Triangle built from ../shared/peers/triangle into OUT/peers/triangle (the benchmark's own
+    folder, never the project's build); the `triangle` on PATH when the source is missing."""
+    src = os.path.join(ROOT, "..", "shared", "peers", "triangle", "triangle.c")
+    exe = os.path.join(out, "peers", "triangle")
+    if os.path.isfile(src):
+        if not os.path.isfile(exe) or os.path.getmtime(exe) < os.path.getmtime(src):
+            os.makedirs(os.path.dirname(exe), exist_ok=True)
+            subprocess.check_call(["cc", "-O2", "-DLINUX", "-DNO_TIMER", src, "-o", exe, "-lm"])
+        return exe
+    found = subprocess.run(["sh", "-c", "command -v triangle"], capture_output=True, text=True).stdout.strip()
+    return found or None
+
+
+def build_cgal(out, given):
+    """bench/cgal_mesh2_poly: GIVEN when built (cmake -DOFFSETMESH_BUILD_BENCH=ON), else compiled here
+    into OUT/peers/ (CGAL 5.5 is header-only with GMP/MPFR)."""
+    if os.path.isfile(given):
+        return given
+    src = os.path.join(ROOT, "bench", "cgal_mesh2_poly.cpp")
+    exe = os.path.join(out, "peers", "cgal_mesh2_poly")
+    if not os.path.isfile(exe) or os.path.getmtime(exe) < os.path.getmtime(src):
+        os.makedirs(os.path.dirname(exe), exist_ok=True)
+        if subprocess.call(["c++", "-O2", "-DNDEBUG", "-std=c++17", src, "-o", exe, "-lgmp", "-lmpfr"]) != 0:
+            return None
+    return exe
+
+
+def read_grid(path):
+    d = read_stage_json(path)
+    return np.asarray(d["nodes"], dtype=float), np.asarray(d["triangles"], dtype=np.int64)
+
+
 # ---------------------------------------------------------------- cases
 
 def size_function(kind, loops_fine, target):
@@ -340,12 +380,18 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "compare"))
     ap.add_argument("--sizes", default="1e4,1e5,1e6")
     ap.add_argument("--cases", default="plate,plate-graded,blade,hyperthermia")
-    ap.add_argument("--meshers", default="mesh2d,gmsh-frontal,gmsh-delaunay,cgal,triangle")
+    ap.add_argument("--meshers", default="adapt,adapt-python,mesh2d,triangle,cgal,gmsh-frontal,gmsh-delaunay")
+    ap.add_argument("--loop", action="store_true", help="time the adaptive loop instead (see loop_iteration)")
+    ap.add_argument("--target-nodes", type=int, default=15000, help="--loop: nodes of the adapted mesh")
     ap.add_argument("--skip", nargs="*", default=[], help="MESHER@SIZE pairs not to run, e.g. gmsh-frontal@1e6")
     args = ap.parse_args()
     cgal = args.cgal or os.path.join(args.bin, "cgal_mesh2_poly")
-    have_triangle = subprocess.call(["sh", "-c", "command -v triangle >/dev/null"]) == 0
     os.makedirs(args.out, exist_ok=True)
+    if args.loop:
+        return loop_iteration(args)
+    triangle = build_triangle(args.out)
+    if "cgal" in args.meshers.split(","):
+        cgal = build_cgal(args.out, cgal) or cgal
     results = []
     results_path = os.path.join(args.out, "results.json")
     for case in args.cases.split(","):
@@ -370,10 +416,21 @@ def main():
                     continue
                 if mesher == "cgal" and (kind != "uniform" or not os.path.exists(cgal)):
                     continue
-                if mesher == "triangle" and (kind != "uniform" or not have_triangle):
+                if mesher in ("triangle", "adapt", "adapt-python") and (kind != "uniform" or (mesher == "triangle" and not triangle)):
                     continue
                 log = os.path.join(d, mesher + ".log")
-                if mesher == "mesh2d":
+                if mesher in ("adapt", "adapt-python"):
+                    # adapt: as a user types it (the #! line finds python3 on PATH, which may be a
+                    # slow wrapper such as a pyenv shim); adapt-python: the same under this script's
+                    # own interpreter, the driver's cost without that wrapper.
+                    work = os.path.join(d, mesher)
+                    subprocess.call(["rm", "-rf", work])
+                    driver = [os.path.join(ROOT, "scripts", "adapt")]
+                    if mesher == "adapt-python":
+                        driver = [sys.executable] + driver
+                    r = run_timed(driver + [os.path.join(d, "domain.poly"), "-o", work, "-q"], log)
+                    read = lambda: read_grid(os.path.join(work, "grid.json"))
+                elif mesher == "mesh2d":
                     r = run_timed([os.path.join(args.bin, "mesh2d"), os.path.join(d, "boundary.json"), "-o",
                                    os.path.join(d, "mesh2d.json"), "--size-expr", expr, "-q"], log)
                     read = lambda: read_region_mesh(os.path.join(d, "mesh2d.json"))
@@ -388,13 +445,22 @@ def main():
                     read = lambda: read_node_ele(os.path.join(d, "cgal"))
                 else:
                     area = math.sqrt(3.0) / 4 * a * a
-                    r = run_timed(["triangle", "-q30", f"-a{area!r}", "-Q", os.path.join(d, "domain.poly")], log)
+                    # The area bound is a maximum: scaled once so that Triangle makes about mesh2d's count.
+                    ours = [x for x in results if x["case"] == case and x["target"] == target and x["mesher"] == "mesh2d"
+                            and x["rc"] == 0]
+                    for attempt in range(2 if ours else 1):
+                        r = run_timed([triangle, "-p", "-q30", f"-a{area!r}", "-Q", os.path.join(d, "domain.poly")], log)
+                        if r["rc"] != 0 or not ours:
+                            break
+                        count = len(read_node_ele(os.path.join(d, "domain.1"))[1])
+                        area *= count / ours[0]["triangles"]
                     read = lambda: read_node_ele(os.path.join(d, "domain.1"))
                 row = {"case": case, "target": target, "mesher": mesher, "h": a, **r}
                 if r["rc"] == 0:
                     nodes, tris = read()
                     row.update(quality(nodes, tris, h_of))
                     row["tri_per_cpu_s"] = row["triangles"] / max(r["cpu_s"], 1e-3)
+                    row["tri_per_wall_s"] = row["triangles"] / max(r["wall_s"], 1e-3)
                     row["B_per_tri"] = r["peak_rss_B"] / row["triangles"]
                 results.append(row)
                 print(json.dumps({k: v for k, v in row.items() if k != "log"}), file=sys.stderr, flush=True)
@@ -403,19 +469,46 @@ def main():
     print_table(results)
 
 
+def loop_iteration(args):
+    """One adaptive iteration, all stages, at about --target-nodes nodes: scripts/adapt on the
+    blade with the ZZ criterion aiming at that node count, two iterations; the second iteration's
+    stage seconds (report.json) and the driver's wall time per iteration (two runs: --max-iterations
+    1 and 2, the difference is one whole iteration: data_input, pre_process, mesh2d --density,
+    post_process, fem2d, assess, and the driver between them)."""
+    problem = os.path.join(ROOT, "data", "blade", "problem.json")
+    walls = {}
+    for n in (1, 2):
+        work = os.path.join(args.out, f"loop-{n}")
+        subprocess.call(["rm", "-rf", work])
+        r = run_timed([os.path.join(ROOT, "scripts", "adapt"), problem, "-o", work, "-q", "--criterion", "zz",
+                       "--target-nodes", str(args.target_nodes), "--max-iterations", str(n)],
+                      os.path.join(args.out, f"loop-{n}.log"))
+        walls[n] = r
+        with open(os.path.join(work, "report.json")) as f:
+            report = json.load(f)
+    second = report["iterations"][-1]
+    stages = second["seconds"]
+    print(f"| iteration 2 of the blade loop (zz, --target-nodes {args.target_nodes}) | nodes {second['nodes']} | "
+          f"stages {sum(stages.values()):.3f} s ({', '.join(f'{k} {v:.3f}' for k, v in stages.items())}) | "
+          f"driver wall, one iteration more: {walls[2]['wall_s'] - walls[1]['wall_s']:.3f} s "
+          f"(CPU {walls[2]['cpu_s'] - walls[1]['cpu_s']:.3f} s) |")
+    with open(os.path.join(args.out, "loop.json"), "w") as f:
+        json.dump({"walls": walls, "iteration": second}, f, indent=1)
+
+
 def print_table(results):
-    print("| case | target | mesher | triangles | CPU s | wall s | tri/s (CPU) | vs mesh2d | B/tri | mean 2r/R | min angle | edges in [0.71, 1.41] h |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    ours = {(r["case"], r["target"]): r for r in results if r["mesher"] == "mesh2d" and r["rc"] == 0}
+    print("| case | target | mesher | triangles | wall s | CPU s | tri/s (wall) | tri/s (CPU) | vs Triangle (wall) | B/tri | mean 2r/R | min angle | edges in [0.71, 1.41] h |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    peer = {(r["case"], r["target"]): r for r in results if r["mesher"] == "triangle" and r["rc"] == 0}
     for r in results:
         if r["rc"] != 0:
-            print(f"| {r['case']} | {r['target']:.0e} | {r['mesher']} | failed (exit {r['rc']}, {r['log']}) | | | | | | | | |")
+            print(f"| {r['case']} | {r['target']:.0e} | {r['mesher']} | failed (exit {r['rc']}, {r['log']}) | | | | | | | | | |")
             continue
-        o = ours.get((r["case"], r["target"]))
-        vs = f"{o['tri_per_cpu_s'] / r['tri_per_cpu_s']:.1f}x slower" if o and r["mesher"] != "mesh2d" else ""
-        print(f"| {r['case']} | {r['target']:.0e} | {r['mesher']} | {r['triangles']} | {r['cpu_s']:.2f} | {r['wall_s']:.2f} | "
-              f"{r['tri_per_cpu_s'] / 1e3:.0f}k | {vs} | {r['B_per_tri']:.0f} | {r['mean_rr']:.3f} | {r['min_angle']:.1f}° | "
-              f"{100 * r['edge_share']:.1f}% |")
+        t = peer.get((r["case"], r["target"]))
+        vs = f"{r['tri_per_wall_s'] / t['tri_per_wall_s']:.2f}x" if t else ""
+        print(f"| {r['case']} | {r['target']:.0e} | {r['mesher']} | {r['triangles']} | {r['wall_s']:.2f} | {r['cpu_s']:.2f} | "
+              f"{r['tri_per_wall_s'] / 1e3:.0f}k | {r['tri_per_cpu_s'] / 1e3:.0f}k | {vs} | {r['B_per_tri']:.0f} | "
+              f"{r['mean_rr']:.4f} | {r['min_angle']:.1f}° | {100 * r['edge_share']:.1f}% |")
 
 
 if __name__ == "__main__":
