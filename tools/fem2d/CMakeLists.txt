@@ -6,6 +6,7 @@ find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 add_library(fem2d_lib
   assembly.cpp
   boundary_conditions.cpp
+  distributed_solve.cpp
   expression.cpp
   fem2d_stage.cpp
   gradient_recovery.cpp

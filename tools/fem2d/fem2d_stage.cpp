@@ -9,6 +9,7 @@
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "libcommon/output_set.hpp"
+#include "tools/fem2d/distributed_solve.hpp"
 #include "tools/fem2d/phase_clock.hpp"
 #include "tools/fem2d/solution_vtu.hpp"
 
@@ -86,6 +87,8 @@ nlohmann::json summarise(const HeatModel& model, const SolveResult& result) {
 }
 
 nlohmann::json run_stage(const StageOptions& options) {
+  const MpiWorld world = mpi_world();  // several ranks under mpirun: rank 0 alone reports and writes
+  if (!world.root()) set_verbosity(Verbosity::quiet);
   Grid grid;
   SystemFile system;
   {
@@ -105,12 +108,15 @@ nlohmann::json run_stage(const StageOptions& options) {
     PhaseClock timer("check the grid and the system");
     model = build_heat_model(grid, system, mo);
   }
+  if (!steady && world.size > 1)
+    throw UsageError("a transient run is solved on one rank; start fem2d without mpirun (or -np 1), or give --steady");
   SolveOptions so;
   so.solver = options.solver;
   resolve_time_settings(model, system.time, options.time, options.system_path, so);
   log_verbose("grid: " + std::to_string(grid.nodes.size()) + " nodes, " + std::to_string(grid.triangles.size()) +
               " triangles; " + (so.transient ? std::to_string(so.steps) + " time steps" : std::string("steady")));
-  const SolveResult result = solve_heat(model, so);
+  const SolveResult result = world.size > 1 ? solve_steady_distributed(model, so, world) : solve_heat(model, so);
+  if (!world.root()) return nullptr;
   check_finite_solution(grid, result.steps);
 
   Solution solution;

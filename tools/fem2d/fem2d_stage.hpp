@@ -19,7 +19,7 @@ struct StageOptions {
 
 nlohmann::json summarise(const HeatModel& model, const SolveResult& result);
 
-// Runs the stage; returns the summary (printed by main with --json).
+// Runs the stage; returns the summary (printed by main with --json), null on MPI ranks other than 0.
 nlohmann::json run_stage(const StageOptions& options);
 
 }  // namespace offsetmesh::fem2d

@@ -16,6 +16,8 @@
 #include <HYPRE_utilities.h>
 #include <_hypre_parcsr_mv.h>
 #include <mpi.h>
+
+#include "tools/fem2d/hypre_pcg.hpp"
 #else
 #include <Eigen/IterativeLinearSolvers>
 #endif
@@ -77,31 +79,10 @@ class CholmodSolver final : public LinearSolver {
 
 #ifdef OFFSETMESH_HAVE_HYPRE
 
-// BoomerAMG defaults (SolverSettings), measured on two 1M-unknown problems: the structured
-// square of bench/fem2d_bench --cells 999 (two materials k = 1 / 10) and the 1M-node blade grid
-// of the pipeline (unstructured, --grid/--system); CPU seconds setup + PCG on the shared 2-core
-// machine (load 7-11; the PCG times vary by +-15% between identical runs):
-//                                                              square            blade
-//   HMIS + ext+i, P max 4, theta 0.25, hybrid sym. GS, 1e-12:  1.37 + 10 its 2.47
-//   + one level of aggressive coarsening (multipass):          0.87 + 19 its 2.45  0.92 + 21 its 2.43
-//   + forward GS down / backward GS up (3 / 4, relax 6 does both each way: half the smoothing),
-//     relative residual 1e-10 (the defaults):                  0.62 + 18 its 1.80  0.70 + 19 its 1.57-1.81
-//   same with two paths for the aggressive strength:           0.71 + 10 its 1.17  0.74 + 21 its 1.84-1.94
-// Two paths coarsen the square 4:1 instead of 9:1 but the blade 9:1 either way, so they help only
-// on structured grids; the pipeline's grids are unstructured, so one path (hypre's default).
-// Measured and not taken (square unless named; tol 1e-12 before the relax change): PMIS 11 its
-// 2.20 (setup 1.68); theta 0.5 15 its 4.05; P max 3 14 its 3.07; two aggressive levels 29 its
-// 3.9; l1-GS (relax 8) as GS; C/F relaxation order no gain; Chebyshev (16) 19 its 2.76; 2-stage
-// ext+i on the aggressive level (agg interp 1, 5, 6): blade 23-24 its at setup 1.65; keep P^T,
-// RAP2: no gain. Blade, tol 1e-10: no aggressive level 9 its 1.37 but setup 1.43 (2.80 in all;
-// with interp 3 / 0 / 8 / 14 / 17 / 18: 2.8-3.0); 3 or 4 paths 12 its, setup 1.15 (2.73); two
-// sweeps 17 its 1.94; W-cycle 18 its 1.84; theta 0.5 20 its; 1 or 2 F-cycles as CG's initial
-// guess save 2-3 iterations for the price of 2-3.
-// Accuracy against CHOLMOD on the same system (--compare-direct 1), max relative difference: the
-// square at 250k 1.9e-10 at 1e-10 (17 its; 8.5e-12 at 1e-12, 5.6e-10 at 1e-9); the 1M blade
-// 8.3e-10 at 1e-10. The tests ask 1e-8; the discretisation error at these h is of order 1e-6.
+}  // namespace
 
-// hypre is built with MPI; fem2d runs it on one process (MPI_COMM_WORLD of a singleton).
+// hypre is built with MPI; fem2d runs it on one process (MPI_COMM_WORLD of a singleton) unless
+// started by a launcher on several ranks (distributed_solve.hpp).
 void ensure_hypre_initialised() {
   static bool done = false;
   if (done) return;
@@ -128,6 +109,65 @@ void ensure_hypre_initialised() {
   HYPRE_Init();
   done = true;
 }
+
+// BoomerAMG defaults (SolverSettings), measured on two 1M-unknown problems: the structured
+// square of bench/fem2d_bench --cells 999 (two materials k = 1 / 10) and the 1M-node blade grid
+// of the pipeline (unstructured, --grid/--system); CPU seconds setup + PCG on the shared 2-core
+// machine (load 7-11; the PCG times vary by +-15% between identical runs):
+//                                                              square            blade
+//   HMIS + ext+i, P max 4, theta 0.25, hybrid sym. GS, 1e-12:  1.37 + 10 its 2.47
+//   + one level of aggressive coarsening (multipass):          0.87 + 19 its 2.45  0.92 + 21 its 2.43
+//   + forward GS down / backward GS up (3 / 4, relax 6 does both each way: half the smoothing),
+//     relative residual 1e-10 (the defaults):                  0.62 + 18 its 1.80  0.70 + 19 its 1.57-1.81
+//   same with two paths for the aggressive strength:           0.71 + 10 its 1.17  0.74 + 21 its 1.84-1.94
+// Two paths coarsen the square 4:1 instead of 9:1 but the blade 9:1 either way, so they help only
+// on structured grids; the pipeline's grids are unstructured, so one path (hypre's default).
+// Measured and not taken (square unless named; tol 1e-12 before the relax change): PMIS 11 its
+// 2.20 (setup 1.68); theta 0.5 15 its 4.05; P max 3 14 its 3.07; two aggressive levels 29 its
+// 3.9; l1-GS (relax 8) as GS; C/F relaxation order no gain; Chebyshev (16) 19 its 2.76; 2-stage
+// ext+i on the aggressive level (agg interp 1, 5, 6): blade 23-24 its at setup 1.65; keep P^T,
+// RAP2: no gain. Blade, tol 1e-10: no aggressive level 9 its 1.37 but setup 1.43 (2.80 in all;
+// with interp 3 / 0 / 8 / 14 / 17 / 18: 2.8-3.0); 3 or 4 paths 12 its, setup 1.15 (2.73); two
+// sweeps 17 its 1.94; W-cycle 18 its 1.84; theta 0.5 20 its; 1 or 2 F-cycles as CG's initial
+// guess save 2-3 iterations for the price of 2-3.
+// Accuracy against CHOLMOD on the same system (--compare-direct 1), max relative difference: the
+// square at 250k 1.9e-10 at 1e-10 (17 its; 8.5e-12 at 1e-12, 5.6e-10 at 1e-9); the 1M blade
+// 8.3e-10 at 1e-10. The tests ask 1e-8; the discretisation error at these h is of order 1e-6.
+void create_pcg_boomeramg(const SolverSettings& s, MPI_Comm comm, HYPRE_Solver& pcg, HYPRE_Solver& amg) {
+  HYPRE_ParCSRPCGCreate(comm, &pcg);
+  HYPRE_PCGSetTol(pcg, s.amg_relative_tolerance);
+  HYPRE_PCGSetMaxIter(pcg, s.amg_max_iterations);
+  HYPRE_PCGSetTwoNorm(pcg, 1);
+  HYPRE_PCGSetPrintLevel(pcg, 0);
+  HYPRE_BoomerAMGCreate(&amg);
+  HYPRE_BoomerAMGSetPrintLevel(amg, s.amg_print_level);
+  HYPRE_BoomerAMGSetCoarsenType(amg, s.amg_coarsen_type);
+  HYPRE_BoomerAMGSetInterpType(amg, s.amg_interp_type);
+  HYPRE_BoomerAMGSetPMaxElmts(amg, s.amg_max_interp_elements);
+  HYPRE_BoomerAMGSetAggNumLevels(amg, s.amg_aggressive_levels);
+  HYPRE_BoomerAMGSetStrongThreshold(amg, s.amg_strong_threshold);
+  HYPRE_BoomerAMGSetRelaxType(amg, s.amg_relax_type);
+  if (s.amg_relax_down >= 0) HYPRE_BoomerAMGSetCycleRelaxType(amg, s.amg_relax_down, 1);
+  if (s.amg_relax_up >= 0) HYPRE_BoomerAMGSetCycleRelaxType(amg, s.amg_relax_up, 2);
+  HYPRE_BoomerAMGSetRelaxOrder(amg, s.amg_relax_order);
+  HYPRE_BoomerAMGSetCycleNumSweeps(amg, s.amg_num_sweeps, 1);
+  HYPRE_BoomerAMGSetCycleNumSweeps(amg, s.amg_num_sweeps, 2);
+  HYPRE_BoomerAMGSetAggInterpType(amg, s.amg_agg_interp_type);
+  HYPRE_BoomerAMGSetAggPMaxElmts(amg, s.amg_agg_max_interp_elements);
+  HYPRE_BoomerAMGSetNumPaths(amg, s.amg_num_paths);
+  HYPRE_BoomerAMGSetTruncFactor(amg, s.amg_trunc_factor);
+  HYPRE_BoomerAMGSetKeepTranspose(amg, s.amg_keep_transpose);
+  HYPRE_BoomerAMGSetRAP2(amg, s.amg_rap2);
+  HYPRE_BoomerAMGSetCycleType(amg, s.amg_cycle_type);
+  HYPRE_BoomerAMGSetChebyOrder(amg, s.amg_cheby_order);
+  HYPRE_BoomerAMGSetMaxCoarseSize(amg, s.amg_max_coarse_size);
+  HYPRE_BoomerAMGSetTol(amg, 0.0);
+  HYPRE_BoomerAMGSetMaxIter(amg, 1);
+  HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                      reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
+}
+
+namespace {
 
 class HypreAmgSolver final : public LinearSolver {
  public:
@@ -208,37 +248,7 @@ class HypreAmgSolver final : public LinearSolver {
     HYPRE_IJVectorGetObject(ij_x_, reinterpret_cast<void**>(&par_x_));
 
     phase.emplace("BoomerAMG setup");
-    HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg_);
-    HYPRE_PCGSetTol(pcg_, settings_.amg_relative_tolerance);
-    HYPRE_PCGSetMaxIter(pcg_, settings_.amg_max_iterations);
-    HYPRE_PCGSetTwoNorm(pcg_, 1);
-    HYPRE_PCGSetPrintLevel(pcg_, 0);
-    HYPRE_BoomerAMGCreate(&amg_);
-    HYPRE_BoomerAMGSetPrintLevel(amg_, settings_.amg_print_level);
-    HYPRE_BoomerAMGSetCoarsenType(amg_, settings_.amg_coarsen_type);
-    HYPRE_BoomerAMGSetInterpType(amg_, settings_.amg_interp_type);
-    HYPRE_BoomerAMGSetPMaxElmts(amg_, settings_.amg_max_interp_elements);
-    HYPRE_BoomerAMGSetAggNumLevels(amg_, settings_.amg_aggressive_levels);
-    HYPRE_BoomerAMGSetStrongThreshold(amg_, settings_.amg_strong_threshold);
-    HYPRE_BoomerAMGSetRelaxType(amg_, settings_.amg_relax_type);
-    if (settings_.amg_relax_down >= 0) HYPRE_BoomerAMGSetCycleRelaxType(amg_, settings_.amg_relax_down, 1);
-    if (settings_.amg_relax_up >= 0) HYPRE_BoomerAMGSetCycleRelaxType(amg_, settings_.amg_relax_up, 2);
-    HYPRE_BoomerAMGSetRelaxOrder(amg_, settings_.amg_relax_order);
-    HYPRE_BoomerAMGSetCycleNumSweeps(amg_, settings_.amg_num_sweeps, 1);
-    HYPRE_BoomerAMGSetCycleNumSweeps(amg_, settings_.amg_num_sweeps, 2);
-    HYPRE_BoomerAMGSetAggInterpType(amg_, settings_.amg_agg_interp_type);
-    HYPRE_BoomerAMGSetAggPMaxElmts(amg_, settings_.amg_agg_max_interp_elements);
-    HYPRE_BoomerAMGSetNumPaths(amg_, settings_.amg_num_paths);
-    HYPRE_BoomerAMGSetTruncFactor(amg_, settings_.amg_trunc_factor);
-    HYPRE_BoomerAMGSetKeepTranspose(amg_, settings_.amg_keep_transpose);
-    HYPRE_BoomerAMGSetRAP2(amg_, settings_.amg_rap2);
-    HYPRE_BoomerAMGSetCycleType(amg_, settings_.amg_cycle_type);
-    HYPRE_BoomerAMGSetChebyOrder(amg_, settings_.amg_cheby_order);
-    HYPRE_BoomerAMGSetMaxCoarseSize(amg_, settings_.amg_max_coarse_size);
-    HYPRE_BoomerAMGSetTol(amg_, 0.0);
-    HYPRE_BoomerAMGSetMaxIter(amg_, 1);
-    HYPRE_PCGSetPrecond(pcg_, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                        reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg_);
+    create_pcg_boomeramg(settings_, MPI_COMM_WORLD, pcg_, amg_);
     HYPRE_ParCSRPCGSetup(pcg_, par_matrix_, par_b_, par_x_);
   }
 

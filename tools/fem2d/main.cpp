@@ -17,6 +17,7 @@
 //   fem2d W/grid.json W/system.json -o W/solution.json --vtu W/solution.vtu --json
 //   fem2d W/grid.json W/system.json -o W/solution.json --source-scale 2.5 --solver direct
 //   fem2d W/grid.json W/system.json -o W/solution.json --theta 0.5 --dt 0.01 --steps 100 --output-every 10
+//   mpirun -np 2 fem2d W/grid.json W/system.json -o W/solution.json   (steady, the rows on 2 ranks)
 #include <iostream>
 
 #include "libcommon/cli.hpp"
@@ -72,6 +73,6 @@ int main(int argc, char** argv) {
         if (*every_opt) o.time.output_every = every;
         if (*initial_opt) o.time.initial = initial;
         const auto summary = fem2d::run_stage(o);
-        if (json) std::cout << summary.dump(2) << "\n";
+        if (json && !summary.is_null()) std::cout << summary.dump(2) << "\n";
       });
 }

@@ -16,3 +16,14 @@ add_test(NAME fem2d_freefem_cases_test
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/freefem_cases_test.py ${PROJECT_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-scratch/fem2d_freefem_cases
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# fem2d on two MPI ranks against one (Python; mpiexec from CMake's FindMPI, run by tools/fem2d).
+# Only in a build with hypre and MPI: without them fem2d runs on one rank and refuses more.
+if(HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY AND MPIEXEC_EXECUTABLE)
+  add_test(NAME fem2d_mpi_ranks_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_ranks_test.py ${PROJECT_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-scratch/fem2d_mpi_ranks ${MPIEXEC_EXECUTABLE}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+  message(STATUS "fem2d_mpi_ranks_test not registered: no hypre or no MPI launcher (mpiexec)")
+endif()

@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""fem2d on two MPI ranks (mpirun -np 2, the system's rows split between them, hypre's distributed
+BoomerAMG-PCG) writes the one-rank solution to 1e-9 relative in max norm: on the blade (Dirichlet,
+Robin) and on the plate with physics of every kind (Robin, Neumann and Dirichlet expressions,
+perfusion, area, disc and point sources). Refused on two ranks with exit 2 and no file: a transient
+run and --solver direct. A rank killed mid-run (SIGKILL, OFFSETMESH_FEM2D_KILL_RANK) fails the run
+with the launcher's message naming the rank, and no solution file is written.
+
+    mpi_ranks_test.py BIN_DIR SOURCE_DIR SCRATCH_DIR MPIEXEC
+
+Open MPI's flags: --oversubscribe (CI has fewer cores than ranks, or shares them), and as root
+--allow-run-as-root with OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM)=1. Under the sanitizer build the ranks
+run with leak detection off (ASan and UBSan stay on): Open MPI's components are dlclose'd at
+MPI_Finalize, so what it never frees has "<unknown module>" stacks that no suppression matches
+(the same reason scripts/test-sanitize runs the one-rank hypre tests without it).
+"""
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+import stages  # noqa: E402
+
+TOLERANCE = 1e-9
+
+BIN, SOURCE, SCRATCH, MPIEXEC = sys.argv[1:5]
+S = stages.Stages(BIN, SOURCE)
+
+
+def mpi_env(extra=None):
+    env = dict(os.environ)
+    if os.geteuid() == 0:
+        env["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
+        env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
+    if "ASAN_OPTIONS" in env:
+        env["ASAN_OPTIONS"] = env["ASAN_OPTIONS"].replace("detect_leaks=1", "detect_leaks=0")
+    env.update(extra or {})
+    return env
+
+
+def on_ranks(n, argv, ok=(0,), extra_env=None):
+    launcher = [MPIEXEC, "-n", str(n), "--oversubscribe"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+    return S.run(launcher + [S.tool("fem2d")] + argv, ok=ok, env=mpi_env(extra_env))
+
+
+def folder(name):
+    return stages.fresh_folder(os.path.join(SCRATCH, name))
+
+
+def agree(name, grid, system):
+    work = os.path.dirname(grid)
+    one, two = os.path.join(work, "one.json"), os.path.join(work, "two.json")
+    S.run([S.tool("fem2d"), grid, system, "-o", one, "--solver", "amg", "-q"], env=mpi_env())
+    proc = on_ranks(2, [grid, system, "-o", two, "--json", "-v"])
+    assert "rank 1 of 2" in proc.stderr, f"no per-rank figures in the log:\n{proc.stderr}"
+    summary = json.loads(proc.stdout)  # one summary, from rank 0
+    assert summary["solver"] == "hypre-boomeramg-pcg", summary["solver"]
+    d = stages.relative_difference(stages.temperatures(two), stages.temperatures(one))
+    print(f"  {name}: {summary['nodes']} nodes, max |2 ranks - 1 rank| / max |T| = {d:.2e}")
+    assert d < TOLERANCE, f"{name}: 2 ranks and 1 rank differ by {d:.3e} relative (> {TOLERANCE})"
+    grads = stages.load(two)["steps"][0]["grad"]
+    assert len(grads) == summary["nodes"], "one recovered gradient per node"
+
+
+def blade():
+    work = folder("blade")
+    grid = S.mesh(os.path.join(SOURCE, "data", "blade", "problem.json"), work)
+    agree("blade", grid, os.path.join(work, "system.json"))
+
+
+def plate_with_physics():
+    work = folder("plate")
+    with open(os.path.join(SOURCE, "data", "plate", "problem.json")) as f:
+        problem = json.load(f)
+    problem["physics_resolution"] = 20
+    problem["groups"] = {"outer": ["rim"], "circles": ["hole-a", "hole-b"], "cutouts": ["crescent", "ell"],
+                         "slot": ["slot"]}
+    problem["materials"] = {"steel": {"k": 2.0, "c": 1.0, "omega": 0.01, "Ta": 5.0}}
+    problem["boundary_conditions"] = [
+        {"group": "outer", "type": "robin", "h": "0.05 + 0.001*x", "Tamb": "20 - 0.1*y"},
+        {"group": "circles", "type": "dirichlet", "T": "100 + 0.5*x - 0.2*y"},
+        {"group": "cutouts", "type": "neumann", "q": "0.1*y - 0.5"},
+        {"group": "slot", "type": "neumann", "q": 0.0},
+    ]
+    problem["sources"] = [
+        {"name": "field", "type": "area", "strength": "0.01*(x + 50)"},
+        {"name": "heater", "type": "disc", "center": [-10.0, -10.0], "radius": 6.0, "strength": 2.0},
+        {"name": "spot", "type": "point", "at": [-40.0, -10.0], "strength": 50.0},
+    ]
+    path = os.path.join(work, "problem.json")
+    with open(path, "w") as f:
+        json.dump(problem, f)
+    grid = S.mesh(path, os.path.join(work, "w"))
+    agree("plate (physics)", grid, os.path.join(work, "w", "system.json"))
+
+
+def refusals():
+    work = folder("refusals")
+    grid = S.mesh(os.path.join(SOURCE, "data", "blade", "problem.json"), work)
+    system = os.path.join(work, "system.json")
+    out = os.path.join(work, "s.json")
+    proc = on_ranks(2, [grid, system, "-o", out, "--dt", "0.1", "--steps", "2"], ok=(2,))
+    assert "transient run is solved on one rank" in proc.stderr, proc.stderr
+    proc = on_ranks(2, [grid, system, "-o", out, "--solver", "direct"], ok=(2,))
+    assert "--solver direct runs on one rank" in proc.stderr, proc.stderr
+    assert not os.path.exists(out), "a refused run left a solution file"
+
+
+def killed_rank():
+    work = folder("killed")
+    grid = S.mesh(os.path.join(SOURCE, "data", "blade", "problem.json"), work)
+    out = os.path.join(work, "s.json")
+    proc = S.run([MPIEXEC, "-n", "2", "--oversubscribe"] + (["--allow-run-as-root"] if os.geteuid() == 0 else []) +
+                 [S.tool("fem2d"), grid, os.path.join(work, "system.json"), "-o", out],
+                 ok=range(1, 256), env=mpi_env({"OFFSETMESH_FEM2D_KILL_RANK": "1"}))
+    assert "rank 1" in proc.stderr + proc.stdout and "signal 9" in proc.stderr + proc.stdout, \
+        f"no message naming the killed rank:\n{proc.stdout}{proc.stderr}"
+    left = [n for n in os.listdir(work) if n.startswith("s.json") or n.startswith(".s.json")]
+    assert not left, f"a killed run left {left}"
+
+
+if __name__ == "__main__":
+    sys.exit(stages.main([("Fem2dMpi.BladeTwoRanksEqualOne", blade),
+                          ("Fem2dMpi.PlateWithPhysicsTwoRanksEqualOne", plate_with_physics),
+                          ("Fem2dMpi.TransientAndDirectRefusedOnTwoRanks", refusals),
+                          ("Fem2dMpi.KilledRankWritesNoSolution", killed_rank)]))
