@@ -169,6 +169,31 @@ def solver_command(spec):
     return [path] + argv[1:]
 
 
+def mpi_launcher(ranks):
+    """--solver-ranks N: the launcher words that start the solver on N MPI ranks ([] for one rank).
+    The launcher is $MPIEXEC, else mpiexec on PATH (the MPI standard's name; CMake's FindMPI finds
+    the same). With Open MPI: --oversubscribe (more ranks than free cores is allowed) and, run as
+    root, --allow-run-as-root."""
+    if ranks <= 1:
+        return []
+    program = os.environ.get("MPIEXEC") or "mpiexec"
+    path = shutil.which(program)
+    if path is None:
+        raise DriverError(f"--solver-ranks {ranks}: {program}: no MPI launcher on PATH (install openmpi-bin, or "
+                          f"set MPIEXEC)")
+    argv = [path, "-n", str(ranks)]
+    try:
+        version = subprocess.run([path, "--version"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                 timeout=30).stdout
+    except (OSError, subprocess.TimeoutExpired) as e:
+        raise DriverError(f"--solver-ranks {ranks}: {path} --version: {e}")
+    if "Open MPI" in version or "OpenRTE" in version:
+        argv.append("--oversubscribe")
+        if os.geteuid() == 0:
+            argv.append("--allow-run-as-root")
+    return argv
+
+
 def finite_float(text):
     """argparse type: a finite number (nan and inf are refused as usage errors)."""
     try:

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 
 #include "libcommon/error.hpp"
@@ -108,9 +109,10 @@ namespace {
 // What one rank did, gathered on rank 0 for the log.
 struct RankFigures {
   double rows = 0, nonzeros = 0, halo = 0, triangles = 0;
-  double assemble_s = 0, setup_s = 0, solve_s = 0;
+  double assemble_s = 0, setup_s = 0, solve_s = 0;           // wall
+  double assemble_cpu = 0, setup_cpu = 0, solve_cpu = 0;     // the rank's process CPU (MPI's polling included)
 };
-constexpr int rank_figure_count = 7;
+constexpr int rank_figure_count = 10;
 
 // The rank's rows of the free-free block, its part of the right-hand side, BoomerAMG-PCG on all
 // ranks, and the rank's part of the solution.
@@ -129,6 +131,7 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
   const Grid& grid = *model.grid;
   const HYPRE_Int local = static_cast<HYPRE_Int>(hi - lo);
   auto start = clock::now();
+  double cpu = process_cpu_seconds();
 
   // Assembly of this rank's rows only (the triangles and edges touching its nodes).
   std::vector<char> owned(grid.nodes.size(), 0);
@@ -183,6 +186,7 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
   out.figures.rows = local;
   out.figures.nonzeros = static_cast<double>(cols.size());
   out.figures.assemble_s = std::chrono::duration<double>(clock::now() - start).count();
+  out.figures.assemble_cpu = process_cpu_seconds() - cpu;
   { Vector().swap(F); SparseMatrix().swap(A); }
   // Fault injection for the tests (tests/tools/fem2d/mpi_ranks_test.py): the rank named by
   // OFFSETMESH_FEM2D_KILL_RANK dies here, between assembly and the first collective of the solve.
@@ -193,11 +197,12 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
   }
 
   start = clock::now();
+  cpu = process_cpu_seconds();
   HYPRE_IJMatrix ij_A = nullptr;
   HYPRE_IJVector ij_b = nullptr, ij_x = nullptr;
   HYPRE_Solver pcg = nullptr, amg = nullptr;
   {
-    PhaseClock timer("hypre matrix and BoomerAMG setup");
+    std::optional<PhaseClock> timer(std::in_place, "hypre matrix and BoomerAMG setup");
     HYPRE_IJMatrixCreate(MPI_COMM_WORLD, lo, hi - 1, lo, hi - 1, &ij_A);
     HYPRE_IJMatrixSetObjectType(ij_A, HYPRE_PARCSR);
     HYPRE_IJMatrixSetDiagOffdSizes(ij_A, diag_sizes.data(), offd_sizes.data());
@@ -225,8 +230,11 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
     create_pcg_boomeramg(options.solver, MPI_COMM_WORLD, pcg, amg);
     HYPRE_ParCSRPCGSetup(pcg, par_A, par_b, par_x);
     out.figures.setup_s = std::chrono::duration<double>(clock::now() - start).count();
+    out.figures.setup_cpu = process_cpu_seconds() - cpu;
 
+    timer.emplace("PCG solve");
     start = clock::now();
+    cpu = process_cpu_seconds();
     HYPRE_ParCSRPCGSolve(pcg, par_A, par_b, par_x);
   }
   HYPRE_Int iterations = 0;
@@ -236,6 +244,7 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
   out.x.resize(static_cast<std::size_t>(local));
   HYPRE_IJVectorGetValues(ij_x, local, row_ids.data(), out.x.data());
   out.figures.solve_s = std::chrono::duration<double>(clock::now() - start).count();
+  out.figures.solve_cpu = process_cpu_seconds() - cpu;
   double local_norm2 = 0;
   for (double v : b) local_norm2 += v * v;
   MPI_Allreduce(&local_norm2, &out.rhs_norm, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
@@ -298,7 +307,8 @@ SolveResult solve_steady_distributed(const HeatModel& model, const SolveOptions&
               MPI_DOUBLE, 0, MPI_COMM_WORLD);
   const double gather_s = seconds_since(gather_start);
   const RankFigures& f = rank.figures;
-  const double mine[rank_figure_count] = {f.rows, f.nonzeros, f.halo, f.triangles, f.assemble_s, f.setup_s, f.solve_s};
+  const double mine[rank_figure_count] = {f.rows,       f.nonzeros, f.halo,         f.triangles, f.assemble_s,
+                                          f.setup_s,    f.solve_s,  f.assemble_cpu, f.setup_cpu, f.solve_cpu};
   std::vector<double> all(world.root() ? static_cast<std::size_t>(rank_figure_count * world.size) : 0);
   MPI_Gather(mine, rank_figure_count, MPI_DOUBLE, all.data(), rank_figure_count, MPI_DOUBLE, 0, MPI_COMM_WORLD);
 
@@ -316,8 +326,8 @@ SolveResult solve_steady_distributed(const HeatModel& model, const SolveOptions&
     char line[256];
     std::snprintf(line, sizeof line,
                   "rank %d of %d: %.0f rows, %.0f nonzeros, %.0f interface unknowns of other ranks, %.0f triangles; "
-                  "assemble %.3f s, setup %.3f s, solve %.3f s",
-                  q, world.size, g[0], g[1], g[2], g[3], g[4], g[5], g[6]);
+                  "assemble %.3f s (CPU %.3f s), setup %.3f s (CPU %.3f s), solve %.3f s (CPU %.3f s)",
+                  q, world.size, g[0], g[1], g[2], g[3], g[4], g[7], g[5], g[8], g[6], g[9]);
     log_verbose(line);
     assemble_s = std::max(assemble_s, g[4]);
     setup_s = std::max(setup_s, g[5]);

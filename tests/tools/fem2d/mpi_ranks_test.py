@@ -4,7 +4,8 @@ BoomerAMG-PCG) writes the one-rank solution to 1e-9 relative in max norm: on the
 Robin) and on the plate with physics of every kind (Robin, Neumann and Dirichlet expressions,
 perfusion, area, disc and point sources). Refused on two ranks with exit 2 and no file: a transient
 run and --solver direct. A rank killed mid-run (SIGKILL, OFFSETMESH_FEM2D_KILL_RANK) fails the run
-with the launcher's message naming the rank, and no solution file is written.
+with the launcher's message naming the rank, and no solution file is written. scripts/adapt
+--solver-ranks 2 runs fem2d under the launcher.
 
     mpi_ranks_test.py BIN_DIR SOURCE_DIR SCRATCH_DIR MPIEXEC
 
@@ -119,8 +120,26 @@ def killed_rank():
     assert not left, f"a killed run left {left}"
 
 
+def adapt_solver_ranks():
+    """scripts/adapt --solver-ranks 2 runs fem2d under the MPI launcher (found as mpiexec on PATH or
+    $MPIEXEC, here the build's) and records the command in the report."""
+    work = folder("adapt")
+    out = os.path.join(work, "out")
+    env = mpi_env({"MPIEXEC": MPIEXEC})
+    S.run([sys.executable, os.path.join(SOURCE, "scripts", "adapt"), os.path.join(SOURCE, "data", "blade", "problem.json"),
+           "-o", out, "--solver-ranks", "2", "--max-iterations", "1", "-q"], env=env)
+    with open(os.path.join(out, "report.json")) as f:
+        command = json.load(f)["solver_command"]
+    assert command[:3] == [MPIEXEC, "-n", "2"] and "--oversubscribe" in command, command
+    assert os.path.isfile(os.path.join(out, "iter-1", "solution.json")), "no solution"
+    proc = S.run([sys.executable, os.path.join(SOURCE, "scripts", "adapt"), os.path.join(SOURCE, "data", "blade", "problem.json"),
+                  "-o", os.path.join(work, "ff"), "--solver-ranks", "2", "--solver", "freefem"], ok=(2,), env=env)
+    assert "--solver-ranks runs fem2d" in proc.stderr, proc.stderr
+
+
 if __name__ == "__main__":
     sys.exit(stages.main([("Fem2dMpi.BladeTwoRanksEqualOne", blade),
                           ("Fem2dMpi.PlateWithPhysicsTwoRanksEqualOne", plate_with_physics),
                           ("Fem2dMpi.TransientAndDirectRefusedOnTwoRanks", refusals),
-                          ("Fem2dMpi.KilledRankWritesNoSolution", killed_rank)]))
+                          ("Fem2dMpi.KilledRankWritesNoSolution", killed_rank),
+                          ("Fem2dMpi.AdaptSolverRanks", adapt_solver_ranks)]))
