@@ -3,7 +3,9 @@
 unknowns [n r / N, n (r + 1) / N) in the grid's node order (post_process's RCM order); a rank's
 halo is the unknowns of other ranks that its rows reference, what one matrix-vector product
 receives. Prints, per N, the rows per rank, the largest halo and the halo / rows ratio, for the
-contiguous split and, for comparison, for a split of the nodes sorted by x (strips of the domain).
+contiguous split and, for comparison, for a split of the nodes sorted by x (strips of the domain)
+and, when gpmetis (Debian's metis) is on PATH, METIS's k-way partition of the same graph (which
+fem2d would have to renumber: hypre's rows of a rank are contiguous).
 
     bench/mpi_interface.py GRID [SYSTEM] [N ...]   (default N: 2 4 8 16 32 64; needs numpy: Debian python3-numpy)
 
@@ -11,7 +13,10 @@ With SYSTEM, the Dirichlet nodes are left out as fem2d does (they are not unknow
 """
 import json
 import os
+import shutil
+import subprocess
 import sys
+import tempfile
 
 import numpy as np
 
@@ -47,20 +52,33 @@ def main(argv):
     i, j = np.concatenate([i, j]), np.concatenate([j, i])
     x = np.asarray(grid["nodes"]).reshape(-1, 2)[~fixed, 0]
     orders = {"RCM contiguous (fem2d)": np.arange(n), "x strips": np.argsort(np.argsort(x, kind="stable"))}
-    print(f"{argv[0]}: {n_nodes} nodes, {n} unknowns, {len(i) // 2} matrix edges")
+    key = np.unique(i * n + j)
+    i, j = key // n, key % n  # each edge once per direction, sorted by row
+    print(f"{argv[0]}: {n_nodes} nodes, {n} unknowns, {len(i) // 2} matrix edges (off-diagonal pairs)")
     print("| split | N | rows per rank | largest halo | halo / rows |")
     print("|---|---|---|---|---|")
+    owners = {}
     for name, position in orders.items():
         for N in ranks:
-            owner = (position * N) // n
-            halos = []
-            for r in range(N):
-                rows = owner[i] == r
-                cols = j[rows]
-                halos.append(len(np.unique(cols[owner[cols] != r])))
-            worst = max(halos)
-            print(f"| {name} | {N} | {n // N} | {worst} | {worst / (n / N):.2e} |")
-
+            owners[(name, N)] = (position * N) // n
+    gpmetis = shutil.which("gpmetis")
+    if gpmetis:
+        with tempfile.TemporaryDirectory() as tmp:
+            graph = os.path.join(tmp, "graph")
+            starts = np.searchsorted(i, np.arange(n + 1))
+            with open(graph, "w") as f:
+                f.write(f"{n} {len(i) // 2}\n")
+                cols = (j + 1).astype(str)
+                for r in range(n):
+                    f.write(" ".join(cols[starts[r]:starts[r + 1]]) + "\n")
+            for N in ranks:
+                subprocess.run([gpmetis, graph, str(N)], check=True, stdout=subprocess.DEVNULL)
+                owners[("METIS k-way", N)] = np.loadtxt(f"{graph}.part.{N}", dtype=np.int64)
+    for (name, N), owner in owners.items():
+        cross = owner[i] != owner[j]
+        received = np.unique(owner[i][cross] * n + j[cross])  # (rank, unknown of another rank) pairs
+        worst = int(np.bincount(received // n, minlength=N).max())
+        print(f"| {name} | {N} | {n // N} | {worst} | {worst / (n / N):.2e} |")
 
 if __name__ == "__main__":
     main(sys.argv[1:])
