@@ -48,6 +48,18 @@ def folder(name):
     return stages.fresh_folder(os.path.join(SCRATCH, name))
 
 
+_blade = []
+
+
+def blade_mesh():
+    """data/blade's first grid (411 nodes), meshed once for the tests that need a grid."""
+    if not _blade:
+        work = folder("blade")
+        _blade.append((S.mesh(os.path.join(SOURCE, "data", "blade", "problem.json"), work),
+                       os.path.join(work, "system.json")))
+    return _blade[0]
+
+
 def agree(name, grid, system):
     work = os.path.dirname(grid)
     one, two = os.path.join(work, "one.json"), os.path.join(work, "two.json")
@@ -64,9 +76,7 @@ def agree(name, grid, system):
 
 
 def blade():
-    work = folder("blade")
-    grid = S.mesh(os.path.join(SOURCE, "data", "blade", "problem.json"), work)
-    agree("blade", grid, os.path.join(work, "system.json"))
+    agree("blade", *blade_mesh())
 
 
 def plate_with_physics():
@@ -97,8 +107,7 @@ def plate_with_physics():
 
 def refusals():
     work = folder("refusals")
-    grid = S.mesh(os.path.join(SOURCE, "data", "blade", "problem.json"), work)
-    system = os.path.join(work, "system.json")
+    grid, system = blade_mesh()
     out = os.path.join(work, "s.json")
     proc = on_ranks(2, [grid, system, "-o", out, "--dt", "0.1", "--steps", "2"], ok=(2,))
     assert "transient run is solved on one rank" in proc.stderr, proc.stderr
@@ -109,11 +118,9 @@ def refusals():
 
 def killed_rank():
     work = folder("killed")
-    grid = S.mesh(os.path.join(SOURCE, "data", "blade", "problem.json"), work)
+    grid, system = blade_mesh()
     out = os.path.join(work, "s.json")
-    proc = S.run([MPIEXEC, "-n", "2", "--oversubscribe"] + (["--allow-run-as-root"] if os.geteuid() == 0 else []) +
-                 [S.tool("fem2d"), grid, os.path.join(work, "system.json"), "-o", out],
-                 ok=range(1, 256), env=mpi_env({"OFFSETMESH_FEM2D_KILL_RANK": "1"}))
+    proc = on_ranks(2, [grid, system, "-o", out], ok=range(1, 256), extra_env={"OFFSETMESH_FEM2D_KILL_RANK": "1"})
     assert "rank 1" in proc.stderr + proc.stdout and "signal 9" in proc.stderr + proc.stdout, \
         f"no message naming the killed rank:\n{proc.stdout}{proc.stderr}"
     left = [n for n in os.listdir(work) if n.startswith("s.json") or n.startswith(".s.json")]
