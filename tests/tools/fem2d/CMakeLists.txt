@@ -19,6 +19,9 @@ add_test(NAME fem2d_freefem_cases_test
 
 # fem2d on two MPI ranks against one (Python; mpiexec from CMake's FindMPI, run by tools/fem2d).
 # Only in a build with hypre and MPI: without them fem2d runs on one rank and refuses more.
+# Under the sanitizer build the test runs its fem2d processes with ASan's leak detection off (ASan
+# and UBSan stay on): Open MPI's dlclose'd components leave "<unknown module>" leak stacks that no
+# suppression matches (as scripts/test-sanitize's pass for the one-rank hypre tests).
 if(HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY AND MPIEXEC_EXECUTABLE)
   add_test(NAME fem2d_mpi_ranks_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_ranks_test.py ${PROJECT_BINARY_DIR}/bin
