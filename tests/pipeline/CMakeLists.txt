@@ -51,3 +51,11 @@ endforeach()
 add_test(NAME geometry_only_test
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/geometry_only_test.py ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR}/bin ${PROJECT_BINARY_DIR}/test-scratch/geometry_only_test)
+
+# A steep front across a material interface: the interface follows the density (--boundary adaptive).
+offsetmesh_add_test(interface_front_test SOURCES interface_front_test.cpp LIBS offsetmesh_formats)
+foreach(stage data_input pre_process mesh2d post_process fem2d assess)
+  if(TARGET ${stage})
+    add_dependencies(interface_front_test ${stage})
+  endif()
+endforeach()

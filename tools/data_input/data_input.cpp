@@ -10,6 +10,7 @@
 #include "libcommon/coordinate_range.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
+#include "tools/data_input/boundary_resampling.hpp"
 #include "tools/data_input/contours_import.hpp"
 #include "tools/data_input/gmsh_import.hpp"
 #include "tools/data_input/iges_import.hpp"
@@ -93,7 +94,10 @@ DataInputResult run_data_input(const DataInputOptions& options) {
   align_tangent_circles(model);
   {
     PhaseTimer timer("discretise boundary");
-    result.geometry = discretise(model, options.discretisation, &result.report);
+    DiscretisationOptions discretisation = options.discretisation;
+    for (const auto& sample : samples_on_pieces(model, options.density_interior_nodes))
+      discretisation.spacing_samples.push_back(sample);
+    result.geometry = discretise(model, discretisation, &result.report);
   }
   // The geometry's material table is the system's: one numbering for every later stage.
   for (const MaterialProps& m : result.system.materials) result.geometry.materials.push_back({m.id, m.name});

@@ -25,6 +25,9 @@ struct DataInputOptions {
   std::optional<int> physics_resolution;   // overrides the problem's
   bool convex_hull = false;                // --convex-hull: Triangle's -c
   DiscretisationOptions discretisation;
+  // --density: the density mesh's interior nodes; those on a piece (an interface, an internal
+  // curve) join discretisation.spacing_samples (boundary_resampling.hpp).
+  std::vector<std::pair<Vec2, double>> density_interior_nodes;
 };
 
 struct DataInputResult {

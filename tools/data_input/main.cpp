@@ -16,6 +16,7 @@
 //   data_input ../shared/cases/polygon-archive/held-7a.json -o work/h7a --wedge-min-spacing 0.02
 //   data_input ../shared/cases/polygon-archive/held-7c.json -o work/h7c --gap-spacings 3   (3 spacings across thin walls)
 #include <optional>
+#include <utility>
 
 #include "libcommon/cli.hpp"
 #include "libcommon/error.hpp"
@@ -64,13 +65,16 @@ int main(int argc, char** argv) {
             ->check(CLI::NonNegativeNumber)
             ->capture_default_str();
         app.add_option("--density", density_path,
-                       "a previous density.json: the boundary spacing is also at most its h (boundary adaptive)");
+                       "a previous density.json: the spacing on every curve (boundary, holes, interfaces) is also at most its h (boundary adaptive)");
       },
       [&](const CommonOptions& common) {
         if (br->count()) options.boundary_resolution = boundary_resolution;
         if (pr->count()) options.physics_resolution = physics_resolution;
-        if (!density_path.empty())
-          options.discretisation.spacing_samples = data_input::density_boundary_samples(density_path);
+        if (!density_path.empty()) {
+          data_input::DensityNodes nodes = data_input::read_density_nodes(density_path);
+          options.discretisation.spacing_samples = std::move(nodes.boundary);
+          options.density_interior_nodes = std::move(nodes.interior);
+        }
         const auto result = data_input::run_data_input(options);
         data_input::write_data_input_outputs(common.output, result);
       });

@@ -8,6 +8,7 @@ offsetmesh_add_test(data_input_test
     shared_cases_test.cpp
     data_input_cli_test.cpp
     wedge_spacing_test.cpp
+    boundary_resampling_test.cpp
   LIBS data_input_lib)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/imports/CMakeLists.txt)
   add_subdirectory(imports)
