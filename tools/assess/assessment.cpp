@@ -99,6 +99,8 @@ AssessResult assess_solution(const Grid& grid, const Solution& solution, const S
   if (previous) h_previous = transfer_density(*previous, grid.nodes);
   const auto decision = decide_convergence(h, h_previous, lumped_node_areas(grid, areas), options.norm, options.tolerance);
   result.converged = decision.converged;
+  if (options.criterion == Criterion::zz && options.target_error)
+    result.converged = result.converged && error_target_met(result.error_estimate, *options.target_error);
   result.size_change = decision.size_change;
 
   // 5. Figures of the current mesh.

@@ -63,4 +63,8 @@ ConvergenceDecision decide_convergence(const std::vector<double>& h_new, const s
   return decision;
 }
 
+bool error_target_met(double estimate, double target) {
+  return std::fabs(estimate - target) <= target_error_band * target;
+}
+
 }  // namespace offsetmesh::assess

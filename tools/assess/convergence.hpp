@@ -43,4 +43,13 @@ struct ConvergenceDecision {
 ConvergenceDecision decide_convergence(const std::vector<double>& h_new, const std::optional<std::vector<double>>& h_old,
                                        const std::vector<double>& node_area, ChangeNorm norm, double tolerance);
 
+// With an error target (zz, --target-error E) the loop has also not converged while the current
+// mesh's estimated relative error is off E by more than this fraction: the size field can settle
+// (a change below the tolerance) one iteration before the mesh reaches the error it asks for
+// (bench/target_error.py: the peak with an interface stopped at iteration 2 with 1.52 E).
+inline constexpr double target_error_band = 0.15;
+
+// True when `estimate` is within target_error_band of `target` (both relative errors, target > 0).
+bool error_target_met(double estimate, double target);
+
 }  // namespace offsetmesh::assess

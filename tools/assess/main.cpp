@@ -9,7 +9,8 @@
 //   gradation-limited (--gradation, default 0.5: h_j <= h_i + 0.5 |x_i - x_j|).
 //   Converged when the new size differs from --previous (interpolated onto this grid) by less than
 //   --tolerance (default 0.1) in --norm (default l2, area-weighted, relative; linf; nodes:
-//   weighted by the node count, for zz at a singularity).
+//   weighted by the node count, for zz at a singularity); with --target-error E, also only once
+//   the estimated error is within 15% of E.
 // Reads: W/grid.json (Grid), W/solution.json (Solution, the last time step), W/system.json
 //   (SystemFile: physics_resolution, exact), optionally PREV/density.json (DensityField).
 // Writes: W/density.json (DensityField: h at the current grid's nodes), W/contours.png (mesh,

@@ -114,3 +114,13 @@ TEST(Convergence, TheNodesNormSeesARefinementDeepeningAtACorner) {
 
 }  // namespace
 }  // namespace offsetmesh::assess
+
+// An error target holds the loop open until the mesh's estimated error is within 15% of it: the
+// size field can settle one iteration before the mesh reaches the error it asks for.
+TEST(Convergence, AnErrorTargetIsMetOnlyWithinItsBand) {
+  EXPECT_TRUE(offsetmesh::assess::error_target_met(0.05, 0.05));
+  EXPECT_TRUE(offsetmesh::assess::error_target_met(0.05 * (1 + 0.9 * offsetmesh::assess::target_error_band), 0.05));
+  EXPECT_TRUE(offsetmesh::assess::error_target_met(0.05 * (1 - 0.9 * offsetmesh::assess::target_error_band), 0.05));
+  EXPECT_FALSE(offsetmesh::assess::error_target_met(0.076, 0.05));  // the peak with an interface, stopped early before
+  EXPECT_FALSE(offsetmesh::assess::error_target_met(0.05 * (1 - 1.1 * offsetmesh::assess::target_error_band), 0.05));
+}
