@@ -80,7 +80,9 @@ std::vector<SpacingSample> samples_on_pieces(const BoundaryModel& model, const s
     const Curve& curve = *piece.curve;
     const double length = curve.length();
     if (!(length > 0)) continue;
-    const int n = curve.is_straight() ? 1 : std::max(min_chords, int(std::ceil(chords_per_h0 * length / h0)));
+    // A straight piece is its own chord, cut at most h0 long so that each chord meets a few cells.
+    const int n = curve.is_straight() ? std::max(1, int(std::ceil(length / h0)))
+                                      : std::max(min_chords, int(std::ceil(chords_per_h0 * length / h0)));
     Vec2 a = curve.point_at(0);
     for (int k = 1; k <= n; ++k) {
       const double s1 = length * k / n;
