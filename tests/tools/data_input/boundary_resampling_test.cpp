@@ -1,6 +1,6 @@
 // --boundary adaptive finds the density nodes that lie on the geometry's curves (interfaces
 // included): a node on the exact curve is found, a node half a spacing inside is not, whatever the
-// curve (a straight piece, a small circle whose chords are far from it, a B-spline-like arc).
+// curve (straight pieces, and a circle one h0 across, whose coarse chords are far from it).
 #include <gtest/gtest.h>
 
 #include <cmath>
