@@ -36,6 +36,7 @@ add_compile_definitions(OFFSETMESH_VERSION="${PROJECT_VERSION}")
 add_subdirectory(libcommon)
 add_subdirectory(formats)
 add_subdirectory(tools)
+add_subdirectory(python)  # the Python module (docs/python.md), when pybind11 is found
 
 if(OFFSETMESH_BUILD_TESTS)
   enable_testing()

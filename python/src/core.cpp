@@ -1,0 +1,331 @@
+// offsetmesh._core: the stages data_input -> pre_process -> mesh2d -> post_process run in this
+// process, through the tools' libraries, on a problem file (the Python package writes a dict or
+// arrays to one first, offsetmesh/__init__.py). The stage files between them are written to and read
+// from a work folder exactly as the executables exchange them, so the mesh is the executables' mesh
+// byte for byte; the grid's arrays are handed to numpy without a copy (views kept alive by a capsule
+// owning the grid). The GIL is released while the stages run. InputError and UsageError come out as
+// ValueError with the tool's message (the work folder's paths replaced by the names the caller
+// gave), anything else as RuntimeError.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "formats/boundary_file.hpp"
+#include "formats/density_file.hpp"
+#include "formats/geometry_file.hpp"
+#include "formats/grid_file.hpp"
+#include "formats/region_mesh_file.hpp"
+#include "formats/solution_file.hpp"
+#include "formats/system_file.hpp"
+#include "libcommon/error.hpp"
+#include "libcommon/log.hpp"
+#include "tools/data_input/boundary_resampling.hpp"
+#include "tools/data_input/data_input.hpp"
+#include "tools/mesh2d/loop_layout.hpp"
+#include "tools/mesh2d/mesh2d_run.hpp"
+#include "tools/post_process/post_process.hpp"
+#include "tools/pre_process/region_split.hpp"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+using namespace offsetmesh;
+
+namespace {
+
+struct MeshRequest {
+  std::string input;          // the problem file data_input reads
+  std::string work;           // the folder the stage files go to (the caller's temporary folder)
+  std::vector<std::pair<std::string, std::string>> names;  // path in messages -> the caller's name
+  std::optional<int> boundary_resolution, physics_resolution;
+  bool convex_hull = false;
+  std::string placement = "staggered";
+  std::string quality = "improve";
+  std::string size_expression;
+  std::string density;        // a density file (mesh2d --density, data_input --density)
+  bool boundary_density = true;  // the boundary spacing also at most the density's h
+  double max_nodes = mesh2d::default_max_nodes;
+};
+
+struct MeshOutcome {
+  post_process::PostProcessResult post;
+  double h0 = 0;
+  std::size_t region_count = 0;
+  double seconds_data_input = 0, seconds_pre_process = 0, seconds_mesh2d = 0, seconds_post_process = 0;
+};
+
+double since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// The stages as scripts/adapt runs them for one geometry-only iteration (data_input, pre_process
+// --system, mesh2d on each region, post_process --system), the files in request.work.
+MeshOutcome run_stages(const MeshRequest& request) {
+  MeshOutcome out;
+  const fs::path work(request.work);
+  const std::string geometry_path = (work / "geometry.json").string();
+  const std::string system_path = (work / "system.json").string();
+  const fs::path regions = work / "regions";
+
+  auto t = std::chrono::steady_clock::now();
+  data_input::DataInputOptions di;
+  di.input = request.input;
+  di.boundary_resolution = request.boundary_resolution;
+  di.physics_resolution = request.physics_resolution;
+  di.convex_hull = request.convex_hull;
+  if (!request.density.empty() && request.boundary_density)
+    di.discretisation.spacing_samples = data_input::density_boundary_samples(request.density);
+  data_input::write_data_input_outputs(request.work, data_input::run_data_input(di));
+  out.seconds_data_input = since(t);
+
+  t = std::chrono::steady_clock::now();
+  {
+    const GeometryFile geometry = read_geometry_file(geometry_path);
+    const SystemFile system = read_system_file(system_path);
+    out.h0 = geometry.h0;
+    pre_process::write_region_split(pre_process::split_regions(geometry, geometry_path, &system, system_path),
+                                    regions.string());
+  }
+  out.seconds_pre_process = since(t);
+
+  t = std::chrono::steady_clock::now();
+  const RegionIndex index = read_region_index_file((regions / "index.json").string());
+  out.region_count = index.regions.size();
+  mesh2d::Mesh2dOptions m;
+  m.deployment.placement = request.placement == "paper" ? mesh2d::Placement::paper : mesh2d::Placement::staggered;
+  m.quality.improve = request.quality == "improve";
+  m.size_expression = request.size_expression;
+  m.density_path = request.density;
+  m.max_nodes = request.max_nodes;
+  m.compute_quality = false;
+  for (const RegionIndexEntry& entry : index.regions) {
+    m.boundary_path = (regions / entry.boundary).string();
+    m.output_path = (regions / entry.mesh).string();
+    mesh2d::run_mesh2d(m);
+  }
+  out.seconds_mesh2d = since(t);
+
+  t = std::chrono::steady_clock::now();
+  post_process::PostProcessOptions pp;
+  pp.index_path = (regions / "index.json").string();
+  pp.output_dir = request.work;
+  pp.system_path = system_path;
+  pp.write_picture = false;
+  out.post = post_process::build_grid(pp);
+  out.seconds_post_process = since(t);
+  return out;
+}
+
+std::string renamed(std::string message, const MeshRequest& request) {
+  for (const auto& [from, to] : request.names) {
+    if (from.empty()) continue;
+    for (std::size_t at; (at = message.find(from)) != std::string::npos;) message.replace(at, from.size(), to);
+  }
+  return message;
+}
+
+// A numpy view of `count` rows of `columns` values of T, `stride` bytes apart, inside memory that
+// `owner` keeps alive.
+template <typename T>
+py::array view(const void* data, std::size_t count, std::size_t columns, std::size_t stride, const py::object& owner) {
+  if (count == 0) {
+    if (columns == 0) return py::array_t<T>(0);
+    return py::array_t<T>(std::vector<py::ssize_t>{0, py::ssize_t(columns)});
+  }
+  const auto* p = static_cast<const T*>(data);
+  if (columns == 0)
+    return py::array_t<T>({py::ssize_t(count)}, {py::ssize_t(stride)}, p, owner);
+  return py::array_t<T>({py::ssize_t(count), py::ssize_t(columns)}, {py::ssize_t(stride), py::ssize_t(sizeof(T))}, p, owner);
+}
+
+py::list named_list(const std::vector<MaterialRef>& refs) {
+  py::list l;
+  for (const auto& r : refs) l.append(py::make_tuple(r.id, r.name));
+  return l;
+}
+
+// The grid's arrays as numpy views (no copy) inside `owner`, and its tables as lists of (id, name).
+py::dict grid_dict(const Grid& g, const py::object& owner) {
+  static_assert(sizeof(Vec2) == 2 * sizeof(double) && sizeof(Triangle) == 3 * sizeof(int) &&
+                    sizeof(GroupedEdge) == 3 * sizeof(int),
+                "the grid's arrays are viewed as packed rows");
+  py::dict r;
+  r["points"] = view<double>(g.nodes.data(), g.nodes.size(), 2, sizeof(Vec2), owner);
+  r["triangles"] = view<int>(g.triangles.data(), g.triangles.size(), 3, sizeof(Triangle), owner);
+  r["triangle_region"] = view<int>(g.triangle_region.data(), g.triangle_region.size(), 0, sizeof(int), owner);
+  r["triangle_material"] = view<int>(g.triangle_material.data(), g.triangle_material.size(), 0, sizeof(int), owner);
+  r["edges"] = view<int>(g.boundary_edges.data(), g.boundary_edges.size(), 2, sizeof(GroupedEdge), owner);
+  r["edge_group"] = view<int>(g.boundary_edges.empty() ? nullptr : &g.boundary_edges[0].group, g.boundary_edges.size(), 0,
+                              sizeof(GroupedEdge), owner);
+  r["regions"] = named_list(g.regions);
+  r["materials"] = named_list(g.materials);
+  py::list groups;
+  for (const auto& gr : g.groups) groups.append(py::make_tuple(gr.id, gr.name));
+  r["groups"] = groups;
+  return r;
+}
+
+// Runs `read` on `path` without the GIL; InputError as ValueError.
+template <typename T, typename F>
+std::unique_ptr<T> read_released(const std::string& path, F read) {
+  auto value = std::make_unique<T>();
+  std::string error;
+  {
+    py::gil_scoped_release release;
+    try {
+      *value = read(path);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  if (!error.empty()) throw py::value_error(error);
+  return value;
+}
+
+py::dict read_grid(const std::string& path) {
+  Grid* g = read_released<Grid>(path, read_grid_file).release();
+  const py::capsule owner(g, [](void* p) { delete static_cast<Grid*>(p); });
+  return grid_dict(*g, owner);
+}
+
+py::dict read_solution(const std::string& path) {
+  Solution* s = read_released<Solution>(path, read_solution_file).release();
+  const py::capsule owner(s, [](void* p) { delete static_cast<Solution*>(p); });
+  py::dict r;
+  r["node_count"] = s->node_count;
+  r["grid"] = s->grid;
+  r["solver"] = s->solver;
+  py::list steps;
+  for (const SolutionStep& step : s->steps) {
+    py::dict d;
+    d["time"] = step.time;
+    d["T"] = view<double>(step.T.data(), step.T.size(), 0, sizeof(double), owner);
+    d["grad"] = view<double>(step.grad.data(), step.grad.size(), 2, sizeof(Vec2), owner);
+    steps.append(d);
+  }
+  r["steps"] = steps;
+  return r;
+}
+
+py::dict run_mesh(const std::string& input, const std::string& work, const std::vector<std::pair<std::string, std::string>>& names,
+                  std::optional<int> boundary_resolution, std::optional<int> physics_resolution, bool convex_hull,
+                  const std::string& placement, const std::string& quality, const std::string& size_expression,
+                  const std::string& density, bool boundary_density, double max_nodes) {
+  MeshRequest request;
+  request.input = input;
+  request.work = work;
+  request.names = names;
+  request.boundary_resolution = boundary_resolution;
+  request.physics_resolution = physics_resolution;
+  request.convex_hull = convex_hull;
+  if (placement != "staggered" && placement != "paper")
+    throw py::value_error("placement: '" + placement + "' is not one of staggered, paper");
+  if (quality != "improve" && quality != "paper")
+    throw py::value_error("quality: '" + quality + "' is not one of improve, paper");
+  if (!size_expression.empty() && !density.empty())
+    throw py::value_error("give either a size expression or a density, not both");
+  request.placement = placement;
+  request.quality = quality;
+  request.size_expression = size_expression;
+  request.density = density;
+  request.boundary_density = boundary_density;
+  request.max_nodes = max_nodes;
+
+  auto outcome = std::make_unique<MeshOutcome>();
+  std::string value_error, runtime_error;
+  {
+    py::gil_scoped_release release;
+    try {
+      *outcome = run_stages(request);
+    } catch (const InputError& e) {
+      value_error = renamed(e.what(), request);
+    } catch (const UsageError& e) {
+      value_error = renamed(e.what(), request);
+    } catch (const std::exception& e) {
+      runtime_error = renamed(e.what(), request);
+      if (runtime_error.empty()) runtime_error = "offsetmesh: the stages failed";
+    }
+  }
+  if (!value_error.empty()) throw py::value_error(value_error);
+  if (!runtime_error.empty()) throw std::runtime_error(runtime_error);
+
+  MeshOutcome* o = outcome.release();
+  const py::capsule owner(o, [](void* p) { delete static_cast<MeshOutcome*>(p); });
+  const Grid& g = o->post.grid;
+  py::dict r = grid_dict(g, owner);
+  const auto& q = o->post.quality;
+  py::dict report;
+  report["nodes"] = g.nodes.size();
+  report["triangles"] = g.triangles.size();
+  report["boundary_edges"] = g.boundary_edges.size();
+  report["regions"] = o->region_count;
+  report["min_angle_deg"] = q.min_angle_deg;
+  report["mean_radius_ratio"] = q.mean_radius_ratio;
+  report["min_radius_ratio"] = q.min_radius_ratio;
+  report["mesh_area"] = q.area;
+  report["domain_area"] = o->post.domain_area;
+  report["h0"] = o->h0;
+  report["bandwidth_before"] = g.bandwidth_before;
+  report["bandwidth_after"] = g.bandwidth_after;
+  py::list warnings;
+  for (const auto& w : o->post.warnings) warnings.append(renamed(w, request));
+  report["warnings"] = warnings;
+  py::dict seconds;
+  seconds["data_input"] = o->seconds_data_input;
+  seconds["pre_process"] = o->seconds_pre_process;
+  seconds["mesh2d"] = o->seconds_mesh2d;
+  seconds["post_process"] = o->seconds_post_process;
+  report["seconds"] = seconds;
+  r["report"] = report;
+  return r;
+}
+
+// A density file from numpy arrays (size_field's result): nodes (n, 2), triangles (m, 3), h (n).
+void write_density(const std::string& path, py::array_t<double, py::array::c_style | py::array::forcecast> nodes,
+                   py::array_t<int, py::array::c_style | py::array::forcecast> triangles,
+                   py::array_t<double, py::array::c_style | py::array::forcecast> h) {
+  DensityField d;
+  const auto n = nodes.unchecked<2>();
+  const auto t = triangles.unchecked<2>();
+  const auto hv = h.unchecked<1>();
+  d.nodes.reserve(std::size_t(n.shape(0)));
+  for (py::ssize_t i = 0; i < n.shape(0); ++i) d.nodes.emplace_back(n(i, 0), n(i, 1));
+  d.triangles.reserve(std::size_t(t.shape(0)));
+  for (py::ssize_t i = 0; i < t.shape(0); ++i) d.triangles.push_back({t(i, 0), t(i, 1), t(i, 2)});
+  d.h.assign(hv.data(0), hv.data(0) + hv.shape(0));
+  std::string error;
+  {
+    py::gil_scoped_release release;
+    try {
+      write_density_file(path, d);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  if (!error.empty()) throw py::value_error(error);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "offsetmesh's stages in process (use the offsetmesh package, not this module)";
+  set_log_tool("offsetmesh");
+  set_verbosity(Verbosity::quiet);  // warnings still reach stderr, and the report lists them
+  m.def("run_mesh", &run_mesh, py::arg("input"), py::arg("work"), py::arg("names"), py::arg("boundary_resolution"),
+        py::arg("physics_resolution"), py::arg("convex_hull"), py::arg("placement"), py::arg("quality"),
+        py::arg("size_expression"), py::arg("density"), py::arg("boundary_density"), py::arg("max_nodes"));
+  m.def("read_grid", &read_grid, py::arg("path"));
+  m.def("read_solution", &read_solution, py::arg("path"));
+  m.def("write_density", &write_density, py::arg("path"), py::arg("nodes"), py::arg("triangles"), py::arg("h"));
+  m.def("set_verbose", [](bool verbose) { set_verbosity(verbose ? Verbosity::verbose : Verbosity::quiet); });
+  m.attr("default_max_nodes") = mesh2d::default_max_nodes;
+  m.attr("version") = OFFSETMESH_VERSION;
+}
