@@ -7,7 +7,9 @@ Blocks:   fenced blocks tagged sh, bash, shell or console (console: the lines af
           indented code blocks (4 spaces, after a blank line, not inside a list); and the
           "Sample runs:" lines inside any other fenced block (the tools' headers on docs/tools/*.md;
           a trailing "   (...)" remark there is dropped). Lines ending in a backslash continue; lines
-          starting with '#' are comments.
+          starting with '#' are comments. A fenced block tagged python is one command, its whole
+          text, run by this interpreter with BUILD_DIR/python first on PYTHONPATH (the module
+          offsetmesh, docs/python.md); skipped, saying so, in a build without the module.
 Table:    tests/docs/expectations.json lists every page and, per page, its blocks in order with their
           commands exactly as the page shows them. A command is a string (run it, expect exit 0) or
           an object {"cmd", and one of "exit": N (the status the page documents), "skip": why it is
@@ -39,6 +41,7 @@ import tempfile
 import time
 
 SHELL_TAGS = {"sh", "bash", "shell", "console"}
+PYTHON_TAG = "python"
 TABLE = os.path.join("tests", "docs", "expectations.json")
 COMMAND_TIMEOUT_S = 600
 
@@ -86,6 +89,9 @@ def extract(text):
             body = lines[i + 1:j]
             if tag in SHELL_TAGS:
                 blocks.append({"line": i + 1, "kind": f"```{tag}", "commands": commands_of(body, tag == "console")})
+            elif tag == PYTHON_TAG:
+                code = "\n".join(body).strip("\n")
+                blocks.append({"line": i + 1, "kind": f"```{tag}", "commands": [code] if code.strip() else []})
             else:
                 for k, b in enumerate(body):
                     if b.strip() == "Sample runs:":
@@ -189,6 +195,8 @@ def run_page(source, build, table, page, keep):
     env = dict(os.environ)
     env["PATH"] = os.path.join(repo, "build", "bin") + os.pathsep + env.get("PATH", "")
     env.pop("OFFSETMESH_BIN", None)
+    env["PYTHONPATH"] = os.pathsep.join([os.path.join(repo, "build", "python")] +
+                                        ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
     print(f"{page}: {len(blocks)} block(s), scratch {repo}")
     failures, known, now_pass = [], [], []
     total = time.monotonic()
@@ -205,13 +213,19 @@ def run_page(source, build, table, page, keep):
         for entry in listed["commands"]:
             e = {"cmd": entry} if isinstance(entry, str) else entry
             cmd = e["cmd"]
+            if block["kind"] == "```" + PYTHON_TAG and not os.path.isdir(os.path.join(repo, "build", "python", "offsetmesh")):
+                print(f"  SKIP python block of {page}:{block['line']}  (this build has no Python module: "
+                      "OFFSETMESH_BUILD_PYTHON off, no pybind11, or the sanitizer build)")
+                continue
             if "skip" in e or "syntax" in e:
                 print(f"  {'SKIP' if 'skip' in e else 'SYNTAX'} {cmd}  ({e.get('skip') or e.get('syntax')})")
                 continue
             want = e.get("exit", 0)
             t0 = time.monotonic()
             try:
-                r = subprocess.run(["bash", "-o", "pipefail", "-c", cmd], cwd=repo, env=env,
+                argv = [sys.executable, "-c", cmd] if block["kind"] == "```" + PYTHON_TAG else \
+                    ["bash", "-o", "pipefail", "-c", cmd]
+                r = subprocess.run(argv, cwd=repo, env=env,
                                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                    timeout=COMMAND_TIMEOUT_S)
                 status, output = r.returncode, r.stdout
