@@ -40,7 +40,9 @@ int main(int argc, char** argv) {
         app.add_option("--vtu", o.vtu_path, "also write a VTK file (a .pvd series for transient runs)");
         app.add_option("--source-scale", o.source_scale, "multiply every source by this factor")->capture_default_str();
         app.add_flag("--json", json, "print a JSON summary on stdout");
-        app.add_option("--solver", solver, "auto | direct (CHOLMOD) | amg (CG + hypre BoomerAMG)")->capture_default_str();
+        app.add_option("--solver", solver, "linear solver: auto (direct up to --direct-max-unknowns, else amg), direct (CHOLMOD) or amg (CG + hypre BoomerAMG)")
+            ->check(CLI::IsMember({"auto", "direct", "amg"}))
+            ->capture_default_str();
         app.add_option("--direct-max-unknowns", o.solver.direct_max_unknowns, "auto: direct up to this many unknowns")
             ->capture_default_str();
         app.add_option("--direct-ordering", o.solver.direct_ordering, "direct: fill-reducing ordering auto, amd or metis")

@@ -235,7 +235,10 @@ TEST(Fem2dStage, NonFiniteSolutionIsNeverWritten) {
 
 TEST(Fem2dStage, UsageErrorIsExitStatus2) {
   const std::string dir = scratch_dir("fem2d_usage");
-  EXPECT_EQ(run_fem2d(dir, "a.json b.json -o c.json --solver banded").status, 2);
+  const ToolRun bad_solver = run_fem2d(dir, "a.json b.json -o c.json --solver banded");
+  EXPECT_EQ(bad_solver.status, 2);
+  // Checked by the parser, as mesh2d's choices are: the message names the option and its choices.
+  EXPECT_NE(bad_solver.err.find("--solver: banded not in {auto,direct,amg}"), std::string::npos) << bad_solver.err;
   EXPECT_EQ(run_fem2d(dir, "--no-such-option").status, 2);
 }
 
