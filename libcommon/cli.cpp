@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <vector>
 
 #include "libcommon/encoding.hpp"
 #include "libcommon/error.hpp"
@@ -41,6 +43,32 @@ void refuse_non_finite_numbers(CLI::App& app) {
   for (CLI::Option* option : app.get_options())
     if (option->get_type_name().rfind("FLOAT", 0) == 0) option->check(finite_number());
 }
+
+// The group CLI11 puts an option in unless told otherwise: the options a user needs.
+const std::string user_group = "Options";
+
+// --help: the positionals and the user group, then a line naming the tuning groups; --help-all:
+// every group (CLI11's own layout).
+class TieredFormatter : public CLI::Formatter {
+ public:
+  std::string make_help(const CLI::App* app, std::string name, CLI::AppFormatMode mode) const override {
+    if (mode != CLI::AppFormatMode::Normal) return CLI::Formatter::make_help(app, name, mode);
+    std::string tuning_groups;
+    for (const std::string& group : app->get_groups())
+      if (group != user_group && !group.empty() && !group_options(app, group).empty())
+        tuning_groups += (tuning_groups.empty() ? "" : ", ") + group;
+    std::string out = make_description(app) + make_usage(app, name) + make_positionals(app);
+    out += make_group(user_group, false, group_options(app, user_group));
+    if (!tuning_groups.empty()) out += "\nTuning options (" + tuning_groups + "): --help-all\n";
+    const std::string footer = make_footer(app);
+    return footer.empty() && !tuning_groups.empty() ? out : out + "\n" + footer;
+  }
+
+ private:
+  static std::vector<const CLI::Option*> group_options(const CLI::App* app, const std::string& group) {
+    return app->get_options([&group](const CLI::Option* o) { return o->get_group() == group && o->nonpositional(); });
+  }
+};
 
 }  // namespace
 
@@ -79,6 +107,8 @@ int run_tool(int argc, char** argv, const std::string& tool_name, const std::str
              const std::function<void(CLI::App&)>& setup, const std::function<void(const CommonOptions&)>& run) {
   set_log_tool(tool_name);
   CLI::App app{description, tool_name};
+  app.formatter(std::make_shared<TieredFormatter>());
+  app.set_help_all_flag("--help-all", "Print every option, the tuning groups too, and exit");
   app.set_version_flag("--version", std::string(tool_name) + " (offsetmesh) " OFFSETMESH_VERSION);
   CommonOptions common;
   app.add_option("-o,--output", common.output,

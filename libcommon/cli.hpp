@@ -1,12 +1,16 @@
 // The one vocabulary of options shared by all six tools, and the single try/catch at main's boundary.
 //
-// Every tool has: --help, --version, -o/--output, -v/--verbose (per-phase timings on stderr),
+// Every tool has: --help, --help-all, --version, -o/--output, -v/--verbose (per-phase timings on stderr),
 // -q/--quiet (no messages except warnings and errors), --encoding (how the large arrays of the stage
 // files it writes are stored: text, binary or auto; formats/README.md, "Binary encoding").
 // `-o -` means stdout for a tool that writes one file and is a usage error for a tool that writes a
 // folder. A number option given NaN or an infinity (nan, inf, 1e999) is a usage error. Echoed values
 // are shortened in messages (shorten_for_message). Exit status: 0 ok, 1 bad input or failed
 // computation, 2 usage.
+//
+// Options come in two tiers: --help lists the options a user needs (CLI11's default group,
+// "Options"); a tool puts its tuning knobs in named groups (option->group("Quality pass")), which
+// --help-all lists too, each option with its default.
 #pragma once
 
 #include <CLI/CLI.hpp>

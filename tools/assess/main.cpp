@@ -58,24 +58,31 @@ int main(int argc, char** argv) {
                                         "elements along the solution range (overrides the system file)")
                              ->check(CLI::PositiveNumber);
         min_opt = app.add_option("--min-size", min_size, "smallest target edge length (default extent/1000)")
-                      ->check(CLI::PositiveNumber);
+                      ->check(CLI::PositiveNumber)
+                      ->group("Size field");
         max_opt = app.add_option("--max-size", max_size, "largest target edge length (default extent/4)")
-                      ->check(CLI::PositiveNumber);
+                      ->check(CLI::PositiveNumber)
+                      ->group("Size field");
         gradation_opt = app.add_option("--gradation", gradation, "size growth per unit length (default 0.5; 0: off)")
-                            ->check(CLI::NonNegativeNumber);
+                            ->check(CLI::NonNegativeNumber)
+                            ->group("Size field");
         app.add_option("--tolerance", options.tolerance, "relative size change below which the loop has converged")
             ->check(CLI::PositiveNumber);
         app.add_option("--norm", norm, "norm of the relative size change: l2 (area-weighted), linf, or nodes "
                                        "(weighted by the node count; notices refinement at a singular corner)")
-            ->check(CLI::IsMember({"l2", "linf", "nodes"}));
+            ->check(CLI::IsMember({"l2", "linf", "nodes"}))
+            ->group("Convergence");
         nodes_opt = app.add_option("--target-nodes", target_nodes, "zz: node count of the next mesh")
-                        ->check(CLI::PositiveNumber);
+                        ->check(CLI::PositiveNumber)
+                        ->group("ZZ criterion (--criterion zz)");
         error_opt = app.add_option("--target-error", target_error, "zz: relative energy error of the next mesh")
-                        ->check(CLI::PositiveNumber);
+                        ->check(CLI::PositiveNumber)
+                        ->group("ZZ criterion (--criterion zz)");
         nodes_opt->excludes(error_opt);
         interval_opt = app.add_option("--contour-interval", contour_interval,
                                       "temperature step between isolines (default dT*)")
-                           ->check(CLI::PositiveNumber);
+                           ->check(CLI::PositiveNumber)
+                           ->group("Pictures");
       },
       [&](const CommonOptions& common) {
         paths.output_dir = common.output;

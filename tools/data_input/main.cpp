@@ -41,28 +41,33 @@ int main(int argc, char** argv) {
         app.add_option("--max-boundary-nodes", options.discretisation.max_boundary_nodes,
                        "resource guard: refuse a boundary resolution that would make more boundary points than this")
             ->check(CLI::PositiveNumber)
-            ->capture_default_str();
+            ->capture_default_str()
+            ->group("Resource guards");
         app.add_option("--gap-spacings", options.discretisation.feature.gap_spacings,
                        "every gap between boundary pieces (a thin wall, a narrow channel) is at least this many "
                        "boundary spacings wide, down to the spacing floors")
             ->check(CLI::Range(1.0, 10.0))
-            ->capture_default_str();
+            ->capture_default_str()
+            ->group("Boundary spacing");
         app.add_option("--wedge-min-spacing", options.discretisation.feature.wedge_min_spacing_ratio,
                        "floor of the spacing in a gap between two sides of one nearby feature (a sharp wedge), "
                        "as a fraction of h0")
             ->check(CLI::PositiveNumber)
-            ->capture_default_str();
+            ->capture_default_str()
+            ->group("Boundary spacing");
         app.add_option("--min-spacing", options.discretisation.feature.min_spacing_ratio,
                        "floor of the spacing in a gap between features joined only far away, as a fraction of h0")
             ->check(CLI::PositiveNumber)
-            ->capture_default_str();
+            ->capture_default_str()
+            ->group("Boundary spacing");
         app.add_option("--wedge-tip-angle", options.discretisation.feature.wedge_tip_angle_deg,
                        "degrees: at a corner of two straight sides sharper than this, one segment spans the tip "
                        "where the wedge is narrower than --gap-spacings spacings; at a vertex of 3+ pieces, sharper "
                        "sectors are cut and graded to their width, with a graded fan of fixed points beside each cut "
                        "(0: off)")
             ->check(CLI::NonNegativeNumber)
-            ->capture_default_str();
+            ->capture_default_str()
+            ->group("Boundary spacing");
         app.add_option("--density", density_path,
                        "a previous density.json: the boundary spacing is also at most its h (boundary adaptive)");
       },

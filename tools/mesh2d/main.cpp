@@ -26,124 +26,177 @@
 #include "libcommon/log.hpp"
 #include "tools/mesh2d/mesh2d_run.hpp"
 
-int main(int argc, char** argv) {
-  using namespace offsetmesh::mesh2d;
+namespace {
+
+using namespace offsetmesh::mesh2d;
+
+// The tuning groups, listed by --help-all only (libcommon/cli.hpp).
+const char* const size_field_group = "Size field";
+const char* const deployment_group = "Node deployment (the paper's tolerances)";
+const char* const quality_group = "Quality pass";
+const char* const guard_group = "Resource guards";
+
+// The options as parsed: the option structs, the mode names given as words, and the options that
+// act only under one placement or quality mode (given under another, they are refused, exit 2,
+// rather than silently ignored).
+struct CommandLine {
   Mesh2dOptions options;
-  DeploymentOptions& d = options.deployment;
-  std::string placement_name = d.placement == Placement::staggered ? "staggered" : "paper";
-  std::string quality_name = options.quality.improve ? "improve" : "paper";
-  std::string boundary_grading_name = options.boundary_grading ? "on" : "off";
-  // Options that act only under one placement or quality mode: given under another, they are
-  // refused (exit 2) rather than silently ignored.
+  std::string placement = options.deployment.placement == Placement::staggered ? "staggered" : "paper";
+  std::string quality = options.quality.improve ? "improve" : "paper";
+  std::string boundary_grading = options.boundary_grading ? "on" : "off";
   std::vector<CLI::Option*> quality_only;
-  CLI::Option* snap_fraction_option = nullptr;
-  CLI::Option* fan_angle_option = nullptr;
-  CLI::Option* fill_min_option = nullptr;
+  CLI::Option* snap_fraction = nullptr;
+  CLI::Option* fan_angle = nullptr;
+  CLI::Option* fill_min = nullptr;
+};
+
+void add_user_options(CLI::App& app, CommandLine& c) {
+  Mesh2dOptions& o = c.options;
+  app.add_option("boundary", o.boundary_path, "region boundary file (W/regions/region-K.boundary.json)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--density", o.density_path, "density file: target edge length h on a background mesh")
+      ->check(CLI::ExistingFile);
+  app.add_option("--size-expr", o.size_expression, "target edge length h(x, y) as a muparser expression");
+  app.add_option("--placement", c.placement, "new points: staggered (above edge midpoints at sqrt(3)/2 h) or paper (along node normals)")
+      ->check(CLI::IsMember({"staggered", "paper"}))
+      ->capture_default_str();
+  app.add_option("--quality", c.quality, "after the CDT: improve (off-centres inside, smoothing; no boundary node added or moved) or paper (the CDT alone)")
+      ->check(CLI::IsMember({"improve", "paper"}))
+      ->capture_default_str();
+  app.add_option("--gradation", o.gradation, "gradation limit g on the density field: |grad h| <= g - 1")
+      ->check(CLI::Range(1.0, 100.0))
+      ->capture_default_str();
+}
+
+void add_size_field_options(CLI::App& app, CommandLine& c) {
+  Mesh2dOptions& o = c.options;
+  app.add_option("--geometry-weight-first", o.geometry_weight_first, "weight Wg of the geometric size on offset layer 1 (h = Wg hg + (1-Wg) hp)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(size_field_group);
+  app.add_option("--geometry-weight-later", o.geometry_weight_later, "weight Wg of the geometric size after offset layer 1")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(size_field_group);
+  app.add_option("--boundary-grading", c.boundary_grading,
+                 "with --density: the region's boundary spacing seeds the gradation limit, so the interior grades from the boundary nodes to the density (off: the paper's layer-1 blend alone)")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str()->group(size_field_group);
+}
+
+void add_deployment_options(CLI::App& app, CommandLine& c) {
+  DeploymentOptions& d = c.options.deployment;
+  app.add_option("--offset-convergence", d.offset_convergence, "re-evaluate h at a new point until it changes by less than this fraction (paper 2.3)")
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str()->group(deployment_group);
+  app.add_option("--offset-max-iterations", d.offset_max_iterations, "at most this many re-evaluations of h at a new point (paper 2.3)")
+      ->check(CLI::Range(1, 1000))->capture_default_str()->group(deployment_group);
+  c.snap_fraction = app.add_option("--snap-fraction", d.snap_fraction, "--placement paper: neighbours in a row closer than this times h are merged (staggered: 0.7) (paper 2.4)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(deployment_group);
+  app.add_option("--insert-fraction", d.insert_fraction, "gaps in a row wider than this times h get a midpoint (paper 2.4)")
+      ->check(CLI::Range(1.0, 10.0))->capture_default_str()->group(deployment_group);
+  app.add_option("--secondary-angle", d.secondary_angle_deg, "a row vertex with a smaller angle (deg) leaves the row, its two neighbours joined (paper 2.5)")
+      ->check(CLI::Range(0.0, 180.0))->capture_default_str()->group(deployment_group);
+  app.add_option("--snap-angle", d.snap_angle_deg, "a row vertex with a smaller angle (deg) also has its two neighbours snapped together (paper 2.5)")
+      ->check(CLI::Range(0.0, 180.0))->capture_default_str()->group(deployment_group);
+  app.add_option("--collapse-tolerance", d.collapse_tolerance, "points of a collapsed loop within this times h of the previous row are dropped (paper 2.6.1)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(deployment_group);
+  app.add_option("--fixed-node-clearance", d.fixed_node_clearance, "deployed points within this times h of a fixed node go (at least the snap fraction: 0.7 with staggered placement)")
+      ->check(CLI::Range(0.0, 10.0))->capture_default_str()->group(deployment_group);
+  app.add_option("--boundary-clearance", d.boundary_clearance, "deployed points within this times h of a boundary segment go")
+      ->check(CLI::Range(0.0, 10.0))->capture_default_str()->group(deployment_group);
+  c.fan_angle = app.add_option("--staggered-fan-angle", d.staggered_fan_angle_deg, "staggered: extra points fanned per this turn (deg) at reflex vertices")
+      ->check(CLI::Range(1.0, 180.0))->capture_default_str()->group(deployment_group);
+  c.fill_min = app.add_option("--fixed-fill-min", d.fixed_fill_min_edge, "fill between fixed nodes: groups of fixed-node triangles whose median edge is below this times h are left alone (the fixed nodes are the mesh there)")
+      ->check(CLI::Range(0.0, 100.0))->capture_default_str()->group(deployment_group);
+  app.add_option("--fixed-fill", d.fixed_fill_max_edge, "groups of triangles of three fixed nodes with median edge up to this times h get each triangle's centroid as a node before the offsetting (0 = off)")
+      ->check(CLI::Range(0.0, 100.0))->capture_default_str()->group(deployment_group);
+}
+
+void add_quality_options(CLI::App& app, CommandLine& c) {
+  QualityOptions& q = c.options.quality;
+  const auto quality_only = [&](CLI::Option* option) { c.quality_only.push_back(option->capture_default_str()->group(quality_group)); };
+  quality_only(app.add_option("--quality-angle", q.target_angle_deg, "triangles with a smaller angle (deg) are improved")->check(CLI::Range(1.0, 34.0)));
+  quality_only(app.add_option("--quality-sweeps", q.global_sweeps, "then max-min-angle smoothing sweeps over the interior nodes of triangles below 40 deg")
+                   ->check(CLI::Range(0, 100)));
+  quality_only(app.add_option("--quality-mean-sweeps", q.mean_sweeps, "then sweeps moving interior nodes of triangles with 2r/R below --quality-mean-below to raise the mean radius ratio (0 = off)")
+                   ->check(CLI::Range(0, 100)));
+  quality_only(app.add_option("--quality-mean-below", q.mean_below_radius_ratio, "the mean sweeps visit nodes of triangles with 2r/R below this")
+                   ->check(CLI::Range(0.0, 1.0)));
+  quality_only(app.add_option("--quality-mean-guard", q.mean_guard_angle_deg, "a mean-sweep move leaves no star triangle's smallest angle (deg) below this or below that triangle's smallest angle before, whichever is less")
+                   ->check(CLI::Range(0.0, 60.0)));
+  quality_only(app.add_option("--quality-fixed-sweeps", q.fixed_sweeps, "before the mean sweeps, sweeps moving every interior node near a fixed node to raise the radius ratios of its star, with Delaunay flips (0 = off)")
+                   ->check(CLI::Range(0, 100)));
+  quality_only(app.add_option("--quality-fixed-rings", q.fixed_rings, "those sweeps visit the interior nodes at most this many edges from a fixed node")
+                   ->check(CLI::Range(0, 100)));
+  quality_only(app.add_option("--quality-max-inserted", q.max_inserted_fraction, "at most this many off-centres per mesh node")
+                   ->check(CLI::Range(0.0, 10.0)));
+  app.add_option("--smooth", c.options.smooth_iterations, "Laplacian smoothing sweeps after the CDT, under either --quality (0 = off; paper 2.9)")
+      ->check(CLI::Range(0, 1000))->capture_default_str()->group(quality_group);
+}
+
+void add_guard_options(CLI::App& app, CommandLine& c) {
+  app.add_option("--max-nodes", c.options.max_nodes, "refuse regions whose estimated node count is above this")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(guard_group);
+  app.add_option("--max-layers", c.options.deployment.max_layers, "safety bound on the number of offset layers")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(guard_group);
+}
+
+// The mode words into the option structs.
+void apply_modes(CommandLine& c, const offsetmesh::CommonOptions& common) {
+  Mesh2dOptions& o = c.options;
+  o.output_path = common.output;
+  o.deployment.placement = c.placement == "paper" ? Placement::paper : Placement::staggered;
+  o.quality.improve = c.quality == "improve";
+  o.boundary_grading = c.boundary_grading == "on";
+  o.compute_quality = common.verbose;
+}
+
+void refuse_options_out_of_mode(const CommandLine& c) {
+  const Mesh2dOptions& o = c.options;
+  if (c.snap_fraction->count() > 0 && o.deployment.placement != Placement::paper)
+    throw offsetmesh::UsageError(
+        "--snap-fraction acts only with --placement paper (the staggered placement, the default, snaps "
+        "neighbours closer than 0.7 h: one point per edge); add --placement paper or leave it out");
+  if (c.fan_angle->count() > 0 && o.deployment.placement != Placement::staggered)
+    throw offsetmesh::UsageError("--staggered-fan-angle acts only with --placement staggered (the default); "
+                                 "leave it out with --placement paper");
+  if (!o.quality.improve)
+    for (const CLI::Option* option : c.quality_only)
+      if (option->count() > 0)
+        throw offsetmesh::UsageError(option->get_name() + " acts only with --quality improve (the default); "
+                                     "--quality paper is the CDT alone: leave it out");
+  if (c.fill_min->count() > 0 && o.deployment.fixed_fill_max_edge <= 0)
+    throw offsetmesh::UsageError("--fixed-fill-min acts only when the fill between fixed nodes is on; "
+                                 "--fixed-fill 0 turns it off: leave one of them out");
+}
+
+// -v: per-phase times, deployment counts and, when computed, the mesh quality.
+void log_result(const Mesh2dResult& r, const Mesh2dOptions& o) {
+  const Mesh2dTimes& t = r.times;
+  char line[256];
+  std::snprintf(line, sizeof line, "read %.3f s, size field %.3f s, deploy %.3f s, triangulate %.3f s, write %.3f s",
+                t.read_s, t.size_field_s, t.deploy_s, t.triangulate_s, t.write_s);
+  offsetmesh::log_verbose(line);
+  std::snprintf(line, sizeof line, "%d layers, %zu secondary points, %zu Boolean operations, %zu fill points between fixed nodes",
+                r.deployment.layers, r.deployment.secondary_points, r.deployment.boolean_operations,
+                r.deployment.fixed_fill_points);
+  offsetmesh::log_verbose(line);
+  if (o.compute_quality) offsetmesh::log_verbose(r.quality.summary());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CommandLine c;
   return offsetmesh::run_tool(
       argc, argv, "mesh2d", "Mesh one region: normal-offsetting node deployment + constrained Delaunay triangulation.",
       offsetmesh::OutputKind::file,
       [&](CLI::App& app) {
-        app.add_option("boundary", options.boundary_path, "region boundary file (W/regions/region-K.boundary.json)")
-            ->required()
-            ->check(CLI::ExistingFile);
-        app.add_option("--density", options.density_path, "density file: target edge length h on a background mesh")
-            ->check(CLI::ExistingFile);
-        app.add_option("--size-expr", options.size_expression, "target edge length h(x, y) as a muparser expression");
-        app.add_option("--placement", placement_name, "new points: staggered (above edge midpoints at sqrt(3)/2 h) or paper (along node normals)")
-            ->check(CLI::IsMember({"staggered", "paper"}))
-            ->capture_default_str();
-        app.add_option("--quality", quality_name, "after the CDT: improve (off-centres inside, smoothing; no boundary node added or moved) or paper (the CDT alone)")
-            ->check(CLI::IsMember({"improve", "paper"}))
-            ->capture_default_str();
-        quality_only.push_back(app.add_option("--quality-angle", options.quality.target_angle_deg, "quality pass: triangles with a smaller angle (deg) are improved")
-            ->check(CLI::Range(1.0, 34.0))->capture_default_str());
-        quality_only.push_back(app.add_option("--quality-sweeps", options.quality.global_sweeps, "quality pass: then max-min-angle smoothing sweeps over the interior nodes of triangles below 40 deg")
-            ->check(CLI::Range(0, 100))->capture_default_str());
-        quality_only.push_back(app.add_option("--quality-mean-sweeps", options.quality.mean_sweeps, "quality pass: then sweeps moving interior nodes of triangles with 2r/R below --quality-mean-below to raise the mean radius ratio (0 = off)")
-            ->check(CLI::Range(0, 100))->capture_default_str());
-        quality_only.push_back(app.add_option("--quality-mean-below", options.quality.mean_below_radius_ratio, "quality pass: the mean sweeps visit nodes of triangles with 2r/R below this")
-            ->check(CLI::Range(0.0, 1.0))->capture_default_str());
-        quality_only.push_back(app.add_option("--quality-mean-guard", options.quality.mean_guard_angle_deg, "quality pass: a mean-sweep move leaves no star triangle's smallest angle (deg) below this or below that triangle's smallest angle before, whichever is less")
-            ->check(CLI::Range(0.0, 60.0))->capture_default_str());
-        quality_only.push_back(app.add_option("--quality-fixed-sweeps", options.quality.fixed_sweeps, "quality pass: before the mean sweeps, sweeps moving every interior node near a fixed node to raise the radius ratios of its star, with Delaunay flips (0 = off)")
-            ->check(CLI::Range(0, 100))->capture_default_str());
-        quality_only.push_back(app.add_option("--quality-fixed-rings", options.quality.fixed_rings, "quality pass: those sweeps visit the interior nodes at most this many edges from a fixed node")
-            ->check(CLI::Range(0, 100))->capture_default_str());
-        quality_only.push_back(app.add_option("--quality-max-inserted", options.quality.max_inserted_fraction, "quality pass: at most this many off-centres per mesh node")
-            ->check(CLI::Range(0.0, 10.0))->capture_default_str());
-        app.add_option("--geometry-weight-first", options.geometry_weight_first, "Wg on offset layer 1 (h = Wg hg + (1-Wg) hp)")
-            ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-        app.add_option("--geometry-weight-later", options.geometry_weight_later, "Wg after offset layer 1")
-            ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-        app.add_option("--gradation", options.gradation, "gradation limit g on the density field: |grad h| <= g - 1")
-            ->check(CLI::Range(1.0, 100.0))->capture_default_str();
-        app.add_option("--boundary-grading", boundary_grading_name,
-                       "with --density: the region's boundary spacing seeds the gradation limit, so the interior grades from the boundary nodes to the density (off: the paper's layer-1 blend alone)")
-            ->check(CLI::IsMember({"on", "off"}))
-            ->capture_default_str();
-        app.add_option("--smooth", options.smooth_iterations, "Laplacian smoothing sweeps (0 = off)")
-            ->check(CLI::Range(0, 1000))->capture_default_str();
-        app.add_option("--max-nodes", options.max_nodes, "refuse regions whose estimated node count is above this")
-            ->check(CLI::PositiveNumber)->capture_default_str();
-        // The paper's tolerances (DeploymentOptions), each a named option.
-        app.add_option("--offset-convergence", d.offset_convergence, "2.3: re-evaluate h until it changes by less than this fraction")
-            ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
-        app.add_option("--offset-max-iterations", d.offset_max_iterations, "2.3: at most this many re-evaluations")
-            ->check(CLI::Range(1, 1000))->capture_default_str();
-        snap_fraction_option = app.add_option("--snap-fraction", d.snap_fraction, "2.4, --placement paper: neighbours closer than this times h are merged (staggered: 0.7)")
-            ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-        app.add_option("--insert-fraction", d.insert_fraction, "2.4: gaps wider than this times h get a midpoint")
-            ->check(CLI::Range(1.0, 10.0))->capture_default_str();
-        app.add_option("--secondary-angle", d.secondary_angle_deg, "2.5: vertex angle (deg) below which a point leaves the row")
-            ->check(CLI::Range(0.0, 180.0))->capture_default_str();
-        app.add_option("--snap-angle", d.snap_angle_deg, "2.5: vertex angle (deg) below which its neighbours are snapped")
-            ->check(CLI::Range(0.0, 180.0))->capture_default_str();
-        app.add_option("--collapse-tolerance", d.collapse_tolerance, "2.6.1: collapsed points within this times h of the previous row go")
-            ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-        app.add_option("--fixed-node-clearance", d.fixed_node_clearance, "deployed points within this times h of a fixed node go (at least the snap fraction: 0.7 with staggered placement)")
-            ->check(CLI::Range(0.0, 10.0))->capture_default_str();
-        app.add_option("--boundary-clearance", d.boundary_clearance, "deployed points within this times h of a boundary segment go")
-            ->check(CLI::Range(0.0, 10.0))->capture_default_str();
-        fan_angle_option = app.add_option("--staggered-fan-angle", d.staggered_fan_angle_deg, "staggered: extra points fanned per this turn (deg) at reflex vertices")
-            ->check(CLI::Range(1.0, 180.0))->capture_default_str();
-        fill_min_option = app.add_option("--fixed-fill-min", d.fixed_fill_min_edge, "fill between fixed nodes: groups of fixed-node triangles whose median edge is below this times h are left alone (the fixed nodes are the mesh there)")
-            ->check(CLI::Range(0.0, 100.0))->capture_default_str();
-        app.add_option("--fixed-fill", d.fixed_fill_max_edge, "groups of triangles of three fixed nodes with median edge up to this times h get each triangle's centroid as a node before the offsetting (0 = off)")
-            ->check(CLI::Range(0.0, 100.0))->capture_default_str();
-        app.add_option("--max-layers", d.max_layers, "safety bound on the number of offset layers")
-            ->check(CLI::PositiveNumber)->capture_default_str();
+        add_user_options(app, c);
+        add_size_field_options(app, c);
+        add_deployment_options(app, c);
+        add_quality_options(app, c);
+        add_guard_options(app, c);
       },
       [&](const offsetmesh::CommonOptions& common) {
-        options.output_path = common.output;
-        d.placement = placement_name == "paper" ? Placement::paper : Placement::staggered;
-        options.quality.improve = quality_name == "improve";
-        options.boundary_grading = boundary_grading_name == "on";
-        options.compute_quality = common.verbose;
-        if (snap_fraction_option->count() > 0 && d.placement != Placement::paper)
-          throw offsetmesh::UsageError(
-              "--snap-fraction acts only with --placement paper (the staggered placement, the default, snaps "
-              "neighbours closer than 0.7 h: one point per edge); add --placement paper or leave it out");
-        if (fan_angle_option->count() > 0 && d.placement != Placement::staggered)
-          throw offsetmesh::UsageError("--staggered-fan-angle acts only with --placement staggered (the default); "
-                                       "leave it out with --placement paper");
-        if (!options.quality.improve)
-          for (const CLI::Option* o : quality_only)
-            if (o->count() > 0)
-              throw offsetmesh::UsageError(o->get_name() + " acts only with --quality improve (the default); "
-                                           "--quality paper is the CDT alone: leave it out");
-        if (fill_min_option->count() > 0 && d.fixed_fill_max_edge <= 0)
-          throw offsetmesh::UsageError("--fixed-fill-min acts only when the fill between fixed nodes is on; "
-                                       "--fixed-fill 0 turns it off: leave one of them out");
-        const Mesh2dResult r = run_mesh2d(options);
-        const Mesh2dTimes& t = r.times;
-        char line[256];
-        std::snprintf(line, sizeof line, "read %.3f s, size field %.3f s, deploy %.3f s, triangulate %.3f s, write %.3f s",
-                      t.read_s, t.size_field_s, t.deploy_s, t.triangulate_s, t.write_s);
-        offsetmesh::log_verbose(line);
-        std::snprintf(line, sizeof line, "%d layers, %zu secondary points, %zu Boolean operations, %zu fill points between fixed nodes",
-                      r.deployment.layers, r.deployment.secondary_points, r.deployment.boolean_operations,
-                      r.deployment.fixed_fill_points);
-        offsetmesh::log_verbose(line);
-        if (options.compute_quality) offsetmesh::log_verbose(r.quality.summary());
+        apply_modes(c, common);
+        refuse_options_out_of_mode(c);
+        log_result(run_mesh2d(c.options), c.options);
       });
 }

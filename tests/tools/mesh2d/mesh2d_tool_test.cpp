@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -58,11 +59,44 @@ TEST(Mesh2dTool, MeshesAPlateAndWritesTheRegionMesh) {
   EXPECT_GT(read_region_mesh_file(dir + "/fine.mesh.json").triangles.size(), 3 * m.triangles.size());
 }
 
+// The option lines of a CLI11 help text: those starting "  -".
+std::vector<std::string> option_lines(const std::string& help) {
+  std::vector<std::string> lines;
+  std::istringstream in(help);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("  -", 0) == 0) lines.push_back(line);
+  return lines;
+}
+
+// Two tiers: --help lists at most 12 options (what a user needs) and names the tuning groups;
+// --help-all lists those and every tuning option, with its default; no help string is a bare
+// section number of the paper.
+TEST(Mesh2dTool, HelpShowsTheUserOptionsAndHelpAllTheTuningGroups) {
+  const std::string dir = scratch_dir("mesh2d_tool_help");
+  ASSERT_EQ(run_command(tool("mesh2d") + " --help", dir + "/help.txt"), 0);
+  ASSERT_EQ(run_command(tool("mesh2d") + " --help-all", dir + "/help-all.txt"), 0);
+  const std::string help = slurp(dir + "/help.txt"), all = slurp(dir + "/help-all.txt");
+  const std::vector<std::string> user = option_lines(help), every = option_lines(all);
+  EXPECT_LE(user.size(), 12u) << help;
+  EXPECT_GE(every.size(), 35u) << all;
+  for (const std::string& line : user) EXPECT_NE(all.find(line), std::string::npos) << line;
+  for (const char* tuning : {"--snap-fraction", "--quality-mean-guard", "--geometry-weight-first", "--max-layers"}) {
+    EXPECT_EQ(help.find(tuning), std::string::npos) << tuning;
+    EXPECT_NE(all.find(tuning), std::string::npos) << tuning;
+  }
+  EXPECT_NE(help.find("--help-all"), std::string::npos) << help;
+  EXPECT_NE(help.find("Quality pass"), std::string::npos) << help;
+  const std::regex section_number(R"(\n\s+[0-9]\.[0-9](\.[0-9])?[:,])");
+  EXPECT_FALSE(std::regex_search(all, section_number)) << all;
+}
+
 TEST(Mesh2dTool, ExitCodes) {
   const std::string dir = scratch_dir("mesh2d_tool_exit");
   write_boundary_file(dir + "/b.json", test::square_region(0.1));
   EXPECT_EQ(run_command(tool("mesh2d") + " --help", dir + "/help.txt"), 0);
-  EXPECT_NE(slurp(dir + "/help.txt").find("--snap-fraction"), std::string::npos);
+  EXPECT_NE(slurp(dir + "/help.txt").find("--placement"), std::string::npos);
+  EXPECT_EQ(run_command(tool("mesh2d") + " --help-all", dir + "/help-all.txt"), 0);
+  EXPECT_NE(slurp(dir + "/help-all.txt").find("--snap-fraction"), std::string::npos);
   EXPECT_EQ(run_command(tool("mesh2d") + " " + dir + "/b.json", dir + "/log.txt"), 2);  // no -o
   EXPECT_EQ(run_command(tool("mesh2d") + " " + dir + "/b.json -o " + dir + "/m.json --placement sideways", dir + "/log.txt"), 2);
   // A bad size expression: exit 1, the message names it, no output file.
