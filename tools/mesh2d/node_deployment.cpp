@@ -326,34 +326,60 @@ struct Deployer {
   ActiveRow step(const ActiveRow& row, int layer) {
     previous_row = &row;
     previous_grid.reset();
+    StepPoints points;
+    std::vector<RowLoop> advancing = offset_row(row, layer, points);
+    const RowCrossings crossings = find_crossings(advancing);
+    bool any_split = false;
+    std::vector<RowLoop> loops = split_self_crossings(advancing, crossings, layer, points.secondary, any_split);
+    // Crossings found again if pieces were made.
+    combine_colliding_loops(loops, any_split ? find_colliding_loops(loops) : group_colliding_loops(loops.size(), crossings.pairs),
+                            layer, points.secondary);
+    return place_row(loops, points, layer);
+  }
 
+  // The points of a step that leave the row: secondary points (angle tolerance, collapses) and the
+  // points of loops that end as one element.
+  struct StepPoints {
     std::vector<Vec2> secondary, final_points;
+  };
+
+  // 2.3 - 2.5 and 2.7, loop by loop: each loop of `row` offset, its distance and angle tolerances
+  // applied, then kept as an advancing loop, ended as one element, dropped or collapsed.
+  std::vector<RowLoop> offset_row(const ActiveRow& row, int layer, StepPoints& points) {
     std::vector<RowLoop> advancing;
-    // 2.3 - 2.5 and 2.7, loop by loop.
     for (const RowLoop& parent : row.loops) {
       RowLoop loop = offset_loop(parent, size, layer, options);
       apply_distance_tolerance(loop, size, layer, options);
-      apply_angle_tolerance(loop, options, secondary);
+      apply_angle_tolerance(loop, options, points.secondary);
       switch (classify_loop(loop)) {
         case LoopFate::too_few:
         case LoopFate::element:
-          final_points.insert(final_points.end(), loop.points.begin(), loop.points.end());
+          points.final_points.insert(points.final_points.end(), loop.points.begin(), loop.points.end());
           continue;
         case LoopFate::drop:
           continue;
         case LoopFate::collapse:
-          collapse(loop.points, layer, secondary);
+          collapse(loop.points, layer, points.secondary);
           continue;
         case LoopFate::advance:
           advancing.push_back(std::move(loop));
           break;
       }
     }
-    // One grid over the whole new row finds both the self-crossings (2.6.1) and the crossings
-    // between loops (2.6.2).
-    const SegmentGrid grid(closed_loop_segments(advancing));
-    std::vector<std::vector<LoopCrossing>> self(advancing.size());
+    return advancing;
+  }
+
+  // The crossings of the new row: per loop its self-crossings (2.6.1), and the pairs of loops that
+  // cross each other (2.6.2), both found by one grid over the whole row.
+  struct RowCrossings {
+    std::vector<std::vector<LoopCrossing>> self;
     std::vector<std::pair<int, int>> pairs;
+  };
+
+  static RowCrossings find_crossings(const std::vector<RowLoop>& advancing) {
+    const SegmentGrid grid(closed_loop_segments(advancing));
+    RowCrossings out;
+    out.self.resize(advancing.size());
     for (const SegmentCrossing& c : grid.crossings([&](const GridSegment& s, const GridSegment& u) {
            if (s.loop != u.loop) return false;
            const int d = std::abs(s.index - u.index), n = static_cast<int>(advancing[s.loop].size());
@@ -361,19 +387,25 @@ struct Deployer {
          })) {
       const GridSegment &s = grid.segments()[c.first], &u = grid.segments()[c.second];
       if (s.loop == u.loop)
-        self[s.loop].push_back({s.index, u.index, c.t_first, c.t_second, c.point});
+        out.self[s.loop].push_back({s.index, u.index, c.t_first, c.t_second, c.point});
       else
-        pairs.emplace_back(s.loop, u.loop);
+        out.pairs.emplace_back(s.loop, u.loop);
     }
+    return out;
+  }
+
+  // 2.6.1: every self-crossing loop split into simple pieces, its overlaps collapsed; `any_split`
+  // says whether a piece was made.
+  std::vector<RowLoop> split_self_crossings(std::vector<RowLoop>& advancing, const RowCrossings& crossings, int layer,
+                                            std::vector<Vec2>& secondary, bool& any_split) {
     std::vector<RowLoop> loops;
-    bool any_split = false;
     for (std::size_t k = 0; k < advancing.size(); ++k) {
-      if (self[k].empty()) {
+      if (crossings.self[k].empty()) {
         loops.push_back(std::move(advancing[k]));
         continue;
       }
       any_split = true;
-      SelfIntersectionSplit split = split_at_crossings(advancing[k], self[k]);
+      SelfIntersectionSplit split = split_at_crossings(advancing[k], crossings.self[k]);
       stats.crossings += split.crossings;
       for (const auto& overlap : split.overlaps) collapse(overlap, layer, secondary);
       for (RowLoop& piece : split.loops) {
@@ -381,32 +413,39 @@ struct Deployer {
         loops.push_back(std::move(piece));
       }
     }
-    // 2.6.2: colliding loops combined by Booleans (crossings found again if pieces were made).
-    const auto groups = any_split ? find_colliding_loops(loops) : group_colliding_loops(loops.size(), pairs);
-    if (!groups.empty()) {
-      std::vector<char> replaced(loops.size(), 0);
-      std::vector<RowLoop> combined;
-      for (const auto& group : groups) {
-        std::vector<RowLoop> members;
-        for (int k : group) members.push_back(loops[k]);
-        LoopBooleanResult result = combine_loops(members);
-        if (!result.ok) continue;  // a non-simple loop: leave the group as it is this step
-        ++stats.boolean_operations;
-        for (int k : group) replaced[k] = 1;
-        for (const auto& overlap : result.overlaps) collapse(overlap, layer, secondary);
-        for (RowLoop& l : result.loops) {
-          apply_distance_tolerance(l, size, layer, options);
-          combined.push_back(std::move(l));
-        }
-      }
-      std::vector<RowLoop> kept;
-      for (std::size_t k = 0; k < loops.size(); ++k)
-        if (!replaced[k]) kept.push_back(std::move(loops[k]));
-      for (RowLoop& l : combined) kept.push_back(std::move(l));
-      loops.swap(kept);
-    }
+    return loops;
+  }
 
-    // Placement: row points first (they carry the front), then the points that leave the row.
+  // 2.6.2: each group of colliding loops replaced by their Boolean union, its overlaps collapsed;
+  // the combined loops go after the loops kept.
+  void combine_colliding_loops(std::vector<RowLoop>& loops, const std::vector<std::vector<int>>& groups, int layer,
+                               std::vector<Vec2>& secondary) {
+    if (groups.empty()) return;
+    std::vector<char> replaced(loops.size(), 0);
+    std::vector<RowLoop> combined;
+    for (const auto& group : groups) {
+      std::vector<RowLoop> members;
+      for (int k : group) members.push_back(loops[k]);
+      LoopBooleanResult result = combine_loops(members);
+      if (!result.ok) continue;  // a non-simple loop: leave the group as it is this step
+      ++stats.boolean_operations;
+      for (int k : group) replaced[k] = 1;
+      for (const auto& overlap : result.overlaps) collapse(overlap, layer, secondary);
+      for (RowLoop& l : result.loops) {
+        apply_distance_tolerance(l, size, layer, options);
+        combined.push_back(std::move(l));
+      }
+    }
+    std::vector<RowLoop> kept;
+    for (std::size_t k = 0; k < loops.size(); ++k)
+      if (!replaced[k]) kept.push_back(std::move(loops[k]));
+    for (RowLoop& l : combined) kept.push_back(std::move(l));
+    loops.swap(kept);
+  }
+
+  // Placement: row points first (they carry the front), then the points that leave the row.
+  // Returns the next row: the loops with more than an element's nodes placed.
+  ActiveRow place_row(std::vector<RowLoop>& loops, const StepPoints& points, int layer) {
     ActiveRow next;
     for (RowLoop& loop : loops) {
       std::vector<Vec2> placed;
@@ -420,9 +459,9 @@ struct Deployer {
       loop.points.swap(placed);
       if (loop.size() > element_node_count) next.loops.push_back(std::move(loop));
     }
-    for (const Vec2& p : final_points)
+    for (const Vec2& p : points.final_points)
       if (!place(p, layer, NodeOrigin::layer)) ++stats.rejected_points;
-    for (const Vec2& p : secondary) {
+    for (const Vec2& p : points.secondary) {
       if (place(p, layer, NodeOrigin::secondary))
         ++stats.secondary_points;
       else

@@ -46,14 +46,24 @@ double closest_parameter(Vec2 p, Vec2 a, Vec2 b) {
 
 P1SizeField::P1SizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangles, std::vector<double> values)
     : nodes_(std::move(nodes)), triangles_(std::move(triangles)), values_(std::move(values)) {
+  check_triangulation();
+  size_bucket_grid();
+  note_if_constant();
+  find_neighbours();
+  fill_bucket_grid();
+}
+
+void P1SizeField::check_triangulation() {
   require(!triangles_.empty(), "size field: the background triangulation has no triangles");
   require(values_.size() == nodes_.size(), "size field: one value per node is required");
   for (const Triangle& t : triangles_)
     for (int v : t) require(v >= 0 && static_cast<std::size_t>(v) < nodes_.size(), "size field: triangle node index out of range");
   for (const Triangle& t : triangles_)
     for (int v : t) box_.add(nodes_[v]);
+}
 
-  // Bucket grid: square-ish cells, about one triangle per cell.
+// Bucket grid: square-ish cells, about one triangle per cell.
+void P1SizeField::size_bucket_grid() {
   const double w = std::max(box_.width(), 1e-300), h = std::max(box_.height(), 1e-300);
   const double cells = std::max(1.0, static_cast<double>(triangles_.size()) / triangles_per_cell);
   const double cell = std::sqrt(w * h / cells);
@@ -61,70 +71,72 @@ P1SizeField::P1SizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangle
   ny_ = std::clamp(static_cast<int>(std::ceil(h / cell)), 1, 1 << 14);
   cell_w_ = w / nx_;
   cell_h_ = h / ny_;
+}
 
-  // Two passes (count, fill) over the cells each triangle's box covers, keeping the cells the
-  // triangle actually meets (box-triangle separating axis on the three edge normals), so long thin
-  // background triangles do not fill the whole grid.
-  auto for_each_cell = [&](int t, auto&& visit) {
-    const Vec2 a = nodes_[triangles_[t][0]], b = nodes_[triangles_[t][1]], c = nodes_[triangles_[t][2]];
-    BoundingBox tb;
-    tb.add(a); tb.add(b); tb.add(c);
-    const int x0 = std::clamp(static_cast<int>((tb.min.x - box_.min.x) / cell_w_), 0, nx_ - 1);
-    const int x1 = std::clamp(static_cast<int>((tb.max.x - box_.min.x) / cell_w_), 0, nx_ - 1);
-    const int y0 = std::clamp(static_cast<int>((tb.min.y - box_.min.y) / cell_h_), 0, ny_ - 1);
-    const int y1 = std::clamp(static_cast<int>((tb.max.y - box_.min.y) / cell_h_), 0, ny_ - 1);
-    const bool small = (x1 - x0 + 1) * (y1 - y0 + 1) <= 4;
-    const Vec2 corners[3] = {a, b, c};
-    for (int iy = y0; iy <= y1; ++iy)
-      for (int ix = x0; ix <= x1; ++ix) {
-        bool meets = true;
-        if (!small) {
-          const double cx0 = box_.min.x + ix * cell_w_, cy0 = box_.min.y + iy * cell_h_;
-          const Vec2 box_corners[4] = {{cx0, cy0}, {cx0 + cell_w_, cy0}, {cx0, cy0 + cell_h_}, {cx0 + cell_w_, cy0 + cell_h_}};
-          for (int e = 0; e < 3 && meets; ++e) {
-            const Vec2 p = corners[e], q = corners[(e + 1) % 3], r = corners[(e + 2) % 3];
-            const double side = orient2d(p, q, r);
-            // The cell lies strictly on the far side of edge pq from r: separated.
-            bool all_out = true;
-            for (const Vec2& bc : box_corners) {
-              const double o = orient2d(p, q, bc);
-              if (side > 0 ? o >= 0 : o <= 0) { all_out = false; break; }
-            }
-            if (all_out) meets = false;
+// The cells triangle t's box covers that the triangle actually meets (box-triangle separating axis
+// on the three edge normals), so long thin background triangles do not fill the whole grid.
+template <class Visit>
+void P1SizeField::for_each_cell_met(int t, Visit&& visit) const {
+  const Vec2 a = nodes_[triangles_[t][0]], b = nodes_[triangles_[t][1]], c = nodes_[triangles_[t][2]];
+  BoundingBox tb;
+  tb.add(a); tb.add(b); tb.add(c);
+  const int x0 = std::clamp(static_cast<int>((tb.min.x - box_.min.x) / cell_w_), 0, nx_ - 1);
+  const int x1 = std::clamp(static_cast<int>((tb.max.x - box_.min.x) / cell_w_), 0, nx_ - 1);
+  const int y0 = std::clamp(static_cast<int>((tb.min.y - box_.min.y) / cell_h_), 0, ny_ - 1);
+  const int y1 = std::clamp(static_cast<int>((tb.max.y - box_.min.y) / cell_h_), 0, ny_ - 1);
+  const bool small = (x1 - x0 + 1) * (y1 - y0 + 1) <= 4;
+  const Vec2 corners[3] = {a, b, c};
+  for (int iy = y0; iy <= y1; ++iy)
+    for (int ix = x0; ix <= x1; ++ix) {
+      bool meets = true;
+      if (!small) {
+        const double cx0 = box_.min.x + ix * cell_w_, cy0 = box_.min.y + iy * cell_h_;
+        const Vec2 box_corners[4] = {{cx0, cy0}, {cx0 + cell_w_, cy0}, {cx0, cy0 + cell_h_}, {cx0 + cell_w_, cy0 + cell_h_}};
+        for (int e = 0; e < 3 && meets; ++e) {
+          const Vec2 p = corners[e], q = corners[(e + 1) % 3], r = corners[(e + 2) % 3];
+          const double side = orient2d(p, q, r);
+          // The cell lies strictly on the far side of edge pq from r: separated.
+          bool all_out = true;
+          for (const Vec2& bc : box_corners) {
+            const double o = orient2d(p, q, bc);
+            if (side > 0 ? o >= 0 : o <= 0) { all_out = false; break; }
           }
+          if (all_out) meets = false;
         }
-        if (meets) visit(iy * nx_ + ix);
       }
-  };
-  note_if_constant();
+      if (meets) visit(iy * nx_ + ix);
+    }
+}
 
-  // Triangle adjacency by sorting directed edge keys.
+// Triangle adjacency by sorting directed edge keys.
+void P1SizeField::find_neighbours() {
   neighbours_.assign(triangles_.size() * 3, -1);
-  {
-    struct EdgeRef { std::uint64_t key; int slot; };
-    std::vector<EdgeRef> refs;
-    refs.reserve(triangles_.size() * 3);
-    for (int t = 0; t < static_cast<int>(triangles_.size()); ++t)
-      for (int k = 0; k < 3; ++k) {
-        std::uint32_t a = triangles_[t][(k + 1) % 3], b = triangles_[t][(k + 2) % 3];
-        if (a > b) std::swap(a, b);
-        refs.push_back({(static_cast<std::uint64_t>(a) << 32) | b, 3 * t + k});
-      }
-    std::sort(refs.begin(), refs.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.key < y.key; });
-    for (std::size_t i = 0; i + 1 < refs.size(); ++i)
-      if (refs[i].key == refs[i + 1].key) {
-        neighbours_[refs[i].slot] = refs[i + 1].slot / 3;
-        neighbours_[refs[i + 1].slot] = refs[i].slot / 3;
-        ++i;
-      }
-  }
+  struct EdgeRef { std::uint64_t key; int slot; };
+  std::vector<EdgeRef> refs;
+  refs.reserve(triangles_.size() * 3);
+  for (int t = 0; t < static_cast<int>(triangles_.size()); ++t)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = triangles_[t][(k + 1) % 3], b = triangles_[t][(k + 2) % 3];
+      if (a > b) std::swap(a, b);
+      refs.push_back({(static_cast<std::uint64_t>(a) << 32) | b, 3 * t + k});
+    }
+  std::sort(refs.begin(), refs.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.key < y.key; });
+  for (std::size_t i = 0; i + 1 < refs.size(); ++i)
+    if (refs[i].key == refs[i + 1].key) {
+      neighbours_[refs[i].slot] = refs[i + 1].slot / 3;
+      neighbours_[refs[i + 1].slot] = refs[i].slot / 3;
+      ++i;
+    }
+}
 
+// Two passes over the cells each triangle meets: count, then fill (CSR).
+void P1SizeField::fill_bucket_grid() {
   cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
-  for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) for_each_cell(t, [&](int c) { ++cell_start_[c + 1]; });
+  for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) for_each_cell_met(t, [&](int c) { ++cell_start_[c + 1]; });
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   cell_triangles_.resize(cell_start_.back());
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) for_each_cell(t, [&](int c) { cell_triangles_[fill[c]++] = t; });
+  for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) for_each_cell_met(t, [&](int c) { cell_triangles_[fill[c]++] = t; });
 }
 
 bool P1SizeField::barycentric_in(int t, Vec2 p, double l[3]) const {

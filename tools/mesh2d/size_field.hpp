@@ -59,9 +59,8 @@ struct BlendedSize {
 
 // Default gradation limit g (--gradation): along every edge of a density mesh,
 // h_j <= h_i + (g - 1) * |x_i - x_j|, i.e. |grad h| <= g - 1, so an element of size h has
-// neighbours of size at most about g * h. 1.2: offset rows then widen by about 1.17 per row; at
-// 1.5 (the default until 2026-12-15) rows widened by 1.43 and the insert/snap seams between them
-// left the hyperthermia example at mean 2r/R 0.90 (0.95 at 1.2, with the boundary seeding of make_graded_density_field).
+// neighbours of size at most about g * h. 1.2: offset rows then widen by about 1.17 per row, few
+// enough insert/snap seams between them for the quality targets (docs/decisions.md#gradation).
 inline constexpr double default_gradation = 1.2;
 
 // A P1 (piecewise linear) field on a triangulation, with a uniform bucket grid of triangles for
@@ -83,6 +82,13 @@ class P1SizeField : public SizeField {
 
  private:
   void note_if_constant();  // constant_ = the common value when all values are equal
+  // The steps of the constructor.
+  void check_triangulation();   // indices in range, one value per node; box_
+  void size_bucket_grid();      // nx_, ny_, cell_w_, cell_h_
+  void find_neighbours();       // neighbours_
+  void fill_bucket_grid();      // cell_start_, cell_triangles_
+  template <class Visit>
+  void for_each_cell_met(int t, Visit&& visit) const;  // the grid cells triangle t meets
   bool barycentric_in(int t, Vec2 p, double l[3]) const;
   int nearest_triangle(Vec2 p, int cx, int cy) const;
   int walk_from_hint(Vec2 p, double l[3]) const;

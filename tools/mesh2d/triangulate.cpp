@@ -184,6 +184,178 @@ BoundaryCdt build_boundary_cdt(const BoundaryFile& boundary) {
   return result;
 }
 
+// The steps of triangulate_region.
+
+// The deployment lists the boundary nodes first, in boundary-file order; fixed nodes lie inside the
+// region (on a segment is allowed: they then split nothing, since CGAL found them before the
+// constraints; the constraint passes through them).
+void check_boundary_nodes(const BoundaryFile& boundary, const std::vector<DeployedNode>& nodes, const BoundaryCdt& b,
+                          TriangulationStats& stats) {
+  const std::string label = region_label(boundary);
+  const Cdt& cdt = b.cdt;
+  const std::size_t nb = b.handles.size();
+  stats.boundary_nodes = nb;
+  if (nodes.size() < nb)
+    throw std::logic_error(label + ": triangulate_region got " + std::to_string(nodes.size()) +
+                           " nodes, fewer than the " + std::to_string(nb) + " boundary nodes");
+  {
+    const std::vector<Vec2> positions = boundary_nodes_in_order(boundary);
+    for (std::size_t i = 0; i < nb; ++i)
+      if (!(nodes[i].position == positions[i]))
+        throw std::logic_error(label + ": node " + std::to_string(i) + " at " + format_point(nodes[i].position) +
+                               " is not boundary node " + format_point(positions[i]) + " (deployment must list boundary nodes first)");
+  }
+  for (std::size_t i = 0; i < nb; ++i)
+    if (b.handles[i]->info().input != static_cast<int>(i)) ++stats.merged_boundary_nodes;
+  for (std::size_t i = b.fixed_begin; i < nb; ++i) {
+    bool inside = false;
+    Cdt::Face_circulator fc = cdt.incident_faces(b.handles[i]), done = fc;
+    do {
+      if (!cdt.is_infinite(fc) && fc->info().in_region()) inside = true;
+    } while (++fc != done && !inside);
+    require(inside, label + ": fixed node " + std::to_string(i - b.fixed_begin) + " at " + format_point(nodes[i].position) +
+                        " lies outside the region");
+  }
+}
+
+// Deployed nodes, spatially ordered, each located (with the previous one as hint) and inserted only
+// when strictly inside the region, not on a constraint and not a duplicate. All faces a Delaunay
+// insertion creates are incident to the new vertex and lie in the cavity, which no constraint
+// crosses, so they inherit the located face's nesting level. The order: Hilbert curve in BRIO
+// rounds (insertion_order.hpp; 10% faster than CGAL's spatial_sort at 1M triangles and the same
+// triangulation). The sorted copy is freed on return, before the output is built beside the CDT
+// (where the peak memory is reached).
+void insert_deployed_nodes(BoundaryCdt& b, const std::vector<DeployedNode>& nodes, TriangulationStats& stats) {
+  Cdt& cdt = b.cdt;
+  const std::size_t nb = b.handles.size();
+  const std::vector<OrderedPoint> deployed =
+      insertion_order(nodes.size() - nb, [&](std::size_t i) { return nodes[nb + i].position; });
+  Face_handle hint = cdt.infinite_face();
+  for (const OrderedPoint& o : deployed) {
+    if (!std::isfinite(o.position.x) || !std::isfinite(o.position.y)) { ++stats.dropped_outside; continue; }
+    const Point p(o.position.x, o.position.y);
+    Cdt::Locate_type lt;
+    int li;
+    Face_handle f = cdt.locate(p, lt, li, hint);
+    hint = f;
+    if (lt == Cdt::VERTEX) { ++stats.dropped_duplicate; continue; }
+    if (lt == Cdt::OUTSIDE_CONVEX_HULL || lt == Cdt::OUTSIDE_AFFINE_HULL || !f->info().in_region()) {
+      ++stats.dropped_outside;
+      continue;
+    }
+    if (lt == Cdt::EDGE && f->is_constrained(li)) { ++stats.dropped_on_constraint; continue; }
+    const int level = f->info().nesting;
+    Vertex_handle v = cdt.insert(p, lt, f, li);
+    v->info().input = static_cast<int>(nb + o.index);
+    Cdt::Face_circulator fc = cdt.incident_faces(v), done = fc;
+    do fc->info().nesting = level;
+    while (++fc != done);
+    hint = v->face();
+  }
+}
+
+// The output index of every input (-1: not in the CDT), numbered in input order; each CDT vertex
+// records its own. Boundary nodes keep their input coordinates; deployed and inserted ones come
+// from the CDT (smoothing moves nodes). The CDT's vertices are read in their own (memory) order
+// and each writes its output slot: reading them in input order instead chased one random vertex
+// per node (at 1M triangles the largest cost of this step).
+std::vector<int> number_kept_nodes(Cdt& cdt, std::size_t total, const std::vector<DeployedNode>& nodes, std::size_t nb,
+                                   RegionMesh& mesh) {
+  std::vector<int> mesh_index(total, -1);  // kept inputs: 0 first, then their output index
+  for (Vertex_handle v : cdt.finite_vertex_handles()) mesh_index[v->info().input] = 0;
+  int kept = 0;
+  for (int& k : mesh_index)
+    if (k >= 0) k = kept++;
+  mesh.nodes.resize(kept);
+  for (Vertex_handle v : cdt.finite_vertex_handles()) {
+    const std::size_t i = static_cast<std::size_t>(v->info().input);
+    v->info().output = mesh_index[i];
+    mesh.nodes[v->info().output] = i < nb ? nodes[i].position : Vec2{v->point().x(), v->point().y()};
+  }
+  return mesh_index;
+}
+
+// The boundary file's point ids per boundary node (boundary-file order; -1 where it gives none).
+std::vector<long> boundary_file_ids(const BoundaryFile& boundary) {
+  std::vector<long> file_ids;
+  for (const BoundaryLoop& loop : boundary.loops) {
+    for (std::size_t i = 0; i < loop.points.size(); ++i) file_ids.push_back(i < loop.point_ids.size() ? loop.point_ids[i] : -1);
+  }
+  for (const BoundarySlit& slit : boundary.slits)
+    for (std::size_t i = 0; i < slit.points.size(); ++i) file_ids.push_back(i < slit.point_ids.size() ? slit.point_ids[i] : -1);
+  for (std::size_t i = 0; i < boundary.fixed_nodes.size(); ++i) file_ids.push_back(i < boundary.fixed_ids.size() ? boundary.fixed_ids[i] : -1);
+  return file_ids;
+}
+
+// Origin, layer and boundary id of every kept node, in output order: inputs past `nodes` are the
+// quality pass's off-centres.
+void node_attributes(const BoundaryFile& boundary, const BoundaryCdt& b, const std::vector<DeployedNode>& nodes,
+                     const std::vector<int>& inserted_layers, const std::vector<int>& mesh_index, RegionMesh& mesh) {
+  const std::size_t nb = b.handles.size();
+  const std::vector<long> file_ids = boundary_file_ids(boundary);
+  const std::size_t kept = mesh.nodes.size();
+  mesh.origin.reserve(kept);
+  mesh.layer.reserve(kept);
+  mesh.boundary_ids.reserve(kept);
+  for (std::size_t i = 0; i < mesh_index.size(); ++i) {
+    if (mesh_index[i] < 0) continue;
+    if (i >= nodes.size()) {
+      mesh.origin.push_back(NodeOrigin::secondary);
+      mesh.layer.push_back(inserted_layers[i - nodes.size()]);
+      mesh.boundary_ids.push_back(-1);
+    } else if (i < nb) {
+      const DeployedNode& n = nodes[i];
+      mesh.origin.push_back(i >= b.fixed_begin ? NodeOrigin::fixed : NodeOrigin::boundary);
+      mesh.layer.push_back(0);
+      mesh.boundary_ids.push_back(n.boundary_id >= 0 ? n.boundary_id : file_ids[i]);
+    } else {
+      const DeployedNode& n = nodes[i];
+      mesh.origin.push_back(n.origin);
+      mesh.layer.push_back(n.layer);
+      mesh.boundary_ids.push_back(n.boundary_id);
+    }
+  }
+}
+
+// The region's triangles (CGAL faces are CCW) and its boundary edges; `mesh_index` gets every
+// boundary node's representative (coincident nodes were merged on insertion).
+void region_triangles_and_edges(const BoundaryFile& boundary, const BoundaryCdt& b, std::vector<int>& mesh_index,
+                                RegionMesh& mesh) {
+  const Cdt& cdt = b.cdt;
+  for (std::size_t i = 0; i < b.handles.size(); ++i) mesh_index[i] = mesh_index[b.handles[i]->info().input];
+  mesh.triangles.reserve(cdt.number_of_faces());
+  for (Face_handle f : cdt.finite_face_handles())
+    if (f->info().in_region())
+      mesh.triangles.push_back({f->vertex(0)->info().output, f->vertex(1)->info().output, f->vertex(2)->info().output});
+  std::size_t base = 0;
+  for (const BoundaryLoop& loop : boundary.loops) {
+    const std::size_t m = loop.points.size();
+    for (std::size_t i = 0; i < m; ++i)
+      mesh.boundary_edges.push_back({mesh_index[base + i], mesh_index[base + (i + 1) % m], i < loop.groups.size() ? loop.groups[i] : 0});
+    base += m;
+  }
+  for (const BoundarySlit& slit : boundary.slits) {
+    const std::size_t m = slit.points.size();
+    for (std::size_t i = 0; i + 1 < m; ++i)
+      mesh.boundary_edges.push_back({mesh_index[base + i], mesh_index[base + i + 1], i < slit.groups.size() ? slit.groups[i] : -1});
+    base += m;
+  }
+}
+
+// The region mesh from the CDT: kept nodes in input order, their attributes, triangles, edges.
+RegionMesh region_mesh(const BoundaryFile& boundary, BoundaryCdt& b, const std::vector<DeployedNode>& nodes,
+                       const std::vector<int>& inserted_layers) {
+  RegionMesh mesh;
+  mesh.region_id = boundary.region_id;
+  mesh.region_name = boundary.region_name;
+  mesh.material = boundary.material;
+  mesh.groups = boundary.groups;
+  const std::size_t total = nodes.size() + inserted_layers.size();
+  std::vector<int> mesh_index = number_kept_nodes(b.cdt, total, nodes, b.handles.size(), mesh);
+  node_attributes(boundary, b, nodes, inserted_layers, mesh_index, mesh);
+  region_triangles_and_edges(boundary, b, mesh_index, mesh);
+  return mesh;
+}
 
 }  // namespace
 
@@ -224,149 +396,16 @@ BoundaryTriangulation triangulate_boundary(const BoundaryFile& boundary) {
 
 RegionMesh triangulate_region(const BoundaryFile& boundary, const std::vector<DeployedNode>& nodes,
                               TriangulationStats* stats_out, const QualityOptions& quality) {
-  const std::string label = region_label(boundary);
   TriangulationStats stats;
   stats.input_nodes = nodes.size();
-
-  // 1. The boundary CDT, constraints, nesting marks.
   BoundaryCdt b = build_boundary_cdt(boundary);
-  Cdt& cdt = b.cdt;
-  const std::size_t nb = b.handles.size();
-  stats.boundary_nodes = nb;
-  if (nodes.size() < nb)
-    throw std::logic_error(label + ": triangulate_region got " + std::to_string(nodes.size()) +
-                           " nodes, fewer than the " + std::to_string(nb) + " boundary nodes");
-  {
-    const std::vector<Vec2> positions = boundary_nodes_in_order(boundary);
-    for (std::size_t i = 0; i < nb; ++i)
-      if (!(nodes[i].position == positions[i]))
-        throw std::logic_error(label + ": node " + std::to_string(i) + " at " + format_point(nodes[i].position) +
-                               " is not boundary node " + format_point(positions[i]) + " (deployment must list boundary nodes first)");
-  }
-  for (std::size_t i = 0; i < nb; ++i)
-    if (b.handles[i]->info().input != static_cast<int>(i)) ++stats.merged_boundary_nodes;
-  // Fixed nodes must lie inside the region (on a segment is allowed: they then split nothing,
-  // since CGAL found them before the constraints; the constraint passes through them).
-  for (std::size_t i = b.fixed_begin; i < nb; ++i) {
-    bool inside = false;
-    Cdt::Face_circulator fc = cdt.incident_faces(b.handles[i]), done = fc;
-    do {
-      if (!cdt.is_infinite(fc) && fc->info().in_region()) inside = true;
-    } while (++fc != done && !inside);
-    require(inside, label + ": fixed node " + std::to_string(i - b.fixed_begin) + " at " + format_point(nodes[i].position) +
-                        " lies outside the region");
-  }
-
-  // 2. Deployed nodes, spatially ordered, each located (with the previous one as hint) and
-  //    inserted only when strictly inside the region, not on a constraint and not a duplicate.
-  //    All faces a Delaunay insertion creates are incident to the new vertex and lie in the
-  //    cavity, which no constraint crosses, so they inherit the located face's nesting level.
-  //    The order: Hilbert curve in BRIO rounds (insertion_order.hpp; 10% faster than CGAL's
-  //    spatial_sort at 1M triangles and the same triangulation).
-  std::vector<OrderedPoint> deployed =
-      insertion_order(nodes.size() - nb, [&](std::size_t i) { return nodes[nb + i].position; });
-  Face_handle hint = cdt.infinite_face();
-  for (const OrderedPoint& o : deployed) {
-    if (!std::isfinite(o.position.x) || !std::isfinite(o.position.y)) { ++stats.dropped_outside; continue; }
-    const Point p(o.position.x, o.position.y);
-    Cdt::Locate_type lt;
-    int li;
-    Face_handle f = cdt.locate(p, lt, li, hint);
-    hint = f;
-    if (lt == Cdt::VERTEX) { ++stats.dropped_duplicate; continue; }
-    if (lt == Cdt::OUTSIDE_CONVEX_HULL || lt == Cdt::OUTSIDE_AFFINE_HULL || !f->info().in_region()) {
-      ++stats.dropped_outside;
-      continue;
-    }
-    if (lt == Cdt::EDGE && f->is_constrained(li)) { ++stats.dropped_on_constraint; continue; }
-    const int level = f->info().nesting;
-    Vertex_handle v = cdt.insert(p, lt, f, li);
-    v->info().input = static_cast<int>(nb + o.index);
-    Cdt::Face_circulator fc = cdt.incident_faces(v), done = fc;
-    do fc->info().nesting = level;
-    while (++fc != done);
-    hint = v->face();
-  }
-
-  // Peak memory is reached while the output is built beside the CDT: free the sorted copy.
-  std::vector<OrderedPoint>().swap(deployed);
-
-  // 3. The quality pass: off-centres (inputs nodes.size() and up) and smoothing of interior nodes.
+  check_boundary_nodes(boundary, nodes, b, stats);
+  insert_deployed_nodes(b, nodes, stats);
   std::vector<int> inserted_layers;
-  if (quality.improve) {
-    inserted_layers = run_quality_pass(cdt, static_cast<int>(nb), nodes, quality, stats, static_cast<int>(nodes.size()),
-                                       cdt.number_of_vertices());
-  }
-  const std::size_t total = nodes.size() + inserted_layers.size();
-
-  // 4. Output: kept nodes in input order, region triangles (CGAL faces are CCW), boundary edges.
-  RegionMesh mesh;
-  mesh.region_id = boundary.region_id;
-  mesh.region_name = boundary.region_name;
-  mesh.material = boundary.material;
-  mesh.groups = boundary.groups;
-  //    The CDT's vertices are read in their own (memory) order and each writes its output slot:
-  //    reading them in input order instead chased one random vertex per node (at 1M triangles
-  //    the largest cost of this loop).
-  std::vector<int> mesh_index(total, -1);  // kept inputs: 0 first, then their output index
-  for (Vertex_handle v : cdt.finite_vertex_handles()) mesh_index[v->info().input] = 0;
-  int kept = 0;
-  for (int& k : mesh_index)
-    if (k >= 0) k = kept++;
-  mesh.nodes.resize(kept);
-  for (Vertex_handle v : cdt.finite_vertex_handles()) {
-    const std::size_t i = static_cast<std::size_t>(v->info().input);
-    v->info().output = mesh_index[i];
-    // Boundary nodes keep their input coordinates; deployed and inserted ones come from the CDT
-    // (smoothing moves nodes).
-    mesh.nodes[v->info().output] = i < nb ? nodes[i].position : Vec2{v->point().x(), v->point().y()};
-  }
-  std::vector<long> file_ids;
-  for (const BoundaryLoop& loop : boundary.loops) {
-    for (std::size_t i = 0; i < loop.points.size(); ++i) file_ids.push_back(i < loop.point_ids.size() ? loop.point_ids[i] : -1);
-  }
-  for (const BoundarySlit& slit : boundary.slits)
-    for (std::size_t i = 0; i < slit.points.size(); ++i) file_ids.push_back(i < slit.point_ids.size() ? slit.point_ids[i] : -1);
-  for (std::size_t i = 0; i < boundary.fixed_nodes.size(); ++i) file_ids.push_back(i < boundary.fixed_ids.size() ? boundary.fixed_ids[i] : -1);
-  mesh.origin.reserve(kept);
-  mesh.layer.reserve(kept);
-  mesh.boundary_ids.reserve(kept);
-  for (std::size_t i = 0; i < total; ++i) {
-    if (mesh_index[i] < 0) continue;
-    if (i >= nodes.size()) {
-      mesh.origin.push_back(NodeOrigin::secondary);
-      mesh.layer.push_back(inserted_layers[i - nodes.size()]);
-      mesh.boundary_ids.push_back(-1);
-    } else if (i < nb) {
-      const DeployedNode& n = nodes[i];
-      mesh.origin.push_back(i >= b.fixed_begin ? NodeOrigin::fixed : NodeOrigin::boundary);
-      mesh.layer.push_back(0);
-      mesh.boundary_ids.push_back(n.boundary_id >= 0 ? n.boundary_id : file_ids[i]);
-    } else {
-      const DeployedNode& n = nodes[i];
-      mesh.origin.push_back(n.origin);
-      mesh.layer.push_back(n.layer);
-      mesh.boundary_ids.push_back(n.boundary_id);
-    }
-  }
-  for (std::size_t i = 0; i < nb; ++i) mesh_index[i] = mesh_index[b.handles[i]->info().input];
-  mesh.triangles.reserve(cdt.number_of_faces());
-  for (Face_handle f : cdt.finite_face_handles())
-    if (f->info().in_region())
-      mesh.triangles.push_back({f->vertex(0)->info().output, f->vertex(1)->info().output, f->vertex(2)->info().output});
-  std::size_t base = 0;
-  for (const BoundaryLoop& loop : boundary.loops) {
-    const std::size_t m = loop.points.size();
-    for (std::size_t i = 0; i < m; ++i)
-      mesh.boundary_edges.push_back({mesh_index[base + i], mesh_index[base + (i + 1) % m], i < loop.groups.size() ? loop.groups[i] : 0});
-    base += m;
-  }
-  for (const BoundarySlit& slit : boundary.slits) {
-    const std::size_t m = slit.points.size();
-    for (std::size_t i = 0; i + 1 < m; ++i)
-      mesh.boundary_edges.push_back({mesh_index[base + i], mesh_index[base + i + 1], i < slit.groups.size() ? slit.groups[i] : -1});
-    base += m;
-  }
+  if (quality.improve)
+    inserted_layers = run_quality_pass(b.cdt, static_cast<int>(b.handles.size()), nodes, quality, stats,
+                                       static_cast<int>(nodes.size()), b.cdt.number_of_vertices());
+  RegionMesh mesh = region_mesh(boundary, b, nodes, inserted_layers);
   if (stats_out) *stats_out = stats;
   return mesh;
 }
