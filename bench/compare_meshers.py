@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""mesh2d beside its peers on the same domains and size fields (issue 9).
+"""mesh2d beside its peers on the same domains and size fields.
 
 For each domain (data/plate, data/blade, data/hyperthermia: the largest region) and each target
 triangle count, the domain's boundary (from data_input + pre_process, as a fine polyline) is

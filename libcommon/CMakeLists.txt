@@ -16,7 +16,5 @@ target_link_libraries(offsetmesh_common PUBLIC nlohmann_json::nlohmann_json Eige
 target_link_libraries(offsetmesh_common PRIVATE PkgConfig::MUPARSER)
 
 # Headless drawing of meshes and contours (cairo), shared by post_process and assess.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mesh_picture.cpp)
-  add_library(offsetmesh_draw mesh_picture.cpp)
-  target_link_libraries(offsetmesh_draw PUBLIC offsetmesh_common PkgConfig::CAIRO)
-endif()
+add_library(offsetmesh_draw mesh_picture.cpp)
+target_link_libraries(offsetmesh_draw PUBLIC offsetmesh_common PkgConfig::CAIRO)

@@ -20,7 +20,5 @@ function(offsetmesh_add_test name)
 endfunction()
 
 foreach(dir formats tools/data_input tools/pre_process tools/mesh2d tools/post_process tools/fem2d tools/assess pipeline hyperthermia stress fuzz_regressions docs solver_contract workflow)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

@@ -1,7 +1,5 @@
 # One folder per pipeline stage. Each stage is a library target (<stage>_lib) that the tests link,
 # and a thin executable built from main.cpp.
 foreach(stage data_input pre_process mesh2d post_process fem2d assess)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
-    add_subdirectory(${stage})
-  endif()
+  add_subdirectory(${stage})
 endforeach()

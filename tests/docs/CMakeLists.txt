@@ -16,3 +16,7 @@ foreach(page ${_doc_pages})
 endforeach()
 add_test(NAME docs_selftest COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands_selftest.py)
 set_tests_properties(docs_selftest PROPERTIES LABELS docs)
+# Comments describe the code as it is: no date and no tracker reference in the code files
+# (tests/docs/no_history_in_code.py; the history goes to docs/decisions.md).
+add_test(NAME no_history_in_code COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/no_history_in_code.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(no_history_in_code PROPERTIES LABELS docs)

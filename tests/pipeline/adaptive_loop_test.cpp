@@ -1,4 +1,4 @@
-// The adaptive loop of issue 6 through scripts/adapt, as a user runs it: the blade converges in at
+// The adaptive loop through scripts/adapt, as a user runs it: the blade converges in at
 // most 4 iterations and its final mesh spreads the temperature change evenly over the elements
 // (95th percentile of the per-element dT over its mean), with the paper's fixed boundary
 // (--boundary fixed) and with --boundary adaptive (scripts/adapt's default: data_input --density
@@ -16,10 +16,9 @@ using namespace offsetmesh;
 namespace {
 
 constexpr int blade_boundary_resolution = 30;  // low resolution: the whole loop runs in a few seconds
-constexpr std::size_t max_blade_iterations = 4;  // issue 6: the blade converges in <= 4 iterations
-// dT p95 / mean measured at boundary resolution 30 (2026-12-15): geometry only 2.28, fixed boundary
-// 2.23 (the holes' coarse boundary spacing caps it), boundary adaptive 1.42; the bounds leave room
-// for small changes in the meshers.
+constexpr std::size_t max_blade_iterations = 4;  // the blade converges in <= 4 iterations
+// dT p95 / mean at boundary resolution 30: the bounds leave room over the measured figures for
+// small changes in the meshers (docs/decisions.md#adaptive-loop-bounds).
 constexpr double fixed_boundary_p95_over_mean_max = 3.0;
 constexpr double adaptive_boundary_p95_over_mean_max = 1.6;
 

@@ -37,7 +37,7 @@ namespace {
 
 constexpr double area_tolerance = 1e-9;        // relative: holes empty, nothing missing
 constexpr double sharp_corner_deg = 40.0;      // triangles at input corners sharper than this are excluded from min angle
-constexpr double target_mean_radius_ratio = 0.95;  // the quality targets
+constexpr double target_mean_radius_ratio = 0.95;  // the quality targets (docs/decisions.md#quality-targets)
 constexpr double target_min_angle_deg = 25.0;
 constexpr int data_max_iterations = 2;          // data/ examples with physics: two iterations keep the test short
 // A case taking longer than this is a failure (a runaway mesh), not a reason to hold up the suite.
@@ -227,7 +227,7 @@ TEST_P(Pipeline, MeshIsConformingAndReloads) {
   EXPECT_EQ(counts.triangles, g.triangles.size());
   EXPECT_EQ(counts.lines, g.boundary_edges.size());
 
-  // Quality: reported for every case, held to the targets.
+  // Quality: reported for every case, held to the quality targets.
   const Quality q = mesh_quality(g);
   char row[512];
   const bool meets = q.mean_radius_ratio >= target_mean_radius_ratio && q.min_angle_deg >= target_min_angle_deg;
@@ -235,7 +235,7 @@ TEST_P(Pipeline, MeshIsConformingAndReloads) {
                 q.mean_radius_ratio, q.min_angle_deg, q.excluded_triangles, seconds, meets ? "yes" : "no");
   std::cout << "[quality] " << row << std::endl;
   record_quality(c.name, row);
-  // Every case is held to the targets (since 2026-12-15 all 74 meet them).
+  // Every case is held to the quality targets (all 74 meet them).
   EXPECT_GE(q.mean_radius_ratio, target_mean_radius_ratio) << c.name << ": mean radius ratio below " << target_mean_radius_ratio;
   EXPECT_GE(q.min_angle_deg, target_min_angle_deg) << c.name << ": minimum angle (sharp input corners excluded) below " << target_min_angle_deg;
 }

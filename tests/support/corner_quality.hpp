@@ -1,4 +1,4 @@
-// Element quality as issue 4 states its targets: mean radius ratio 2r/R over all triangles, and the
+// Element quality as the quality targets state it (docs/decisions.md#quality-targets): mean radius ratio 2r/R over all triangles, and the
 // minimum angle over the triangles that do not sit in an input corner sharper than a bound (no
 // mesher can do better inside such a corner). An input corner is a sector at a node: the triangles
 // around the node split at boundary and interface edges, so at a vertex where three or more pieces

@@ -1,4 +1,4 @@
-// --boundary adaptive (issue 6): the boundary spacing follows the previous iteration's size field.
+// --boundary adaptive: the boundary spacing follows the previous iteration's size field.
 // The density file's boundary nodes (ends of the edges used by one triangle) become extra samples
 // of data_input's spacing function, so every piece of the ORIGINAL geometry is re-discretised at
 // min(h0-based rules, density h there), graded like the feature-size samples (curves get points on

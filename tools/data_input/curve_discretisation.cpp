@@ -147,8 +147,7 @@ VertexIncidence vertex_incidence(const BoundaryModel& model) {
 // side must be inside the domain (even-odd rule over the discretised boundary `d`): at a notch the
 // domain is on the reflex side, where long segments would only coarsen the mesh. Vertices of three
 // or more pieces (lines crossing at a shallow angle, as in la.poly) are sector_tips' (a cut per
-// piece end there left a short side uncut facing one long segment: la.poly at resolution 50 fell
-// from 4.1 to 0.5 degrees, measured 2026-12-14).
+// piece end there left a short side uncut facing one long segment; docs/decisions.md#sector-tips).
 using PieceTips = std::vector<std::array<WedgeTip, 2>>;
 PieceTips wedge_tips(const BoundaryModel& model, const FeatureSizeOptions& fs, const Discrete& d, BoundingBox box,
                      double h0) {
@@ -396,10 +395,8 @@ std::array<bool, 2> cut_wedge_tips(std::vector<double>& positions, const WedgeTi
 // and sides in the ratio r (k = 5, r about 1.4 on la: 36 degrees at worst). A fan is left out where L is under
 // fan_min_ratio segments s (no jump), or where a point lies nearer than fan_clearance s r^j to a
 // boundary segment (the sector is too small for it) or to a point of another fan.
-// Measured on la.poly r50 / r85 over --gap-spacings 2.0, 2.25, 2.4, 2.5, 2.6, 2.75 and 3.0 (2026-12-15):
-// 5 keeps both at 26.5 degrees or more everywhere, and the four-piece test at 25.9; 4 left 18.6 on
-// r85 at 2.4 (mesh2d's rows put a node inside a fan triangle), 6 fell to 19.5 at 2.25 and 22.9 on the
-// four-piece test, 3 to 16.8 at 2.5; with no fan r50 was 17.0 to 23.7 for every G.
+// Five fan triangles: the fewest that keep la.poly above 26.5 degrees at every --gap-spacings
+// (docs/decisions.md#wedge-fans).
 constexpr int fan_triangles = 5;
 constexpr double fan_min_ratio = 2.0;
 constexpr double fan_clearance = 0.5;

@@ -16,11 +16,9 @@ namespace offsetmesh::data_input {
 
 struct FeatureSizeOptions {
   // Every gap between two boundary pieces is at least this many boundary spacings wide (data_input
-  // --gap-spacings): about that many elements across a thin wall or a narrow channel. 2.5 (2.0 until
-  // 2026-12-15): the strips of held-7c and matisse-nuit at resolution 50 had two rows of boundary
-  // triangles at 2.0 (mean 2r/R 0.943 / 0.941) and reach 0.963 / 0.966 at 2.5; on the 74 pipeline
-  // cases 72 instead of 69 meet both quality targets (73 with the sector fans, against 71 at 2.0, 70 at
-  // 2.25 and 3.0), for 9.4% more mesh nodes (the table in docs/tools/data_input.md).
+  // --gap-spacings): about that many elements across a thin wall or a narrow channel. 2.5: thin
+  // strips get more than two rows of boundary triangles, for about 9% more mesh nodes
+  // (docs/decisions.md#gap-spacings, the table in docs/tools/data_input.md).
   // The search radius (gap_spacings h0) also sets the path cutoff that tells a wedge (its sides
   // joined within path_ratio * gap_spacings h0: the wedge floor) from separate features.
   double gap_spacings = 2.5;

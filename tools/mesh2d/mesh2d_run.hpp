@@ -18,10 +18,8 @@ namespace offsetmesh::mesh2d {
 inline constexpr double default_max_nodes = 20e6;
 
 // mesh2d's default quality pass: on, with QualityOptions' tolerances (the mean smoothing included)
-// and two smoothing sweeps over the interior nodes of triangles below 40 deg. Measured on the 74
-// pipeline cases when the sweeps were added (2026-12-14, before the mean smoothing): mean 2r/R >=
-// 0.95 on 64 instead of 49 without them, about 3% of mesh2d's CPU time at 1M triangles; the
-// present figures are in docs/tools/mesh2d.md.
+// and two smoothing sweeps over the interior nodes of triangles below 40 deg, for about 3% of
+// mesh2d's CPU time (docs/decisions.md#quality-sweeps; the present figures in docs/tools/mesh2d.md).
 inline constexpr int default_quality_sweeps = 2;
 inline QualityOptions default_quality_options() {
   QualityOptions q;

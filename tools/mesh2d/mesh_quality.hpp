@@ -11,7 +11,7 @@
 namespace offsetmesh::mesh2d {
 
 // Edges whose length is within [edge_ratio_low, edge_ratio_high] x h(midpoint) count as "on size"
-// (the band: a factor sqrt(2) either way, 0.71 .. 1.41).
+// (a factor sqrt(2) either way, 0.71 .. 1.41: docs/decisions.md#quality-targets).
 inline constexpr double edge_ratio_low = 0.71;
 inline constexpr double edge_ratio_high = 1.41;
 

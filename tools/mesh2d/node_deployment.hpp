@@ -18,7 +18,7 @@ enum class Placement {
   staggered,  // new point above the midpoint of each active-row edge at sqrt(3)/2 h (frontal practice)
 };
 
-// Every tolerance of the method, named, with the paper's / the defaults.
+// Every tolerance of the method, named, with its default (the paper's where it gives one).
 struct DeploymentOptions {
   Placement placement = Placement::staggered;
   double offset_convergence = 0.05;        // 2.3: re-evaluate h until it changes by < 5%

@@ -44,7 +44,7 @@ struct TriangulationStats {
 // restore the CDT. Work is proportional to the number of bad triangles, after one scan of all.
 struct QualityOptions {
   bool improve = false;
-  double target_angle_deg = 28.0;          // triangles below this are improved (the 25, with margin)
+  double target_angle_deg = 28.0;          // triangles below this are improved (the 25 deg target, with margin)
   double offcentre_angle_deg = 30.0;       // apex angle the shortest edge sees from the off-centre
   double corner_angle_deg = 56.0;          // a smallest angle at a boundary node whose region angle is
                                            // below this (2 x target) is the input's: not improvable

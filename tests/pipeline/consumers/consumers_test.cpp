@@ -1,4 +1,4 @@
-// Real consumers read our exports (issue 8, "Outputs"). A small case (data/lshape, one iteration)
+// Real consumers read our exports. A small case (data/lshape, one iteration)
 // goes through the real executables data_input -> pre_process -> mesh2d -> post_process -> fem2d;
 // then Python's meshio and VTK (Debian python3-meshio, python3-vtk9, run with /usr/bin/python3)
 // read mesh.vtu with its cell arrays (material, region) and solution.vtu with its point arrays,

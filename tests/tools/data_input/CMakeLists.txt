@@ -9,6 +9,4 @@ offsetmesh_add_test(data_input_test
     data_input_cli_test.cpp
     wedge_spacing_test.cpp
   LIBS data_input_lib)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/imports/CMakeLists.txt)
-  add_subdirectory(imports)
-endif()
+add_subdirectory(imports)

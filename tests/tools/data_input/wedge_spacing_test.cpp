@@ -2,7 +2,7 @@
 // 4 and 5.6 degrees) and at a short segment between long ones (mapbox-dude: a step 1 long at a
 // corner): the spacing grades (neighbouring segments within a bounded ratio, the sides of a wedge
 // spaced about its width), and through the pipeline (mesh2d's default quality pass) the minimum
-// angle outside the sharp input corners reaches the issue's 25 degrees.
+// angle outside the sharp input corners reaches the 25 degree target.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,7 +24,7 @@ namespace offsetmesh::data_input::test {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-constexpr double target_min_angle_deg = 25.0;  // issue 4's target
+constexpr double target_min_angle_deg = 25.0;  // docs/decisions.md#quality-targets
 constexpr double sharp_corner_deg = 40.0;      // input corners sharper than this are excluded
 constexpr double grading_ratio_bound = 1.5;    // neighbouring boundary segments along a piece
 
@@ -174,9 +174,8 @@ double pipeline_min_angle(const std::string& name, const std::string& poly_text)
 // The tip segment of each wedge is 0.5 / sin(theta) times the segments beyond it (a wedge narrower
 // than its spacing cannot be met otherwise), and in the region below the wedges mesh2d may neither
 // split that segment nor insert off-centres inside its diametral circle; the graded fans at the cut
-// points carry the grading there (25.9 degrees measured 2026-12-15 with the fans, 25.0 before them,
-// 4.0 before the sector rule, with slivers all along both wedges). Held a degree below the target,
-// a margin for mesh2d changes.
+// points carry the grading there (docs/decisions.md#wedge-fans). Held a degree below the target, a
+// margin for mesh2d changes.
 constexpr double four_piece_floor_deg = 24.0;
 
 TEST(WedgeSpacing, FourPieceVertexMeshesOutsideTheSharpCornersWithoutSlivers) {

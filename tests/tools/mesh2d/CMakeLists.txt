@@ -1,20 +1,11 @@
 # mesh2d tests: size field, triangulation, quality figures, the executable. The deployment steps
-# have their own suite in deployment/ (owned by the deployment work).
+# have their own suite in deployment/.
 offsetmesh_add_test(mesh2d_size_field_test SOURCES size_field_test.cpp LIBS mesh2d_lib)
 offsetmesh_add_test(mesh2d_triangulate_test SOURCES triangulate_test.cpp LIBS mesh2d_lib)
 offsetmesh_add_test(mesh2d_quality_test SOURCES mesh2d_quality_test.cpp LIBS mesh2d_lib)
 offsetmesh_add_test(mesh2d_insertion_order_test SOURCES insertion_order_test.cpp LIBS mesh2d_lib)
 offsetmesh_add_test(mesh2d_tool_test SOURCES mesh2d_tool_test.cpp LIBS mesh2d_lib)
 add_dependencies(mesh2d_tool_test mesh2d)
-# The shared conformity check (tests/support/mesh_conformity.cpp) is written by another engineer;
-# until it exists the tests rely on their own checks only.
-if(NOT EXISTS ${PROJECT_SOURCE_DIR}/tests/support/mesh_conformity.cpp)
-  target_compile_definitions(mesh2d_triangulate_test PRIVATE OFFSETMESH_NO_CONFORMITY_CHECK)
-  target_compile_definitions(mesh2d_quality_test PRIVATE OFFSETMESH_NO_CONFORMITY_CHECK)
-endif()
-
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/deployment/CMakeLists.txt)
-  add_subdirectory(deployment)
-endif()
+add_subdirectory(deployment)
 offsetmesh_add_test(mesh2d_quality_pass_test SOURCES quality_pass_test.cpp LIBS mesh2d_lib)
 offsetmesh_add_test(mesh2d_fixed_nodes_test SOURCES fixed_nodes_test.cpp LIBS mesh2d_lib)

@@ -21,7 +21,7 @@ namespace offsetmesh::mesh2d {
 namespace {
 
 constexpr double h = 0.04;                        // boundary spacing of the unit square
-constexpr double target_mean_radius_ratio = 0.95;  // the targets
+constexpr double target_mean_radius_ratio = 0.95;  // docs/decisions.md#quality-targets
 constexpr double target_min_angle_deg = 25.0;
 
 // The unit square with fixed nodes on a hex lattice of the given spacing, each moved by a
@@ -44,7 +44,7 @@ BoundaryFile square_with_fixed_lattice(double spacing) {
   return b;
 }
 
-// mesh2d's defaults but the fixed-node work off, as before 2026-12-15.
+// mesh2d's defaults with the fixed-node work off: no fill between fixed nodes, no fixed-node sweeps.
 Mesh2dOptions without_fixed_node_work() {
   Mesh2dOptions o;
   o.deployment.fixed_fill_max_edge = 0;

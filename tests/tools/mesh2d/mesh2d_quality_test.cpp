@@ -1,4 +1,4 @@
-// The issue's "done means" for mesh2d as a whole (deploy_nodes + triangulate_region):
+// The quality targets for mesh2d as a whole (deploy_nodes + triangulate_region):
 // on a square, a disk, an annulus and the plate with holes at uniform size, both placements are
 // measured and printed; the default placement reaches mean radius ratio >= 0.95 and minimum angle
 // >= 25 degrees; with an analytic size field varying 20x across the plate, >= 85% of interior
@@ -15,7 +15,7 @@
 namespace offsetmesh::mesh2d {
 namespace {
 
-// Targets from the issue.
+// The quality targets (docs/decisions.md#quality-targets).
 constexpr double target_mean_radius_ratio = 0.95;
 constexpr double target_min_angle_deg = 25.0;
 constexpr double target_edge_share = 0.85;
@@ -47,13 +47,11 @@ void expect_valid(const BoundaryFile& b, const Mesh2dResult& r, const char* what
   std::size_t recorded_boundary = 0;
   for (NodeOrigin o : m.origin) recorded_boundary += o == NodeOrigin::boundary;
   EXPECT_EQ(recorded_boundary, boundary_nodes) << what;
-#ifndef OFFSETMESH_NO_CONFORMITY_CHECK
   std::vector<offsetmesh::test::InputSegment> segs;
   for (const BoundaryLoop& l : b.loops)
     for (std::size_t i = 0; i < l.points.size(); ++i) segs.push_back({l.points[i], l.points[(i + 1) % l.points.size()]});
   const auto report = offsetmesh::test::check_conformity(m.nodes, m.triangles, segs);
   EXPECT_TRUE(report.ok()) << what << ": " << (report.problems.empty() ? "" : report.problems.front());
-#endif
 }
 
 TEST(Mesh2dQuality, UniformSizeBothPlacements) {

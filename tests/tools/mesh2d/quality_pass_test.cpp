@@ -18,7 +18,7 @@
 namespace offsetmesh::mesh2d {
 namespace {
 
-constexpr double target_min_angle_deg = 25.0;  // the target
+constexpr double target_min_angle_deg = 25.0;  // docs/decisions.md#quality-targets
 
 // A deterministic jitter of the deployed (non-boundary) nodes by up to `fraction` x h.
 std::vector<DeployedNode> jittered(std::vector<DeployedNode> nodes, double h, double fraction) {

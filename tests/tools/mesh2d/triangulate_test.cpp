@@ -25,14 +25,9 @@ std::vector<offsetmesh::test::InputSegment> input_segments(const BoundaryFile& b
 
 // The shared conformity check (tests/support/mesh_conformity.hpp).
 void expect_conforming(const BoundaryFile& b, const RegionMesh& m) {
-#ifndef OFFSETMESH_NO_CONFORMITY_CHECK
   const auto report = offsetmesh::test::check_conformity(m.nodes, m.triangles, input_segments(b));
   EXPECT_TRUE(report.ok()) << (report.problems.empty() ? "" : report.problems.front());
   EXPECT_NEAR(report.mesh_area, b.area, 1e-9 * b.area);
-#else
-  (void)b;
-  (void)m;
-#endif
 }
 
 // The invariants every region mesh must satisfy.

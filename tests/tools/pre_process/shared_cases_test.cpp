@@ -44,7 +44,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double area_tolerance = 1e-12;  // relative, the figure
+constexpr double area_tolerance = 1e-12;  // relative: the regions tile the domain to rounding
 // data_input's FeatureSizeOptions::gap_spacings (its --gap-spacings default). It also sets the path
 // cutoff below (path_ratio * gap_spacings * h0) that tells a wedge at the 0.1 h0 floor from separate
 // features at 0.01 h0: left at 2.0 while data_input used 2.5, points at the wedge floor whose path
