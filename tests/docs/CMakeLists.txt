@@ -20,3 +20,7 @@ set_tests_properties(docs_selftest PROPERTIES LABELS docs)
 # (tests/docs/no_history_in_code.py; the history goes to docs/decisions.md).
 add_test(NAME no_history_in_code COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/no_history_in_code.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(no_history_in_code PROPERTIES LABELS docs)
+# The generated parts of docs/tools/<tool>.md (header, options, output) match the tools' --help and
+# main.cpp headers: docs/make_tool_pages --check (run docs/make_tool_pages to update them).
+add_test(NAME docs_tool_pages COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/docs/make_tool_pages --check ${PROJECT_BINARY_DIR}/bin)
+set_tests_properties(docs_tool_pages PROPERTIES LABELS docs)

@@ -13,7 +13,12 @@
 //   both files otherwise).
 // Writes: OUT/region-K.boundary.json (K = 1..n, formats/boundary_file.hpp) and OUT/index.json
 //   (tools/pre_process/README.md). Invalid geometry (open loop, self-intersecting or crossing
-//   loops, zero-length or duplicate segment, duplicate point) exits 1 naming entity and coordinates.
+//   loops, zero-length or duplicate segment, duplicate point) exits 1 naming entity and coordinates;
+//   so do points outside the coordinate range data_input keeps to (|x|, |y| <= 1e30, extent >= 1e-30
+//   and >= 1e-9 times the largest |coordinate|), e.g. in a hand-written geometry file:
+//   "geometry.json: points[1] (segments[0], rectangle 'sq'): the point (1e+300, 0) lies beyond
+//   |x|, |y| <= 1e+30, the coordinate range offsetmesh computes in: rescale the problem (its units)
+//   into that range".
 // Sample runs:
 //   pre_process W/geometry.json -o W/regions
 //   pre_process W/geometry.json -o W/regions --system W/system.json -v
