@@ -10,6 +10,4 @@ offsetmesh_add_test(data_input_test
     wedge_spacing_test.cpp
     boundary_resampling_test.cpp
   LIBS data_input_lib)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/imports/CMakeLists.txt)
-  add_subdirectory(imports)
-endif()
+add_subdirectory(imports)
