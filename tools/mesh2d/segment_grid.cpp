@@ -75,38 +75,24 @@ SegmentGrid::SegmentGrid(std::vector<GridSegment> segments, double cell_size) : 
 std::vector<SegmentCrossing> SegmentGrid::crossings(
     const std::function<bool(const GridSegment&, const GridSegment&)>& skip) const {
   std::vector<SegmentCrossing> out;
-  const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
-  for (std::size_t c = 0; c < cells; ++c) {
-    const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
-    if (end - begin < 2) continue;
-    const int cx = static_cast<int>(c % nx_), cy = static_cast<int>(c / nx_);
-    for (std::uint32_t p = begin; p < end; ++p) {
-      const GridSegment& s = segments_[cell_items_[p]];
-      const int sx0 = cell_x(std::min(s.a.x, s.b.x)), sy0 = cell_y(std::min(s.a.y, s.b.y));
-      for (std::uint32_t q = p + 1; q < end; ++q) {
-        const GridSegment& u = segments_[cell_items_[q]];
-        // Report a pair only in the first cell both bounding boxes share.
-        const int ux0 = cell_x(std::min(u.a.x, u.b.x)), uy0 = cell_y(std::min(u.a.y, u.b.y));
-        if (std::max(sx0, ux0) != cx || std::max(sy0, uy0) != cy) continue;
-        if (skip && skip(s, u)) continue;
-        double ts = 0, tu = 0;
-        if (!proper_crossing(s.a, s.b, u.a, u.b, &ts, &tu)) continue;
-        SegmentCrossing x;
-        int i = static_cast<int>(cell_items_[p]), j = static_cast<int>(cell_items_[q]);
-        if (i > j) {
-          std::swap(i, j);
-          std::swap(ts, tu);
-        }
-        x.first = i;
-        x.second = j;
-        x.t_first = ts;
-        x.t_second = tu;
-        const GridSegment& f = segments_[i];
-        x.point = f.a + (f.b - f.a) * ts;
-        out.push_back(x);
-      }
+  for_each_candidate_pair([&](int i, int j) {
+    const GridSegment &s = segments_[i], &u = segments_[j];
+    if (skip && skip(s, u)) return;
+    double ts = 0, tu = 0;
+    if (!proper_crossing(s.a, s.b, u.a, u.b, &ts, &tu)) return;
+    if (i > j) {
+      std::swap(i, j);
+      std::swap(ts, tu);
     }
-  }
+    SegmentCrossing x;
+    x.first = i;
+    x.second = j;
+    x.t_first = ts;
+    x.t_second = tu;
+    const GridSegment& f = segments_[i];
+    x.point = f.a + (f.b - f.a) * ts;
+    out.push_back(x);
+  });
   std::sort(out.begin(), out.end(), [](const SegmentCrossing& l, const SegmentCrossing& r) {
     return l.first != r.first ? l.first < r.first : l.second < r.second;
   });

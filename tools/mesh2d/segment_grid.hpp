@@ -3,6 +3,7 @@
 // work per query, so every check of a layer is linear in the layer's size.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -63,6 +64,42 @@ class SegmentGrid {
   // Every proper crossing between two segments, each reported once, sorted by (first, second).
   // `skip(i, j)` may veto a pair (e.g. neighbours in one loop, or two segments of one loop).
   std::vector<SegmentCrossing> crossings(const std::function<bool(const GridSegment&, const GridSegment&)>& skip = {}) const;
+
+  // Calls visit(i, j) once for every pair of segments whose cell ranges share a cell (in the
+  // first cell they share; i and j in cell order, not sorted): the candidates for any pairwise
+  // intersection test.
+  template <class Visit>
+  void for_each_candidate_pair(Visit&& visit) const {
+    const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
+    for (std::size_t c = 0; c < cells; ++c) {
+      const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
+      if (end - begin < 2) continue;
+      const int cx = static_cast<int>(c % nx_), cy = static_cast<int>(c / nx_);
+      for (std::uint32_t p = begin; p < end; ++p) {
+        const GridSegment& s = segments_[cell_items_[p]];
+        const int sx0 = cell_x(std::min(s.a.x, s.b.x)), sy0 = cell_y(std::min(s.a.y, s.b.y));
+        for (std::uint32_t q = p + 1; q < end; ++q) {
+          const GridSegment& u = segments_[cell_items_[q]];
+          // A pair only in the first cell both bounding boxes share.
+          const int ux0 = cell_x(std::min(u.a.x, u.b.x)), uy0 = cell_y(std::min(u.a.y, u.b.y));
+          if (std::max(sx0, ux0) != cx || std::max(sy0, uy0) != cy) continue;
+          visit(static_cast<int>(cell_items_[p]), static_cast<int>(cell_items_[q]));
+        }
+      }
+    }
+  }
+
+  // Calls visit(segment_index) for every segment in the cells of p's row from p's cell rightwards
+  // (the candidates a ray from p towards +x can cross); a segment may be visited more than once.
+  template <class Visit>
+  void for_each_right_of(Vec2 p, Visit&& visit) const {
+    if (segments_.empty()) return;
+    const int y = cell_y(p.y);
+    for (int x = cell_x(p.x); x < nx_; ++x) {
+      const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+      for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) visit(static_cast<int>(cell_items_[k]));
+    }
+  }
 
   // Calls visit(segment_index) for every segment whose cell range meets the box [lo, hi]; a segment
   // may be visited more than once.

@@ -60,87 +60,130 @@ SelfIntersectionSplit split_self_intersections(const RowLoop& loop) {
   return split_at_crossings(loop, found);
 }
 
+ThreadedLoops thread_loops(const std::vector<const std::vector<Vec2>*>& loops,
+                           const std::vector<CrossingOccurrence>& occurrences, const std::vector<Vec2>& points) {
+  ThreadedLoops out;
+  out.first.reserve(loops.size());
+  int n = 0;
+  for (const auto* l : loops) {
+    out.first.push_back(n);
+    n += static_cast<int>(l->size());
+  }
+  out.vertex_count = n;
+  const int total = n + static_cast<int>(occurrences.size());
+  out.pos.resize(total);
+  out.next.resize(total);
+  out.loop.resize(total);
+  out.partner.assign(total, -1);
+  for (std::size_t k = 0; k < loops.size(); ++k) {
+    const auto& p = *loops[k];
+    const int f = out.first[k], m = static_cast<int>(p.size());
+    for (int i = 0; i < m; ++i) {
+      out.pos[f + i] = p[i];
+      out.next[f + i] = f + (i + 1) % m;
+      out.loop[f + i] = static_cast<int>(k);
+    }
+  }
+  std::vector<int> order(occurrences.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const CrossingOccurrence &x = occurrences[a], &y = occurrences[b];
+    if (x.loop != y.loop) return x.loop < y.loop;
+    return x.segment != y.segment ? x.segment < y.segment : x.t < y.t;
+  });
+  out.occurrence_element.resize(occurrences.size());
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    const int e = n + static_cast<int>(r);
+    out.occurrence_element[order[r]] = e;
+    out.pos[e] = points[order[r] / 2];
+    out.loop[e] = occurrences[order[r]].loop;
+  }
+  for (std::size_t o = 0; o < occurrences.size(); o += 2) {
+    const int a = out.occurrence_element[o], b = out.occurrence_element[o + 1];
+    out.partner[a] = b;
+    out.partner[b] = a;
+  }
+  // Chain each segment's occurrences between its two vertices.
+  for (std::size_t r = 0; r < order.size();) {
+    const CrossingOccurrence& o = occurrences[order[r]];
+    std::size_t r_end = r;
+    while (r_end < order.size() && occurrences[order[r_end]].loop == o.loop && occurrences[order[r_end]].segment == o.segment)
+      ++r_end;
+    const int f = out.first[o.loop], m = static_cast<int>(loops[o.loop]->size());
+    out.next[f + o.segment] = n + static_cast<int>(r);
+    for (std::size_t q = r; q + 1 < r_end; ++q) out.next[n + q] = n + static_cast<int>(q) + 1;
+    out.next[n + r_end - 1] = f + (o.segment + 1) % m;
+    r = r_end;
+  }
+  return out;
+}
+
+namespace {
+
+// The closed pieces of a successor list: from each element not yet seen, its cycle's positions
+// (consecutive repeats dropped).
+std::vector<std::vector<Vec2>> trace_pieces(const std::vector<int>& next, const std::vector<Vec2>& pos) {
+  std::vector<std::vector<Vec2>> pieces;
+  std::vector<char> seen(next.size(), 0);
+  for (std::size_t start = 0; start < next.size(); ++start) {
+    if (seen[start]) continue;
+    std::vector<Vec2> piece;
+    for (int e = static_cast<int>(start); !seen[e]; e = next[e]) {
+      seen[e] = 1;
+      if (piece.empty() || !(piece.back() == pos[e])) piece.push_back(pos[e]);
+    }
+    while (piece.size() > 1 && piece.back() == piece.front()) piece.pop_back();
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
+// Winding number of `loop` just right of the piece's longest edge.
+int winding_right_of(const std::vector<Vec2>& piece, const std::vector<Vec2>& loop) {
+  std::size_t best = 0;
+  double best_len = -1;
+  for (std::size_t i = 0; i < piece.size(); ++i) {
+    const double l = distance(piece[i], piece[(i + 1) % piece.size()]);
+    if (l > best_len) {
+      best_len = l;
+      best = i;
+    }
+  }
+  const Vec2 a = piece[best], b = piece[(best + 1) % piece.size()];
+  const Vec2 right{(b - a).y, -(b - a).x};
+  return winding_number((a + b) * 0.5 + right * side_probe_fraction, loop);
+}
+
+}  // namespace
+
 SelfIntersectionSplit split_at_crossings(const RowLoop& loop, const std::vector<LoopCrossing>& crossings) {
   SelfIntersectionSplit out;
-  const int n = static_cast<int>(loop.size());
   out.crossings = crossings.size();
   if (crossings.empty()) {
     out.loops.push_back(loop);
     return out;
   }
-
-  // Elements: vertices 0..n-1, then two occurrences per crossing (one on each segment).
-  const int k = static_cast<int>(crossings.size());
-  struct Occurrence {
-    int segment;
-    double t;
-    int crossing;
-  };
-  std::vector<Occurrence> occ;
-  occ.reserve(2 * k);
-  for (int c = 0; c < k; ++c) {
-    occ.push_back({crossings[c].a, crossings[c].t_a, c});
-    occ.push_back({crossings[c].b, crossings[c].t_b, c});
+  std::vector<CrossingOccurrence> occurrences;
+  std::vector<Vec2> points;
+  occurrences.reserve(2 * crossings.size());
+  points.reserve(crossings.size());
+  for (const LoopCrossing& c : crossings) {
+    occurrences.push_back({0, c.a, c.t_a});
+    occurrences.push_back({0, c.b, c.t_b});
+    points.push_back(c.point);
   }
-  std::vector<int> order(occ.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return occ[a].segment != occ[b].segment ? occ[a].segment < occ[b].segment : occ[a].t < occ[b].t;
-  });
-  const int total = n + 2 * k;
-  std::vector<int> next(total);
-  std::vector<Vec2> pos(total);
-  for (int i = 0; i < n; ++i) {
-    next[i] = (i + 1) % n;
-    pos[i] = loop.points[i];
-  }
-  std::vector<int> element_of_occ(occ.size());
-  for (std::size_t r = 0; r < order.size(); ++r) {
-    const int e = n + static_cast<int>(r);
-    element_of_occ[order[r]] = e;
-    pos[e] = crossings[occ[order[r]].crossing].point;
-  }
-  // Chain each segment's occurrences between its two vertices.
-  for (std::size_t r = 0; r < order.size();) {
-    const int seg = occ[order[r]].segment;
-    std::size_t r_end = r;
-    while (r_end < order.size() && occ[order[r_end]].segment == seg) ++r_end;
-    next[seg] = n + static_cast<int>(r);
-    for (std::size_t q = r; q + 1 < r_end; ++q) next[n + q] = n + static_cast<int>(q) + 1;
-    next[n + r_end - 1] = (seg + 1) % n;
-    r = r_end;
-  }
+  ThreadedLoops threaded = thread_loops({&loop.points}, occurrences, points);
   // Reconnect at each crossing: the two strands exchange their outgoing halves.
-  for (int c = 0; c < k; ++c) std::swap(next[element_of_occ[2 * c]], next[element_of_occ[2 * c + 1]]);
+  for (std::size_t o = 0; o < occurrences.size(); o += 2)
+    std::swap(threaded.next[threaded.occurrence_element[o]], threaded.next[threaded.occurrence_element[o + 1]]);
 
-  std::vector<char> seen(total, 0);
   const int valid_winding = unmeshed_winding(loop.encloses_unmeshed);
-  for (int start = 0; start < total; ++start) {
-    if (seen[start]) continue;
-    std::vector<Vec2> piece;
-    for (int e = start; !seen[e]; e = next[e]) {
-      seen[e] = 1;
-      if (piece.empty() || !(piece.back() == pos[e])) piece.push_back(pos[e]);
-    }
-    while (piece.size() > 1 && piece.back() == piece.front()) piece.pop_back();
+  for (std::vector<Vec2>& piece : trace_pieces(threaded.next, threaded.pos)) {
     if (piece.size() < 3) {
       if (!piece.empty()) out.overlaps.push_back(std::move(piece));
       continue;
     }
-    // Classify by the original loop's winding just right of the piece's longest edge.
-    std::size_t best = 0;
-    double best_len = -1;
-    for (std::size_t i = 0; i < piece.size(); ++i) {
-      const double l = distance(piece[i], piece[(i + 1) % piece.size()]);
-      if (l > best_len) {
-        best_len = l;
-        best = i;
-      }
-    }
-    const Vec2 a = piece[best], b = piece[(best + 1) % piece.size()];
-    const Vec2 right{(b - a).y, -(b - a).x};
-    const Vec2 probe = (a + b) * 0.5 + right * side_probe_fraction;
-    if (winding_number(probe, loop.points) == valid_winding) {
+    if (winding_right_of(piece, loop.points) == valid_winding) {
       RowLoop piece_loop;
       piece_loop.encloses_unmeshed = signed_area(piece) < 0;
       piece_loop.parent_area = loop.parent_area;

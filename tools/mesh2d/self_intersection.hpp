@@ -39,6 +39,30 @@ struct LoopCrossing {
 // The same with the crossings already found (e.g. through one grid of the whole row).
 SelfIntersectionSplit split_at_crossings(const RowLoop& loop, const std::vector<LoopCrossing>& crossings);
 
+// A crossing of segment `segment` of loop `loop` at parameter t; two occurrences make a crossing.
+struct CrossingOccurrence {
+  int loop = 0, segment = 0;
+  double t = 0;
+};
+
+// Closed loops threaded through their crossing points, as one successor list over "elements":
+// the loops' vertices (loop 0's in order, then loop 1's, ...), then the crossing occurrences in
+// (loop, segment, t) order. next[e] follows the element's own loop; partner[e] is the other
+// occurrence of the same crossing (-1 for a vertex). Exchanging next[] of the two occurrences of
+// a crossing reconnects the strands there (they then touch instead of crossing).
+struct ThreadedLoops {
+  std::vector<Vec2> pos;
+  std::vector<int> next, partner, loop;
+  std::vector<int> first;   // element of vertex 0 of each loop
+  int vertex_count = 0;     // elements below this are vertices
+  std::vector<int> occurrence_element;  // element of occurrence 2c and 2c + 1 of crossing c
+};
+
+// Threads `loops` (point lists) through `crossings`: occurrences 2c and 2c + 1 are the two sides
+// of crossing c, at points[c].
+ThreadedLoops thread_loops(const std::vector<const std::vector<Vec2>*>& loops,
+                           const std::vector<CrossingOccurrence>& occurrences, const std::vector<Vec2>& points);
+
 // Centre line of a thin closed region (a terminal loop, an overlap lens): the polygon is cut at
 // its two extreme vertices along its principal axis into two chains, and the midpoints of points
 // at equal relative arc length on the two chains are sampled at about the local size h.

@@ -49,7 +49,8 @@ P1SizeField::P1SizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangle
   require(!triangles_.empty(), "size field: the background triangulation has no triangles");
   require(values_.size() == nodes_.size(), "size field: one value per node is required");
   for (const Triangle& t : triangles_)
-    for (int v : t) require(v >= 0 && static_cast<std::size_t>(v) < nodes_.size(), "size field: triangle node index out of range");
+    for (int v : t)
+      if (v < 0 || static_cast<std::size_t>(v) >= nodes_.size()) throw InputError("size field: triangle node index out of range");
   for (const Triangle& t : triangles_)
     for (int v : t) box_.add(nodes_[v]);
 
@@ -308,8 +309,9 @@ std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile
     }
   }
   for (std::size_t v = 0; v < n; ++v)
-    require(known[v] && value[v] > 0, region_label(boundary) + ": boundary node at " + format_point(bt.nodes[v]) +
-                                          " has no positive spacing (zero-length segments?)");
+    if (!known[v] || !(value[v] > 0))  // the message only on failure: this runs once per boundary node
+      throw InputError(region_label(boundary) + ": boundary node at " + format_point(bt.nodes[v]) +
+                       " has no positive spacing (zero-length segments?)");
   return std::make_unique<GeometricSizeField>(std::move(bt.nodes), std::move(bt.triangles), std::move(value),
                                               std::move(bt.in_region));
 }

@@ -116,7 +116,8 @@ BoundaryCdt build_boundary_cdt(const BoundaryFile& boundary) {
   std::vector<Point> points;
   points.reserve(positions.size());
   for (const Vec2& p : positions) {
-    require(std::isfinite(p.x) && std::isfinite(p.y), label + ": boundary node at " + format_point(p) + " is not finite");
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))  // messages built only on failure: once per node
+      throw InputError(label + ": boundary node at " + format_point(p) + " is not finite");
     points.emplace_back(p.x, p.y);
   }
   BoundaryCdt result;
@@ -128,11 +129,12 @@ BoundaryCdt build_boundary_cdt(const BoundaryFile& boundary) {
   std::size_t base = 0;
   for (std::size_t li = 0; li < boundary.loops.size(); ++li) {
     const std::size_t m = boundary.loops[li].points.size();
-    require(m >= 3, label + ": loop " + std::to_string(li) + " has " + std::to_string(m) + " points; a loop needs at least 3");
+    if (m < 3) throw InputError(label + ": loop " + std::to_string(li) + " has " + std::to_string(m) + " points; a loop needs at least 3");
     for (std::size_t i = 0; i < m; ++i) {
       const Vertex_handle a = result.handles[base + i], b = result.handles[base + (i + 1) % m];
-      require(a != b, label + ": loop " + std::to_string(li) + " segment " + std::to_string(i) + " has zero length at " +
-                          format_point(boundary.loops[li].points[i]));
+      if (a == b)
+        throw InputError(label + ": loop " + std::to_string(li) + " segment " + std::to_string(i) + " has zero length at " +
+                         format_point(boundary.loops[li].points[i]));
       cdt.insert_constraint(a, b);
       loop_edges.insert(edge_key(a->info().input, b->info().input));
     }
@@ -142,7 +144,7 @@ BoundaryCdt build_boundary_cdt(const BoundaryFile& boundary) {
     const std::size_t m = boundary.slits[si].points.size();
     for (std::size_t i = 0; i + 1 < m; ++i) {
       const Vertex_handle a = result.handles[base + i], b = result.handles[base + i + 1];
-      require(a != b, label + ": slit " + std::to_string(si) + " segment " + std::to_string(i) + " has zero length");
+      if (a == b) throw InputError(label + ": slit " + std::to_string(si) + " segment " + std::to_string(i) + " has zero length");
       cdt.insert_constraint(a, b);
     }
     base += m;

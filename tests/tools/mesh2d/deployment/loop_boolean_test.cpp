@@ -1,7 +1,9 @@
-// Multi-loop intersection (2.6.2) with CGAL's Booleans: union of holes, difference outer - hole.
+// Multi-loop intersection (2.6.2): union of holes, difference outer - hole, by the loops'
+// arrangement, and the same results as CGAL's exact Booleans.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "deploy_test_support.hpp"
 #include "tools/mesh2d/loop_boolean.hpp"
@@ -125,6 +127,92 @@ TEST(DeploymentLoopBoolean, NonSimpleLoopIsReportedNotCombined) {
   const LoopBooleanResult r = combine_loops({bow, square(1, 1, 3, 3, false)});
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.loops.size(), 2u);
+}
+
+
+// Sum of the loops' signed areas (islands and holes are clockwise: the result's area, signed as
+// its kind), and the number of loops of each kind.
+struct Summary {
+  double area = 0, overlap_area = 0;
+  int meshed = 0, unmeshed = 0;
+  std::size_t overlaps = 0;
+};
+Summary summarise(const LoopBooleanResult& r) {
+  Summary s;
+  for (const RowLoop& l : r.loops) {
+    s.area += signed_area(l.points);
+    (l.encloses_unmeshed ? s.unmeshed : s.meshed)++;
+  }
+  s.overlap_area = total_area(r.overlaps);
+  s.overlaps = r.overlaps.size();
+  return s;
+}
+
+void expect_same_as_exact(const std::vector<RowLoop>& group) {
+  LoopBooleanResult fast;
+  ASSERT_TRUE(combine_loops_by_arrangement(group, fast));
+  const LoopBooleanResult exact = combine_loops_exact(group);
+  ASSERT_TRUE(exact.ok);
+  const Summary a = summarise(fast), b = summarise(exact);
+  EXPECT_NEAR(a.area, b.area, 1e-9);
+  EXPECT_NEAR(a.overlap_area, b.overlap_area, 1e-9);
+  EXPECT_EQ(a.meshed, b.meshed);
+  EXPECT_EQ(a.unmeshed, b.unmeshed);
+  EXPECT_EQ(a.overlaps, b.overlaps);
+  // Every loop keeps the row's orientation: unmeshed space on its right.
+  for (const RowLoop& l : fast.loops) EXPECT_TRUE(has_healthy_orientation(l));
+  for (const auto& o : fast.overlaps) EXPECT_GT(signed_area(o), 0);
+}
+
+RowLoop disc(Vec2 c, double r, int sides, double phase) {
+  std::vector<Vec2> pts;
+  for (int k = 0; k < sides; ++k) {
+    const double t = 2 * M_PI * (k + phase) / sides;
+    pts.push_back({c.x + r * std::cos(t), c.y + r * std::sin(t)});
+  }
+  return make_row_loop(pts, false);
+}
+
+TEST(DeploymentLoopBoolean, ArrangementGivesTheExactBooleansOnTheBasicCases) {
+  expect_same_as_exact({square(0, 0, 4, 4, false), square(3, 1, 7, 5, false)});
+  expect_same_as_exact({square(0, 0, 10, 10, true), square(8, 4, 12, 6, false)});
+  expect_same_as_exact({square(0, 0, 10, 4, true), square(4, -1, 6, 5, false)});
+  // Two U shapes whose arms cross (an island between them), in general position.
+  expect_same_as_exact({make_row_loop({{0, 0}, {5, 0}, {5, 1.2}, {1, 1.2}, {1, 3.8}, {5, 3.8}, {5, 5}, {0, 5}}, false),
+                        make_row_loop({{4, 0.1}, {9, 0.1}, {9, 5.1}, {4, 5.1}, {4, 4.1}, {8, 4.1}, {8, 0.9}, {4, 0.9}}, false)});
+}
+
+TEST(DeploymentLoopBoolean, ArrangementGivesTheExactBooleansOnCrowdedHolesAndTheFront) {
+  // Jittered discs of random radius on a grid, most overlapping their neighbours (and some three
+  // around one point), inside an outer front (clockwise) that cuts through the border row
+  // of discs: the group of the benchmark's last layers, small.
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25), radius(0.9, 1.4), phase(0, 1);
+  std::vector<RowLoop> holes;
+  constexpr int n = 5;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) holes.push_back(disc({2.0 * i + jitter(rng), 2.0 * j + jitter(rng)}, radius(rng), 16, phase(rng)));
+  expect_same_as_exact(holes);
+  std::vector<RowLoop> with_front = holes;
+  with_front.push_back(square(-0.3, -0.2, 8.1, 8.2, true));
+  expect_same_as_exact(with_front);
+  // Two fronts (a crescent's two loops) and the holes between them.
+  std::vector<RowLoop> two_fronts = holes;
+  two_fronts.push_back(square(-0.3, -0.2, 4.1, 8.2, true));
+  two_fronts.push_back(square(3.9, -0.1, 8.1, 8.3, true));
+  expect_same_as_exact(two_fronts);
+}
+
+TEST(DeploymentLoopBoolean, TouchingLoopsFallBackToTheExactBooleans) {
+  // The squares share part of an edge (no proper crossing there) and cross elsewhere: the
+  // arrangement declines, combine_loops still unites them.
+  const std::vector<RowLoop> loops{square(0, 0, 4, 4, false), square(4, 1, 7, 3, false), square(3, 2, 5, 5, false)};
+  LoopBooleanResult fast;
+  EXPECT_FALSE(combine_loops_by_arrangement(loops, fast));
+  const LoopBooleanResult r = combine_loops(loops);
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.loops.size(), 1u);
+  EXPECT_NEAR(signed_area(r.loops[0].points), 16 + 6 + 6 - 2 - 1, 1e-9);
 }
 
 }  // namespace
