@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <boost/function_output_iterator.hpp>
 #include <boost/geometry.hpp>
@@ -32,17 +33,27 @@ std::string format_number(double v) {
 // Arc positions in [0, L] of the points of one piece (both ends included) for spacing h(p).
 // Equidistributes the integral of 1/h along the piece, so the segments follow h and are exactly
 // equal where h is constant.
+// `probed` (if given) gets the box of the points where h was read and `probed_h` the largest value
+// read: h elsewhere, or lowered nowhere below that, cannot change the positions.
 std::vector<double> piece_positions(const Curve& curve, bool closed, const SizeFunction& h,
-                                    const DiscretisationOptions& options) {
+                                    const DiscretisationOptions& options, BoundingBox* probed = nullptr,
+                                    double* probed_h = nullptr) {
   const double length = curve.length();
   // March along the piece accumulating I(s) = integral of ds / h.
   std::vector<double> s_table{0.0}, i_table{0.0};
-  double s = 0, h_prev = h(curve.point_at(0));
+  auto h_at = [&](double at) {
+    const Vec2 p = curve.point_at(at);
+    const double value = h(p);
+    if (probed) probed->add(p);
+    if (probed_h) *probed_h = std::max(*probed_h, value);
+    return value;
+  };
+  double s = 0, h_prev = h_at(0);
   const double min_step = length * 1e-9;
   while (s < length) {
     const double step = std::max(min_step, options.march_fraction * h_prev);
     const double s_next = std::min(length, s + step);
-    const double h_next = h(curve.point_at(s_next));
+    const double h_next = h_at(s_next);
     i_table.push_back(i_table.back() + (s_next - s) * 0.5 * (1.0 / h_prev + 1.0 / h_next));
     s_table.push_back(s_next);
     s = s_next;
@@ -460,8 +471,65 @@ std::vector<Vec2> tip_fans(const BoundaryModel& model, const PieceTips& tips, co
   return fans;
 }
 
+// A piece's positions from an earlier build, valid while no sample added since reaches the points
+// where its march read h (box `probed`, largest value read `probed_h`): the feature-size rounds
+// then redo only the pieces near their new samples, so a round costs what it changes, not the
+// whole boundary.
+struct PieceCache {
+  std::vector<double> positions;
+  BoundingBox probed;
+  double probed_h = 0;
+  bool valid = false;
+};
+using PositionsCache = std::vector<PieceCache>;
+
+// Drops the cached pieces that a sample of `additions` (point, value) changes: h(q) <= probed_h
+// on the piece's probed points, and a new sample lowers it only where value + grading |q - p| is
+// below that, so only within (probed_h - value) / grading of the sample.
+void invalidate_near(PositionsCache& cache, const std::vector<std::pair<Vec2, double>>& additions, double h0, double grading) {
+  if (additions.empty()) return;
+  double reach = 0;  // the farthest any addition reaches (h <= h0 everywhere)
+  for (const auto& [p, value] : additions) reach = std::max(reach, (h0 - value) / grading);
+  if (!(reach > 0)) return;
+  // Additions in cells of size `reach`: a piece's box meets the reach of those in its cells and
+  // their 8 neighbours only.
+  std::unordered_map<long long, std::vector<int>> cells;
+  auto key = [](long long x, long long y) { return x * 2654435761LL + y; };
+  auto cell = [&](double v) { return (long long)std::floor(v / reach); };
+  for (std::size_t k = 0; k < additions.size(); ++k) cells[key(cell(additions[k].first.x), cell(additions[k].first.y))].push_back(int(k));
+  auto reached = [&](const PieceCache& c, int k) {
+    const auto& [p, value] = additions[k];
+    const double r = (c.probed_h - value) / grading;
+    if (!(r > 0)) return false;
+    const double dx = std::max({0.0, c.probed.min.x - p.x, p.x - c.probed.max.x});
+    const double dy = std::max({0.0, c.probed.min.y - p.y, p.y - c.probed.max.y});
+    return dx * dx + dy * dy < r * r;
+  };
+  for (PieceCache& c : cache) {
+    if (!c.valid) continue;
+    const long long x0 = cell(c.probed.min.x) - 1, x1 = cell(c.probed.max.x) + 1;
+    const long long y0 = cell(c.probed.min.y) - 1, y1 = cell(c.probed.max.y) + 1;
+    if ((x1 - x0 + 1) * (y1 - y0 + 1) > std::max<long long>(64, (long long)additions.size())) {
+      // A piece longer than many cells: test every addition.
+      for (std::size_t k = 0; k < additions.size() && c.valid; ++k)
+        if (reached(c, int(k))) c.valid = false;
+      continue;
+    }
+    for (long long y = y0; y <= y1 && c.valid; ++y)
+      for (long long x = x0; x <= x1 && c.valid; ++x) {
+        const auto found = cells.find(key(x, y));
+        if (found == cells.end()) continue;
+        for (const int k : found->second)
+          if (reached(c, k)) {
+            c.valid = false;
+            break;
+          }
+      }
+  }
+}
+
 Discrete build(const BoundaryModel& model, const SizeFunction& h, const DiscretisationOptions& options,
-               const PieceTips* tips = nullptr) {
+               const PieceTips* tips = nullptr, PositionsCache* cache = nullptr) {
   Discrete d;
   GeometryFile& g = d.geometry;
   g.points = model.vertices;
@@ -470,7 +538,15 @@ Discrete build(const BoundaryModel& model, const SizeFunction& h, const Discreti
   for (std::size_t i = 0; i < model.pieces.size(); ++i) {
     const Piece& piece = model.pieces[i];
     const bool closed = piece.start == piece.end;
-    std::vector<double> positions = piece_positions(*piece.curve, closed, h, options);
+    std::vector<double> positions;
+    if (cache && (*cache)[i].valid) {
+      positions = (*cache)[i].positions;
+    } else {
+      BoundingBox probed;
+      double probed_h = 0;
+      positions = piece_positions(*piece.curve, closed, h, options, &probed, &probed_h);
+      if (cache) (*cache)[i] = {positions, probed, probed_h, true};
+    }
     std::array<bool, 2> cut{false, false};
     if (tips && !closed && piece.curve->is_straight())
       cut = cut_wedge_tips(positions, (*tips)[i][0], (*tips)[i][1], options.feature.gap_spacings, h.h0());
@@ -651,6 +727,7 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   // Pieces whose points moved in the last round; the others' samples were satisfied and their
   // gaps (between the same exact curves) are unchanged, so they are not measured again.
   std::vector<bool> changed_pieces(model.pieces.size(), true);
+  PositionsCache cache(model.pieces.size());
   for (; iterations < fs.max_iterations; ++iterations) {
     std::vector<GapSample> samples = gap_samples(model, d, changed_pieces, local_length);
     // Only a gap narrower than gap_spacings times the local segment length asks for a change.
@@ -677,12 +754,15 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
     const std::size_t changes = additions.size();
     const bool changed = changes > 0;
     if (!changed) break;
-    Discrete next = build(model, h, options);
+    invalidate_near(cache, additions, h0, fs.grading);  // empty before the rounds' first build
+    const auto redone = std::count_if(cache.begin(), cache.end(), [](const PieceCache& c) { return !c.valid; });
+    Discrete next = build(model, h, options, nullptr, &cache);
     check_point_count(next.geometry.points.size(), iterations + 1);
     for (std::size_t i = 0; i < model.pieces.size(); ++i) changed_pieces[i] = next.piece_positions[i] != d.piece_positions[i];
     d = std::move(next);
     log_verbose("feature size round " + std::to_string(iterations) + ": " + std::to_string(changes) + " changes, " + std::to_string(h.sample_count()) +
-                " reduced samples, smallest spacing " + std::to_string(h.min_value()));
+                " reduced samples, smallest spacing " + std::to_string(h.min_value()) + ", " + std::to_string(redone) + " of " +
+                std::to_string(model.pieces.size()) + " pieces redone");
   }
 
   // The rounds measured gaps on the full discretisation; the tip zones are cut from the final one.
@@ -691,7 +771,7 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
     for (int end = 0; end < 2; ++end)
       if (sectors[i][end].sin_angle > 0 && !(tips[i][end].sin_angle > 0)) tips[i][end] = sectors[i][end];
   if (std::any_of(tips.begin(), tips.end(), [](const auto& t) { return t[0].sin_angle > 0 || t[1].sin_angle > 0; }))
-    d = build(model, h, options, &tips);
+    d = build(model, h, options, &tips, &cache);
   const std::vector<Vec2> fan_points = tip_fans(model, tips, d);
 
   GeometryFile& g = d.geometry;

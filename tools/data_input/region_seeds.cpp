@@ -78,13 +78,25 @@ void resolve_loop_seeds(const BoundaryModel& model, const std::vector<std::vecto
     areas[i] = std::fabs(signed_area(polygons[i]));
     inside[i] = interior_point(polygons[i], {});
   }
+  // The loops' interior points sorted by x: a loop's candidates for nesting are those in the
+  // x-range of its box (not every loop: 10^4 holes made 10^8 tests).
+  std::vector<std::pair<double, std::size_t>> by_x;
+  for (std::size_t b = 0; b < n; ++b)
+    if (inside[b]) by_x.push_back({inside[b]->x, b});
+  std::sort(by_x.begin(), by_x.end());
+  std::vector<std::size_t> candidates;
   for (const LoopSeedRequest& request : model.seed_requests) {
     const std::size_t a = std::size_t(request.loop);
+    const BoundingBox box = bounding_box(polygons[a]);
+    candidates.clear();
+    for (auto it = std::lower_bound(by_x.begin(), by_x.end(), std::pair<double, std::size_t>{box.min.x, 0});
+         it != by_x.end() && it->first <= box.max.x; ++it)
+      if (inside[it->second]->y >= box.min.y && inside[it->second]->y <= box.max.y) candidates.push_back(it->second);
+    std::sort(candidates.begin(), candidates.end());
     // Loops nested in loop a: smaller, with an interior point inside a.
     std::vector<const std::vector<Vec2>*> nested;
-    for (std::size_t b = 0; b < n; ++b)
-      if (b != a && inside[b] && areas[b] < areas[a] && point_in_polygon(*inside[b], polygons[a]))
-        nested.push_back(&polygons[b]);
+    for (const std::size_t b : candidates)
+      if (b != a && areas[b] < areas[a] && point_in_polygon(*inside[b], polygons[a])) nested.push_back(&polygons[b]);
     const std::optional<Vec2> seed = interior_point(polygons[a], nested);
     const std::string what = request.region >= 0 ? "region '" + geometry.regions[request.region].name + "'" : "hole";
     require(seed.has_value(), model.source + ": " + what + " on loop '" + model.loops[a].name +
