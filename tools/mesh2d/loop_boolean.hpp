@@ -1,7 +1,7 @@
 // Multi-loop intersection (section 2.6.2): loops of the row that collide are combined by Boolean
-// set operations: colliding loops around meshed space
-// (holes expanding outward) are united; a loop around unmeshed space (the exterior front moving
-// inward) minus the united holes gives the new loops. The doubly advanced areas (one loop's band
+// set operations: colliding loops around meshed space (holes expanding outward) are united; a loop
+// around unmeshed space (the exterior front moving inward) minus the united holes gives the new
+// loops. The doubly advanced areas (one loop's band
 // past the other's front) are returned as overlaps, to be collapsed to their centre lines like a
 // self-overlap (2.6.1).
 #pragma once
@@ -37,10 +37,10 @@ LoopBooleanResult combine_loops(const std::vector<RowLoop>& group);
 // exact orientation predicates), the insides counted on both sides of every piece (a ray count
 // through the grid at one vertex of each loop, then +-1 at each crossing along the loop), the
 // pieces that bound the result (and the doubly advanced areas) kept and joined at the crossings.
-// Declines (false, `out` unspecified) on anything but loops in general position: a loop with a
-// repeated point, fewer than 3 points, a self-crossing, a fold or the other orientation than its
-// kind; two segments touching, overlapping or crossing at a point of a third; crossings too close
-// along a segment to be ordered by their parameters.
+// Declines (false, `out` unspecified) on anything but loops in general position: a loop of fewer
+// than 3 distinct points, with a self-crossing, a fold or the other orientation than its kind; two
+// segments touching or overlapping (a vertex on a segment, a point repeated around a loop);
+// crossings too close along a segment to be ordered by their parameters.
 bool combine_loops_by_arrangement(const std::vector<RowLoop>& group, LoopBooleanResult& out);
 
 // The same with CGAL's exact regularized Booleans (the result's points are the exact ones rounded).
