@@ -94,15 +94,10 @@ std::vector<RawVertex> read_vertices(PolyLines& lines, long count, const std::ve
   return vertices;
 }
 
-}  // namespace
+struct RawSegment { long number; int a, b; long marker; };
 
-PolyImport import_poly(const std::string& path, const std::string& text) {
-  PolyImport result;
-  BoundaryModel& m = result.model;
-  m.source = path;
-  PolyLines lines(path, text);
-
-  // 1. Vertices, here or in the .node file beside the .poly.
+// The vertex section, here or in the .node file beside the .poly.
+std::vector<RawVertex> read_poly_vertices(PolyLines& lines, const std::string& path) {
   const auto& header = lines.next("the vertex header '<#vertices> 2 <#attributes> <#markers>'");
   const long count = lines.integer(header, 0, "vertex count");
   if (count < 0) lines.fail("negative vertex count");
@@ -123,7 +118,13 @@ PolyImport import_poly(const std::string& path, const std::string& text) {
   const long first = raw[0].number;
   if (first != 0 && first != 1)
     throw InputError(path + ": the first vertex is numbered " + std::to_string(first) + "; Triangle numbers from 0 or 1");
-  // Coincident vertices are merged (Triangle discards duplicates too).
+  return raw;
+}
+
+// Coincident vertices are merged (Triangle discards duplicates too); returns the model vertex of
+// each raw vertex.
+std::vector<int> merge_vertices(const std::vector<RawVertex>& raw, const std::string& path, BoundaryModel& m) {
+  const long first = raw[0].number;
   std::map<std::pair<double, double>, int> by_position;
   std::vector<int> vertex_of(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
@@ -136,12 +137,16 @@ PolyImport import_poly(const std::string& path, const std::string& text) {
                      " duplicates an earlier vertex; merged");
     vertex_of[i] = it->second;
   }
+  return vertex_of;
+}
 
-  // 2. Segments with boundary markers.
+// Segments with boundary markers; a repeated segment is dropped.
+std::vector<RawSegment> read_segments(PolyLines& lines, const std::string& path, const std::vector<RawVertex>& raw,
+                                      const std::vector<int>& vertex_of, const BoundaryModel& m) {
+  const long first = raw[0].number;
   const auto& seg_header = lines.next("the segment header '<#segments> <#markers>'");
   const long segment_count = lines.integer(seg_header, 0, "segment count");
   const bool seg_markers = seg_header.size() > 1 && lines.integer(seg_header, 1, "segment marker count") != 0;
-  struct RawSegment { long number; int a, b; long marker; };
   std::vector<RawSegment> segments;
   std::set<std::pair<int, int>> seen_segments;
   for (long i = 0; i < segment_count; ++i) {
@@ -165,82 +170,98 @@ PolyImport import_poly(const std::string& path, const std::string& text) {
     }
     segments.push_back({number, a, b, marker});
   }
-  // 2b. As Triangle: a segment through a vertex is split there, so collinear segments that overlap
-  // share the overlap once (the later one's copy is dropped) instead of running over each other.
-  {
-    std::vector<int> by_x(m.vertices.size());
-    for (std::size_t v = 0; v < by_x.size(); ++v) by_x[v] = int(v);
-    std::sort(by_x.begin(), by_x.end(), [&](int u, int v) { return m.vertices[u].x < m.vertices[v].x; });
-    std::set<std::pair<int, int>> kept;
-    std::vector<RawSegment> split;
-    split.reserve(segments.size());
-    for (const RawSegment& s : segments) {
-      const Vec2 a = m.vertices[s.a], b = m.vertices[s.b], ab = b - a;
-      const double len2 = dot(ab, ab);
-      std::vector<std::pair<double, int>> inner;  // (parameter along s, vertex)
-      const auto lo = std::lower_bound(by_x.begin(), by_x.end(), std::min(a.x, b.x),
-                                       [&](int v, double x) { return m.vertices[v].x < x; });
-      for (auto it = lo; it != by_x.end() && m.vertices[*it].x <= std::max(a.x, b.x); ++it) {
-        const int v = *it;
-        if (v == s.a || v == s.b) continue;
-        const Vec2 p = m.vertices[v];
-        const double t = dot(p - a, ab) / len2;
-        if (!(t > 0 && t < 1)) continue;
-        if (std::fabs(orient2d(a, b, p)) > collinear_tolerance * len2) continue;  // |cross| <= tol |ab|^2: distance <= tol |ab|
-        inner.emplace_back(t, v);
-      }
-      if (!inner.empty()) {
-        std::sort(inner.begin(), inner.end());
-        std::string through;
-        for (std::size_t i = 0; i < inner.size() && i < 3; ++i)
-          through += (i ? ", " : "") + point_text(m.vertices[inner[i].second]);
-        if (inner.size() > 3) through += " and " + std::to_string(inner.size() - 3) + " more";
-        log_warning(path + ": segment " + std::to_string(s.number) + " passes through the vertices at " + through +
-                    "; split there, as Triangle does");
-      }
-      int from = s.a;
-      inner.emplace_back(1.0, s.b);
-      for (const auto& [t, v] : inner) {
-        if (kept.insert({std::min(from, v), std::max(from, v)}).second)
-          split.push_back({s.number, from, v, s.marker});
-        else
-          log_warning(path + ": segment " + std::to_string(s.number) + " overlaps another segment from " +
-                      point_text(m.vertices[from]) + " to " + point_text(m.vertices[v]) + "; merged, as Triangle does");
-        from = v;
-      }
-    }
-    segments.swap(split);
-  }
+  return segments;
+}
 
-  // 3. Holes, then the optional regional attributes and area constraints.
-  if (!lines.at_end()) {
-    const long hole_count = lines.integer(lines.next("the hole count"), 0, "hole count");
-    for (long i = 0; i < hole_count; ++i) {
-      const auto& t = lines.next("hole " + std::to_string(i + 1) + " of " + std::to_string(hole_count));
-      m.holes.push_back({lines.number(t, 1, "x of hole " + t[0]), lines.number(t, 2, "y of hole " + t[0])});
+// The vertices strictly inside segment s (within collinear_tolerance of it), by their parameter
+// along it; `by_x` is the vertices sorted by x.
+std::vector<std::pair<double, int>> vertices_on_segment(const RawSegment& s, const std::vector<int>& by_x,
+                                                        const BoundaryModel& m) {
+  const Vec2 a = m.vertices[s.a], b = m.vertices[s.b], ab = b - a;
+  const double len2 = dot(ab, ab);
+  std::vector<std::pair<double, int>> inner;  // (parameter along s, vertex)
+  const auto lo = std::lower_bound(by_x.begin(), by_x.end(), std::min(a.x, b.x),
+                                   [&](int v, double x) { return m.vertices[v].x < x; });
+  for (auto it = lo; it != by_x.end() && m.vertices[*it].x <= std::max(a.x, b.x); ++it) {
+    const int v = *it;
+    if (v == s.a || v == s.b) continue;
+    const Vec2 p = m.vertices[v];
+    const double t = dot(p - a, ab) / len2;
+    if (!(t > 0 && t < 1)) continue;
+    if (std::fabs(orient2d(a, b, p)) > collinear_tolerance * len2) continue;  // |cross| <= tol |ab|^2: distance <= tol |ab|
+    inner.emplace_back(t, v);
+  }
+  std::sort(inner.begin(), inner.end());
+  return inner;
+}
+
+// As Triangle: a segment through a vertex is split there, so collinear segments that overlap
+// share the overlap once (the later one's copy is dropped) instead of running over each other.
+void split_at_vertices(std::vector<RawSegment>& segments, const std::string& path, const BoundaryModel& m) {
+  std::vector<int> by_x(m.vertices.size());
+  for (std::size_t v = 0; v < by_x.size(); ++v) by_x[v] = int(v);
+  std::sort(by_x.begin(), by_x.end(), [&](int u, int v) { return m.vertices[u].x < m.vertices[v].x; });
+  std::set<std::pair<int, int>> kept;
+  std::vector<RawSegment> split;
+  split.reserve(segments.size());
+  for (const RawSegment& s : segments) {
+    std::vector<std::pair<double, int>> inner = vertices_on_segment(s, by_x, m);
+    if (!inner.empty()) {
+      std::string through;
+      for (std::size_t i = 0; i < inner.size() && i < 3; ++i)
+        through += (i ? ", " : "") + point_text(m.vertices[inner[i].second]);
+      if (inner.size() > 3) through += " and " + std::to_string(inner.size() - 3) + " more";
+      log_warning(path + ": segment " + std::to_string(s.number) + " passes through the vertices at " + through +
+                  "; split there, as Triangle does");
+    }
+    int from = s.a;
+    inner.emplace_back(1.0, s.b);
+    for (const auto& [t, v] : inner) {
+      if (kept.insert({std::min(from, v), std::max(from, v)}).second)
+        split.push_back({s.number, from, v, s.marker});
+      else
+        log_warning(path + ": segment " + std::to_string(s.number) + " overlaps another segment from " +
+                    point_text(m.vertices[from]) + " to " + point_text(m.vertices[v]) + "; merged, as Triangle does");
+      from = v;
     }
   }
+  segments.swap(split);
+}
+
+void read_holes(PolyLines& lines, BoundaryModel& m) {
+  if (lines.at_end()) return;
+  const long hole_count = lines.integer(lines.next("the hole count"), 0, "hole count");
+  for (long i = 0; i < hole_count; ++i) {
+    const auto& t = lines.next("hole " + std::to_string(i + 1) + " of " + std::to_string(hole_count));
+    m.holes.push_back({lines.number(t, 1, "x of hole " + t[0]), lines.number(t, 2, "y of hole " + t[0])});
+  }
+}
+
+// The optional regional attributes and area constraints; returns the materials they name.
+std::set<std::string> read_regions(PolyLines& lines, BoundaryModel& m) {
   std::set<std::string> attribute_materials;
-  if (!lines.at_end()) {
-    const long region_count = lines.integer(lines.next("the regional attribute count"), 0, "region count");
-    for (long i = 0; i < region_count; ++i) {
-      const auto& t = lines.next("region " + std::to_string(i + 1) + " of " + std::to_string(region_count));
-      const std::string name = "region " + t[0];
-      RegionDef region;
-      region.name = "region-" + t[0];
-      region.seed = Vec2{lines.number(t, 1, "x of " + name), lines.number(t, 2, "y of " + name)};
-      if (t.size() < 4) lines.fail(name + " has no regional attribute or area constraint");
-      const double attribute = lines.number(t, 3, "attribute of " + name);
-      // As Triangle: a single value after the coordinates is both the attribute and the area bound.
-      const double area = t.size() > 4 ? lines.number(t, 4, "area constraint of " + name) : attribute;
-      region.material = "attr-" + number_text(attribute);
-      if (area > 0) region.max_size = std::sqrt(4.0 * area / std::sqrt(3.0));
-      attribute_materials.insert(region.material);
-      m.regions.push_back(region);
-    }
+  if (lines.at_end()) return attribute_materials;
+  const long region_count = lines.integer(lines.next("the regional attribute count"), 0, "region count");
+  for (long i = 0; i < region_count; ++i) {
+    const auto& t = lines.next("region " + std::to_string(i + 1) + " of " + std::to_string(region_count));
+    const std::string name = "region " + t[0];
+    RegionDef region;
+    region.name = "region-" + t[0];
+    region.seed = Vec2{lines.number(t, 1, "x of " + name), lines.number(t, 2, "y of " + name)};
+    if (t.size() < 4) lines.fail(name + " has no regional attribute or area constraint");
+    const double attribute = lines.number(t, 3, "attribute of " + name);
+    // As Triangle: a single value after the coordinates is both the attribute and the area bound.
+    const double area = t.size() > 4 ? lines.number(t, 4, "area constraint of " + name) : attribute;
+    region.material = "attr-" + number_text(attribute);
+    if (area > 0) region.max_size = std::sqrt(4.0 * area / std::sqrt(3.0));
+    attribute_materials.insert(region.material);
+    m.regions.push_back(region);
   }
+  return attribute_materials;
+}
 
-  // 4. Pieces, groups and entities; vertices on no segment are fixed nodes.
+// Pieces, groups (one per marker) and entities; vertices on no segment are fixed nodes.
+void add_pieces(const std::vector<RawSegment>& segments, BoundaryModel& m) {
   std::map<long, int> group_of_marker;
   for (const RawSegment& s : segments) group_of_marker.emplace(s.marker, 0);
   for (auto& [marker, id] : group_of_marker) {
@@ -261,9 +282,11 @@ PolyImport import_poly(const std::string& path, const std::string& text) {
   }
   for (std::size_t v = 0; v < m.vertices.size(); ++v)
     if (!on_segment[v]) m.fixed_vertices.push_back(int(v));
+}
 
-  // 5. The system: one material per regional attribute, "default" for faces no region names.
-  SystemFile& sys = result.system;
+// The system: one material per regional attribute, "default" for faces no region names.
+SystemFile poly_system(const BoundaryModel& m, const std::set<std::string>& attribute_materials) {
+  SystemFile sys;
   sys.groups = m.groups;
   sys.materials.push_back({1, "default"});
   for (const std::string& name : attribute_materials) {
@@ -272,6 +295,24 @@ PolyImport import_poly(const std::string& path, const std::string& text) {
     props.name = name;
     sys.materials.push_back(props);
   }
+  return sys;
+}
+
+}  // namespace
+
+PolyImport import_poly(const std::string& path, const std::string& text) {
+  PolyImport result;
+  BoundaryModel& m = result.model;
+  m.source = path;
+  PolyLines lines(path, text);
+  const std::vector<RawVertex> raw = read_poly_vertices(lines, path);   // 1. vertices
+  const std::vector<int> vertex_of = merge_vertices(raw, path, m);
+  std::vector<RawSegment> segments = read_segments(lines, path, raw, vertex_of, m);  // 2. segments
+  split_at_vertices(segments, path, m);
+  read_holes(lines, m);                                                 // 3. holes, regions
+  const std::set<std::string> attribute_materials = read_regions(lines, m);
+  add_pieces(segments, m);                                              // 4. pieces and groups
+  result.system = poly_system(m, attribute_materials);                  // 5. the system
   return result;
 }
 

@@ -194,139 +194,167 @@ std::string fill_rule_of(const Element& e) {
 
 Vec2 flip(Vec2 p) { return {p.x, -p.y}; }
 
+// SVG 1.1 appendix F.6.5: an elliptical arc from endpoint to centre parametrisation, as a curve
+// of t in [0, 1] from p0 to p.
+std::function<Vec2(double)> elliptical_arc(Vec2 p0, Vec2 p, double rx, double ry, double phi, bool large, bool sweep) {
+  const double cp = std::cos(phi), sp = std::sin(phi);
+  const double dx = (p0.x - p.x) / 2, dy = (p0.y - p.y) / 2;
+  const double x1 = cp * dx + sp * dy, y1 = -sp * dx + cp * dy;
+  const double lambda = x1 * x1 / (rx * rx) + y1 * y1 / (ry * ry);
+  if (lambda > 1) {
+    rx *= std::sqrt(lambda);
+    ry *= std::sqrt(lambda);
+  }
+  const double num = rx * rx * ry * ry - rx * rx * y1 * y1 - ry * ry * x1 * x1;
+  const double den = rx * rx * y1 * y1 + ry * ry * x1 * x1;
+  double k = std::sqrt(std::fmax(0.0, num / den));
+  if (large == sweep) k = -k;
+  const double cx1 = k * rx * y1 / ry, cy1 = -k * ry * x1 / rx;
+  const Vec2 centre{cp * cx1 - sp * cy1 + (p0.x + p.x) / 2, sp * cx1 + cp * cy1 + (p0.y + p.y) / 2};
+  auto angle = [](double ux, double uy, double vx, double vy) { return std::atan2(ux * vy - uy * vx, ux * vx + uy * vy); };
+  const double theta1 = angle(1, 0, (x1 - cx1) / rx, (y1 - cy1) / ry);
+  double delta = angle((x1 - cx1) / rx, (y1 - cy1) / ry, (-x1 - cx1) / rx, (-y1 - cy1) / ry);
+  if (!sweep && delta > 0) delta -= 2 * std::numbers::pi;
+  if (sweep && delta < 0) delta += 2 * std::numbers::pi;
+  return [=](double t) {
+    const double a = theta1 + delta * t;
+    if (t <= 0) return p0;
+    if (t >= 1) return p;
+    return Vec2{centre.x + rx * std::cos(a) * cp - ry * std::sin(a) * sp,
+                centre.y + rx * std::cos(a) * sp + ry * std::sin(a) * cp};
+  };
+}
+
+// Reads path data `d` command by command into pieces, mapped by `m` and then y-flipped.
+class PathDataParser {
+ public:
+  PathDataParser(const std::string& d, const Affine& m, const std::string& where, std::vector<ImportedPiece>& pieces)
+      : scan_(d), m_(m), where_(where), pieces_(pieces) {}
+
+  void run() {
+    while (!scan_.at_end()) {
+      read_command();
+      const bool rel = std::islower(static_cast<unsigned char>(command_));
+      const char cmd = char(std::toupper(static_cast<unsigned char>(command_)));
+      base_ = rel ? current_ : Vec2{0, 0};
+      switch (cmd) {
+        case 'M':
+          current_ = start_ = point();
+          command_ = rel ? 'l' : 'L';  // further pairs are linetos
+          break;
+        case 'L': line_to(point()); break;
+        case 'H': line_to({(rel ? current_.x : 0) + scan_.number(where_), current_.y}); break;
+        case 'V': line_to({current_.x, (rel ? current_.y : 0) + scan_.number(where_)}); break;
+        case 'C':
+        case 'S': cubic(cmd); break;
+        case 'Q':
+        case 'T': quadratic(cmd); break;
+        case 'A': arc(); break;
+        case 'Z': close(); break;
+      }
+      previous_ = cmd;
+    }
+  }
+
+ private:
+  // A command letter, or more numbers for the current command.
+  void read_command() {
+    if (!scan_.at_number()) {
+      command_ = scan_.take();
+      if (!std::strchr("MmLlHhVvCcSsQqTtAaZz", command_))
+        throw InputError(where_ + ": unknown path command '" + std::string(1, command_) + "' at character " +
+                         std::to_string(scan_.position() - 1));
+    } else if (command_ == 0) {
+      throw InputError(where_ + ": path data must start with a moveto (M or m)");
+    }
+  }
+
+  Vec2 point() {
+    const double x = scan_.number(where_), y = scan_.number(where_);
+    return Vec2{base_.x + x, base_.y + y};
+  }
+
+  std::string name(const char* kind) { return where_ + " segment " + std::to_string(++segment_) + " (" + kind + ")"; }
+
+  void add_line(Vec2 a, Vec2 b) {
+    if (a == b) return;
+    pieces_.push_back({std::make_shared<LineCurve>(flip(m_(a)), flip(m_(b))), name("line"), ""});
+  }
+
+  void add_curve(std::function<Vec2(double)> local, const char* kind) {
+    auto eval = [m = m_, local](double t) { return flip(m(local(t))); };
+    pieces_.push_back({std::make_shared<ParametricCurve>(eval, 0.0, 1.0), name(kind), ""});
+  }
+
+  void line_to(Vec2 p) {
+    add_line(current_, p);
+    current_ = p;
+  }
+
+  // The first control point of a smooth curve (S, T): the last one reflected, after a curve of
+  // the same kind; else the current point.
+  Vec2 reflected_control(char a, char b) const {
+    return (previous_ == a || previous_ == b) ? Vec2{2 * current_.x - last_control_.x, 2 * current_.y - last_control_.y}
+                                              : current_;
+  }
+
+  void cubic(char cmd) {
+    const Vec2 c1 = cmd == 'C' ? point() : reflected_control('C', 'S');
+    const Vec2 c2 = point(), p = point(), p0 = current_;
+    add_curve([=](double t) {
+      const double u = 1 - t;
+      return Vec2{u * u * u * p0.x + 3 * u * u * t * c1.x + 3 * u * t * t * c2.x + t * t * t * p.x,
+                  u * u * u * p0.y + 3 * u * u * t * c1.y + 3 * u * t * t * c2.y + t * t * t * p.y};
+    }, "cubic Bezier");
+    last_control_ = c2;
+    current_ = p;
+  }
+
+  void quadratic(char cmd) {
+    const Vec2 c = cmd == 'Q' ? point() : reflected_control('Q', 'T');
+    const Vec2 p = point(), p0 = current_;
+    add_curve([=](double t) {
+      const double u = 1 - t;
+      return Vec2{u * u * p0.x + 2 * u * t * c.x + t * t * p.x, u * u * p0.y + 2 * u * t * c.y + t * t * p.y};
+    }, "quadratic Bezier");
+    last_control_ = c;
+    current_ = p;
+  }
+
+  void arc() {
+    const double rx = std::fabs(scan_.number(where_)), ry = std::fabs(scan_.number(where_));
+    const double phi = scan_.number(where_) * std::numbers::pi / 180;
+    const bool large = scan_.flag(where_), sweep = scan_.flag(where_);
+    const Vec2 p = point(), p0 = current_;
+    current_ = p;
+    if (p0 == p) return;
+    if (rx == 0 || ry == 0) {
+      add_line(p0, p);
+      return;
+    }
+    add_curve(elliptical_arc(p0, p, rx, ry, phi, large, sweep), "elliptical arc");
+  }
+
+  void close() {
+    add_line(current_, start_);
+    current_ = start_;
+    // Closepath takes no numbers; without this check the scanner would never move on.
+    if (scan_.at_number())
+      throw InputError(where_ + ": numbers after closepath (Z) at character " + std::to_string(scan_.position()));
+  }
+
+  NumberScanner scan_;
+  const Affine& m_;
+  const std::string& where_;
+  std::vector<ImportedPiece>& pieces_;
+  Vec2 current_{0, 0}, start_{0, 0}, last_control_{0, 0}, base_{0, 0};
+  char command_ = 0, previous_ = 0;
+  int segment_ = 0;
+};
+
 // Appends the closed subpaths of path data `d`, mapped by `m` and then y-flipped, as pieces.
 void parse_path_data(const std::string& d, const Affine& m, const std::string& where, std::vector<ImportedPiece>& pieces) {
-  NumberScanner scan(d);
-  Vec2 current{0, 0}, start{0, 0}, last_control{0, 0};
-  char command = 0, previous = 0;
-  int segment = 0;
-  auto name = [&](const char* kind) { return where + " segment " + std::to_string(++segment) + " (" + kind + ")"; };
-  auto add_line = [&](Vec2 a, Vec2 b) {
-    if (a == b) return;
-    pieces.push_back({std::make_shared<LineCurve>(flip(m(a)), flip(m(b))), name("line"), ""});
-  };
-  auto add_curve = [&](std::function<Vec2(double)> local, const char* kind) {
-    auto eval = [m, local](double t) { return flip(m(local(t))); };
-    pieces.push_back({std::make_shared<ParametricCurve>(eval, 0.0, 1.0), name(kind), ""});
-  };
-  while (!scan.at_end()) {
-    if (!scan.at_number()) {
-      command = scan.take();
-      if (!std::strchr("MmLlHhVvCcSsQqTtAaZz", command))
-        throw InputError(where + ": unknown path command '" + std::string(1, command) + "' at character " +
-                         std::to_string(scan.position() - 1));
-    } else if (command == 0) {
-      throw InputError(where + ": path data must start with a moveto (M or m)");
-    }
-    const bool rel = std::islower(static_cast<unsigned char>(command));
-    const char cmd = char(std::toupper(static_cast<unsigned char>(command)));
-    const Vec2 base = rel ? current : Vec2{0, 0};
-    auto point = [&]() {
-      const double x = scan.number(where), y = scan.number(where);
-      return Vec2{base.x + x, base.y + y};
-    };
-    switch (cmd) {
-      case 'M':
-        current = start = point();
-        command = rel ? 'l' : 'L';  // further pairs are linetos
-        break;
-      case 'L': {
-        const Vec2 p = point();
-        add_line(current, p);
-        current = p;
-        break;
-      }
-      case 'H': {
-        const Vec2 p{(rel ? current.x : 0) + scan.number(where), current.y};
-        add_line(current, p);
-        current = p;
-        break;
-      }
-      case 'V': {
-        const Vec2 p{current.x, (rel ? current.y : 0) + scan.number(where)};
-        add_line(current, p);
-        current = p;
-        break;
-      }
-      case 'C':
-      case 'S': {
-        Vec2 c1;
-        if (cmd == 'C') c1 = point();
-        else c1 = (previous == 'C' || previous == 'S') ? Vec2{2 * current.x - last_control.x, 2 * current.y - last_control.y} : current;
-        const Vec2 c2 = point(), p = point(), p0 = current;
-        add_curve([=](double t) {
-          const double u = 1 - t;
-          return Vec2{u * u * u * p0.x + 3 * u * u * t * c1.x + 3 * u * t * t * c2.x + t * t * t * p.x,
-                      u * u * u * p0.y + 3 * u * u * t * c1.y + 3 * u * t * t * c2.y + t * t * t * p.y};
-        }, "cubic Bezier");
-        last_control = c2;
-        current = p;
-        break;
-      }
-      case 'Q':
-      case 'T': {
-        Vec2 c;
-        if (cmd == 'Q') c = point();
-        else c = (previous == 'Q' || previous == 'T') ? Vec2{2 * current.x - last_control.x, 2 * current.y - last_control.y} : current;
-        const Vec2 p = point(), p0 = current;
-        add_curve([=](double t) {
-          const double u = 1 - t;
-          return Vec2{u * u * p0.x + 2 * u * t * c.x + t * t * p.x, u * u * p0.y + 2 * u * t * c.y + t * t * p.y};
-        }, "quadratic Bezier");
-        last_control = c;
-        current = p;
-        break;
-      }
-      case 'A': {
-        double rx = std::fabs(scan.number(where)), ry = std::fabs(scan.number(where));
-        const double phi = scan.number(where) * std::numbers::pi / 180;
-        const bool large = scan.flag(where), sweep = scan.flag(where);
-        const Vec2 p = point(), p0 = current;
-        current = p;
-        if (p0 == p) break;
-        if (rx == 0 || ry == 0) {
-          add_line(p0, p);
-          break;
-        }
-        // SVG 1.1 appendix F.6.5: endpoint to centre parametrisation.
-        const double cp = std::cos(phi), sp = std::sin(phi);
-        const double dx = (p0.x - p.x) / 2, dy = (p0.y - p.y) / 2;
-        const double x1 = cp * dx + sp * dy, y1 = -sp * dx + cp * dy;
-        const double lambda = x1 * x1 / (rx * rx) + y1 * y1 / (ry * ry);
-        if (lambda > 1) {
-          rx *= std::sqrt(lambda);
-          ry *= std::sqrt(lambda);
-        }
-        const double num = rx * rx * ry * ry - rx * rx * y1 * y1 - ry * ry * x1 * x1;
-        const double den = rx * rx * y1 * y1 + ry * ry * x1 * x1;
-        double k = std::sqrt(std::fmax(0.0, num / den));
-        if (large == sweep) k = -k;
-        const double cx1 = k * rx * y1 / ry, cy1 = -k * ry * x1 / rx;
-        const Vec2 centre{cp * cx1 - sp * cy1 + (p0.x + p.x) / 2, sp * cx1 + cp * cy1 + (p0.y + p.y) / 2};
-        auto angle = [](double ux, double uy, double vx, double vy) { return std::atan2(ux * vy - uy * vx, ux * vx + uy * vy); };
-        const double theta1 = angle(1, 0, (x1 - cx1) / rx, (y1 - cy1) / ry);
-        double delta = angle((x1 - cx1) / rx, (y1 - cy1) / ry, (-x1 - cx1) / rx, (-y1 - cy1) / ry);
-        if (!sweep && delta > 0) delta -= 2 * std::numbers::pi;
-        if (sweep && delta < 0) delta += 2 * std::numbers::pi;
-        add_curve([=](double t) {
-          const double a = theta1 + delta * t;
-          if (t <= 0) return p0;
-          if (t >= 1) return p;
-          return Vec2{centre.x + rx * std::cos(a) * cp - ry * std::sin(a) * sp,
-                      centre.y + rx * std::cos(a) * sp + ry * std::sin(a) * cp};
-        }, "elliptical arc");
-        break;
-      }
-      case 'Z':
-        add_line(current, start);
-        current = start;
-        // Closepath takes no numbers; without this check the scanner would never move on.
-        if (scan.at_number())
-          throw InputError(where + ": numbers after closepath (Z) at character " + std::to_string(scan.position()));
-        break;
-    }
-    previous = cmd;
-  }
+  PathDataParser(d, m, where, pieces).run();
 }
 
 }  // namespace
