@@ -580,6 +580,171 @@ void add_short_piece_samples(const BoundaryModel& model, const DiscretisationOpt
       h.add_sample(model.vertices[v], shortest[v]);
 }
 
+// The spacings the feature-size rounds work between.
+struct SpacingBounds {
+  double h0;             // the boundary resolution's spacing, the largest there is
+  double floor;          // the smallest spacing a gap asks for
+  double floor_wedge;    // the smallest at a gap between connected pieces (a wedge)
+};
+
+// Resource guard, before any point is made: at spacing h0 (the largest there is) the boundary
+// gets about sum(length / h0) points; feature-size rounds only add to that, and are checked
+// after each round.
+void check_boundary_size(const BoundaryModel& model, const DiscretisationOptions& options, double h0) {
+  double total_length = 0, estimate = double(model.vertices.size());
+  for (const Piece& piece : model.pieces) {
+    const double length = piece.curve->length();
+    total_length += length;
+    estimate += std::max(double(options.min_segments_curve), length / h0);
+  }
+  if (estimate > options.max_boundary_nodes)
+    throw InputError(model.source + ": boundary resolution " + std::to_string(model.boundary_resolution) + " gives h0 = " +
+                     format_number(h0) + " on " + format_number(total_length) + " of boundary: about " +
+                     format_number(std::round(estimate)) + " boundary points, more than the limit of " +
+                     format_number(options.max_boundary_nodes) +
+                     "; lower the boundary resolution, or raise the limit with --max-boundary-nodes N");
+}
+
+void check_point_count(const BoundaryModel& model, const DiscretisationOptions& options, std::size_t points, int round) {
+  if (double(points) > options.max_boundary_nodes)
+    throw InputError(model.source + ": the feature-size refinement (round " + std::to_string(round) + ") gives " +
+                     std::to_string(points) + " boundary points, more than the limit of " +
+                     format_number(options.max_boundary_nodes) +
+                     "; lower the boundary resolution, or raise the limit with --max-boundary-nodes N");
+}
+
+// Sharp sectors at vertices of 3+ pieces depend only on the boundary's shape: their spacing
+// samples go in before the feature-size rounds, which then measure the gaps on that spacing.
+// Rebuilds `d` when they add samples; returns the sector tips.
+PieceTips add_sector_samples(const BoundaryModel& model, const DiscretisationOptions& options, const SpacingBounds& b,
+                             SizeFunction& h, Discrete& d) {
+  PieceTips sectors(model.pieces.size());
+  const std::size_t samples_before_sectors = h.sample_count();
+  sector_tips(model, options.feature, d, b.h0, b.floor, b.floor_wedge, sectors, h);
+  if (h.sample_count() != samples_before_sectors) {
+    d = build(model, h, options);
+    check_point_count(model, options, d.geometry.points.size(), 1);
+  }
+  return sectors;
+}
+
+// One feature-size round's decisions: the spacing samples that bring each too-long segment at a
+// narrow gap down to its target, every sample decided against this round's h.
+std::vector<std::pair<Vec2, double>> gap_additions(const BoundaryModel& model, const DiscretisationOptions& options,
+                                                   const SpacingBounds& b, const SizeFunction& h, const Discrete& d,
+                                                   const std::vector<bool>& changed_pieces) {
+  const FeatureSizeOptions& fs = options.feature;
+  // A segment longer than its gap target is shrunk by the ratio, with this margin, next round.
+  constexpr double shrink_margin = 0.98;
+  constexpr double length_tolerance_rel = 1e-9;
+  // Gaps up to gap_spacings * h0 wide need a spacing below h0.
+  const double search_radius = fs.gap_spacings * b.h0;
+  std::vector<double> local_length;
+  std::vector<GapSample> samples = gap_samples(model, d, changed_pieces, local_length);
+  // Only a gap narrower than gap_spacings times the local segment length asks for a change.
+  constexpr double radius_margin = 1.01;
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    samples[k].radius = fs.gap_spacings * radius_margin * (local_length[k] > 0 ? local_length[k] : h(samples[k].p));
+  const std::vector<GapWidth> widths = gap_widths(gap_input(model, d), samples, search_radius, fs);
+  std::vector<std::pair<Vec2, double>> additions;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (!std::isfinite(widths[k].width)) continue;
+    const double floor = widths[k].connected ? b.floor_wedge : b.floor;
+    const double target = std::max(floor, widths[k].width / fs.gap_spacings);
+    // A free vertex has no segment: its neighbourhood follows h, so h itself must reach the target.
+    const double actual = local_length[k] > 0 ? local_length[k] : h(samples[k].p);
+    if (actual <= target * (1 + length_tolerance_rel)) continue;
+    // At the floor h cannot go lower: the segment there is as short as allowed.
+    if (h(samples[k].p) <= shrink_margin * floor * (1 + length_tolerance_rel)) continue;
+    // Scale h here by the ratio the segment is too long (segments follow h only on average).
+    const double value = shrink_margin * std::max(floor, std::min(target, h(samples[k].p) * target / actual));
+    additions.push_back({samples[k].p, value});
+  }
+  return additions;
+}
+
+// The feature-size rounds: measure the gaps, shrink h where a segment is too long for its gap,
+// rebuild, until nothing changes or fs.max_iterations; returns the rounds done.
+int refine_at_gaps(const BoundaryModel& model, const DiscretisationOptions& options, const SpacingBounds& b,
+                   SizeFunction& h, Discrete& d) {
+  int iterations = 1;
+  // Pieces whose points moved in the last round; the others' samples were satisfied and their
+  // gaps (between the same exact curves) are unchanged, so they are not measured again.
+  std::vector<bool> changed_pieces(model.pieces.size(), true);
+  for (; iterations < options.feature.max_iterations; ++iterations) {
+    const std::vector<std::pair<Vec2, double>> additions = gap_additions(model, options, b, h, d, changed_pieces);
+    for (const auto& [p, value] : additions) h.add_sample(p, value);
+    const std::size_t changes = additions.size();
+    const bool changed = changes > 0;
+    if (!changed) break;
+    Discrete next = build(model, h, options);
+    check_point_count(model, options, next.geometry.points.size(), iterations + 1);
+    for (std::size_t i = 0; i < model.pieces.size(); ++i) changed_pieces[i] = next.piece_positions[i] != d.piece_positions[i];
+    d = std::move(next);
+    log_verbose("feature size round " + std::to_string(iterations) + ": " + std::to_string(changes) + " changes, " + std::to_string(h.sample_count()) +
+                " reduced samples, smallest spacing " + std::to_string(h.min_value()));
+  }
+  return iterations;
+}
+
+// The rounds measured gaps on the full discretisation; the tip zones are cut from the final one
+// (rebuilding `d`). Returns the fan points of the cut tips.
+std::vector<Vec2> cut_tips(const BoundaryModel& model, const DiscretisationOptions& options, const BoundingBox& box,
+                           double h0, const PieceTips& sectors, const SizeFunction& h, Discrete& d) {
+  PieceTips tips = wedge_tips(model, options.feature, d, box, h0);  // two-piece vertices only: no end is in both
+  for (std::size_t i = 0; i < tips.size(); ++i)
+    for (int end = 0; end < 2; ++end)
+      if (sectors[i][end].sin_angle > 0 && !(tips[i][end].sin_angle > 0)) tips[i][end] = sectors[i][end];
+  if (std::any_of(tips.begin(), tips.end(), [](const auto& t) { return t[0].sin_angle > 0 || t[1].sin_angle > 0; }))
+    d = build(model, h, options, &tips);
+  return tip_fans(model, tips, d);
+}
+
+// The geometry file's copy of the model's settings and names; fan points are free points after
+// the boundary's: fixed mesh nodes (spacing h(p) below).
+void copy_model(const BoundaryModel& model, double h0, const std::vector<Vec2>& fan_points, GeometryFile& g) {
+  g.source = model.source;
+  g.units = model.units;
+  g.boundary_resolution = model.boundary_resolution;
+  g.physics_resolution = model.physics_resolution;
+  g.h0 = h0;
+  g.entities = model.entities;
+  g.groups = model.groups;
+  g.regions = model.regions;
+  g.default_material = model.default_material;
+  g.holes = model.holes;
+  g.fixed_points = model.fixed_vertices;
+  for (const Vec2& p : fan_points) {
+    g.fixed_points.push_back(int(g.points.size()));
+    g.points.push_back(p);
+  }
+  g.convex_hull = model.convex_hull;
+}
+
+// Per-point spacing: the mean length of the point's segments, or h(p) for a free point; a point
+// beside a cut wedge tip leaves that tip segment out (its spacing is the one along the wedge).
+void set_point_spacing(const std::vector<bool>& tip_segment, const SizeFunction& h, GeometryFile& g) {
+  std::vector<double> sum(g.points.size(), 0.0), tip_sum(g.points.size(), 0.0);
+  std::vector<int> count(g.points.size(), 0), tip_count(g.points.size(), 0);
+  for (std::size_t k = 0; k < g.segments.size(); ++k) {
+    const GeometrySegment& s = g.segments[k];
+    const double len = distance(g.points[s.a], g.points[s.b]);
+    const bool tip = k < tip_segment.size() && tip_segment[k];
+    auto& sums = tip ? tip_sum : sum;
+    auto& counts = tip ? tip_count : count;
+    sums[s.a] += len; sums[s.b] += len;
+    ++counts[s.a]; ++counts[s.b];
+  }
+  for (std::size_t i = 0; i < g.points.size(); ++i)
+    if (count[i] == 0) {
+      sum[i] = tip_sum[i];
+      count[i] = tip_count[i];
+    }
+  g.spacing.resize(g.points.size());
+  for (std::size_t i = 0; i < g.points.size(); ++i)
+    g.spacing[i] = count[i] > 0 ? sum[i] / count[i] : h(g.points[i]);
+}
+
 }  // namespace
 
 BoundingBox model_bounding_box(const BoundaryModel& model) {
@@ -599,141 +764,22 @@ GeometryFile discretise(const BoundaryModel& model, const DiscretisationOptions&
   const double h0 = box.largest_extent() / model.boundary_resolution;
   const FeatureSizeOptions& fs = options.feature;
   const double h_floor = fs.min_spacing_ratio * h0;
-  const double h_floor_wedge = std::max(h_floor, fs.wedge_min_spacing_ratio * h0);
-  // Gaps up to gap_spacings * h0 wide need a spacing below h0.
-  const double search_radius = fs.gap_spacings * h0;
-  // A segment longer than its gap target is shrunk by the ratio, with this margin, next round.
-  constexpr double shrink_margin = 0.98;
-  constexpr double length_tolerance_rel = 1e-9;
-
-  // Resource guard, before any point is made: at spacing h0 (the largest there is) the boundary
-  // gets about sum(length / h0) points; feature-size rounds only add to that, and are checked
-  // after each round.
-  {
-    double total_length = 0, estimate = double(model.vertices.size());
-    for (const Piece& piece : model.pieces) {
-      const double length = piece.curve->length();
-      total_length += length;
-      estimate += std::max(double(options.min_segments_curve), length / h0);
-    }
-    if (estimate > options.max_boundary_nodes)
-      throw InputError(model.source + ": boundary resolution " + std::to_string(model.boundary_resolution) + " gives h0 = " +
-                       format_number(h0) + " on " + format_number(total_length) + " of boundary: about " +
-                       format_number(std::round(estimate)) + " boundary points, more than the limit of " +
-                       format_number(options.max_boundary_nodes) +
-                       "; lower the boundary resolution, or raise the limit with --max-boundary-nodes N");
-  }
-  auto check_point_count = [&](std::size_t points, int round) {
-    if (double(points) > options.max_boundary_nodes)
-      throw InputError(model.source + ": the feature-size refinement (round " + std::to_string(round) + ") gives " +
-                       std::to_string(points) + " boundary points, more than the limit of " +
-                       format_number(options.max_boundary_nodes) +
-                       "; lower the boundary resolution, or raise the limit with --max-boundary-nodes N");
-  };
+  const SpacingBounds bounds{h0, h_floor, std::max(h_floor, fs.wedge_min_spacing_ratio * h0)};
+  check_boundary_size(model, options, h0);
 
   SizeFunction h(box, h0, fs.grading);
   for (const auto& [p, value] : options.spacing_samples)
     if (value < h0) h.add_sample(p, std::max(h_floor, value));
   add_short_piece_samples(model, options, h, h_floor);
   Discrete d = build(model, h, options);
-  int iterations = 1;
-  check_point_count(d.geometry.points.size(), iterations);
-  // Sharp sectors at vertices of 3+ pieces depend only on the boundary's shape: their spacing
-  // samples go in before the feature-size rounds, which then measure the gaps on that spacing.
-  PieceTips sectors(model.pieces.size());
-  const std::size_t samples_before_sectors = h.sample_count();
-  sector_tips(model, fs, d, h0, h_floor, h_floor_wedge, sectors, h);
-  if (h.sample_count() != samples_before_sectors) {
-    d = build(model, h, options);
-    check_point_count(d.geometry.points.size(), iterations);
-  }
-  std::vector<double> local_length;
-  // Pieces whose points moved in the last round; the others' samples were satisfied and their
-  // gaps (between the same exact curves) are unchanged, so they are not measured again.
-  std::vector<bool> changed_pieces(model.pieces.size(), true);
-  for (; iterations < fs.max_iterations; ++iterations) {
-    std::vector<GapSample> samples = gap_samples(model, d, changed_pieces, local_length);
-    // Only a gap narrower than gap_spacings times the local segment length asks for a change.
-    constexpr double radius_margin = 1.01;
-    for (std::size_t k = 0; k < samples.size(); ++k)
-      samples[k].radius = fs.gap_spacings * radius_margin * (local_length[k] > 0 ? local_length[k] : h(samples[k].p));
-    const std::vector<GapWidth> widths = gap_widths(gap_input(model, d), samples, search_radius, fs);
-    // Decide every sample against this round's h, then add them all.
-    std::vector<std::pair<Vec2, double>> additions;
-    for (std::size_t k = 0; k < samples.size(); ++k) {
-      if (!std::isfinite(widths[k].width)) continue;
-      const double floor = widths[k].connected ? h_floor_wedge : h_floor;
-      const double target = std::max(floor, widths[k].width / fs.gap_spacings);
-      // A free vertex has no segment: its neighbourhood follows h, so h itself must reach the target.
-      const double actual = local_length[k] > 0 ? local_length[k] : h(samples[k].p);
-      if (actual <= target * (1 + length_tolerance_rel)) continue;
-      // At the floor h cannot go lower: the segment there is as short as allowed.
-      if (h(samples[k].p) <= shrink_margin * floor * (1 + length_tolerance_rel)) continue;
-      // Scale h here by the ratio the segment is too long (segments follow h only on average).
-      const double value = shrink_margin * std::max(floor, std::min(target, h(samples[k].p) * target / actual));
-      additions.push_back({samples[k].p, value});
-    }
-    for (const auto& [p, value] : additions) h.add_sample(p, value);
-    const std::size_t changes = additions.size();
-    const bool changed = changes > 0;
-    if (!changed) break;
-    Discrete next = build(model, h, options);
-    check_point_count(next.geometry.points.size(), iterations + 1);
-    for (std::size_t i = 0; i < model.pieces.size(); ++i) changed_pieces[i] = next.piece_positions[i] != d.piece_positions[i];
-    d = std::move(next);
-    log_verbose("feature size round " + std::to_string(iterations) + ": " + std::to_string(changes) + " changes, " + std::to_string(h.sample_count()) +
-                " reduced samples, smallest spacing " + std::to_string(h.min_value()));
-  }
-
-  // The rounds measured gaps on the full discretisation; the tip zones are cut from the final one.
-  PieceTips tips = wedge_tips(model, fs, d, box, h0);  // two-piece vertices only: no end is in both
-  for (std::size_t i = 0; i < tips.size(); ++i)
-    for (int end = 0; end < 2; ++end)
-      if (sectors[i][end].sin_angle > 0 && !(tips[i][end].sin_angle > 0)) tips[i][end] = sectors[i][end];
-  if (std::any_of(tips.begin(), tips.end(), [](const auto& t) { return t[0].sin_angle > 0 || t[1].sin_angle > 0; }))
-    d = build(model, h, options, &tips);
-  const std::vector<Vec2> fan_points = tip_fans(model, tips, d);
+  check_point_count(model, options, d.geometry.points.size(), 1);
+  const PieceTips sectors = add_sector_samples(model, options, bounds, h, d);
+  const int iterations = refine_at_gaps(model, options, bounds, h, d);
+  const std::vector<Vec2> fan_points = cut_tips(model, options, box, h0, sectors, h, d);
 
   GeometryFile& g = d.geometry;
-  g.source = model.source;
-  g.units = model.units;
-  g.boundary_resolution = model.boundary_resolution;
-  g.physics_resolution = model.physics_resolution;
-  g.h0 = h0;
-  g.entities = model.entities;
-  g.groups = model.groups;
-  g.regions = model.regions;
-  g.default_material = model.default_material;
-  g.holes = model.holes;
-  g.fixed_points = model.fixed_vertices;
-  // Fan points are free points after the boundary's: fixed mesh nodes (spacing h(p) below).
-  for (const Vec2& p : fan_points) {
-    g.fixed_points.push_back(int(g.points.size()));
-    g.points.push_back(p);
-  }
-  g.convex_hull = model.convex_hull;
-  // Per-point spacing: the mean length of the point's segments, or h(p) for a free point; a point
-  // beside a cut wedge tip leaves that tip segment out (its spacing is the one along the wedge).
-  std::vector<double> sum(g.points.size(), 0.0), tip_sum(g.points.size(), 0.0);
-  std::vector<int> count(g.points.size(), 0), tip_count(g.points.size(), 0);
-  for (std::size_t k = 0; k < g.segments.size(); ++k) {
-    const GeometrySegment& s = g.segments[k];
-    const double len = distance(g.points[s.a], g.points[s.b]);
-    const bool tip = k < d.tip_segment.size() && d.tip_segment[k];
-    auto& sums = tip ? tip_sum : sum;
-    auto& counts = tip ? tip_count : count;
-    sums[s.a] += len; sums[s.b] += len;
-    ++counts[s.a]; ++counts[s.b];
-  }
-  for (std::size_t i = 0; i < g.points.size(); ++i)
-    if (count[i] == 0) {
-      sum[i] = tip_sum[i];
-      count[i] = tip_count[i];
-    }
-  g.spacing.resize(g.points.size());
-  for (std::size_t i = 0; i < g.points.size(); ++i)
-    g.spacing[i] = count[i] > 0 ? sum[i] / count[i] : h(g.points[i]);
-
+  copy_model(model, h0, fan_points, g);
+  set_point_spacing(d.tip_segment, h, g);
   resolve_loop_seeds(model, d.piece_points, g);
   if (report) {
     report->iterations = iterations;
