@@ -170,6 +170,361 @@ std::vector<std::vector<int>> slit_chains(const SegmentGraph& g, const std::vect
   return chains;
 }
 
+// A domain face traced into loops, with its signed area and smallest vertex id (the sort keys).
+struct Candidate {
+  int face;
+  FaceBoundary boundary;
+  double area;
+  int min_id;
+};
+
+// Splits the faces of one segment graph into regions; run() lists the steps. The members carry
+// what later steps refer to: which faces are in the domain, which region definition names each
+// face, the material ids.
+class RegionSplitter {
+ public:
+  RegionSplitter(const GeometryFile& geometry, const std::string& path, const SystemFile* system,
+                 const std::string& system_path, const SegmentGraph& graph, const PlanarFaces& faces)
+      : geometry_(geometry), path_(path), system_(system), system_path_(system_path), graph_(graph), faces_(faces),
+        n_faces_(faces.face_count()), in_domain_(n_faces_, 1), face_def_(n_faces_, -1), resolved_(n_faces_, -2),
+        region_of_face_(n_faces_, 0) {}
+
+  RegionSplit run() {
+    apply_holes();              // 1. hole seeds remove their face
+    name_faces();               // 2. region definitions name faces
+    number_materials();         // 3. material ids
+    trace_domain_faces();       // 4. trace every domain face
+    write_boundaries();         // 5. boundary files
+    place_fixed_points();       // 6. free vertices become fixed nodes of the region holding them
+    place_sources();            // 7. disc and point sources in the region holding their centre
+    log_verbose(path_ + ": " + std::to_string(split_.regions.size()) + " region(s), " +
+                std::to_string(graph_.edges.size()) + " segments, " + std::to_string(n_faces_) + " faces");
+    return std::move(split_);
+  }
+
+ private:
+  std::string face_label(int f) const;
+  std::string hole_label(std::size_t i) const;
+  std::string def_place(int d) const;
+  void apply_holes();
+  void name_faces();
+  std::vector<int> faces_named_by(const RegionDef& def) const;
+  int resolve(int f);
+  void number_materials();
+  int id_of_material(const std::string& name);
+  void trace_domain_faces();
+  [[noreturn]] void fail_no_region() const;
+  int group_of_half_edge(int h) const;
+  BoundaryFile boundary_file(const Candidate& cand, int K);
+  BoundaryLoop make_loop(const std::vector<int>& walk, bool outer, std::set<int>& groups_used) const;
+  void add_slits(const Candidate& cand, BoundaryFile& bf, std::set<int>& groups_used) const;
+  void write_boundaries();
+  void place_fixed_points();
+  void place_sources();
+
+  const GeometryFile& geometry_;
+  const std::string& path_;
+  const SystemFile* system_;
+  const std::string& system_path_;
+  const SegmentGraph& graph_;
+  const PlanarFaces& faces_;
+  const int n_faces_;
+  std::vector<char> in_domain_;
+  std::vector<std::string> removed_by_holes_;  // for the all-hole message
+  std::vector<int> face_def_;
+  std::vector<int> resolved_;
+  std::map<std::string, int> material_id_;
+  std::vector<Candidate> candidates_;
+  std::vector<int> region_of_face_;
+  std::set<std::string> used_names_;
+  RegionSplit split_;
+};
+
+// "the face inside entity outer" for messages: the entity of the face's outer loop.
+std::string RegionSplitter::face_label(int f) const {
+  const std::vector<int>& cycle = faces_.cycle(faces_.face_outer_cycle(f));
+  return cycle.empty() ? std::string("a face") : "the face inside " + graph_.entity_label(graph_.edges[cycle[0] >> 1].entity);
+}
+
+std::string RegionSplitter::hole_label(std::size_t i) const {
+  return "hole point " + std::to_string(i + 1) + " of " + std::to_string(geometry_.holes.size()) + " at " +
+         format_point(geometry_.holes[i]);
+}
+
+// " (seed point (x, y))" or " (entity ...)", for messages.
+std::string RegionSplitter::def_place(int d) const {
+  const RegionDef& def = geometry_.regions[d];
+  if (def.seed) return " (seed point " + format_point(*def.seed) + ")";
+  if (def.loop_entity) return " (" + graph_.entity_label(*def.loop_entity) + ")";
+  return std::string();
+}
+
+// A hole point outside every loop removes nothing: Triangle ignores it silently, and so does a
+// .poly here (with a warning, for Triangle's files); in a native problem it is refused as the
+// likely typo it is (docs/imports.md, the .poly section).
+void RegionSplitter::apply_holes() {
+  const bool triangle_conventions = rules_for_source(geometry_.source).allow_dangling;
+  for (std::size_t i = 0; i < geometry_.holes.size(); ++i) {
+    const Vec2 hole = geometry_.holes[i];
+    const int f = faces_.locate(hole);
+    if (f >= 0) {
+      if (in_domain_[f]) removed_by_holes_.push_back(hole_label(i) + " removes " + face_label(f));
+      in_domain_[f] = 0;
+    } else if (f == on_segment) {
+      log_warning(path_ + ": " + hole_label(i) + " lies on a segment and removes nothing");
+    } else if (triangle_conventions) {
+      log_warning(path_ + ": " + hole_label(i) + " lies outside every loop and removes nothing (ignored, as Triangle does)");
+    } else {
+      throw InputError(path_ + ": " + hole_label(i) + " lies outside every loop, so it cuts nothing out of the domain" +
+                       (geometry_.source.empty() ? std::string() : " (from " + geometry_.source + ")") +
+                       "; move it inside the loop it should make a hole of, or remove it");
+    }
+  }
+}
+
+// The faces one region definition names (none, with a warning, when it names nothing meshable).
+std::vector<int> RegionSplitter::faces_named_by(const RegionDef& def) const {
+  std::vector<int> named;
+  if (def.seed) {
+    const int f = faces_.locate(*def.seed);
+    if (f >= 0 && !in_domain_[f])
+      log_warning(path_ + ": region '" + def.name + "': seed point " + format_point(*def.seed) + " lies in a hole (" +
+                  face_label(f) + ", removed by a hole point); region ignored");
+    else if (f >= 0)
+      named.push_back(f);
+    else
+      log_warning(path_ + ": region '" + def.name + "': seed point " + format_point(*def.seed) +
+                  (f == on_segment ? " lies on a segment" : " lies outside every loop") + "; region ignored");
+  } else if (def.loop_entity) {
+    named = faces_inside_entity_loop(faces_, *def.loop_entity);
+    if (named.empty())
+      log_warning(path_ + ": region '" + def.name + "': " + graph_.entity_label(*def.loop_entity) +
+                  " bounds no face; region ignored");
+  } else {
+    log_warning(path_ + ": region '" + def.name + "' has neither a seed point nor a loop; ignored");
+  }
+  return named;
+}
+
+void RegionSplitter::name_faces() {
+  for (int d = 0; d < static_cast<int>(geometry_.regions.size()); ++d) {
+    const RegionDef& def = geometry_.regions[d];
+    for (int f : faces_named_by(def)) {
+      if (face_def_[f] >= 0 && face_def_[f] != d)
+        log_warning(path_ + ": regions '" + geometry_.regions[face_def_[f]].name + "'" + def_place(face_def_[f]) +
+                    " and '" + def.name + "'" + def_place(d) + " name the same face (" + face_label(f) + "); '" +
+                    def.name + "' wins");
+      face_def_[f] = d;
+    }
+  }
+}
+
+// Unnamed faces: the nearest enclosing named face (holes skipped), else the default material (-1).
+int RegionSplitter::resolve(int f) {
+  if (f < 0) return -1;
+  if (resolved_[f] != -2) return resolved_[f];
+  return resolved_[f] = face_def_[f] >= 0 && in_domain_[f] ? face_def_[f] : resolve(faces_.face_parent(f));
+}
+
+// Material ids: the geometry's material table (the system file's numbering, written beside it by
+// data_input), so the ids are the same with or without --system; a system file given must agree
+// with it. A geometry without the table: the system file's, else the order of first mention
+// (which need not be the system file's: fem2d then refuses the grid).
+void RegionSplitter::number_materials() {
+  if (system_) {
+    const std::string remedy = "pass the system file data_input wrote beside " + path_ + ", or rerun data_input";
+    std::vector<NamedId> system_materials;
+    for (const MaterialProps& m : system_->materials) system_materials.push_back({m.id, m.name});
+    check_names_agree("material", path_, named_ids(geometry_.materials), system_path_, system_materials, remedy);
+    check_names_agree("boundary group", path_, named_ids(geometry_.groups), system_path_, named_ids(system_->groups), remedy);
+  }
+  if (!geometry_.materials.empty())
+    for (const MaterialRef& m : geometry_.materials) material_id_.emplace(m.name, m.id);
+  else if (system_)
+    for (const MaterialProps& m : system_->materials) material_id_.emplace(m.name, m.id);
+  else
+    log_warning(path_ + ": no \"materials\" table (an older data_input wrote it): material ids follow the order of "
+                        "first mention; pass --system W/system.json to number them as the system file does");
+  if (geometry_.materials.empty() && (!system_ || system_->materials.empty())) {
+    for (const RegionDef& def : geometry_.regions) id_of_material(def.material);
+    id_of_material(geometry_.default_material);
+  }
+}
+
+int RegionSplitter::id_of_material(const std::string& name) {
+  if (auto it = material_id_.find(name); it != material_id_.end()) return it->second;
+  if (!geometry_.materials.empty() || (system_ && !system_->materials.empty()))
+    log_warning(path_ + ": material '" + name + "' is not in the material table; given a new id");
+  int next = 1;
+  for (const auto& [n, id] : material_id_) next = std::max(next, id + 1);
+  material_id_.emplace(name, next);
+  return next;
+}
+
+void RegionSplitter::trace_domain_faces() {
+  int dropped_slits = 0;
+  for (int f = 0; f < n_faces_; ++f) {
+    if (!in_domain_[f]) {
+      dropped_slits += static_cast<int>(trace_face(faces_, f).slit_edges.size());
+      continue;
+    }
+    FaceBoundary b = trace_face(faces_, f);
+    if (b.outer.size() != 1)
+      throw InputError(path_ + ": a face near " +
+                       format_point(graph_.points[faces_.tail(faces_.cycle(faces_.face_outer_cycle(f))[0])]) + " has " +
+                       std::to_string(b.outer.size()) + " outer loops; the segment graph is inconsistent");
+    AreaSum area;
+    for (const auto* loops : {&b.outer, &b.holes})
+      for (const auto& loop : *loops)
+        for (int h : loop) area.add_edge(graph_.points[faces_.tail(h)], graph_.points[faces_.head(h)]);
+    int min_id = INT32_MAX;
+    for (int h : b.outer[0]) min_id = std::min(min_id, faces_.tail(h));
+    candidates_.push_back({f, std::move(b), area.value(), min_id});
+  }
+  if (dropped_slits > 0)
+    log_verbose(path_ + ": " + std::to_string(dropped_slits) + " segment(s) outside the domain dropped");
+  if (candidates_.empty()) fail_no_region();
+  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+    return a.area != b.area ? a.area > b.area : a.min_id < b.min_id;
+  });
+}
+
+void RegionSplitter::fail_no_region() const {
+  std::string holes_text;
+  for (std::size_t i = 0; i < removed_by_holes_.size() && i < max_holes_in_message; ++i)
+    holes_text += (i ? "; " : "") + removed_by_holes_[i];
+  if (removed_by_holes_.size() > max_holes_in_message)
+    holes_text += "; and " + std::to_string(removed_by_holes_.size() - max_holes_in_message) + " more";
+  if (removed_by_holes_.empty())
+    throw InputError(path_ + ": the segments enclose no region (no closed loop); check that the loops are closed");
+  throw InputError(path_ + ": the segments enclose no region: every face is a hole (" + holes_text + ")" +
+                   (geometry_.source.empty() ? std::string() : ", from " + geometry_.source) +
+                   "; remove the hole point of the face that should be meshed, or check that the loops are closed");
+}
+
+// A segment with a meshed region on both sides is an interface: group 0, whatever group the
+// entity had (the paper's interfaces carry continuity, not boundary conditions).
+int RegionSplitter::group_of_half_edge(int h) const {
+  const int other = faces_.face_of_half_edge(h ^ 1);
+  const int here = faces_.face_of_half_edge(h);
+  if (other >= 0 && other != here && in_domain_[other]) return 0;
+  return graph_.edges[h >> 1].group;
+}
+
+// A loop, reversed from the face-on-the-left walk: outer clockwise, holes counter-clockwise.
+BoundaryLoop RegionSplitter::make_loop(const std::vector<int>& walk, bool outer, std::set<int>& groups_used) const {
+  BoundaryLoop loop;
+  loop.outer = outer;
+  for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
+    const int id = faces_.head(*it);
+    loop.points.push_back(graph_.points[id]);
+    loop.point_ids.push_back(id);
+    loop.spacing.push_back(geometry_.spacing.empty() ? geometry_.h0 : geometry_.spacing[id]);
+    loop.groups.push_back(group_of_half_edge(*it));
+    groups_used.insert(loop.groups.back());
+  }
+  return loop;
+}
+
+void RegionSplitter::add_slits(const Candidate& cand, BoundaryFile& bf, std::set<int>& groups_used) const {
+  std::vector<std::vector<int>> chain_edges;
+  const auto chains = slit_chains(graph_, cand.boundary.slit_edges, chain_edges);
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    BoundarySlit slit;
+    for (int id : chains[c]) {
+      slit.points.push_back(graph_.points[id]);
+      slit.point_ids.push_back(id);
+    }
+    for (int e : chain_edges[c]) {
+      slit.groups.push_back(graph_.edges[e].group);
+      groups_used.insert(slit.groups.back());
+    }
+    bf.slits.push_back(std::move(slit));
+  }
+}
+
+// The boundary file of region K, the candidate face.
+BoundaryFile RegionSplitter::boundary_file(const Candidate& cand, int K) {
+  const int d = resolve(cand.face);
+  const RegionDef* def = d >= 0 ? &geometry_.regions[d] : nullptr;
+  BoundaryFile bf;
+  bf.region_id = K;
+  bf.material.name = def ? def->material : geometry_.default_material;
+  bf.material.id = id_of_material(bf.material.name);
+  const bool own_def = def && face_def_[cand.face] == d;
+  if (own_def && !def->name.empty() && used_names_.insert(def->name).second) bf.region_name = def->name;
+  else bf.region_name = bf.material.name + "-" + std::to_string(K);
+  used_names_.insert(bf.region_name);
+  bf.h0 = geometry_.h0;
+  if (def && own_def) bf.max_size = def->max_size;
+  std::set<int> groups_used;
+  bf.loops.push_back(make_loop(cand.boundary.outer[0], true, groups_used));
+  std::vector<std::vector<int>> holes = cand.boundary.holes;
+  std::sort(holes.begin(), holes.end(), [&](const auto& a, const auto& b) {  // deterministic order
+    int ma = INT32_MAX, mb = INT32_MAX;
+    for (int h : a) ma = std::min(ma, faces_.tail(h));
+    for (int h : b) mb = std::min(mb, faces_.tail(h));
+    return ma < mb;
+  });
+  for (const auto& walk : holes) bf.loops.push_back(make_loop(walk, false, groups_used));
+  add_slits(cand, bf, groups_used);
+  std::map<int, std::string> group_name;
+  for (const BoundaryGroup& g : graph_.groups) group_name[g.id] = g.name;
+  for (int g : groups_used) {
+    auto it = group_name.find(g);
+    bf.groups.push_back({g, it != group_name.end() ? it->second : g == 0 ? "interface" : "group " + std::to_string(g)});
+  }
+  bf.area = cand.area;
+  return bf;
+}
+
+void RegionSplitter::write_boundaries() {
+  split_.index.geometry = path_;
+  split_.index.groups = graph_.groups;
+  double domain_area = 0, compensation = 0;
+  for (std::size_t k = 0; k < candidates_.size(); ++k) {
+    const Candidate& cand = candidates_[k];
+    const int K = static_cast<int>(k) + 1;
+    region_of_face_[cand.face] = K;
+    BoundaryFile bf = boundary_file(cand, K);
+    const double t = domain_area + cand.area;  // Neumaier
+    compensation += std::fabs(domain_area) >= std::fabs(cand.area) ? (domain_area - t) + cand.area
+                                                                   : (cand.area - t) + domain_area;
+    domain_area = t;
+    split_.index.regions.push_back({K, bf.region_name, bf.material.name, bf.material.id,
+                                    "region-" + std::to_string(K) + ".boundary.json",
+                                    "region-" + std::to_string(K) + ".mesh.json", bf.area, bf.max_size});
+    split_.regions.push_back(std::move(bf));
+  }
+  split_.index.domain_area = domain_area + compensation;
+}
+
+void RegionSplitter::place_fixed_points() {
+  for (int v : graph_.fixed_points) {
+    const int f = faces_.locate(graph_.points[v]);
+    if (f >= 0 && region_of_face_[f] > 0) {
+      BoundaryFile& bf = split_.regions[region_of_face_[f] - 1];
+      bf.fixed_nodes.push_back(graph_.points[v]);
+      bf.fixed_ids.push_back(v);
+    } else {
+      log_verbose(path_ + ": free vertex " + format_point(graph_.points[v]) + " lies outside the domain; dropped");
+    }
+  }
+}
+
+void RegionSplitter::place_sources() {
+  if (!system_) return;
+  for (const Source& s : system_->sources) {
+    if (s.type == SourceType::area) continue;
+    const int f = faces_.locate(s.center);
+    const int K = f >= 0 ? region_of_face_[f] : 0;
+    if (K == 0)
+      log_warning(path_ + ": source '" + s.name + "' at " + format_point(s.center) +
+                  (f == on_segment ? " lies on a boundary segment" : " lies outside the domain"));
+    split_.index.sources.push_back({s.name, s.type, s.center, s.radius, K});
+  }
+}
+
 }  // namespace
 
 RegionSplit split_regions(const GeometryFile& geometry, const std::string& path, const SystemFile* system,
@@ -179,284 +534,13 @@ RegionSplit split_regions(const GeometryFile& geometry, const std::string& path,
     PhaseTimer timer("segment graph");
     graph_ptr = std::make_unique<SegmentGraph>(build_segment_graph(geometry, path));
   }
-  const SegmentGraph& graph = *graph_ptr;
   std::unique_ptr<PlanarFaces> faces_ptr;
   {
     PhaseTimer timer("faces");
-    faces_ptr = std::make_unique<PlanarFaces>(graph);
+    faces_ptr = std::make_unique<PlanarFaces>(*graph_ptr);
   }
-  const PlanarFaces& faces = *faces_ptr;
   PhaseTimer timer("regions");
-  const int n_faces = faces.face_count();
-
-  // 1. Hole seeds remove their face. A hole point outside every loop removes nothing: Triangle
-  // ignores it silently, and so does a .poly here (with a warning, for Triangle's files); in a
-  // native problem it is refused as the likely typo it is (docs/imports.md, the .poly section).
-  std::vector<char> in_domain(n_faces, 1);
-  const bool triangle_conventions = rules_for_source(geometry.source).allow_dangling;
-  // "the face inside entity outer" for messages: the entity of the face's outer loop.
-  auto face_label = [&](int f) {
-    const std::vector<int>& cycle = faces.cycle(faces.face_outer_cycle(f));
-    return cycle.empty() ? std::string("a face") : "the face inside " + graph.entity_label(graph.edges[cycle[0] >> 1].entity);
-  };
-  auto hole_label = [&](std::size_t i) {
-    return "hole point " + std::to_string(i + 1) + " of " + std::to_string(geometry.holes.size()) + " at " +
-           format_point(geometry.holes[i]);
-  };
-  std::vector<std::string> removed_by_holes;  // for the all-hole message
-  for (std::size_t i = 0; i < geometry.holes.size(); ++i) {
-    const Vec2 hole = geometry.holes[i];
-    const int f = faces.locate(hole);
-    if (f >= 0) {
-      if (in_domain[f]) removed_by_holes.push_back(hole_label(i) + " removes " + face_label(f));
-      in_domain[f] = 0;
-    } else if (f == on_segment) {
-      log_warning(path + ": " + hole_label(i) + " lies on a segment and removes nothing");
-    } else if (triangle_conventions) {
-      log_warning(path + ": " + hole_label(i) + " lies outside every loop and removes nothing (ignored, as Triangle does)");
-    } else {
-      throw InputError(path + ": " + hole_label(i) + " lies outside every loop, so it cuts nothing out of the domain" +
-                       (geometry.source.empty() ? std::string() : " (from " + geometry.source + ")") +
-                       "; move it inside the loop it should make a hole of, or remove it");
-    }
-  }
-
-  // 2. Region definitions name faces.
-  auto def_place = [&](int d) {  // " (seed point (x, y))" or " (entity ...)", for messages
-    const RegionDef& def = geometry.regions[d];
-    if (def.seed) return " (seed point " + format_point(*def.seed) + ")";
-    if (def.loop_entity) return " (" + graph.entity_label(*def.loop_entity) + ")";
-    return std::string();
-  };
-  std::vector<int> face_def(n_faces, -1);
-  for (int d = 0; d < static_cast<int>(geometry.regions.size()); ++d) {
-    const RegionDef& def = geometry.regions[d];
-    std::vector<int> named;
-    if (def.seed) {
-      const int f = faces.locate(*def.seed);
-      if (f >= 0 && !in_domain[f])
-        log_warning(path + ": region '" + def.name + "': seed point " + format_point(*def.seed) + " lies in a hole (" +
-                    face_label(f) + ", removed by a hole point); region ignored");
-      else if (f >= 0)
-        named.push_back(f);
-      else
-        log_warning(path + ": region '" + def.name + "': seed point " + format_point(*def.seed) +
-                    (f == on_segment ? " lies on a segment" : " lies outside every loop") + "; region ignored");
-    } else if (def.loop_entity) {
-      named = faces_inside_entity_loop(faces, *def.loop_entity);
-      if (named.empty())
-        log_warning(path + ": region '" + def.name + "': " + graph.entity_label(*def.loop_entity) +
-                    " bounds no face; region ignored");
-    } else {
-      log_warning(path + ": region '" + def.name + "' has neither a seed point nor a loop; ignored");
-    }
-    for (int f : named) {
-      if (face_def[f] >= 0 && face_def[f] != d)
-        log_warning(path + ": regions '" + geometry.regions[face_def[f]].name + "'" + def_place(face_def[f]) + " and '" +
-                    def.name + "'" + def_place(d) + " name the same face (" + face_label(f) + "); '" + def.name +
-                    "' wins");
-      face_def[f] = d;
-    }
-  }
-  // Unnamed faces: the nearest enclosing named face (holes skipped), else the default material.
-  std::vector<int> resolved(n_faces, -2);
-  std::function<int(int)> resolve = [&](int f) -> int {
-    if (f < 0) return -1;
-    if (resolved[f] != -2) return resolved[f];
-    return resolved[f] = face_def[f] >= 0 && in_domain[f] ? face_def[f] : resolve(faces.face_parent(f));
-  };
-
-  // 3. Material ids: the geometry's material table (the system file's numbering, written beside
-  // it by data_input), so the ids are the same with or without --system; a system file given
-  // must agree with it. A geometry without the table: the system file's, else the order of
-  // first mention (which need not be the system file's: fem2d then refuses the grid).
-  std::map<std::string, int> material_id;
-  if (system) {
-    const std::string remedy = "pass the system file data_input wrote beside " + path + ", or rerun data_input";
-    std::vector<NamedId> system_materials;
-    for (const MaterialProps& m : system->materials) system_materials.push_back({m.id, m.name});
-    check_names_agree("material", path, named_ids(geometry.materials), system_path, system_materials, remedy);
-    check_names_agree("boundary group", path, named_ids(geometry.groups), system_path, named_ids(system->groups), remedy);
-  }
-  if (!geometry.materials.empty())
-    for (const MaterialRef& m : geometry.materials) material_id.emplace(m.name, m.id);
-  else if (system)
-    for (const MaterialProps& m : system->materials) material_id.emplace(m.name, m.id);
-  else
-    log_warning(path + ": no \"materials\" table (an older data_input wrote it): material ids follow the order of "
-                       "first mention; pass --system W/system.json to number them as the system file does");
-  auto id_of_material = [&](const std::string& name) {
-    if (auto it = material_id.find(name); it != material_id.end()) return it->second;
-    if (!geometry.materials.empty() || (system && !system->materials.empty()))
-      log_warning(path + ": material '" + name + "' is not in the material table; given a new id");
-    int next = 1;
-    for (const auto& [n, id] : material_id) next = std::max(next, id + 1);
-    material_id.emplace(name, next);
-    return next;
-  };
-  if (geometry.materials.empty() && (!system || system->materials.empty())) {
-    for (const RegionDef& def : geometry.regions) id_of_material(def.material);
-    id_of_material(geometry.default_material);
-  }
-
-  // 4. Trace every domain face.
-  struct Candidate {
-    int face;
-    FaceBoundary boundary;
-    double area;
-    int min_id;
-  };
-  std::vector<Candidate> candidates;
-  int dropped_slits = 0;
-  for (int f = 0; f < n_faces; ++f) {
-    if (!in_domain[f]) {
-      dropped_slits += static_cast<int>(trace_face(faces, f).slit_edges.size());
-      continue;
-    }
-    FaceBoundary b = trace_face(faces, f);
-    if (b.outer.size() != 1)
-      throw InputError(path + ": a face near " + format_point(graph.points[faces.tail(faces.cycle(faces.face_outer_cycle(f))[0])]) +
-                       " has " + std::to_string(b.outer.size()) + " outer loops; the segment graph is inconsistent");
-    AreaSum area;
-    for (const auto* loops : {&b.outer, &b.holes})
-      for (const auto& loop : *loops)
-        for (int h : loop) area.add_edge(graph.points[faces.tail(h)], graph.points[faces.head(h)]);
-    int min_id = INT32_MAX;
-    for (int h : b.outer[0]) min_id = std::min(min_id, faces.tail(h));
-    candidates.push_back({f, std::move(b), area.value(), min_id});
-  }
-  if (dropped_slits > 0)
-    log_verbose(path + ": " + std::to_string(dropped_slits) + " segment(s) outside the domain dropped");
-  if (candidates.empty()) {
-    std::string holes_text;
-    for (std::size_t i = 0; i < removed_by_holes.size() && i < max_holes_in_message; ++i)
-      holes_text += (i ? "; " : "") + removed_by_holes[i];
-    if (removed_by_holes.size() > max_holes_in_message)
-      holes_text += "; and " + std::to_string(removed_by_holes.size() - max_holes_in_message) + " more";
-    if (removed_by_holes.empty())
-      throw InputError(path + ": the segments enclose no region (no closed loop); check that the loops are closed");
-    throw InputError(path + ": the segments enclose no region: every face is a hole (" + holes_text + ")" +
-                     (geometry.source.empty() ? std::string() : ", from " + geometry.source) +
-                     "; remove the hole point of the face that should be meshed, or check that the loops are closed");
-  }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    return a.area != b.area ? a.area > b.area : a.min_id < b.min_id;
-  });
-
-  // 5. Boundary files.
-  auto spacing_of = [&](int id) { return geometry.spacing.empty() ? geometry.h0 : geometry.spacing[id]; };
-  std::map<int, std::string> group_name;
-  for (const BoundaryGroup& g : graph.groups) group_name[g.id] = g.name;
-  std::vector<int> region_of_face(n_faces, 0);
-  // A segment with a meshed region on both sides is an interface: group 0, whatever group the
-  // entity had (the paper's interfaces carry continuity, not boundary conditions).
-  auto group_of_half_edge = [&](int h) {
-    const int other = faces.face_of_half_edge(h ^ 1);
-    const int here = faces.face_of_half_edge(h);
-    if (other >= 0 && other != here && in_domain[other]) return 0;
-    return graph.edges[h >> 1].group;
-  };
-  std::set<std::string> used_names;
-  RegionSplit split;
-  split.index.geometry = path;
-  split.index.groups = graph.groups;
-  double domain_area = 0, compensation = 0;
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    const Candidate& cand = candidates[k];
-    const int K = static_cast<int>(k) + 1;
-    region_of_face[cand.face] = K;
-    const int d = resolve(cand.face);
-    const RegionDef* def = d >= 0 ? &geometry.regions[d] : nullptr;
-    BoundaryFile bf;
-    bf.region_id = K;
-    bf.material.name = def ? def->material : geometry.default_material;
-    bf.material.id = id_of_material(bf.material.name);
-    const bool own_def = def && face_def[cand.face] == d;
-    if (own_def && !def->name.empty() && used_names.insert(def->name).second) bf.region_name = def->name;
-    else bf.region_name = bf.material.name + "-" + std::to_string(K);
-    used_names.insert(bf.region_name);
-    bf.h0 = geometry.h0;
-    if (def && own_def) bf.max_size = def->max_size;
-    std::set<int> groups_used;
-    // Loops, reversed from the face-on-the-left walks: outer clockwise, holes counter-clockwise.
-    auto make_loop = [&](const std::vector<int>& walk, bool outer) {
-      BoundaryLoop loop;
-      loop.outer = outer;
-      for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
-        const int id = faces.head(*it);
-        loop.points.push_back(graph.points[id]);
-        loop.point_ids.push_back(id);
-        loop.spacing.push_back(spacing_of(id));
-        loop.groups.push_back(group_of_half_edge(*it));
-        groups_used.insert(loop.groups.back());
-      }
-      return loop;
-    };
-    bf.loops.push_back(make_loop(cand.boundary.outer[0], true));
-    std::vector<std::vector<int>> holes = cand.boundary.holes;
-    std::sort(holes.begin(), holes.end(), [&](const auto& a, const auto& b) {  // deterministic order
-      int ma = INT32_MAX, mb = INT32_MAX;
-      for (int h : a) ma = std::min(ma, faces.tail(h));
-      for (int h : b) mb = std::min(mb, faces.tail(h));
-      return ma < mb;
-    });
-    for (const auto& walk : holes) bf.loops.push_back(make_loop(walk, false));
-    std::vector<std::vector<int>> chain_edges;
-    const auto chains = slit_chains(graph, cand.boundary.slit_edges, chain_edges);
-    for (std::size_t c = 0; c < chains.size(); ++c) {
-      BoundarySlit slit;
-      for (int id : chains[c]) {
-        slit.points.push_back(graph.points[id]);
-        slit.point_ids.push_back(id);
-      }
-      for (int e : chain_edges[c]) {
-        slit.groups.push_back(graph.edges[e].group);
-        groups_used.insert(slit.groups.back());
-      }
-      bf.slits.push_back(std::move(slit));
-    }
-    for (int g : groups_used) {
-      auto it = group_name.find(g);
-      bf.groups.push_back({g, it != group_name.end() ? it->second : g == 0 ? "interface" : "group " + std::to_string(g)});
-    }
-    bf.area = cand.area;
-    const double t = domain_area + cand.area;  // Neumaier
-    compensation += std::fabs(domain_area) >= std::fabs(cand.area) ? (domain_area - t) + cand.area
-                                                                   : (cand.area - t) + domain_area;
-    domain_area = t;
-    split.index.regions.push_back({K, bf.region_name, bf.material.name, bf.material.id,
-                                   "region-" + std::to_string(K) + ".boundary.json",
-                                   "region-" + std::to_string(K) + ".mesh.json", bf.area, bf.max_size});
-    split.regions.push_back(std::move(bf));
-  }
-  split.index.domain_area = domain_area + compensation;
-
-  // 6. Free vertices become fixed nodes of the region holding them.
-  for (int v : graph.fixed_points) {
-    const int f = faces.locate(graph.points[v]);
-    if (f >= 0 && region_of_face[f] > 0) {
-      BoundaryFile& bf = split.regions[region_of_face[f] - 1];
-      bf.fixed_nodes.push_back(graph.points[v]);
-      bf.fixed_ids.push_back(v);
-    } else {
-      log_verbose(path + ": free vertex " + format_point(graph.points[v]) + " lies outside the domain; dropped");
-    }
-  }
-
-  // 7. Sources: each disc or point source in the region holding its centre.
-  if (system)
-    for (const Source& s : system->sources) {
-      if (s.type == SourceType::area) continue;
-      const int f = faces.locate(s.center);
-      const int K = f >= 0 ? region_of_face[f] : 0;
-      if (K == 0)
-        log_warning(path + ": source '" + s.name + "' at " + format_point(s.center) +
-                    (f == on_segment ? " lies on a boundary segment" : " lies outside the domain"));
-      split.index.sources.push_back({s.name, s.type, s.center, s.radius, K});
-    }
-  log_verbose(path + ": " + std::to_string(split.regions.size()) + " region(s), " +
-              std::to_string(graph.edges.size()) + " segments, " + std::to_string(n_faces) + " faces");
-  return split;
+  return RegionSplitter(geometry, path, system, system_path, *graph_ptr, *faces_ptr).run();
 }
 
 void write_region_split(const RegionSplit& split, const std::string& folder) {
