@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/error.hpp"
@@ -329,9 +330,17 @@ std::array<double, 3> scalar_colour(double t) {
           stops[i][2] * (1 - w) + stops[i + 1][2] * w};
 }
 
-std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const std::string& name) {
-  validate(d, name);
-  if (o.width_px < 16 || o.width_px > 20000) throw InputError(name + ": picture width must be 16..20000 pixels");
+namespace {
+
+// The picture's size in pixels and where the mesh lies in it.
+struct PictureLayout {
+  Viewport vp;
+  int width = 0, height = 0;
+  double bottom_band = 0;  // the colour bar's band, 0 without one
+};
+
+// The extent of the nodes in a triangle or a boundary edge.
+BoundingBox drawn_extent(const MeshDrawing& d) {
   BoundingBox box;
   {
     // Each node in a triangle once (a node is in about six).
@@ -345,49 +354,56 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
     box.add(d.nodes[b]);
   }
   if (box.empty()) box.add({0, 0}), box.add({1, 1});
-  const double extent_x = std::max(box.width(), 1e-300), extent_y = std::max(box.height(), 1e-300);
+  return box;
+}
 
+PictureLayout picture_layout(const MeshDrawing& d, const PictureOptions& o) {
+  const BoundingBox box = drawn_extent(d);
+  const double extent_x = std::max(box.width(), 1e-300), extent_y = std::max(box.height(), 1e-300);
   const bool has_scalar = !d.nodal_scalar.empty();
   const double margin = o.margin_fraction * o.width_px;
   const double top_band = o.title.empty() ? 0.0 : title_band_px;
-  const double bottom_band = (has_scalar && o.fill_scalar && o.colour_bar) ? colour_bar_band_px : 0.0;
+  PictureLayout layout;
+  layout.bottom_band = (has_scalar && o.fill_scalar && o.colour_bar) ? colour_bar_band_px : 0.0;
   double draw_w = o.width_px - 2 * margin;
   double scale = draw_w / extent_x;
   double draw_h = extent_y * scale;
-  const double max_draw_h = o.max_height_px - 2 * margin - top_band - bottom_band;
+  const double max_draw_h = o.max_height_px - 2 * margin - top_band - layout.bottom_band;
   if (draw_h > max_draw_h) {
     scale = max_draw_h / extent_y;
     draw_h = max_draw_h;
     draw_w = extent_x * scale;
   }
-  const int width = o.width_px;
-  const int height = static_cast<int>(std::ceil(draw_h + 2 * margin + top_band + bottom_band));
-  Viewport vp;
-  vp.scale = scale;
-  vp.x0 = box.min.x;
-  vp.y0 = box.min.y;
-  vp.left = (width - draw_w) / 2;
-  vp.top = top_band + margin + draw_h;
+  layout.width = o.width_px;
+  layout.height = static_cast<int>(std::ceil(draw_h + 2 * margin + top_band + layout.bottom_band));
+  layout.vp.scale = scale;
+  layout.vp.x0 = box.min.x;
+  layout.vp.y0 = box.min.y;
+  layout.vp.left = (layout.width - draw_w) / 2;
+  layout.vp.top = top_band + margin + draw_h;
+  return layout;
+}
 
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height), &cairo_surface_destroy);
-  ContextPtr cr_holder(cairo_create(surface.get()), &cairo_destroy);
-  cairo_t* cr = cr_holder.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-
+// The finite range [lo, hi] of the nodal scalar (0, 0 without one).
+std::pair<double, double> scalar_range(const MeshDrawing& d) {
   double lo = 0, hi = 0;
-  if (has_scalar) {
+  if (!d.nodal_scalar.empty()) {
     lo = INFINITY, hi = -INFINITY;
     for (double v : d.nodal_scalar)
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
     if (!(lo <= hi)) lo = hi = 0;
   }
+  return {lo, hi};
+}
 
-  // Triangle edges are drawn thinner on dense meshes, and not at all when they would be solid ink.
-  bool draw_edges = false;
-  double edge_width_px = 0;
+// Triangle edges are drawn thinner on dense meshes, and not at all when they would be solid ink.
+struct EdgeStyle {
+  bool draw = false;
+  double width_px = 0;
+};
+
+EdgeStyle edge_style(const MeshDrawing& d, const PictureOptions& o, double scale) {
+  EdgeStyle style;
   if (o.draw_edges && !d.triangles.empty()) {
     double total_px = 0;
     for (const auto& tri : d.triangles) {
@@ -395,156 +411,203 @@ std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const
       total_px += std::sqrt(e.x * e.x + e.y * e.y) * scale;  // not hypot: 1M calls of it cost 20 ms
     }
     const double mean_edge_px = total_px / double(d.triangles.size());
-    edge_width_px = std::max(min_edge_width_px, o.edge_width_px * std::min(1.0, mean_edge_px / dense_mesh_edge_px));
-    draw_edges = mean_edge_px >= invisible_edge_px;
+    style.width_px = std::max(min_edge_width_px, o.edge_width_px * std::min(1.0, mean_edge_px / dense_mesh_edge_px));
+    style.draw = mean_edge_px >= invisible_edge_px;
   }
-  // The colour key of a triangle: its material, or its mean value quantised to
-  // scalar_fill_levels bands.
-  auto colour_key = [&](std::size_t t) {
+  return style;
+}
+
+const std::array<double, 3> edge_colour{0.15, 0.15, 0.20};
+
+// The colour key of a triangle: its material, or its mean value quantised to scalar_fill_levels
+// bands; and the colour of a key.
+struct TriangleColours {
+  const MeshDrawing& d;
+  bool by_scalar;
+  double lo, hi;
+  int key(std::size_t t) const {
     const auto& tri = d.triangles[t];
-    if (has_scalar && o.fill_scalar) {
+    if (by_scalar) {
       const double mean = (d.nodal_scalar[tri[0]] + d.nodal_scalar[tri[1]] + d.nodal_scalar[tri[2]]) / 3.0;
       const double u = hi > lo ? (mean - lo) / (hi - lo) : 0.5;
       return std::clamp(static_cast<int>(u * scalar_fill_levels), 0, scalar_fill_levels - 1);
     }
     return d.triangle_material.empty() ? 0 : d.triangle_material[t];
-  };
-  auto key_colour = [&](int key) {
-    return has_scalar && o.fill_scalar ? scalar_colour((key + 0.5) / scalar_fill_levels) : material_colour(key);
-  };
-  const std::array<double, 3> edge_colour{0.15, 0.15, 0.20};
+  }
+  std::array<double, 3> colour(int key) const {
+    return by_scalar ? scalar_colour((key + 0.5) / scalar_fill_levels) : material_colour(key);
+  }
+};
 
-  const bool raster = d.triangles.size() > o.raster_above_triangles;
-  if (raster) {
-    // 1-2. Dense mesh: fill and edges into the pixels (PixelRaster), then cairo again for the rest.
-    cairo_surface_flush(surface.get());
-    PixelRaster raster(surface.get());
-    std::map<int, std::uint32_t> pixel_of_key;
-    int last_key = 0;
-    std::uint32_t last_pixel = 0;
-    bool have_last = false;
-    std::vector<PixelRaster::Point> at(d.nodes.size());
-    for (std::size_t i = 0; i < d.nodes.size(); ++i) at[i] = PixelRaster::snap(vp.px(d.nodes[i]), vp.py(d.nodes[i]));
-    for (std::size_t t = 0; t < d.triangles.size(); ++t) {
-      const int key = colour_key(t);
-      if (!have_last || key != last_key) {
-        auto it = pixel_of_key.find(key);
-        if (it == pixel_of_key.end()) it = pixel_of_key.emplace(key, cairo_pixel(key_colour(key))).first;
-        last_key = key, last_pixel = it->second, have_last = true;
-      }
+void raster_fill(PixelRaster& raster, const MeshDrawing& d, const Viewport& vp, const TriangleColours& colours) {
+  std::map<int, std::uint32_t> pixel_of_key;
+  int last_key = 0;
+  std::uint32_t last_pixel = 0;
+  bool have_last = false;
+  std::vector<PixelRaster::Point> at(d.nodes.size());
+  for (std::size_t i = 0; i < d.nodes.size(); ++i) at[i] = PixelRaster::snap(vp.px(d.nodes[i]), vp.py(d.nodes[i]));
+  for (std::size_t t = 0; t < d.triangles.size(); ++t) {
+    const int key = colours.key(t);
+    if (!have_last || key != last_key) {
+      auto it = pixel_of_key.find(key);
+      if (it == pixel_of_key.end()) it = pixel_of_key.emplace(key, cairo_pixel(colours.colour(key))).first;
+      last_key = key, last_pixel = it->second, have_last = true;
+    }
+    const auto& tri = d.triangles[t];
+    raster.fill_triangle(at[std::size_t(tri[0])], at[std::size_t(tri[1])], at[std::size_t(tri[2])], last_pixel);
+  }
+}
+
+// Every triangle's three edges at half ink: an interior edge, shared by two triangles, gets its
+// full ink without a search for the shared ones. (Outer edges get half, under the emphasised
+// boundary.)
+void raster_edges(PixelRaster& raster, const MeshDrawing& d, const Viewport& vp, double edge_width_px) {
+  std::vector<float> ink(std::size_t(raster.width()) * std::size_t(raster.height()), 0.0f);
+  for (const auto& tri : d.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 a = d.nodes[std::size_t(tri[k])], b = d.nodes[std::size_t(tri[(k + 1) % 3])];
+      raster.add_ink(ink, vp.px(a), vp.py(a), vp.px(b), vp.py(b), 0.5 * edge_width_px);
+    }
+  raster.apply_ink(ink, edge_colour, ink_union_share);
+}
+
+// Dense mesh: fill, edges and isolines into the pixels (PixelRaster), then cairo again for the rest.
+void draw_dense(cairo_surface_t* surface, const MeshDrawing& d, const PictureOptions& o, const Viewport& vp,
+                const TriangleColours& colours, const EdgeStyle& edges) {
+  // 1-2. Fill and edges.
+  cairo_surface_flush(surface);
+  PixelRaster raster(surface);
+  raster_fill(raster, d, vp, colours);
+  if (edges.draw) raster_edges(raster, d, vp, edges.width_px);
+  // 3. Isolines, also into the pixels (one piece per triangle they cross: on a dense mesh, as
+  //    many pieces as triangles across the picture, each below a pixel).
+  if (!d.nodal_scalar.empty() && o.isoline_interval) {
+    std::vector<float> ink(std::size_t(raster.width()) * std::size_t(raster.height()), 0.0f);
+    isoline_segments(d, colours.lo, colours.hi, *o.isoline_interval,
+                     [&](Vec2 a, Vec2 b) { raster.add_line_ink(ink, vp.px(a), vp.py(a), vp.px(b), vp.py(b)); });
+    raster.apply_ink(ink, isoline_colour, 1.0);
+  }
+  cairo_surface_mark_dirty(surface);
+}
+
+// Fill: one path per colour (material, or scalar band), filled once with the nonzero rule, so
+// neighbouring triangles of one colour show no antialiasing seams.
+void fill_triangles(cairo_t* cr, const MeshDrawing& d, const Viewport& vp, const TriangleColours& colours) {
+  std::map<int, std::vector<std::size_t>> by_colour;
+  for (std::size_t t = 0; t < d.triangles.size(); ++t) by_colour[colours.key(t)].push_back(t);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  // A path of millions of triangles exhausts cairo: large meshes are filled in batches, without
+  // antialiasing so that batch borders leave no seams.
+  const bool batched = d.triangles.size() > fill_batch;
+  if (batched) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+  for (const auto& [key, list] : by_colour) {
+    set_rgb(cr, colours.colour(key));
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::size_t t = list[k];
       const auto& tri = d.triangles[t];
-      raster.fill_triangle(at[std::size_t(tri[0])], at[std::size_t(tri[1])], at[std::size_t(tri[2])], last_pixel);
-    }
-    if (draw_edges) {
-      // Every triangle's three edges at half ink: an interior edge, shared by two triangles,
-      // gets its full ink without a search for the shared ones. (Outer edges get half, under the
-      // emphasised boundary.)
-      std::vector<float> ink(std::size_t(raster.width()) * std::size_t(raster.height()), 0.0f);
-      for (const auto& tri : d.triangles)
-        for (int k = 0; k < 3; ++k) {
-          const Vec2 a = d.nodes[std::size_t(tri[k])], b = d.nodes[std::size_t(tri[(k + 1) % 3])];
-          raster.add_ink(ink, vp.px(a), vp.py(a), vp.px(b), vp.py(b), 0.5 * edge_width_px);
-        }
-      raster.apply_ink(ink, edge_colour, ink_union_share);
-    }
-    // 3. Isolines, also into the pixels (one piece per triangle they cross: on a dense mesh, as
-    //    many pieces as triangles across the picture, each below a pixel).
-    if (has_scalar && o.isoline_interval) {
-      std::vector<float> ink(std::size_t(raster.width()) * std::size_t(raster.height()), 0.0f);
-      isoline_segments(d, lo, hi, *o.isoline_interval,
-                       [&](Vec2 a, Vec2 b) { raster.add_line_ink(ink, vp.px(a), vp.py(a), vp.px(b), vp.py(b)); });
-      raster.apply_ink(ink, isoline_colour, 1.0);
-    }
-    cairo_surface_mark_dirty(surface.get());
-  } else {
-    // 1. Fill: one path per colour (material, or scalar band), filled once with the nonzero rule,
-    //    so neighbouring triangles of one colour show no antialiasing seams.
-    std::map<int, std::vector<std::size_t>> by_colour;
-    for (std::size_t t = 0; t < d.triangles.size(); ++t) by_colour[colour_key(t)].push_back(t);
-    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-    // A path of millions of triangles exhausts cairo: large meshes are filled in batches, without
-    // antialiasing so that batch borders leave no seams.
-    const bool batched = d.triangles.size() > fill_batch;
-    if (batched) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
-    for (const auto& [key, list] : by_colour) {
-      set_rgb(cr, key_colour(key));
-      for (std::size_t k = 0; k < list.size(); ++k) {
-        const std::size_t t = list[k];
-        const auto& tri = d.triangles[t];
-        // Counter-clockwise or not, every triangle must wind the same way for the union.
-        const bool ccw = orient2d(d.nodes[tri[0]], d.nodes[tri[1]], d.nodes[tri[2]]) >= 0;
-        const int b = ccw ? tri[1] : tri[2], c = ccw ? tri[2] : tri[1];
-        cairo_move_to(cr, vp.px(d.nodes[tri[0]]), vp.py(d.nodes[tri[0]]));
-        cairo_line_to(cr, vp.px(d.nodes[b]), vp.py(d.nodes[b]));
-        cairo_line_to(cr, vp.px(d.nodes[c]), vp.py(d.nodes[c]));
-        cairo_close_path(cr);
-        if ((k + 1) % fill_batch == 0) cairo_fill(cr);
-      }
-      cairo_fill(cr);
-    }
-    cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
-
-    // 2. Triangle edges.
-    if (draw_edges) {
-      // Each edge once (an interior edge belongs to two triangles), as separate segments: no
-      // joins to compute, stroked in batches to keep cairo's path small.
-      std::vector<std::uint64_t> edges;
-      edges.reserve(d.triangles.size() * 3);
-      for (const auto& tri : d.triangles)
-        for (int k = 0; k < 3; ++k) {
-          const auto a = static_cast<std::uint64_t>(std::min(tri[k], tri[(k + 1) % 3]));
-          const auto b = static_cast<std::uint64_t>(std::max(tri[k], tri[(k + 1) % 3]));
-          edges.push_back((a << 32) | b);
-        }
-      std::sort(edges.begin(), edges.end());
-      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-      set_rgb(cr, edge_colour);
-      cairo_set_line_width(cr, edge_width_px);
-      cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);  // round caps on a million segments cost seconds
-      constexpr std::size_t stroke_batch = 20000;
-      for (std::size_t i = 0; i < edges.size(); ++i) {
-        const Vec2 a = d.nodes[edges[i] >> 32], b = d.nodes[edges[i] & 0xffffffffu];
-        cairo_move_to(cr, vp.px(a), vp.py(a));
-        cairo_line_to(cr, vp.px(b), vp.py(b));
-        if ((i + 1) % stroke_batch == 0 || i + 1 == edges.size()) cairo_stroke(cr);
-      }
-      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    }
-  }
-
-  // 3. Isolines (the dense-mesh path drew them above).
-  if (has_scalar && o.isoline_interval && !raster) draw_isolines(cr, d, vp, lo, hi, *o.isoline_interval);
-
-  // 4. Boundary and interface edges on top.
-  if (!d.boundary_edges.empty()) {
-    for (const auto& [a, b] : d.boundary_edges) {
-      cairo_move_to(cr, vp.px(d.nodes[a]), vp.py(d.nodes[a]));
+      // Counter-clockwise or not, every triangle must wind the same way for the union.
+      const bool ccw = orient2d(d.nodes[tri[0]], d.nodes[tri[1]], d.nodes[tri[2]]) >= 0;
+      const int b = ccw ? tri[1] : tri[2], c = ccw ? tri[2] : tri[1];
+      cairo_move_to(cr, vp.px(d.nodes[tri[0]]), vp.py(d.nodes[tri[0]]));
       cairo_line_to(cr, vp.px(d.nodes[b]), vp.py(d.nodes[b]));
+      cairo_line_to(cr, vp.px(d.nodes[c]), vp.py(d.nodes[c]));
+      cairo_close_path(cr);
+      if ((k + 1) % fill_batch == 0) cairo_fill(cr);
     }
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_set_line_width(cr, o.boundary_width_px);
-    cairo_stroke(cr);
+    cairo_fill(cr);
   }
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
+}
 
-  // 5. Title and colour bar.
-  if (!o.title.empty()) {
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-    cairo_set_font_size(cr, 18.0);
-    cairo_text_extents_t ext;
-    cairo_text_extents(cr, o.title.c_str(), &ext);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_move_to(cr, std::max(4.0, (width - ext.x_advance) / 2), 25.0);
-    cairo_show_text(cr, o.title.c_str());
+// Each edge once (an interior edge belongs to two triangles), as separate segments: no joins to
+// compute, stroked in batches to keep cairo's path small.
+void stroke_triangle_edges(cairo_t* cr, const MeshDrawing& d, const Viewport& vp, double edge_width_px) {
+  std::vector<std::uint64_t> edges;
+  edges.reserve(d.triangles.size() * 3);
+  for (const auto& tri : d.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const auto a = static_cast<std::uint64_t>(std::min(tri[k], tri[(k + 1) % 3]));
+      const auto b = static_cast<std::uint64_t>(std::max(tri[k], tri[(k + 1) % 3]));
+      edges.push_back((a << 32) | b);
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  set_rgb(cr, edge_colour);
+  cairo_set_line_width(cr, edge_width_px);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);  // round caps on a million segments cost seconds
+  constexpr std::size_t stroke_batch = 20000;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Vec2 a = d.nodes[edges[i] >> 32], b = d.nodes[edges[i] & 0xffffffffu];
+    cairo_move_to(cr, vp.px(a), vp.py(a));
+    cairo_line_to(cr, vp.px(b), vp.py(b));
+    if ((i + 1) % stroke_batch == 0 || i + 1 == edges.size()) cairo_stroke(cr);
   }
-  if (bottom_band > 0) draw_colour_bar(cr, width * 0.2, height - bottom_band + 8.0, width * 0.6, lo, hi);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+}
 
+void draw_boundary_edges(cairo_t* cr, const MeshDrawing& d, const Viewport& vp, double width_px) {
+  if (d.boundary_edges.empty()) return;
+  for (const auto& [a, b] : d.boundary_edges) {
+    cairo_move_to(cr, vp.px(d.nodes[a]), vp.py(d.nodes[a]));
+    cairo_line_to(cr, vp.px(d.nodes[b]), vp.py(d.nodes[b]));
+  }
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, width_px);
+  cairo_stroke(cr);
+}
+
+void draw_title(cairo_t* cr, const std::string& title, int width) {
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_size(cr, 18.0);
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr, title.c_str(), &ext);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_move_to(cr, std::max(4.0, (width - ext.x_advance) / 2), 25.0);
+  cairo_show_text(cr, title.c_str());
+}
+
+std::string encode_png(cairo_surface_t* surface, cairo_t* cr, const std::string& name) {
   if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
     throw InputError(name + ": drawing failed: " + cairo_status_to_string(cairo_status(cr)));
-  cairo_surface_flush(surface.get());
+  cairo_surface_flush(surface);
   std::string png;
-  if (cairo_surface_write_to_png_stream(surface.get(), append_to_string, &png) != CAIRO_STATUS_SUCCESS)
+  if (cairo_surface_write_to_png_stream(surface, append_to_string, &png) != CAIRO_STATUS_SUCCESS)
     throw InputError(name + ": cairo could not encode the PNG picture");
   return png;
+}
+
+}  // namespace
+
+std::string render_mesh_png(const MeshDrawing& d, const PictureOptions& o, const std::string& name) {
+  validate(d, name);
+  if (o.width_px < 16 || o.width_px > 20000) throw InputError(name + ": picture width must be 16..20000 pixels");
+  const PictureLayout layout = picture_layout(d, o);
+  const Viewport& vp = layout.vp;
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, layout.width, layout.height), &cairo_surface_destroy);
+  ContextPtr cr_holder(cairo_create(surface.get()), &cairo_destroy);
+  cairo_t* cr = cr_holder.get();
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+
+  const bool has_scalar = !d.nodal_scalar.empty();
+  const auto [lo, hi] = scalar_range(d);
+  const EdgeStyle edges = edge_style(d, o, vp.scale);
+  const TriangleColours colours{d, has_scalar && o.fill_scalar, lo, hi};
+  const bool raster = d.triangles.size() > o.raster_above_triangles;
+  if (raster) {
+    draw_dense(surface.get(), d, o, vp, colours, edges);  // 1-3. fill, edges, isolines
+  } else {
+    fill_triangles(cr, d, vp, colours);  // 1. fill
+    if (edges.draw) stroke_triangle_edges(cr, d, vp, edges.width_px);  // 2. triangle edges
+    if (has_scalar && o.isoline_interval) draw_isolines(cr, d, vp, lo, hi, *o.isoline_interval);  // 3. isolines
+  }
+  draw_boundary_edges(cr, d, vp, o.boundary_width_px);  // 4. boundary and interface edges on top
+  if (!o.title.empty()) draw_title(cr, o.title, layout.width);  // 5. title and colour bar
+  if (layout.bottom_band > 0)
+    draw_colour_bar(cr, layout.width * 0.2, layout.height - layout.bottom_band + 8.0, layout.width * 0.6, lo, hi);
+  return encode_png(surface.get(), cr, name);
 }
 
 void draw_mesh_png(const std::string& path, const MeshDrawing& drawing, const PictureOptions& options) {
