@@ -152,18 +152,20 @@ std::vector<ImportedLoop> chain_loops(const std::string& path, std::vector<Impor
   return loops;
 }
 
-BoundaryModel build_loop_model(const std::string& path, const std::vector<ImportedLoop>& loops, FillRule rule) {
-  require(!loops.empty(), path + ": no closed loops found");
-  const std::size_t n = loops.size();
-  std::vector<std::vector<Vec2>> polygons(n);
-  std::vector<double> areas(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    polygons[i] = loop_polygon(loops[i]);
-    areas[i] = signed_area(polygons[i]);
-    require(std::fabs(areas[i]) > 0, path + ": the loop through " + loops[i].front().entity + " encloses no area");
-  }
-  // parent: the smallest loop containing this one (loops do not cross: a sample point decides; among loops
-  // of equal area the first). Only loops whose bounding box holds the sample point can contain it.
+namespace {
+
+// The loops as polygons with their signed areas, and how they nest.
+struct LoopNesting {
+  std::vector<std::vector<Vec2>> polygons;
+  std::vector<double> areas;
+  std::vector<int> parent;            // the smallest loop containing this one, -1 at the top
+  std::vector<int> depth, winding;    // counted over this loop and its ancestors
+};
+
+// parent: the smallest loop containing this one (loops do not cross: a sample point decides; among
+// loops of equal area the first). Only loops whose bounding box holds the sample point can contain it.
+std::vector<int> loop_parents(const std::vector<std::vector<Vec2>>& polygons, const std::vector<double>& areas) {
+  const std::size_t n = polygons.size();
   std::vector<std::pair<LoopBox, int>> boxes;
   boxes.reserve(n);
   for (std::size_t j = 0; j < n; ++j) boxes.push_back({loop_box(polygons[j]), int(j)});
@@ -182,58 +184,86 @@ BoundaryModel build_loop_model(const std::string& path, const std::vector<Import
       if (point_in_polygon(p, polygons[j])) parent[i] = j;
     }
   }
-  std::vector<int> depth(n, 0), winding(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = int(i); k >= 0; k = parent[k]) {
-      ++depth[i];
-      winding[i] += areas[k] > 0 ? 1 : -1;
-    }
-  auto filled_inside = [&](int i) { return rule == FillRule::evenodd ? depth[i] % 2 == 1 : winding[i] != 0; };
+  return parent;
+}
 
-  BoundaryModel m;
-  m.source = path;
-  std::map<std::string, int> group_ids;
+LoopNesting nest_loops(const std::string& path, const std::vector<ImportedLoop>& loops) {
+  const std::size_t n = loops.size();
+  LoopNesting nest;
+  nest.polygons.resize(n);
+  nest.areas.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    nest.polygons[i] = loop_polygon(loops[i]);
+    nest.areas[i] = signed_area(nest.polygons[i]);
+    require(std::fabs(nest.areas[i]) > 0, path + ": the loop through " + loops[i].front().entity + " encloses no area");
+  }
+  nest.parent = loop_parents(nest.polygons, nest.areas);
+  nest.depth.assign(n, 0);
+  nest.winding.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = int(i); k >= 0; k = nest.parent[k]) {
+      ++nest.depth[i];
+      nest.winding[i] += nest.areas[k] > 0 ? 1 : -1;
+    }
+  return nest;
+}
+
+// Adds one loop that bounds the filled set, material on its left, with a region when its inside
+// is filled (else a hole).
+void add_boundary_loop(ImportedLoop loop, bool reverse, bool inside, bool outside, BoundaryModel& m,
+                       std::map<std::string, int>& group_ids) {
   auto group_id = [&](const std::string& name) {
     const auto [it, inserted] = group_ids.try_emplace(name, int(m.groups.size()) + 1);
     if (inserted) m.groups.push_back({it->second, name});
     return it->second;
   };
-  for (std::size_t i = 0; i < n; ++i) {
+  if (reverse) {
+    std::reverse(loop.begin(), loop.end());
+    for (ImportedPiece& p : loop) p.curve = std::make_shared<ReversedCurve>(p.curve);
+  }
+  const int first_vertex = int(m.vertices.size());
+  for (const ImportedPiece& p : loop) m.vertices.push_back(p.curve->point_at(0));
+  LoopRef ref;
+  ref.name = "loop through " + loop.front().entity;
+  const int first_entity = int(m.entities.size());
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const int entity = int(m.entities.size());
+    m.entities.push_back(loop[k].entity);
+    const int group = group_id(!loop[k].group.empty() ? loop[k].group : outside ? "holes" : "outer");
+    const int a = first_vertex + int(k), b = first_vertex + int((k + 1) % loop.size());
+    ref.pieces.push_back(int(m.pieces.size()));
+    ref.reversed.push_back(false);
+    m.pieces.push_back({loop[k].curve, a, b, entity, group});
+  }
+  const int loop_index = int(m.loops.size());
+  m.loops.push_back(ref);
+  if (inside) {
+    RegionDef region;
+    region.name = "region-" + std::to_string(m.regions.size() + 1);
+    region.material = "default";
+    region.loop_entity = first_entity;
+    m.seed_requests.push_back({loop_index, int(m.regions.size())});
+    m.regions.push_back(region);
+  } else {
+    m.seed_requests.push_back({loop_index, -1});
+  }
+}
+
+}  // namespace
+
+BoundaryModel build_loop_model(const std::string& path, const std::vector<ImportedLoop>& loops, FillRule rule) {
+  require(!loops.empty(), path + ": no closed loops found");
+  const LoopNesting nest = nest_loops(path, loops);
+  auto filled_inside = [&](int i) { return rule == FillRule::evenodd ? nest.depth[i] % 2 == 1 : nest.winding[i] != 0; };
+  BoundaryModel m;
+  m.source = path;
+  std::map<std::string, int> group_ids;
+  for (std::size_t i = 0; i < loops.size(); ++i) {
     const bool inside = filled_inside(int(i));
-    const bool outside = parent[i] >= 0 && filled_inside(parent[i]);
+    const bool outside = nest.parent[i] >= 0 && filled_inside(nest.parent[i]);
     if (inside == outside) continue;  // not a boundary of the filled set
-    const bool reverse = (areas[i] > 0) != inside;  // material on the left
-    ImportedLoop loop = loops[i];
-    if (reverse) {
-      std::reverse(loop.begin(), loop.end());
-      for (ImportedPiece& p : loop) p.curve = std::make_shared<ReversedCurve>(p.curve);
-    }
-    const int first_vertex = int(m.vertices.size());
-    for (const ImportedPiece& p : loop) m.vertices.push_back(p.curve->point_at(0));
-    LoopRef ref;
-    ref.name = "loop through " + loop.front().entity;
-    const int first_entity = int(m.entities.size());
-    for (std::size_t k = 0; k < loop.size(); ++k) {
-      const int entity = int(m.entities.size());
-      m.entities.push_back(loop[k].entity);
-      const int group = group_id(!loop[k].group.empty() ? loop[k].group : outside ? "holes" : "outer");
-      const int a = first_vertex + int(k), b = first_vertex + int((k + 1) % loop.size());
-      ref.pieces.push_back(int(m.pieces.size()));
-      ref.reversed.push_back(false);
-      m.pieces.push_back({loop[k].curve, a, b, entity, group});
-    }
-    const int loop_index = int(m.loops.size());
-    m.loops.push_back(ref);
-    if (inside) {
-      RegionDef region;
-      region.name = "region-" + std::to_string(m.regions.size() + 1);
-      region.material = "default";
-      region.loop_entity = first_entity;
-      m.seed_requests.push_back({loop_index, int(m.regions.size())});
-      m.regions.push_back(region);
-    } else {
-      m.seed_requests.push_back({loop_index, -1});
-    }
+    const bool reverse = (nest.areas[i] > 0) != inside;  // material on the left
+    add_boundary_loop(loops[i], reverse, inside, outside, m, group_ids);
   }
   require(!m.regions.empty(), path + ": no filled region: every loop encloses empty space under the fill rule");
   return m;

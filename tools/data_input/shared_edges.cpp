@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <cstdint>
 #include <unordered_map>
 
@@ -51,13 +52,18 @@ int merge_shared_edges(BoundaryModel& model) {
   return dropped;
 }
 
-int align_tangent_circles(BoundaryModel& model) {
-  constexpr double tangent_tolerance = 1e-12;
-  struct Circle {
-    int piece;
-    const ArcCurve* arc;
-    BoundingBox box;
-  };
+namespace {
+
+constexpr double tangent_tolerance = 1e-12;
+
+struct Circle {
+  int piece;
+  const ArcCurve* arc;
+  BoundingBox box;  // a little larger than the circle
+};
+
+// The pieces that are full circles.
+std::vector<Circle> full_circles(const BoundaryModel& model) {
   std::vector<Circle> circles;
   for (std::size_t i = 0; i < model.pieces.size(); ++i) {
     const Piece& p = model.pieces[i];
@@ -69,13 +75,17 @@ int align_tangent_circles(BoundaryModel& model) {
     box.add(arc->center() + Vec2{r, r});
     circles.push_back({static_cast<int>(i), arc, box});
   }
-  if (circles.size() < 2) return 0;
+  return circles;
+}
+
+// The pairs of circles whose boxes overlap, (first, second) in model order, sorted.
+std::vector<std::pair<int, int>> overlapping_pairs(const std::vector<Circle>& circles) {
   std::vector<int> order(circles.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return circles[a].box.min.x != circles[b].box.min.x ? circles[a].box.min.x < circles[b].box.min.x : a < b;
   });
-  std::vector<std::pair<int, int>> pairs;  // (first, second) in model order
+  std::vector<std::pair<int, int>> pairs;
   for (std::size_t i = 0; i < order.size(); ++i)
     for (std::size_t j = i + 1; j < order.size(); ++j) {
       const BoundingBox &a = circles[order[i]].box, &b = circles[order[j]].box;
@@ -84,24 +94,55 @@ int align_tangent_circles(BoundaryModel& model) {
       pairs.emplace_back(std::min(order[i], order[j]), std::max(order[i], order[j]));
     }
   std::sort(pairs.begin(), pairs.end());
-  std::vector<char> aligned(circles.size(), 0);
+  return pairs;
+}
+
+// The point where circles a and b touch (externally, or internally on the larger one), if they do.
+std::optional<Vec2> tangent_point(const ArcCurve& a, const ArcCurve& b) {
+  const Vec2 d = b.center() - a.center();
+  const double dist = norm(d), ra = a.radius(), rb = b.radius();
+  if (!(dist > 0)) return std::nullopt;
+  const Vec2 u = d / dist;
+  if (std::fabs(dist - (ra + rb)) <= tangent_tolerance * (ra + rb)) return a.center() + u * ra;  // externally tangent
+  if (std::fabs(dist - std::fabs(ra - rb)) <= tangent_tolerance * std::max(ra, rb))
+    return ra > rb ? a.center() + u * ra : b.center() - u * rb;  // internally: on the larger one
+  return std::nullopt;
+}
+
+// Vertices no piece uses any more (the second circles' old corners) go; indices are compacted.
+void drop_unused_vertices(BoundaryModel& model) {
   std::vector<char> vertex_used(model.vertices.size(), 0);
+  for (const Piece& p : model.pieces) vertex_used[p.start] = vertex_used[p.end] = 1;
+  for (int v : model.fixed_vertices) vertex_used[v] = 1;
+  std::vector<int> new_index(model.vertices.size(), -1);
+  std::vector<Vec2> kept;
+  for (std::size_t v = 0; v < model.vertices.size(); ++v)
+    if (vertex_used[v]) {
+      new_index[v] = static_cast<int>(kept.size());
+      kept.push_back(model.vertices[v]);
+    }
+  if (kept.size() == model.vertices.size()) return;
+  model.vertices.swap(kept);
+  for (Piece& p : model.pieces) {
+    p.start = new_index[p.start];
+    p.end = new_index[p.end];
+  }
+  for (int& v : model.fixed_vertices) v = new_index[v];
+}
+
+}  // namespace
+
+int align_tangent_circles(BoundaryModel& model) {
+  const std::vector<Circle> circles = full_circles(model);
+  if (circles.size() < 2) return 0;
+  std::vector<char> aligned(circles.size(), 0);
   int count = 0;
-  for (const auto& [i, j] : pairs) {
+  for (const auto& [i, j] : overlapping_pairs(circles)) {
     if (aligned[i] || aligned[j]) continue;
     const ArcCurve &a = *circles[i].arc, &b = *circles[j].arc;
-    const Vec2 d = b.center() - a.center();
-    const double dist = norm(d), ra = a.radius(), rb = b.radius();
-    if (!(dist > 0)) continue;
-    const Vec2 u = d / dist;
-    Vec2 touch;
-    if (std::fabs(dist - (ra + rb)) <= tangent_tolerance * (ra + rb)) {
-      touch = a.center() + u * ra;  // externally tangent
-    } else if (std::fabs(dist - std::fabs(ra - rb)) <= tangent_tolerance * std::max(ra, rb)) {
-      touch = ra > rb ? a.center() + u * ra : b.center() - u * rb;  // internally: on the larger one
-    } else {
-      continue;
-    }
+    const std::optional<Vec2> tangent = tangent_point(a, b);
+    if (!tangent) continue;
+    const Vec2 touch = *tangent;
     Piece &pa = model.pieces[circles[i].piece], &pb = model.pieces[circles[j].piece];
     const auto realign = [&](Piece& p, const ArcCurve& arc) {
       const Vec2 r = touch - arc.center();
@@ -116,24 +157,7 @@ int align_tangent_circles(BoundaryModel& model) {
     log_verbose(model.source + ": " + model.entities[pa.entity] + " and " + model.entities[pb.entity] + " touch at " +
                 point_text(touch) + "; both start there, so they meet at one node");
   }
-  if (count == 0) return 0;
-  // Vertices no piece uses any more (the second circles' old corners) go; indices are compacted.
-  for (const Piece& p : model.pieces) vertex_used[p.start] = vertex_used[p.end] = 1;
-  for (int v : model.fixed_vertices) vertex_used[v] = 1;
-  std::vector<int> new_index(model.vertices.size(), -1);
-  std::vector<Vec2> kept;
-  for (std::size_t v = 0; v < model.vertices.size(); ++v)
-    if (vertex_used[v]) {
-      new_index[v] = static_cast<int>(kept.size());
-      kept.push_back(model.vertices[v]);
-    }
-  if (kept.size() == model.vertices.size()) return count;
-  model.vertices.swap(kept);
-  for (Piece& p : model.pieces) {
-    p.start = new_index[p.start];
-    p.end = new_index[p.end];
-  }
-  for (int& v : model.fixed_vertices) v = new_index[v];
+  if (count > 0) drop_unused_vertices(model);
   return count;
 }
 
