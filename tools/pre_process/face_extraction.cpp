@@ -53,12 +53,18 @@ struct DisjointSets {
 }  // namespace
 
 PlanarFaces::PlanarFaces(const SegmentGraph& graph) : graph_(graph) {
-  const int n_edges = static_cast<int>(graph.edges.size());
-  const int n_half = 2 * n_edges;
-  const int n_points = static_cast<int>(graph.points.size());
-  const std::vector<Vec2>& P = graph.points;
+  order_half_edges();                                       // 1. angular order around each vertex
+  trace_cycles();                                           // 2. next(h) and its cycles
+  const std::vector<int> component_outer = find_components();  // 3. connected components
+  make_faces(component_outer);                              // 4. bounded faces
+  nest_components(component_outer);                         // 5. nesting
+}
 
-  // 1. Angular order of the outgoing half-edges around each vertex.
+// Angular order of the outgoing half-edges around each vertex.
+void PlanarFaces::order_half_edges() {
+  const int n_half = 2 * static_cast<int>(graph_.edges.size());
+  const int n_points = static_cast<int>(graph_.points.size());
+  const std::vector<Vec2>& P = graph_.points;
   outgoing_.assign(n_points, {});
   for (int h = 0; h < n_half; ++h) outgoing_[tail(h)].push_back(h);
   position_.assign(n_half, 0);
@@ -70,8 +76,12 @@ PlanarFaces::PlanarFaces(const SegmentGraph& graph) : graph_(graph) {
     }
     for (int k = 0; k < static_cast<int>(around.size()); ++k) position_[around[k]] = k;
   }
+}
 
-  // 2. next(h): clockwise neighbour of twin(h) at head(h); cycles of next.
+// next(h): clockwise neighbour of twin(h) at head(h); cycles of next, with their areas.
+void PlanarFaces::trace_cycles() {
+  const int n_half = 2 * static_cast<int>(graph_.edges.size());
+  const std::vector<Vec2>& P = graph_.points;
   next_.assign(n_half, -1);
   for (int h = 0; h < n_half; ++h) next_[h] = next_skipping(h, [](int) { return false; });
   cycle_of_.assign(n_half, -1);
@@ -87,15 +97,19 @@ PlanarFaces::PlanarFaces(const SegmentGraph& graph) : graph_(graph) {
     }
     cycle_area_.push_back(area.value());
   }
+}
 
-  // 3. Connected components; each one's outer cycle is its most negative one.
+// Connected components (edge_component_); returns each one's outer cycle, its most negative one.
+std::vector<int> PlanarFaces::find_components() {
+  const int n_edges = static_cast<int>(graph_.edges.size());
+  const int n_points = static_cast<int>(graph_.points.size());
   DisjointSets sets(n_points);
-  for (const GraphEdge& e : graph.edges) sets.unite(e.a, e.b);
+  for (const GraphEdge& e : graph_.edges) sets.unite(e.a, e.b);
   std::vector<int> component_of_root(n_points, -1);
   int n_components = 0;
   edge_component_.assign(n_edges, -1);
   for (int e = 0; e < n_edges; ++e) {
-    const int root = sets.find(graph.edges[e].a);
+    const int root = sets.find(graph_.edges[e].a);
     if (component_of_root[root] < 0) component_of_root[root] = n_components++;
     edge_component_[e] = component_of_root[root];
   }
@@ -104,8 +118,11 @@ PlanarFaces::PlanarFaces(const SegmentGraph& graph) : graph_(graph) {
     int& outer = component_outer[edge_component_[cycles_[c][0] >> 1]];
     if (outer < 0 || cycle_area_[c] < cycle_area_[outer]) outer = c;
   }
+  return component_outer;
+}
 
-  // 4. Bounded faces: every cycle that is not a component's outer cycle.
+// Bounded faces: every cycle that is not a component's outer cycle.
+void PlanarFaces::make_faces(const std::vector<int>& component_outer) {
   cycle_face_.assign(cycle_count(), unbounded_face);
   std::vector<char> is_outer(cycle_count(), 0);
   for (int c : component_outer) is_outer[c] = 1;
@@ -115,17 +132,21 @@ PlanarFaces::PlanarFaces(const SegmentGraph& graph) : graph_(graph) {
       face_outer_cycle_.push_back(c);
     }
   face_hole_cycles_.assign(face_count(), {});
+}
 
-  // 5. Nesting: the face enclosing each component, found from its leftmost (then lowest) vertex by a
-  // ray to the left. A ray that hits another component's outer cycle means "same enclosing face as
-  // that component", which has a strictly smaller leftmost x and so is resolved first.
-  segments_.reserve(n_edges);
-  for (const GraphEdge& e : graph.edges) segments_.emplace_back(e.a, e.b);
+// Nesting: the face enclosing each component, found from its leftmost (then lowest) vertex by a
+// ray to the left. A ray that hits another component's outer cycle means "same enclosing face as
+// that component", which has a strictly smaller leftmost x and so is resolved first.
+void PlanarFaces::nest_components(const std::vector<int>& component_outer) {
+  const int n_components = static_cast<int>(component_outer.size());
+  const std::vector<Vec2>& P = graph_.points;
+  segments_.reserve(graph_.edges.size());
+  for (const GraphEdge& e : graph_.edges) segments_.emplace_back(e.a, e.b);
   grid_ = std::make_unique<SegmentGrid>(P, segments_);
   std::vector<int> leftmost(n_components, -1);
-  for (const GraphEdge& e : graph.edges)
+  for (const GraphEdge& e : graph_.edges)
     for (int v : {e.a, e.b}) {
-      int& l = leftmost[edge_component_[&e - graph.edges.data()]];
+      int& l = leftmost[edge_component_[&e - graph_.edges.data()]];
       if (l < 0 || P[v].x < P[l].x || (P[v].x == P[l].x && P[v].y < P[l].y)) l = v;
     }
   std::vector<int> order(n_components);

@@ -55,6 +55,13 @@ class PlanarFaces {
   int locate(Vec2 q) const;
 
  private:
+  // The constructor's steps (face_extraction.cpp).
+  void order_half_edges();
+  void trace_cycles();
+  std::vector<int> find_components();
+  void make_faces(const std::vector<int>& component_outer);
+  void nest_components(const std::vector<int>& component_outer);
+
   // The half-edge nearest to q hit by a ray from q to the left (excluding one component), with q
   // on its left; -1 when nothing is hit, -2 when q lies on a segment.
   int cast_left(Vec2 q, int excluded_component) const;

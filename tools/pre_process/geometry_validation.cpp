@@ -27,62 +27,46 @@ std::string segment_text(const SegmentGraph& g, const GraphEdge& e) {
                    " (a T-junction or overlap); boundary pieces may only meet at shared vertices");
 }
 
-}  // namespace
+// Segments e and f cross properly at x.
+[[noreturn]] void fail_crossing(const SegmentGraph& g, const GraphEdge& e, const GraphEdge& f, Vec2 x) {
+  if (e.entity == f.entity)
+    throw InputError(g.path + ": self-intersecting loop: " + g.entity_label(e.entity) + " crosses itself at " +
+                     format_point(x) + " (segments " + segment_text(g, e) + " and " + segment_text(g, f) + ")");
+  throw InputError(g.path + ": crossing loops: " + g.entity_label(e.entity) + " and " + g.entity_label(f.entity) +
+                   " cross at " + format_point(x) + " (segments " + segment_text(g, e) + " and " + segment_text(g, f) +
+                   "); boundaries may only meet at shared vertices");
+}
 
-void check_intersections(SegmentGraph& graph, const GraphRules& rules) {
-  std::vector<std::pair<int, int>> pairs;
-  pairs.reserve(graph.edges.size());
-  for (const GraphEdge& e : graph.edges) pairs.emplace_back(e.a, e.b);
-  const SegmentGrid grid(graph.points, pairs);
+// Edges i and j, candidates of the grid: an end point of one on the other's interior (a
+// T-junction or collinear overlap) is a split of that edge, or refused by the rules; a proper
+// crossing is refused.
+void check_pair(const SegmentGraph& graph, const GraphRules& rules, int i, int j, std::vector<std::vector<int>>& splits) {
   const std::vector<Vec2>& P = graph.points;
-
-  std::vector<std::vector<int>> splits(graph.edges.size());  // vertices on an edge's interior
   auto vertex_on_edge = [&](int v, int edge, int other_edge) {
     if (!rules.split_at_vertices) fail_touch(graph, v, graph.edges[edge], graph.edges[other_edge]);
     splits[edge].push_back(v);
   };
+  const GraphEdge& e = graph.edges[i];
+  const GraphEdge& f = graph.edges[j];
+  const int a = e.a, b = e.b, c = f.a, d = f.b;
+  bool touching = false;
+  for (int v : {c, d})
+    if (v != a && v != b && on_closed_segment(P[v], P[a], P[b])) vertex_on_edge(v, i, j), touching = true;
+  for (int v : {a, b})
+    if (v != c && v != d && on_closed_segment(P[v], P[c], P[d])) vertex_on_edge(v, j, i), touching = true;
+  if (touching || a == c || a == d || b == c || b == d) return;
+  const int o1 = orientation_sign(P[a], P[b], P[c]), o2 = orientation_sign(P[a], P[b], P[d]);
+  const int o3 = orientation_sign(P[c], P[d], P[a]), o4 = orientation_sign(P[c], P[d], P[b]);
+  if (o1 * o2 < 0 && o3 * o4 < 0) {
+    const Vec2 r = P[b] - P[a], s = P[d] - P[c];
+    const double t = cross(P[c] - P[a], s) / cross(r, s);
+    fail_crossing(graph, e, f, P[a] + r * t);
+  }
+}
 
-  grid.for_each_candidate_pair([&](int i, int j) {
-    const GraphEdge& e = graph.edges[i];
-    const GraphEdge& f = graph.edges[j];
-    const int a = e.a, b = e.b, c = f.a, d = f.b;
-    // End points of one lying on the other's interior (T-junctions, collinear overlaps).
-    bool touching = false;
-    for (int v : {c, d})
-      if (v != a && v != b && on_closed_segment(P[v], P[a], P[b])) vertex_on_edge(v, i, j), touching = true;
-    for (int v : {a, b})
-      if (v != c && v != d && on_closed_segment(P[v], P[c], P[d])) vertex_on_edge(v, j, i), touching = true;
-    if (touching || a == c || a == d || b == c || b == d) return;
-    // Proper crossing.
-    const int o1 = orientation_sign(P[a], P[b], P[c]), o2 = orientation_sign(P[a], P[b], P[d]);
-    const int o3 = orientation_sign(P[c], P[d], P[a]), o4 = orientation_sign(P[c], P[d], P[b]);
-    if (o1 * o2 < 0 && o3 * o4 < 0) {
-      const Vec2 r = P[b] - P[a], s = P[d] - P[c];
-      const double t = cross(P[c] - P[a], s) / cross(r, s);
-      const Vec2 x = P[a] + r * t;
-      if (e.entity == f.entity)
-        throw InputError(graph.path + ": self-intersecting loop: " + graph.entity_label(e.entity) +
-                         " crosses itself at " + format_point(x) + " (segments " + segment_text(graph, e) +
-                         " and " + segment_text(graph, f) + ")");
-      throw InputError(graph.path + ": crossing loops: " + graph.entity_label(e.entity) + " and " +
-                       graph.entity_label(f.entity) + " cross at " + format_point(x) + " (segments " +
-                       segment_text(graph, e) + " and " + segment_text(graph, f) +
-                       "); boundaries may only meet at shared vertices");
-    }
-  });
-
-  // Free vertices on a segment: split there (they must be mesh nodes anyway).
-  for (int v : graph.fixed_points)
-    grid.for_each_in_box(P[v], P[v], [&](int i) {
-      const GraphEdge& e = graph.edges[i];
-      if (v != e.a && v != e.b && on_closed_segment(P[v], P[e.a], P[e.b])) splits[i].push_back(v);
-    });
-
-  bool any_split = false;
-  for (const auto& s : splits) any_split = any_split || !s.empty();
-  if (!any_split) return;
-
-  // Replace each split edge by its pieces, in order along it; merge repeated pieces.
+// Replaces each split edge by its pieces, in order along it; merges repeated pieces.
+void split_edges(SegmentGraph& graph, std::vector<std::vector<int>>& splits) {
+  const std::vector<Vec2>& P = graph.points;
   std::vector<GraphEdge> edges;
   std::unordered_map<std::uint64_t, int> seen;
   int n_split = 0;
@@ -110,6 +94,30 @@ void check_intersections(SegmentGraph& graph, const GraphRules& rules) {
   }
   log_verbose(graph.path + ": " + std::to_string(n_split) + " segment(s) split at vertices on their interior");
   graph.edges = std::move(edges);
+}
+
+}  // namespace
+
+void check_intersections(SegmentGraph& graph, const GraphRules& rules) {
+  std::vector<std::pair<int, int>> pairs;
+  pairs.reserve(graph.edges.size());
+  for (const GraphEdge& e : graph.edges) pairs.emplace_back(e.a, e.b);
+  const SegmentGrid grid(graph.points, pairs);
+  const std::vector<Vec2>& P = graph.points;
+
+  std::vector<std::vector<int>> splits(graph.edges.size());  // vertices on an edge's interior
+  grid.for_each_candidate_pair([&](int i, int j) { check_pair(graph, rules, i, j, splits); });
+
+  // Free vertices on a segment: split there (they must be mesh nodes anyway).
+  for (int v : graph.fixed_points)
+    grid.for_each_in_box(P[v], P[v], [&](int i) {
+      const GraphEdge& e = graph.edges[i];
+      if (v != e.a && v != e.b && on_closed_segment(P[v], P[e.a], P[e.b])) splits[i].push_back(v);
+    });
+
+  bool any_split = false;
+  for (const auto& s : splits) any_split = any_split || !s.empty();
+  if (any_split) split_edges(graph, splits);
 }
 
 void check_loop_closure(const SegmentGraph& graph, const GraphRules& rules) {

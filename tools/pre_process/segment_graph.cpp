@@ -88,16 +88,13 @@ std::string SegmentGraph::entity_label(int entity) const {
   return "entity #" + std::to_string(entity);
 }
 
-SegmentGraph build_segment_graph(const GeometryFile& geometry, const std::string& path) {
-  const GraphRules rules = rules_for_source(geometry.source);
-  SegmentGraph graph;
-  graph.path = path;
-  graph.points = geometry.points;
-  graph.entities = geometry.entities;
-  graph.groups = geometry.groups;
-  const int n_points = static_cast<int>(geometry.points.size());
+namespace {
 
-  // 1. Basic sanity of indices and coordinates.
+using EdgeIndex = std::unordered_map<std::uint64_t, int>;  // edge_key(a, b) -> index in graph.edges
+
+// Basic sanity of indices and coordinates.
+void check_indices(const GeometryFile& geometry, const std::string& path, const SegmentGraph& graph) {
+  const int n_points = static_cast<int>(geometry.points.size());
   for (int i = 0; i < n_points; ++i)
     require(std::isfinite(geometry.points[i].x) && std::isfinite(geometry.points[i].y),
             path + ": points[" + std::to_string(i) + "] has a non-finite coordinate");
@@ -113,10 +110,12 @@ SegmentGraph build_segment_graph(const GeometryFile& geometry, const std::string
   for (int f : geometry.fixed_points)
     require(f >= 0 && f < n_points, path + ": fixed point index " + std::to_string(f) + " is outside 0.." +
                                         std::to_string(n_points - 1));
+}
 
-  // 2. Merge coincident points; build edges; zero-length and duplicate segments.
-  graph.representative = merge_coincident(geometry.points);
-  std::unordered_map<std::uint64_t, int> edge_of_key;
+// Edges between the merged points; zero-length segments are refused, duplicate ones merged or
+// refused by the rules.
+EdgeIndex add_edges(const GeometryFile& geometry, const std::string& path, const GraphRules& rules, SegmentGraph& graph) {
+  EdgeIndex edge_of_key;
   for (std::size_t s = 0; s < geometry.segments.size(); ++s) {
     const GeometrySegment& seg = geometry.segments[s];
     const int a = graph.representative[seg.a], b = graph.representative[seg.b];
@@ -145,9 +144,13 @@ SegmentGraph build_segment_graph(const GeometryFile& geometry, const std::string
     }
     graph.edges.push_back({a, b, seg.group, seg.entity, static_cast<int>(s)});
   }
+  return edge_of_key;
+}
 
-  // 3. Fixed points that are not already segment end points.
-  std::vector<char> on_edge(n_points, 0);
+// Fixed points that are not already segment end points; returns which points are on an edge
+// or fixed.
+std::vector<char> add_fixed_points(const GeometryFile& geometry, SegmentGraph& graph) {
+  std::vector<char> on_edge(geometry.points.size(), 0);
   for (const GraphEdge& e : graph.edges) on_edge[e.a] = on_edge[e.b] = 1;
   for (int f : geometry.fixed_points) {
     const int r = graph.representative[f];
@@ -156,45 +159,63 @@ SegmentGraph build_segment_graph(const GeometryFile& geometry, const std::string
       graph.fixed_points.push_back(r);
     }
   }
+  return on_edge;
+}
 
-  // 4. Crossings, overlaps, T-junctions (splitting for .poly); a fixed point on a segment splits it
-  // and stops being a free vertex.
+// A fixed point on a segment split it (check_intersections) and stops being a free vertex.
+void drop_split_fixed_points(SegmentGraph& graph) {
+  std::vector<char> endpoint(graph.points.size(), 0);
+  for (const GraphEdge& e : graph.edges) endpoint[e.a] = endpoint[e.b] = 1;
+  std::erase_if(graph.fixed_points, [&](int f) { return endpoint[f] != 0; });
+}
+
+// Convex hull (Triangle's -c): hull edges not already segments become boundary segments.
+void add_convex_hull(const std::string& path, const std::vector<char>& on_edge, EdgeIndex& edge_of_key,
+                     SegmentGraph& graph) {
+  std::vector<int> used;
+  for (int i = 0; i < static_cast<int>(on_edge.size()); ++i)
+    if (on_edge[i]) used.push_back(i);
+  const std::vector<int> hull = convex_hull_with_collinear(graph.points, used);
+  std::vector<Vec2> hull_points;
+  for (int h : hull) hull_points.push_back(graph.points[h]);
+  if (hull.size() < 3 || signed_area(hull_points) <= 0) {
+    log_warning(path + ": convex_hull is set but the points are collinear; no hull added");
+    return;
+  }
+  int hull_group = 1;
+  for (const BoundaryGroup& g : graph.groups) hull_group = std::max(hull_group, g.id + 1);
+  const int hull_entity = static_cast<int>(graph.entities.size());
+  bool added = false;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const int a = hull[i], b = hull[(i + 1) % hull.size()];
+    if (edge_of_key.count(edge_key(a, b))) continue;
+    edge_of_key.emplace(edge_key(a, b), static_cast<int>(graph.edges.size()));
+    graph.edges.push_back({a, b, hull_group, hull_entity, -1});
+    added = true;
+  }
+  if (added) {
+    graph.entities.push_back("'convex hull'");
+    graph.groups.push_back({hull_group, "convex_hull"});
+  }
+}
+
+}  // namespace
+
+SegmentGraph build_segment_graph(const GeometryFile& geometry, const std::string& path) {
+  const GraphRules rules = rules_for_source(geometry.source);
+  SegmentGraph graph;
+  graph.path = path;
+  graph.points = geometry.points;
+  graph.entities = geometry.entities;
+  graph.groups = geometry.groups;
+  check_indices(geometry, path, graph);                                   // 1. indices and coordinates
+  graph.representative = merge_coincident(geometry.points);               // 2. merged points, edges
+  EdgeIndex edge_of_key = add_edges(geometry, path, rules, graph);
+  const std::vector<char> on_edge = add_fixed_points(geometry, graph);    // 3. free fixed points
+  // 4. Crossings, overlaps, T-junctions (splitting for .poly).
   check_intersections(graph, rules);
-  {
-    std::vector<char> endpoint(n_points, 0);
-    for (const GraphEdge& e : graph.edges) endpoint[e.a] = endpoint[e.b] = 1;
-    std::erase_if(graph.fixed_points, [&](int f) { return endpoint[f] != 0; });
-  }
-
-  // 5. Convex hull (Triangle's -c): hull edges not already segments become boundary segments.
-  if (geometry.convex_hull) {
-    std::vector<int> used;
-    for (int i = 0; i < n_points; ++i)
-      if (on_edge[i]) used.push_back(i);
-    const std::vector<int> hull = convex_hull_with_collinear(graph.points, used);
-    std::vector<Vec2> hull_points;
-    for (int h : hull) hull_points.push_back(graph.points[h]);
-    if (hull.size() < 3 || signed_area(hull_points) <= 0) {
-      log_warning(path + ": convex_hull is set but the points are collinear; no hull added");
-    } else {
-      int hull_group = 1;
-      for (const BoundaryGroup& g : graph.groups) hull_group = std::max(hull_group, g.id + 1);
-      const int hull_entity = static_cast<int>(graph.entities.size());
-      bool added = false;
-      for (std::size_t i = 0; i < hull.size(); ++i) {
-        const int a = hull[i], b = hull[(i + 1) % hull.size()];
-        if (edge_of_key.count(edge_key(a, b))) continue;
-        edge_of_key.emplace(edge_key(a, b), static_cast<int>(graph.edges.size()));
-        graph.edges.push_back({a, b, hull_group, hull_entity, -1});
-        added = true;
-      }
-      if (added) {
-        graph.entities.push_back("'convex hull'");
-        graph.groups.push_back({hull_group, "convex_hull"});
-      }
-    }
-  }
-
+  drop_split_fixed_points(graph);
+  if (geometry.convex_hull) add_convex_hull(path, on_edge, edge_of_key, graph);  // 5. convex hull
   check_loop_closure(graph, rules);
   return graph;
 }
