@@ -39,81 +39,101 @@ std::uint64_t edge_key(int a, int b) {
   return (lo << 32) | hi;
 }
 
-}  // namespace
+// Merges the region meshes one after the other into one grid; run() lists the steps.
+class RegionMerger {
+ public:
+  RegionMerger(const std::vector<RegionMesh>& meshes, const std::vector<std::string>& sources, const MergeOptions& options)
+      : meshes_(meshes), sources_(sources) {
+    BoundingBox box;
+    for (const auto& m : meshes)
+      for (const auto& p : m.nodes) box.add(p);
+    tolerance_ = options.coincidence_tolerance * std::max(box.empty() ? 1.0 : box.largest_extent(), 1e-300);
+  }
 
-Grid merge_region_meshes(const std::vector<RegionMesh>& meshes, const std::vector<std::string>& sources,
-                         const MergeOptions& options, MergeStats* stats_out) {
-  MergeStats stats;
-  Grid grid;
-  auto name_of = [&](std::size_t r) {
-    if (r < sources.size() && !sources[r].empty()) return sources[r];
-    return "region " + std::to_string(meshes[r].region_id);
-  };
-
-  BoundingBox box;
-  for (const auto& m : meshes)
-    for (const auto& p : m.nodes) box.add(p);
-  const double tolerance = options.coincidence_tolerance * std::max(box.empty() ? 1.0 : box.largest_extent(), 1e-300);
-
-  std::unordered_map<long, int> by_point_id;          // geometry point id -> merged node
-  std::unordered_map<CoordKey, int, CoordKeyHash> by_coordinates;  // boundary nodes of earlier regions
-  std::vector<int> node_region;                       // merged node -> first region (index) that made it
-  std::unordered_map<std::uint64_t, std::size_t> edge_slot;  // merged edge -> index in boundary_edges
-  std::map<int, std::string> group_names;
-  std::map<int, std::string> material_names;
-
-  for (std::size_t r = 0; r < meshes.size(); ++r) {
-    const RegionMesh& m = meshes[r];
-    const std::string file = name_of(r);
-    const std::size_t n = m.nodes.size();
-    if (!m.boundary_ids.empty() && m.boundary_ids.size() != n)
-      throw InputError(file + ": boundary_ids has " + std::to_string(m.boundary_ids.size()) + " entries for " +
-                       std::to_string(n) + " nodes");
-    stats.input_nodes += n;
-
-    // 1. Nodes: shared points by id (checked by coordinates), boundary nodes without an id by exact
-    //    coordinates against earlier regions, the rest new.
-    std::vector<int> to_merged(n, -1);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec2 p = m.nodes[i];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y))
-        throw InputError(file + ": node " + std::to_string(i) + " has a coordinate that is not a finite number");
-      const long id = m.boundary_ids.empty() ? -1 : m.boundary_ids[i];
-      int merged = -1;
-      if (id >= 0) {
-        const auto it = by_point_id.find(id);
-        if (it != by_point_id.end()) {
-          merged = it->second;
-          if (node_region[merged] == int(r))
-            throw InputError(file + ": nodes " + std::to_string(i) + " and another node of this region both carry "
-                             "geometry point id " + std::to_string(id));
-          const Vec2 q = grid.nodes[merged];
-          if (distance(p, q) > tolerance)
-            throw InputError(file + ": node " + std::to_string(i) + " (geometry point " + std::to_string(id) + ") is at " +
-                             point_text(p) + " but " + name_of(node_region[merged]) + " has that point at " +
-                             point_text(q) + "; the region meshes do not come from one geometry, rerun pre_process and mesh2d");
-        }
-      }
-      const bool on_boundary =
-          id >= 0 || (i < m.origin.size() && (m.origin[i] == NodeOrigin::boundary || m.origin[i] == NodeOrigin::fixed));
-      if (merged < 0 && on_boundary) {
-        // A boundary point with an id not seen yet (or none) may still be an earlier region's node.
-        const auto it = by_coordinates.find(coord_key(p));
-        if (it != by_coordinates.end() && node_region[it->second] != int(r)) merged = it->second;
-      }
-      if (merged >= 0) {
-        ++stats.coalesced_nodes;
-      } else {
-        merged = static_cast<int>(grid.nodes.size());
-        grid.nodes.push_back(p);
-        node_region.push_back(int(r));
-        if (on_boundary) by_coordinates.emplace(coord_key(p), merged);
-      }
-      if (id >= 0) by_point_id.emplace(id, merged);
-      to_merged[i] = merged;
+  Grid run(MergeStats* stats_out) {
+    for (std::size_t r = 0; r < meshes_.size(); ++r) {
+      const RegionMesh& m = meshes_[r];
+      const std::string file = name_of(r);
+      if (!m.boundary_ids.empty() && m.boundary_ids.size() != m.nodes.size())
+        throw InputError(file + ": boundary_ids has " + std::to_string(m.boundary_ids.size()) + " entries for " +
+                         std::to_string(m.nodes.size()) + " nodes");
+      stats_.input_nodes += m.nodes.size();
+      const std::vector<int> to_merged = merge_nodes(r, file);  // 1. nodes
+      add_triangles(m, to_merged, file);                         // 2. triangles
+      add_boundary_edges(m, to_merged, file);                    // 3. boundary edges
+      for (const auto& g : m.groups) group_names_.emplace(g.id, g.name);
+      material_names_.emplace(m.material.id, m.material.name);
+      grid_.regions.push_back({m.region_id, m.region_name});
     }
+    drop_unused_nodes();                                         // 4. nodes no triangle uses
+    for (const auto& [id, name] : material_names_) grid_.materials.push_back({id, name});
+    // Reserved groups (0 interface, -1 internal) are not listed: exports name them themselves.
+    for (const auto& [id, name] : group_names_)
+      if (id > 0) grid_.groups.push_back({id, name});
+    if (stats_out) *stats_out = stats_;
+    return std::move(grid_);
+  }
 
-    // 2. Triangles, checked for range and orientation.
+ private:
+  std::string name_of(std::size_t r) const {
+    if (r < sources_.size() && !sources_[r].empty()) return sources_[r];
+    return "region " + std::to_string(meshes_[r].region_id);
+  }
+
+  // Nodes: shared points by id (checked by coordinates), boundary nodes without an id by exact
+  // coordinates against earlier regions, the rest new. Returns each node's merged node.
+  std::vector<int> merge_nodes(std::size_t r, const std::string& file) {
+    const RegionMesh& m = meshes_[r];
+    std::vector<int> to_merged(m.nodes.size(), -1);
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) to_merged[i] = merge_node(r, i, file);
+    return to_merged;
+  }
+
+  int merge_node(std::size_t r, std::size_t i, const std::string& file) {
+    const RegionMesh& m = meshes_[r];
+    const Vec2 p = m.nodes[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+      throw InputError(file + ": node " + std::to_string(i) + " has a coordinate that is not a finite number");
+    const long id = m.boundary_ids.empty() ? -1 : m.boundary_ids[i];
+    int merged = id >= 0 ? node_with_id(r, i, id, file) : -1;
+    const bool on_boundary =
+        id >= 0 || (i < m.origin.size() && (m.origin[i] == NodeOrigin::boundary || m.origin[i] == NodeOrigin::fixed));
+    if (merged < 0 && on_boundary) {
+      // A boundary point with an id not seen yet (or none) may still be an earlier region's node.
+      const auto it = by_coordinates_.find(coord_key(p));
+      if (it != by_coordinates_.end() && node_region_[it->second] != int(r)) merged = it->second;
+    }
+    if (merged >= 0) {
+      ++stats_.coalesced_nodes;
+    } else {
+      merged = static_cast<int>(grid_.nodes.size());
+      grid_.nodes.push_back(p);
+      node_region_.push_back(int(r));
+      if (on_boundary) by_coordinates_.emplace(coord_key(p), merged);
+    }
+    if (id >= 0) by_point_id_.emplace(id, merged);
+    return merged;
+  }
+
+  // The merged node of geometry point `id` made by an earlier region, or -1.
+  int node_with_id(std::size_t r, std::size_t i, long id, const std::string& file) const {
+    const auto it = by_point_id_.find(id);
+    if (it == by_point_id_.end()) return -1;
+    const int merged = it->second;
+    if (node_region_[merged] == int(r))
+      throw InputError(file + ": nodes " + std::to_string(i) + " and another node of this region both carry "
+                       "geometry point id " + std::to_string(id));
+    const Vec2 p = meshes_[r].nodes[i], q = grid_.nodes[merged];
+    if (distance(p, q) > tolerance_)
+      throw InputError(file + ": node " + std::to_string(i) + " (geometry point " + std::to_string(id) + ") is at " +
+                       point_text(p) + " but " + name_of(node_region_[merged]) + " has that point at " +
+                       point_text(q) + "; the region meshes do not come from one geometry, rerun pre_process and mesh2d");
+    return merged;
+  }
+
+  // Triangles, checked for range and orientation.
+  void add_triangles(const RegionMesh& m, const std::vector<int>& to_merged, const std::string& file) {
+    const std::size_t n = m.nodes.size();
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       Triangle tri = m.triangles[t];
       for (int& v : tri) {
@@ -124,59 +144,71 @@ Grid merge_region_meshes(const std::vector<RegionMesh>& meshes, const std::vecto
       }
       if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
         throw InputError(file + ": triangle " + std::to_string(t) + " uses one node twice after coalescing");
-      if (orient2d(grid.nodes[tri[0]], grid.nodes[tri[1]], grid.nodes[tri[2]]) <= 0)
+      if (orient2d(grid_.nodes[tri[0]], grid_.nodes[tri[1]], grid_.nodes[tri[2]]) <= 0)
         throw InputError(file + ": triangle " + std::to_string(t) + " is not counter-clockwise (nodes " +
-                         point_text(grid.nodes[tri[0]]) + ", " + point_text(grid.nodes[tri[1]]) + ", " +
-                         point_text(grid.nodes[tri[2]]) + "); the region mesh is invalid");
-      grid.triangles.push_back(tri);
-      grid.triangle_material.push_back(m.material.id);
-      grid.triangle_region.push_back(m.region_id);
+                         point_text(grid_.nodes[tri[0]]) + ", " + point_text(grid_.nodes[tri[1]]) + ", " +
+                         point_text(grid_.nodes[tri[2]]) + "); the region mesh is invalid");
+      grid_.triangles.push_back(tri);
+      grid_.triangle_material.push_back(m.material.id);
+      grid_.triangle_region.push_back(m.region_id);
     }
+  }
 
-    // 3. Boundary edges: an edge listed by two regions is an interface, written once.
+  // Boundary edges: an edge listed by two regions is an interface, written once.
+  void add_boundary_edges(const RegionMesh& m, const std::vector<int>& to_merged, const std::string& file) {
+    const std::size_t n = m.nodes.size();
     for (std::size_t e = 0; e < m.boundary_edges.size(); ++e) {
       const GroupedEdge& ge = m.boundary_edges[e];
       if (ge.a < 0 || std::size_t(ge.a) >= n || ge.b < 0 || std::size_t(ge.b) >= n || ge.a == ge.b)
         throw InputError(file + ": boundary edge " + std::to_string(e) + " (" + std::to_string(ge.a) + ", " +
                          std::to_string(ge.b) + ") is not an edge between two nodes of the region mesh");
       GroupedEdge merged{to_merged[std::size_t(ge.a)], to_merged[std::size_t(ge.b)], ge.group};
-      const auto [it, inserted] = edge_slot.emplace(edge_key(merged.a, merged.b), grid.boundary_edges.size());
-      if (inserted) grid.boundary_edges.push_back(merged);
-      else ++stats.interface_edges;
+      const auto [it, inserted] = edge_slot_.emplace(edge_key(merged.a, merged.b), grid_.boundary_edges.size());
+      if (inserted) grid_.boundary_edges.push_back(merged);
+      else ++stats_.interface_edges;
     }
-
-    for (const auto& g : m.groups) group_names.emplace(g.id, g.name);
-    material_names.emplace(m.material.id, m.material.name);
-    grid.regions.push_back({m.region_id, m.region_name});
   }
 
-  // 4. Drop nodes no triangle uses (a mesh node outside every triangle would make the FEM system
-  //    singular); boundary edges on them go too.
-  std::vector<int> used(grid.nodes.size(), 0);
-  for (const auto& t : grid.triangles)
-    for (int v : t) used[std::size_t(v)] = 1;
-  if (std::find(used.begin(), used.end(), 0) != used.end()) {
-    std::vector<int> renumber(grid.nodes.size(), -1);
+  // A mesh node outside every triangle would make the FEM system singular: such nodes go, and
+  // the boundary edges on them too.
+  void drop_unused_nodes() {
+    std::vector<int> used(grid_.nodes.size(), 0);
+    for (const auto& t : grid_.triangles)
+      for (int v : t) used[std::size_t(v)] = 1;
+    if (std::find(used.begin(), used.end(), 0) == used.end()) return;
+    std::vector<int> renumber(grid_.nodes.size(), -1);
     std::vector<Vec2> kept;
-    for (std::size_t i = 0; i < grid.nodes.size(); ++i)
-      if (used[i]) renumber[i] = static_cast<int>(kept.size()), kept.push_back(grid.nodes[i]);
-    stats.dropped_nodes = grid.nodes.size() - kept.size();
-    grid.nodes = std::move(kept);
-    for (auto& t : grid.triangles)
+    for (std::size_t i = 0; i < grid_.nodes.size(); ++i)
+      if (used[i]) renumber[i] = static_cast<int>(kept.size()), kept.push_back(grid_.nodes[i]);
+    stats_.dropped_nodes = grid_.nodes.size() - kept.size();
+    grid_.nodes = std::move(kept);
+    for (auto& t : grid_.triangles)
       for (int& v : t) v = renumber[std::size_t(v)];
     std::vector<GroupedEdge> edges;
-    for (auto e : grid.boundary_edges)
+    for (auto e : grid_.boundary_edges)
       if (renumber[std::size_t(e.a)] >= 0 && renumber[std::size_t(e.b)] >= 0)
         edges.push_back({renumber[std::size_t(e.a)], renumber[std::size_t(e.b)], e.group});
-    grid.boundary_edges = std::move(edges);
+    grid_.boundary_edges = std::move(edges);
   }
 
-  for (const auto& [id, name] : material_names) grid.materials.push_back({id, name});
-  // Reserved groups (0 interface, -1 internal) are not listed: exports name them themselves.
-  for (const auto& [id, name] : group_names)
-    if (id > 0) grid.groups.push_back({id, name});
-  if (stats_out) *stats_out = stats;
-  return grid;
+  const std::vector<RegionMesh>& meshes_;
+  const std::vector<std::string>& sources_;
+  double tolerance_ = 0;
+  MergeStats stats_;
+  Grid grid_;
+  std::unordered_map<long, int> by_point_id_;                       // geometry point id -> merged node
+  std::unordered_map<CoordKey, int, CoordKeyHash> by_coordinates_;  // boundary nodes of earlier regions
+  std::vector<int> node_region_;                                    // merged node -> first region (index) that made it
+  std::unordered_map<std::uint64_t, std::size_t> edge_slot_;        // merged edge -> index in boundary_edges
+  std::map<int, std::string> group_names_;
+  std::map<int, std::string> material_names_;
+};
+
+}  // namespace
+
+Grid merge_region_meshes(const std::vector<RegionMesh>& meshes, const std::vector<std::string>& sources,
+                         const MergeOptions& options, MergeStats* stats_out) {
+  return RegionMerger(meshes, sources, options).run(stats_out);
 }
 
 }  // namespace offsetmesh::post_process

@@ -167,89 +167,108 @@ std::string quality_warning(const Grid& grid, const MeshQuality& q, double warni
          " deg, is in the triangle " + where + ": " + cause;
 }
 
-PostProcessResult build_grid(const PostProcessOptions& options) {
-  PostProcessResult result;
-  auto warn = [&result](const std::string& message) {
-    log_warning(message);
-    result.warnings.push_back(message);
-  };
+namespace {
 
-  // 1. The index and the region meshes it lists.
-  std::vector<RegionMesh> meshes;
-  std::vector<std::string> sources;
+void warn(PostProcessResult& result, const std::string& message) {
+  log_warning(message);
+  result.warnings.push_back(message);
+}
+
+// The region index and the region meshes it lists, each checked against its entry.
+struct IndexedMeshes {
   RegionIndex index;
-  {
-    PhaseTimer timer("read region meshes");
-    index = read_region_index(options.index_path);
-    for (const auto& entry : index.regions) {
-      if (!std::filesystem::exists(entry.mesh_path))
-        throw InputError(options.index_path + ": region " + std::to_string(entry.id) + " (" + entry.name +
-                         "): mesh file " + entry.mesh_path + " does not exist; run mesh2d on " + entry.boundary_path);
-      RegionMesh mesh = read_region_mesh_file(entry.mesh_path);
-      if (mesh.region_id != entry.id)
-        throw InputError(entry.mesh_path + ": holds region " + std::to_string(mesh.region_id) + " but " +
-                         options.index_path + " lists it as region " + std::to_string(entry.id));
-      // The mesh carries its region's material and groups (copied from the boundary file); they
-      // must be the index's.
-      check_names_agree("material", entry.mesh_path, named_ids(std::vector<MaterialRef>{mesh.material}), options.index_path,
-                        {{entry.material_id != 0 ? entry.material_id : mesh.material.id, entry.material}},
-                        "the mesh was made from another pre_process run; rerun mesh2d on " + entry.boundary_path);
-      check_names_agree("boundary group", entry.mesh_path, named_ids(mesh.groups), options.index_path, named_ids(index.groups),
-                        "the mesh was made from another pre_process run; rerun mesh2d on " + entry.boundary_path);
-      meshes.push_back(std::move(mesh));
-      sources.push_back(entry.mesh_path);
-    }
+  std::vector<RegionMesh> meshes;
+  std::vector<std::string> sources;  // the mesh files
+};
+
+IndexedMeshes read_indexed_meshes(const PostProcessOptions& options) {
+  PhaseTimer timer("read region meshes");
+  IndexedMeshes in;
+  in.index = read_region_index(options.index_path);
+  for (const auto& entry : in.index.regions) {
+    if (!std::filesystem::exists(entry.mesh_path))
+      throw InputError(options.index_path + ": region " + std::to_string(entry.id) + " (" + entry.name +
+                       "): mesh file " + entry.mesh_path + " does not exist; run mesh2d on " + entry.boundary_path);
+    RegionMesh mesh = read_region_mesh_file(entry.mesh_path);
+    if (mesh.region_id != entry.id)
+      throw InputError(entry.mesh_path + ": holds region " + std::to_string(mesh.region_id) + " but " +
+                       options.index_path + " lists it as region " + std::to_string(entry.id));
+    // The mesh carries its region's material and groups (copied from the boundary file); they
+    // must be the index's.
+    check_names_agree("material", entry.mesh_path, named_ids(std::vector<MaterialRef>{mesh.material}), options.index_path,
+                      {{entry.material_id != 0 ? entry.material_id : mesh.material.id, entry.material}},
+                      "the mesh was made from another pre_process run; rerun mesh2d on " + entry.boundary_path);
+    check_names_agree("boundary group", entry.mesh_path, named_ids(mesh.groups), options.index_path, named_ids(in.index.groups),
+                      "the mesh was made from another pre_process run; rerun mesh2d on " + entry.boundary_path);
+    in.meshes.push_back(std::move(mesh));
+    in.sources.push_back(entry.mesh_path);
   }
-  result.domain_area = index.domain_area;
-  // Sources: fem2d applies them from the system file; pre_process located each point and disc
-  // source in its region, and one outside every region would heat nothing.
+  return in;
+}
+
+// Sources: fem2d applies them from the system file; pre_process located each point and disc
+// source in its region, and one outside every region would heat nothing.
+void warn_unplaced_sources(const PostProcessOptions& options, const RegionIndex& index, PostProcessResult& result) {
   for (std::size_t i = 0; i < index.sources.size(); ++i) {
     const Json& src = index.sources[i];
     if (src.is_object() && src.contains("region") && src["region"].is_number_integer() && src["region"].get<int>() == 0)
-      warn(options.index_path + ": source " + std::to_string(i) + " (" + src.value("name", std::string("unnamed")) +
-                  ") lies outside every region and heats nothing");
+      warn(result, options.index_path + ": source " + std::to_string(i) + " (" + src.value("name", std::string("unnamed")) +
+                       ") lies outside every region and heats nothing");
   }
   if (!index.sources.empty()) log_verbose(std::to_string(index.sources.size()) + " located source(s) in the index");
+}
 
-  // 2. Merge, coalescing interface nodes.
-  {
-    PhaseTimer timer("merge");
-    result.grid = merge_region_meshes(meshes, sources, {}, &result.merge);
-    for (const auto& g : index.groups) {
-      if (g.id <= 0) continue;  // reserved (interface, internal): not listed in the grid
-      auto it = std::find_if(result.grid.groups.begin(), result.grid.groups.end(), [&](const BoundaryGroup& x) { return x.id == g.id; });
-      if (it == result.grid.groups.end()) result.grid.groups.push_back(g);
-      else if (it->name.empty()) it->name = g.name;
-    }
-    std::sort(result.grid.groups.begin(), result.grid.groups.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
-    if (!options.system_path.empty()) attach_system_names(result.grid, options.system_path, options.index_path);
+// Merge, coalescing interface nodes; the grid's groups are the index's, by id.
+void merge_indexed_meshes(const PostProcessOptions& options, const IndexedMeshes& in, PostProcessResult& result) {
+  PhaseTimer timer("merge");
+  result.grid = merge_region_meshes(in.meshes, in.sources, {}, &result.merge);
+  for (const auto& g : in.index.groups) {
+    if (g.id <= 0) continue;  // reserved (interface, internal): not listed in the grid
+    auto it = std::find_if(result.grid.groups.begin(), result.grid.groups.end(), [&](const BoundaryGroup& x) { return x.id == g.id; });
+    if (it == result.grid.groups.end()) result.grid.groups.push_back(g);
+    else if (it->name.empty()) it->name = g.name;
   }
+  std::sort(result.grid.groups.begin(), result.grid.groups.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  if (!options.system_path.empty()) attach_system_names(result.grid, options.system_path, options.index_path);
+}
 
-  // 3. Bandwidth reduction.
-  {
-    PhaseTimer timer("reverse Cuthill-McKee");
-    reduce_bandwidth(result.grid);
-  }
-  result.quality = mesh_quality(result.grid, options.quality_warning_angle_deg);
-
+// The merge's figures in the log; warnings for dropped nodes, an area other than the domain's and
+// poor quality.
+void report_grid(const PostProcessOptions& options, std::size_t region_count, PostProcessResult& result) {
   const Grid& g = result.grid;
-  log_verbose("merged " + std::to_string(meshes.size()) + " regions: " + std::to_string(result.merge.input_nodes) +
+  log_verbose("merged " + std::to_string(region_count) + " regions: " + std::to_string(result.merge.input_nodes) +
               " region nodes, " + std::to_string(result.merge.coalesced_nodes) + " coalesced, " +
               std::to_string(result.merge.interface_edges) + " interface edges written once");
   log_verbose("bandwidth before RCM " + std::to_string(g.bandwidth_before) + ", after " + std::to_string(g.bandwidth_after));
   if (result.merge.dropped_nodes)
-    warn(std::to_string(result.merge.dropped_nodes) + " region mesh nodes are in no triangle and were dropped");
+    warn(result, std::to_string(result.merge.dropped_nodes) + " region mesh nodes are in no triangle and were dropped");
   if (result.domain_area > 0) {
     const double rel = std::abs(result.quality.area - result.domain_area) / result.domain_area;
     log_verbose("mesh area " + format("%.15g", result.quality.area) + ", domain area " + format("%.15g", result.domain_area) +
                 ", relative difference " + format("%.2e", rel));
     if (rel > options.area_tolerance)
-      warn("mesh area " + format("%.15g", result.quality.area) + " differs from the domain area " +
-                  format("%.15g", result.domain_area) + " (relative " + format("%.2e", rel) +
-                  "): a hole is meshed or part of a region is missing");
+      warn(result, "mesh area " + format("%.15g", result.quality.area) + " differs from the domain area " +
+                       format("%.15g", result.domain_area) + " (relative " + format("%.2e", rel) +
+                       "): a hole is meshed or part of a region is missing");
   }
   const std::string quality = quality_warning(result.grid, result.quality, options.quality_warning_angle_deg);
-  if (!quality.empty()) warn(quality);
+  if (!quality.empty()) warn(result, quality);
+}
+
+}  // namespace
+
+PostProcessResult build_grid(const PostProcessOptions& options) {
+  PostProcessResult result;
+  const IndexedMeshes in = read_indexed_meshes(options);  // 1. the index and the region meshes it lists
+  result.domain_area = in.index.domain_area;
+  warn_unplaced_sources(options, in.index, result);
+  merge_indexed_meshes(options, in, result);              // 2. merge, coalescing interface nodes
+  {
+    PhaseTimer timer("reverse Cuthill-McKee");            // 3. bandwidth reduction
+    reduce_bandwidth(result.grid);
+  }
+  result.quality = mesh_quality(result.grid, options.quality_warning_angle_deg);
+  report_grid(options, in.meshes.size(), result);
   return result;
 }
 
