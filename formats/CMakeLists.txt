@@ -11,6 +11,7 @@ add_library(offsetmesh_formats
   region_index_file.cpp
   region_mesh_file.cpp
   solution_file.cpp
+  physics_json.cpp
   system_file.cpp
 )
 target_link_libraries(offsetmesh_formats PUBLIC offsetmesh_common PRIVATE PkgConfig::MUPARSER)

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "formats/json_io.hpp"
+#include "formats/physics_json.hpp"
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/expression.hpp"
 
@@ -55,14 +56,6 @@ ScalarExpr read_scalar(const JsonCursor& c) {
 }
 
 Json scalar_json(const ScalarExpr& s) { return s.is_constant ? Json(s.constant) : Json(s.expr); }
-
-ScalarExpr read_scalar_or(const JsonCursor& parent, const std::string& key, double fallback) {
-  if (parent.has(key)) return read_scalar(parent.at(key));
-  ScalarExpr s;
-  s.constant = fallback;
-  s.expr = double_text(fallback);
-  return s;
-}
 
 const char* bc_name(BcType t) {
   switch (t) {
@@ -158,7 +151,8 @@ void validate_system(const SystemFile& s, const std::string& file) {
   if (t.end_time && !(*t.end_time > 0 && std::isfinite(*t.end_time)))
     fail(file, "time.end_time", "end time " + double_text(*t.end_time) + " must be > 0");
   if (t.output_every < 1) fail(file, "time.output_every", "must be >= 1, got " + std::to_string(t.output_every));
-  if (t.transient && !t.dt && !t.fourier) fail(file, "time", "a transient problem needs \"dt\" or \"fourier\"");
+  if (t.transient && t.dt.has_value() == t.fourier.has_value())
+    fail(file, "time", "a transient problem needs exactly one of \"dt\" and \"fourier\"");
   if (t.transient && !t.steps && !t.end_time) fail(file, "time", "a transient problem needs \"steps\" or \"end_time\"");
   check_scalar(file, "time.initial", t.initial);
   if (s.exact) check_expression(file, "exact", *s.exact);
@@ -208,17 +202,7 @@ SystemFile read_system_file(const std::string& path) {
         BoundaryCondition& bc = s.boundary_conditions[i];
         bc.group = read_int(c.at("group"));
         bc.group_name = c.string_or("group_name", "");
-        const std::string type = c.at("type").string();
-        if (type == "dirichlet" || type == "neumann") {
-          bc.type = type == "dirichlet" ? BcType::dirichlet : BcType::neumann;
-          bc.value = read_scalar(c.at("value"));
-        } else if (type == "robin") {
-          bc.type = BcType::robin;
-          bc.h = read_scalar(c.at("h"));
-          bc.Tamb = read_scalar(c.at("Tamb"));
-        } else {
-          c.at("type").fail("unknown boundary condition type \"" + type + "\" (dirichlet, neumann or robin)");
-        }
+        physics_json::read_bc_values(c, "boundary condition", read_scalar, bc);
       }
     }
     if (root.has("sources")) {
@@ -227,31 +211,18 @@ SystemFile read_system_file(const std::string& path) {
       for (std::size_t i = 0; i < s.sources.size(); ++i) {
         const JsonCursor c = srcs.at(i);
         Source& src = s.sources[i];
-        const std::string type = c.at("type").string();
-        if (type == "area") src.type = SourceType::area;
-        else if (type == "disc") src.type = SourceType::disc;
-        else if (type == "point") src.type = SourceType::point;
-        else c.at("type").fail("unknown source type \"" + type + "\" (area, disc or point)");
         src.name = c.string_or("name", "");
-        src.strength = read_scalar(c.at("strength"));
-        if (src.type == SourceType::area) src.material = c.string_or("material", "");
-        if (src.type != SourceType::area) src.center = read_point(c.at("center"));
-        if (src.type == SourceType::disc) src.radius = c.at("radius").number();
+        physics_json::read_source_values(c, "source", read_scalar, src);
       }
     }
     if (root.has("time")) {
       const JsonCursor c = root.at("time");
       if (!c.value().is_object()) c.fail("expected an object");
-      TimeSettings& t = s.time;
-      if (c.has("transient")) t.transient = c.at("transient").boolean();
-      t.theta = c.number_or("theta", 1.0);
-      if (c.has("dt")) t.dt = c.at("dt").number();
-      if (c.has("fourier")) t.fourier = c.at("fourier").number();
-      if (c.has("steps")) t.steps = read_int(c.at("steps"));
-      if (c.has("end_time")) t.end_time = c.at("end_time").number();
-      t.initial = read_scalar_or(c, "initial", 0.0);
-      t.initial_solution = c.string_or("initial_solution", "");
-      if (c.has("output_every")) t.output_every = read_int(c.at("output_every"));
+      // The old spelling of "mode" would otherwise read as a steady problem.
+      if (c.has("transient"))
+        c.at("transient").fail("write \"mode\": \"transient\" or \"steady\" (the system file spells the time "
+                               "settings as the problem file does); rerun data_input");
+      s.time = physics_json::read_time(c, read_scalar);
     }
     if (root.has("exact")) s.exact = root.at("exact").string();
     validate_system(s, path);
@@ -294,15 +265,7 @@ void write_system_file(const std::string& path, const SystemFile& system) {
     srcs.push_back(std::move(j));
   }
   doc["sources"] = std::move(srcs);
-  const TimeSettings& t = system.time;
-  Json time = {{"transient", t.transient}, {"theta", t.theta}};
-  if (t.dt) time["dt"] = *t.dt;
-  if (t.fourier) time["fourier"] = *t.fourier;
-  if (t.steps) time["steps"] = *t.steps;
-  if (t.end_time) time["end_time"] = *t.end_time;
-  time["initial"] = scalar_json(t.initial);
-  if (!t.initial_solution.empty()) time["initial_solution"] = t.initial_solution;
-  time["output_every"] = t.output_every;
+  Json time = physics_json::time_json(system.time, scalar_json);
   doc["time"] = std::move(time);
   if (system.exact) doc["exact"] = *system.exact;
   // A small file: each section through nlohmann (shortest exact doubles), in the spec's order.

@@ -301,7 +301,7 @@ def write_edp(grid_path, system_path, workdir):
         fail(f"{system_path}: cannot read the system file: {e}")
     if system.get("format") != "offsetmesh-system":
         fail(f"{system_path}: not an offsetmesh system file")
-    if system.get("time", {}).get("transient", False):
+    if system.get("time", {}).get("mode") == "transient":
         fail(f"{system_path}: transient problem; freefem.sh solves steady problems only (use fem2d)")
     mesh = read_grid(grid_path)
     n = len(mesh.nodes)

@@ -176,7 +176,6 @@ SystemFile sample_system() {
   s.time.transient = true;
   s.time.theta = 0.5;
   s.time.dt = 0.01;
-  s.time.fourier = 0.4;
   s.time.steps = 100;
   s.time.end_time = 1.0;
   s.time.initial = {"37 - x", false, 0};

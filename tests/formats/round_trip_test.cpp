@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 
 #include "libcommon/atomic_file.hpp"
 #include "libcommon/error.hpp"
@@ -274,6 +275,54 @@ TEST(FormatRoundTrip, System) {
   EXPECT_EQ(a.time.output_every, b.time.output_every);
   EXPECT_EQ(a.physics_resolution, b.physics_resolution);
   EXPECT_EQ(a.exact, b.exact);
+}
+
+TEST(FormatRoundTrip, SystemTimeIsSpelledAsInTheProblem) {
+  // The time settings carry "mode" as the problem file does, and a Fourier number in place of dt.
+  SystemFile a = sample_system();
+  a.time.dt.reset();
+  a.time.fourier = 0.4;
+  const std::string path = scratch_file("system-fourier.json");
+  write_system_file(path, a);
+  const Json doc = read_json_file(path);
+  EXPECT_EQ(doc["time"]["mode"], "transient");
+  EXPECT_FALSE(doc["time"].contains("transient"));
+  const SystemFile b = read_system_file(path);
+  EXPECT_TRUE(b.time.transient);
+  EXPECT_FALSE(b.time.dt);
+  EXPECT_EQ(b.time.fourier, 0.4);
+  // Both a time step and a Fourier number: refused by the writer, as the problem reader refuses them.
+  a.time.dt = 0.01;
+  try {
+    write_system_file(path, a);
+    ADD_FAILURE() << "a time step and a Fourier number were written";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("exactly one of \"dt\" and \"fourier\""), std::string::npos) << e.what();
+  }
+}
+
+TEST(FormatReading, SystemPhysicsReadsTheProblemSpellings) {
+  // A Neumann condition's "q" (a Dirichlet one's "T") and a point source's "at", as a user writes them in the
+  // problem file, read the same in the system file.
+  const std::string path = scratch_file("system-dialect.json");
+  write_system_file(path, sample_system());
+  Json doc = read_json_file(path);
+  Json& bc = doc["boundary_conditions"][1];
+  ASSERT_EQ(bc["type"], "neumann");
+  bc["q"] = 0.25;
+  bc.erase("value");
+  Json& point = doc["sources"][2];
+  ASSERT_EQ(point["type"], "point");
+  point["at"] = Json::array({0.25, 0.5});
+  point.erase("center");
+  {
+    std::ofstream out(path);
+    out << doc.dump();
+  }
+  const SystemFile b = read_system_file(path);
+  EXPECT_EQ(b.boundary_conditions[1].value.constant, 0.25);
+  EXPECT_EQ(b.sources[2].center.x, 0.25);
+  EXPECT_EQ(b.sources[2].center.y, 0.5);
 }
 
 TEST(FormatRoundTrip, ScalarExprKeepsItsJsonType) {

@@ -97,7 +97,7 @@ class Problem:
             raise Failure(f"{grid_path}: not a grid file (format {grid.get('format')!r})")
         if system.get("format") != "offsetmesh-system":
             raise Failure(f"{system_path}: not a system file (format {system.get('format')!r})")
-        if (system.get("time") or {}).get("transient"):
+        if (system.get("time") or {}).get("mode") == "transient":
             raise Failure(f"{system_path}: a transient problem; {PROG} solves steady problems only")
         self.grid_path, self.system_path = grid_path, system_path
         self.nodes = [(float(p[0]), float(p[1])) for p in grid["nodes"]]

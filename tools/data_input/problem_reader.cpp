@@ -8,6 +8,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "formats/physics_json.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/expression.hpp"
 #include "libcommon/number_text.hpp"
@@ -643,20 +644,7 @@ BoundaryCondition ProblemReader::read_boundary_condition(const JsonCursor& b, st
   }
   if (!done.insert(bc.group_name).second) b.fail(label + ": the group already has a boundary condition");
   bc.group = group_id_.at(bc.group_name);
-  const std::string type = b.at("type").string();
-  if (type == "dirichlet") {
-    bc.type = BcType::dirichlet;
-    bc.value = parse_scalar(b.has("T") ? b.at("T") : b.at("value"));
-  } else if (type == "neumann") {
-    bc.type = BcType::neumann;
-    bc.value = parse_scalar(b.has("q") ? b.at("q") : b.at("value"));
-  } else if (type == "robin") {
-    bc.type = BcType::robin;
-    bc.h = parse_scalar(b.at("h"));
-    bc.Tamb = parse_scalar(b.at("Tamb"));
-  } else {
-    b.at("type").fail(label + ": unknown type '" + type + "' (dirichlet, neumann or robin)");
-  }
+  physics_json::read_bc_values(b, label, parse_scalar, bc);
   return bc;
 }
 
@@ -670,51 +658,14 @@ Source ProblemReader::read_source(const JsonCursor& s, std::size_t i) const {
   Source src;
   src.name = s.string_or("name", "source-" + std::to_string(i + 1));
   const std::string label = "source '" + src.name + "'";
-  const std::string type = s.at("type").string();
-  src.strength = parse_scalar(s.at("strength"));
-  if (type == "area") {
-    src.type = SourceType::area;
-    src.material = s.string_or("material", "");
-    if (!src.material.empty()) require_material(src.material, s.at("material"), label);
-  } else if (type == "disc") {
-    src.type = SourceType::disc;
-    src.center = read_xy(s.at("center"));
-    src.radius = s.at("radius").number();
-    if (!(src.radius > 0)) s.at("radius").fail(label + ": radius must be > 0");
-  } else if (type == "point") {
-    src.type = SourceType::point;
-    src.center = read_xy(s.has("at") ? s.at("at") : s.at("center"));
-  } else {
-    s.at("type").fail(label + ": unknown type '" + type + "' (area, disc or point)");
-  }
+  physics_json::read_source_values(s, label, parse_scalar, src);
+  if (src.type == SourceType::area && !src.material.empty()) require_material(src.material, s.at("material"), label);
+  if (src.type == SourceType::disc && !(src.radius > 0)) s.at("radius").fail(label + ": radius must be > 0");
   return src;
 }
 
 void ProblemReader::read_time() {
-  if (!root_.has("time")) return;
-  const JsonCursor t = root_.at("time");
-  TimeSettings& ts = sys_.time;
-  const std::string mode = t.string_or("mode", "steady");
-  if (mode != "steady" && mode != "transient") t.at("mode").fail("time mode '" + mode + "' is steady or transient");
-  ts.transient = mode == "transient";
-  ts.theta = t.number_or("theta", 1.0);
-  if (!(ts.theta >= 0 && ts.theta <= 1)) t.at("theta").fail("theta must lie in [0, 1]");
-  if (t.has("dt")) ts.dt = t.at("dt").number();
-  if (t.has("fourier")) ts.fourier = t.at("fourier").number();
-  if (t.has("steps")) ts.steps = int(t.at("steps").integer_in(1, INT_MAX));
-  if (t.has("end_time")) ts.end_time = t.at("end_time").number();
-  if (t.has("initial")) ts.initial = parse_scalar(t.at("initial"));
-  ts.initial_solution = t.string_or("initial_solution", "");
-  if (t.has("output_every")) ts.output_every = int(t.at("output_every").integer_in(1, INT_MAX));
-  if (ts.output_every < 1) t.at("output_every").fail("output_every must be >= 1");
-  if (ts.dt && !(*ts.dt > 0)) t.at("dt").fail("dt must be > 0");
-  if (ts.fourier && !(*ts.fourier > 0)) t.at("fourier").fail("fourier must be > 0");
-  if (ts.steps && *ts.steps < 1) t.at("steps").fail("steps must be >= 1");
-  if (ts.end_time && !(*ts.end_time > 0)) t.at("end_time").fail("end_time must be > 0");
-  if (ts.transient) {
-    if (ts.dt.has_value() == ts.fourier.has_value()) t.fail("a transient run needs exactly one of \"dt\" and \"fourier\"");
-    if (!ts.steps && !ts.end_time) t.fail("a transient run needs \"steps\" or \"end_time\"");
-  }
+  if (root_.has("time")) sys_.time = physics_json::read_time(root_.at("time"), parse_scalar);
 }
 
 void ProblemReader::read_exact() {

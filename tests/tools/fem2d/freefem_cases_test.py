@@ -93,7 +93,7 @@ def rejects_transient():
     grid = S.mesh(os.path.join(SOURCE, "data", "blade", "problem.json"), work)
     with open(os.path.join(work, "system.json")) as f:
         system = json.load(f)
-    system["time"] = {"transient": True, "dt": 0.1, "steps": 2}
+    system["time"] = {"mode": "transient", "dt": 0.1, "steps": 2}
     with open(os.path.join(work, "transient.json"), "w") as f:
         json.dump(system, f)
     proc = S.run([FREEFEM, grid, os.path.join(work, "transient.json"), "-o", os.path.join(work, "s.json")], ok=(1,))
