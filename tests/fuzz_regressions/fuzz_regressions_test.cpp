@@ -27,8 +27,6 @@
 #include "tools/data_input/poly_import.hpp"
 #include "tools/data_input/problem_reader.hpp"
 #include "tools/data_input/svg_import.hpp"
-#include "tools/post_process/region_index.hpp"
-#include "tools/pre_process/region_index.hpp"
 
 namespace fs = std::filesystem;
 using namespace offsetmesh;
@@ -69,8 +67,6 @@ const std::map<std::string, Reader>& readers() {
       {"system", [](const std::string& p) { read_system_file(p); }},
       {"solution", [](const std::string& p) { read_solution_file(p); }},
       {"region_index", [](const std::string& p) { read_region_index_file(p); }},
-      {"region_index_pre", [](const std::string& p) { pre_process::read_region_index(p); }},
-      {"region_index_post", [](const std::string& p) { post_process::read_region_index(p); }},
       {"poly", [](const std::string& p) { data_input::import_poly(p, file_text(p)); }},
       {"node", read_node_input},
       {"iges", [](const std::string& p) { data_input::import_iges(p); }},

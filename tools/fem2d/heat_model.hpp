@@ -9,7 +9,7 @@
 
 #include "formats/grid_file.hpp"
 #include "formats/system_file.hpp"
-#include "tools/fem2d/expression.hpp"
+#include "libcommon/expression.hpp"
 
 namespace offsetmesh::fem2d {
 
@@ -26,8 +26,8 @@ struct BoundaryModel {
   int group = 0;
   std::string name;
   BcType type = BcType::dirichlet;
-  FieldExpression value;     // dirichlet T0, neumann q0
-  FieldExpression h, Tamb;   // robin
+  Expression value;          // dirichlet T0, neumann q0
+  Expression h, Tamb;        // robin
   std::vector<int> edges;    // indices into Grid::boundary_edges
 };
 
@@ -35,7 +35,7 @@ struct SourceModel {
   SourceType type = SourceType::area;
   std::string name;
   int material_index = -1;   // area: index into HeatModel::materials, -1: everywhere
-  FieldExpression strength;  // area/disc: per unit area; point: total
+  Expression strength;       // area/disc: per unit area; point: total
   Vec2 center;
   double radius = 0;
 };
@@ -51,6 +51,10 @@ struct HeatModel {
   bool has_dirichlet = false;
   bool time_dependent_operator = false;   // a Robin h depends on t
 };
+
+// A system file value as an expression: a constant (finite, else InputError naming `where`) or
+// the compiled expression.
+Expression field_expression(const ScalarExpr& value, const std::string& where);
 
 struct ModelOptions {
   std::string grid_path = "grid";      // for messages

@@ -19,7 +19,7 @@ struct SolveOptions {
   double dt = 0;                     // > 0 when transient
   int steps = 0;                     // time steps when transient
   int output_every = 1;              // keep every N-th step (and the first and last)
-  FieldExpression initial;           // initial field, when initial_values is empty
+  Expression initial;                // initial field, when initial_values is empty
   std::vector<double> initial_values;// per node, overrides `initial`
 };
 

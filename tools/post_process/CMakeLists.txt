@@ -7,7 +7,6 @@ add_library(post_process_lib
   msh_export.cpp
   post_process.cpp
   rcm_ordering.cpp
-  region_index.cpp
   triangle_export.cpp
   vtu_export.cpp
 )

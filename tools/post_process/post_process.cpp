@@ -11,6 +11,7 @@
 #include <future>
 #include <thread>
 
+#include "formats/region_index_file.hpp"
 #include "formats/region_mesh_file.hpp"
 #include "formats/name_check.hpp"
 #include "formats/system_file.hpp"
@@ -180,33 +181,37 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
   RegionIndex index;
   {
     PhaseTimer timer("read region meshes");
-    index = read_region_index(options.index_path);
+    index = read_region_index_file(options.index_path);
+    if (index.regions.empty())
+      throw InputError(options.index_path + ": regions: the index lists no regions; pre_process found no closed loop");
     for (const auto& entry : index.regions) {
-      if (!std::filesystem::exists(entry.mesh_path))
+      const std::string mesh_path = resolve_region_file(options.index_path, entry.mesh);
+      const std::string boundary_path = resolve_region_file(options.index_path, entry.boundary);
+      if (!std::filesystem::exists(mesh_path))
         throw InputError(options.index_path + ": region " + std::to_string(entry.id) + " (" + entry.name +
-                         "): mesh file " + entry.mesh_path + " does not exist; run mesh2d on " + entry.boundary_path);
-      RegionMesh mesh = read_region_mesh_file(entry.mesh_path);
+                         "): mesh file " + mesh_path + " does not exist; run mesh2d on " + boundary_path);
+      RegionMesh mesh = read_region_mesh_file(mesh_path);
       if (mesh.region_id != entry.id)
-        throw InputError(entry.mesh_path + ": holds region " + std::to_string(mesh.region_id) + " but " +
+        throw InputError(mesh_path + ": holds region " + std::to_string(mesh.region_id) + " but " +
                          options.index_path + " lists it as region " + std::to_string(entry.id));
       // The mesh carries its region's material and groups (copied from the boundary file); they
       // must be the index's.
-      check_names_agree("material", entry.mesh_path, named_ids(std::vector<MaterialRef>{mesh.material}), options.index_path,
+      check_names_agree("material", mesh_path, named_ids(std::vector<MaterialRef>{mesh.material}), options.index_path,
                         {{entry.material_id != 0 ? entry.material_id : mesh.material.id, entry.material}},
-                        "the mesh was made from another pre_process run; rerun mesh2d on " + entry.boundary_path);
-      check_names_agree("boundary group", entry.mesh_path, named_ids(mesh.groups), options.index_path, named_ids(index.groups),
-                        "the mesh was made from another pre_process run; rerun mesh2d on " + entry.boundary_path);
+                        "the mesh was made from another pre_process run; rerun mesh2d on " + boundary_path);
+      check_names_agree("boundary group", mesh_path, named_ids(mesh.groups), options.index_path, named_ids(index.groups),
+                        "the mesh was made from another pre_process run; rerun mesh2d on " + boundary_path);
       meshes.push_back(std::move(mesh));
-      sources.push_back(entry.mesh_path);
+      sources.push_back(mesh_path);
     }
   }
   result.domain_area = index.domain_area;
   // Sources: fem2d applies them from the system file; pre_process located each point and disc
   // source in its region, and one outside every region would heat nothing.
   for (std::size_t i = 0; i < index.sources.size(); ++i) {
-    const Json& src = index.sources[i];
-    if (src.is_object() && src.contains("region") && src["region"].is_number_integer() && src["region"].get<int>() == 0)
-      warn(options.index_path + ": source " + std::to_string(i) + " (" + src.value("name", std::string("unnamed")) +
+    const LocatedSource& src = index.sources[i];
+    if (src.region == 0)
+      warn(options.index_path + ": source " + std::to_string(i) + " (" + src.name +
                   ") lies outside every region and heats nothing");
   }
   if (!index.sources.empty()) log_verbose(std::to_string(index.sources.size()) + " located source(s) in the index");

@@ -9,7 +9,6 @@
 
 #include "formats/grid_file.hpp"
 #include "tools/post_process/merge_regions.hpp"
-#include "tools/post_process/region_index.hpp"
 
 namespace offsetmesh::post_process {
 

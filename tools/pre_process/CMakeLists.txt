@@ -8,7 +8,6 @@ add_library(pre_process_lib
   geometry_validation.cpp
   face_extraction.cpp
   region_split.cpp
-  region_index.cpp
 )
 target_link_libraries(pre_process_lib PUBLIC offsetmesh_formats PRIVATE CGAL::CGAL)
 

@@ -473,7 +473,7 @@ void write_region_split(const RegionSplit& split, const std::string& folder) {
       written.push_back(folder + "/region-" + std::to_string(bf.region_id) + ".boundary.json");
       write_boundary_file(written.back(), bf);
     }
-    write_region_index(index_path, split.index);
+    write_region_index_file(index_path, split.index);
   } catch (...) {
     for (const std::string& p : written) std::filesystem::remove(p, ec);
     throw;

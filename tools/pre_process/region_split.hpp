@@ -18,7 +18,7 @@
 #include "formats/boundary_file.hpp"
 #include "formats/geometry_file.hpp"
 #include "formats/system_file.hpp"
-#include "tools/pre_process/region_index.hpp"
+#include "formats/region_index_file.hpp"
 
 namespace offsetmesh::pre_process {
 

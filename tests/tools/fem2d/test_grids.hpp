@@ -7,7 +7,7 @@
 
 #include "formats/grid_file.hpp"
 #include "formats/system_file.hpp"
-#include "tools/fem2d/expression.hpp"
+#include "libcommon/expression.hpp"
 
 namespace offsetmesh::fem2d::test {
 

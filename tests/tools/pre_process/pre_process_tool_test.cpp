@@ -14,7 +14,7 @@
 #include "formats/geometry_file.hpp"
 #include "libcommon/atomic_file.hpp"
 #include "tests/support/test_paths.hpp"
-#include "tools/pre_process/region_index.hpp"
+#include "formats/region_index_file.hpp"
 
 namespace offsetmesh {
 namespace {
@@ -82,7 +82,7 @@ TEST(PreProcessTool, HoleContourOutsideTheOuterContourIsDroppedWithAWarning) {
       << read_all(w + "/log");
   ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + w + "/geometry.json -o " + w + "/regions -q", w + "/log"), 0)
       << read_all(w + "/log");
-  const auto index = pre_process::read_region_index(w + "/regions/index.json");
+  const auto index = read_region_index_file(w + "/regions/index.json");
   ASSERT_EQ(index.regions.size(), 1u);
   EXPECT_NEAR(index.domain_area, 100.0 * 100.0 - 20.0 * 20.0, 1e-9);  // the square minus hole 1 only
 }
@@ -103,7 +103,7 @@ TEST(PreProcessTool, AdjacentOutlinesSharingAnEdgeAreTwoRegions) {
       << read_all(w + "/log");
   ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + w + "/geometry.json -o " + w + "/regions -q", w + "/log"), 0)
       << read_all(w + "/log");
-  const auto index = pre_process::read_region_index(w + "/regions/index.json");
+  const auto index = read_region_index_file(w + "/regions/index.json");
   ASSERT_EQ(index.regions.size(), 2u);
   for (const auto& r : index.regions) EXPECT_NEAR(r.area, 1.0, 1e-12) << r.name;
 }
@@ -128,7 +128,7 @@ TEST(PreProcessTool, TangentCirclesGiveTheSameRegionsWhateverTheirStartAngle) {
         << read_all(dir + "/log");
     ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + dir + "/geometry.json -o " + dir + "/regions -q", dir + "/log"), 0)
         << start << ": " << read_all(dir + "/log");
-    const auto index = pre_process::read_region_index(dir + "/regions/index.json");
+    const auto index = read_region_index_file(dir + "/regions/index.json");
     ASSERT_EQ(index.regions.size(), 2u) << start;
     EXPECT_NEAR(index.domain_area, M_PI, 0.01) << start;
     boundaries.push_back(read_all(dir + "/regions/region-1.boundary.json") + read_all(dir + "/regions/region-2.boundary.json"));
@@ -220,7 +220,7 @@ TEST(PreProcessTool, WritesRegionsDeterministically) {
   for (const char* out : {"/a", "/b"})
     ASSERT_EQ(test::run_command(test::tool("pre_process") + " " + w + "/geometry.json -o " + w + out + " -q", w + "/log"), 0)
         << read_file_text(w + "/log");
-  const pre_process::RegionIndex index = pre_process::read_region_index(w + "/a/index.json");
+  const RegionIndex index = read_region_index_file(w + "/a/index.json");
   ASSERT_EQ(index.regions.size(), 2u);
   EXPECT_DOUBLE_EQ(index.domain_area, 8.0);
   for (const char* f : {"/index.json", "/region-1.boundary.json", "/region-2.boundary.json"})

@@ -11,7 +11,7 @@
 #include "formats/boundary_file.hpp"
 #include "libcommon/error.hpp"
 #include "tests/support/test_paths.hpp"
-#include "tools/pre_process/region_index.hpp"
+#include "formats/region_index_file.hpp"
 #include "tools/pre_process/region_split.hpp"
 
 namespace offsetmesh {
@@ -336,7 +336,7 @@ TEST(PreProcessRegions, WritesBoundaryFilesAndIndex) {
   std::filesystem::copy_file(dir + "/region-1.boundary.json", dir + "/region-3.boundary.json");
   pre_process::write_region_split(split, dir);
   EXPECT_FALSE(std::filesystem::exists(dir + "/region-3.boundary.json"));
-  const pre_process::RegionIndex index = pre_process::read_region_index(dir + "/index.json");
+  const RegionIndex index = read_region_index_file(dir + "/index.json");
   ASSERT_EQ(index.regions.size(), 2u);
   EXPECT_EQ(index.regions[1].boundary, "region-2.boundary.json");
   EXPECT_EQ(index.regions[1].mesh, "region-2.mesh.json");

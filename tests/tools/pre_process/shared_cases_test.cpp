@@ -36,7 +36,7 @@
 #include "libcommon/json_file.hpp"
 #include "tests/support/test_paths.hpp"
 #include "tools/pre_process/face_extraction.hpp"
-#include "tools/pre_process/region_index.hpp"
+#include "formats/region_index_file.hpp"
 #include "tools/pre_process/segment_grid.hpp"
 
 namespace offsetmesh {
@@ -279,7 +279,7 @@ TEST_P(PreProcessSharedCases, RegionsReproduceTheDomain) {
       << "pre_process failed, see " << w << "/pre_process.log";
 
   const GeometryFile g = read_geometry_file(w + "/geometry.json");
-  const pre_process::RegionIndex index = pre_process::read_region_index(w + "/regions/index.json");
+  const RegionIndex index = read_region_index_file(w + "/regions/index.json");
   std::vector<BoundaryFile> regions;
   for (const auto& e : index.regions) regions.push_back(read_boundary_file(w + "/regions/" + e.boundary));
 
