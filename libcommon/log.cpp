@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 
 namespace offsetmesh {
@@ -35,16 +36,28 @@ void log_progress_end() {
   if (progress_enabled()) std::cerr << "\n" << std::flush;
 }
 
-PhaseTimer::PhaseTimer(std::string phase) : phase_(std::move(phase)), start_(std::chrono::steady_clock::now()) {}
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+Stopwatch::Stopwatch() : start_(std::chrono::steady_clock::now()), cpu_start_(process_cpu_seconds()) {}
+void Stopwatch::restart() {
+  start_ = std::chrono::steady_clock::now();
+  cpu_start_ = process_cpu_seconds();
+}
+double Stopwatch::wall_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+double Stopwatch::cpu_s() const { return process_cpu_seconds() - cpu_start_; }
+
+PhaseTimer::PhaseTimer(std::string phase, Report report) : phase_(std::move(phase)), report_(report) {}
 PhaseTimer::~PhaseTimer() {
-  if (g_verbosity >= Verbosity::verbose) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3f s", elapsed_s());
-    std::cerr << "[" << g_tool << "] " << phase_ << ": " << buf << "\n";
-  }
+  if (g_verbosity < Verbosity::verbose) return;
+  char buf[96];
+  if (report_ == Report::wall_and_cpu) std::snprintf(buf, sizeof buf, "%.3f s (CPU %.3f s)", watch_.wall_s(), watch_.cpu_s());
+  else std::snprintf(buf, sizeof buf, "%.3f s", watch_.wall_s());
+  std::cerr << "[" << g_tool << "] " << phase_ << ": " << buf << "\n";
 }
-double PhaseTimer::elapsed_s() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-}
+double PhaseTimer::elapsed_s() const { return watch_.wall_s(); }
 
 }  // namespace offsetmesh

@@ -21,10 +21,29 @@ void log_warning(const std::string& message);
 void log_progress(const std::string& message); // overwritten line, only on a terminal
 void log_progress_end();                       // ends a progress line (newline), only on a terminal
 
-// Prints "[tool] phase: 0.123 s" on stderr with -v when it goes out of scope.
+// Seconds of the process's CPU time (all threads), CLOCK_PROCESS_CPUTIME_ID.
+double process_cpu_seconds();
+
+// Wall-clock and process CPU seconds since construction or restart(). On a shared machine the
+// wall time of a phase says little; its CPU time is what the phase costs.
+class Stopwatch {
+ public:
+  Stopwatch();
+  void restart();
+  double wall_s() const;
+  double cpu_s() const;
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  double cpu_start_;
+};
+
+// Prints "[tool] phase: 0.123 s" on stderr with -v when it goes out of scope; with
+// Report::wall_and_cpu "[tool] phase: 0.123 s (CPU 0.098 s)" (fem2d's phases).
 class PhaseTimer {
  public:
-  explicit PhaseTimer(std::string phase);
+  enum class Report { wall, wall_and_cpu };
+  explicit PhaseTimer(std::string phase, Report report = Report::wall);
   ~PhaseTimer();
   double elapsed_s() const;
   PhaseTimer(const PhaseTimer&) = delete;
@@ -32,7 +51,8 @@ class PhaseTimer {
 
  private:
   std::string phase_;
-  std::chrono::steady_clock::time_point start_;
+  Report report_;
+  Stopwatch watch_;
 };
 
 }  // namespace offsetmesh

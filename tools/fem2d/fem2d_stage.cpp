@@ -2,28 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "formats/grid_file.hpp"
 #include "formats/system_file.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
+#include "libcommon/number_text.hpp"
 #include "libcommon/output_set.hpp"
-#include "tools/fem2d/phase_clock.hpp"
 #include "tools/fem2d/solution_vtu.hpp"
 
 namespace offsetmesh::fem2d {
 
 namespace {
-
-const char* bc_name(BcType t) {
-  switch (t) {
-    case BcType::dirichlet: return "dirichlet";
-    case BcType::neumann: return "neumann";
-    case BcType::robin: return "robin";
-  }
-  return "?";
-}
 
 // A solution with a non-finite value is never written: names the step, the node and the field.
 void check_finite_solution(const Grid& grid, const std::vector<SolutionStep>& steps) {
@@ -33,8 +23,7 @@ void check_finite_solution(const Grid& grid, const std::vector<SolutionStep>& st
       const bool bad_grad = i < s.grad.size() && !(std::isfinite(s.grad[i].x) && std::isfinite(s.grad[i].y));
       if (!bad_T && !bad_grad) continue;
       const Vec2 p = grid.nodes[i];
-      char where[96];
-      std::snprintf(where, sizeof where, "node %zu (%.6g, %.6g), t = %.6g", i, p.x, p.y, s.time);
+      const std::string where = "node " + std::to_string(i) + " " + point_text(p, 6) + ", t = " + number_text(s.time, 6);
       throw InputError(std::string("the computed ") + (bad_T ? "temperature" : "temperature gradient") +
                        " is not finite at " + where +
                        " (a source, boundary value or material property too large, or an unstable time step); "
@@ -62,7 +51,7 @@ nlohmann::json summarise(const HeatModel& model, const SolveResult& result) {
   }
   json groups = json::array();
   for (const GroupFlow& g : result.balance.groups)
-    groups.push_back({{"id", g.group}, {"name", g.name}, {"type", bc_name(g.type)}, {"heat_outflow", g.outflow},
+    groups.push_back({{"id", g.group}, {"name", g.name}, {"type", bc_type_name(g.type)}, {"heat_outflow", g.outflow},
                       {"heat_outflow_recovered", g.outflow_recovered}});
   const HeatBalance& b = result.balance;
   return json{{"tool", "fem2d"},
@@ -89,7 +78,7 @@ nlohmann::json run_stage(const StageOptions& options) {
   Grid grid;
   SystemFile system;
   {
-    PhaseClock timer("read");
+    PhaseTimer timer("read", PhaseTimer::Report::wall_and_cpu);
     grid = read_grid_file(options.grid_path);
     system = read_system_file(options.system_path);
   }
@@ -102,7 +91,7 @@ nlohmann::json run_stage(const StageOptions& options) {
   mo.steady = steady;
   HeatModel model;
   {
-    PhaseClock timer("check the grid and the system");
+    PhaseTimer timer("check the grid and the system", PhaseTimer::Report::wall_and_cpu);
     model = build_heat_model(grid, system, mo);
   }
   SolveOptions so;
@@ -119,7 +108,7 @@ nlohmann::json run_stage(const StageOptions& options) {
   solution.solver = "fem2d";
   solution.steps = result.steps;
   {
-    PhaseClock timer("write");
+    PhaseTimer timer("write", PhaseTimer::Report::wall_and_cpu);
     // All or nothing: solution.json and the VTK files are renamed into place together; a failure
     // removes the temporaries and this set's files from an earlier run (libcommon/output_set.hpp).
     std::vector<std::string> members;

@@ -7,7 +7,6 @@
 
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
-#include "tools/fem2d/phase_clock.hpp"
 
 #ifdef OFFSETMESH_HAVE_HYPRE
 #include <HYPRE.h>
@@ -52,11 +51,12 @@ class CholmodSolver final : public LinearSolver {
     chol_.cholmod().method[0].ordering = metis ? CHOLMOD_METIS : CHOLMOD_AMD;
     chol_.cholmod().postorder = 1;
     {
-      PhaseClock timer(std::string("cholmod ordering and symbolic analysis (") + (metis ? "metis" : "amd") + ")");
+      PhaseTimer timer(std::string("cholmod ordering and symbolic analysis (") + (metis ? "metis" : "amd") + ")",
+                       PhaseTimer::Report::wall_and_cpu);
       chol_.analyzePattern(A);
     }
     {
-      PhaseClock timer("cholmod numeric factorisation");
+      PhaseTimer timer("cholmod numeric factorisation", PhaseTimer::Report::wall_and_cpu);
       chol_.factorize(A);
     }
     if (chol_.info() != Eigen::Success)
@@ -151,7 +151,7 @@ class HypreAmgSolver final : public LinearSolver {
   // the free rows and columns, renumbered. The IJ interface cost 0.3 CPU s at 1M unknowns for the
   // same copy (per-row searches and an auxiliary matrix), the separate elimination 0.1 s more.
   void setup(const SparseMatrix& A, const DirichletNodes* dirichlet, HYPRE_Int n) {
-    std::optional<PhaseClock> phase(std::in_place, "hypre matrix");
+    std::optional<PhaseTimer> phase(std::in_place, "hypre matrix", PhaseTimer::Report::wall_and_cpu);
     n_ = n;
     const int* outer = A.outerIndexPtr();
     const int* inner = A.innerIndexPtr();
@@ -207,7 +207,7 @@ class HypreAmgSolver final : public LinearSolver {
     HYPRE_IJVectorGetObject(ij_b_, reinterpret_cast<void**>(&par_b_));
     HYPRE_IJVectorGetObject(ij_x_, reinterpret_cast<void**>(&par_x_));
 
-    phase.emplace("BoomerAMG setup");
+    phase.emplace("BoomerAMG setup", PhaseTimer::Report::wall_and_cpu);
     HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg_);
     HYPRE_PCGSetTol(pcg_, settings_.amg_relative_tolerance);
     HYPRE_PCGSetMaxIter(pcg_, settings_.amg_max_iterations);

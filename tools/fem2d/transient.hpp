@@ -4,8 +4,6 @@
 // depend on t the matrix is factored once for the whole run.
 #pragma once
 
-#include <chrono>
-
 #include "tools/fem2d/heat_solver.hpp"
 
 namespace offsetmesh::fem2d {
@@ -24,6 +22,5 @@ SolveResult solve_transient(const HeatModel& model, const SolveOptions& options)
 
 // Shared with the steady solve.
 SolutionStep make_step(const Grid& grid, double t, const Vector& T);
-double seconds_since(std::chrono::steady_clock::time_point start);
 
 }  // namespace offsetmesh::fem2d

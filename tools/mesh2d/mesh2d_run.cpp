@@ -1,10 +1,8 @@
 #include "tools/mesh2d/mesh2d_run.hpp"
 
-#include <chrono>
-#include <ctime>
 #include <cmath>
-#include <sstream>
 
+#include "libcommon/number_text.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "tools/mesh2d/laplacian_smoothing.hpp"
@@ -12,30 +10,12 @@
 
 namespace offsetmesh::mesh2d {
 
-namespace {
-
-double cpu_seconds_since(std::clock_t start) { return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC; }
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::string format_count(double n) {
-  std::ostringstream out;
-  out.precision(3);
-  out << n;
-  return out.str();
-}
-
-}  // namespace
-
 Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& options, const DensityField* density) {
   Mesh2dResult result;
   const std::string label = region_label(boundary);
 
   // 1. Size fields: the geometric background, the optional physics field, their blend.
-  auto start = std::chrono::steady_clock::now();
-  std::clock_t cpu_start = std::clock();
+  Stopwatch watch;
   std::unique_ptr<GeometricSizeField> geometric = make_geometric_background(boundary);
   std::unique_ptr<SizeField> physics;
   if (!options.size_expression.empty()) {
@@ -53,23 +33,21 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
   result.estimated_triangles = estimate_triangle_count(*geometric, size);
   const double estimated_nodes = 0.5 * result.estimated_triangles;
   if (estimated_nodes > options.max_nodes)
-    throw InputError(label + ": the size field asks for about " + format_count(estimated_nodes) + " nodes (" +
-                     format_count(result.estimated_triangles) + " triangles), above --max-nodes " +
-                     format_count(options.max_nodes) + "; coarsen the size field or raise --max-nodes");
-  result.times.size_field_s = seconds_since(start);
-  result.times.size_field_cpu_s = cpu_seconds_since(cpu_start);
-  log_verbose(label + ": estimated " + format_count(result.estimated_triangles) + " triangles");
+    throw InputError(label + ": the size field asks for about " + number_text(estimated_nodes, 3) + " nodes (" +
+                     number_text(result.estimated_triangles, 3) + " triangles), above --max-nodes " +
+                     number_text(options.max_nodes, 3) + "; coarsen the size field or raise --max-nodes");
+  result.times.size_field_s = watch.wall_s();
+  result.times.size_field_cpu_s = watch.cpu_s();
+  log_verbose(label + ": estimated " + number_text(result.estimated_triangles, 3) + " triangles");
 
   // 2. Node deployment by normal offsetting.
-  start = std::chrono::steady_clock::now();
-  cpu_start = std::clock();
+  watch.restart();
   std::vector<DeployedNode> nodes = deploy_nodes(boundary, size, options.deployment, &result.deployment);
-  result.times.deploy_s = seconds_since(start);
-  result.times.deploy_cpu_s = cpu_seconds_since(cpu_start);
+  result.times.deploy_s = watch.wall_s();
+  result.times.deploy_cpu_s = watch.cpu_s();
 
   // 3. Constrained Delaunay triangulation of boundary and deployed nodes.
-  start = std::chrono::steady_clock::now();
-  cpu_start = std::clock();
+  watch.restart();
   result.mesh = triangulate_region(boundary, nodes, &result.triangulation, options.quality);
   // 4. Optional Laplacian smoothing (2.9) over the mesh's own connectivity; boundary and fixed
   //    nodes stay, and a move that would invert a triangle is not made.
@@ -82,13 +60,13 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
     smooth_deployed_nodes(mesh_nodes, result.mesh.triangles, smoothing);
     for (std::size_t i = 0; i < mesh_nodes.size(); ++i) result.mesh.nodes[i] = mesh_nodes[i].position;
   }
-  result.times.triangulate_s = seconds_since(start);
-  result.times.triangulate_cpu_s = cpu_seconds_since(cpu_start);
+  result.times.triangulate_s = watch.wall_s();
+  result.times.triangulate_cpu_s = watch.cpu_s();
   const TriangulationStats& ts = result.triangulation;
   const std::size_t dropped = ts.dropped_outside + ts.dropped_on_constraint + ts.dropped_duplicate;
   if (options.quality.improve)
     log_verbose(label + ": quality pass: " + std::to_string(ts.quality_bad_before) + " -> " + std::to_string(ts.quality_bad_after) +
-                " triangles below " + format_count(options.quality.target_angle_deg) + " deg; " + std::to_string(ts.quality_inserted) +
+                " triangles below " + number_text(options.quality.target_angle_deg, 3) + " deg; " + std::to_string(ts.quality_inserted) +
                 " off-centres inserted, " + std::to_string(ts.quality_rejected) + " rejected, " + std::to_string(ts.quality_removed) +
                 " interior nodes removed, " + std::to_string(ts.quality_moved) + " node moves (" +
                 std::to_string(ts.quality_mean_moved) + " mean, " + std::to_string(ts.quality_fixed_moved) + " near fixed nodes)");
@@ -105,19 +83,19 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
 Mesh2dResult run_mesh2d(const Mesh2dOptions& options) {
   if (!options.density_path.empty() && !options.size_expression.empty())
     throw UsageError("give either --density or --size-expr, not both");
-  auto start = std::chrono::steady_clock::now();
+  Stopwatch watch;
   const BoundaryFile boundary = read_boundary_file(options.boundary_path);
   check_loop_layout(boundary, options.boundary_path);
   std::optional<DensityField> density;
   if (!options.density_path.empty()) density = read_density_file(options.density_path);
-  const double read_s = seconds_since(start);
+  const double read_s = watch.wall_s();
 
   Mesh2dResult result = mesh_region(boundary, options, density ? &*density : nullptr);
   result.times.read_s = read_s;
 
-  start = std::chrono::steady_clock::now();
+  watch.restart();
   write_region_mesh_file(options.output_path, result.mesh);
-  result.times.write_s = seconds_since(start);
+  result.times.write_s = watch.wall_s();
   return result;
 }
 
