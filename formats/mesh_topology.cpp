@@ -6,20 +6,15 @@
 #include <limits>
 
 #include "formats/json_io.hpp"
+#include "libcommon/number_text.hpp"
 
 namespace offsetmesh::format_io {
 
 namespace {
 
-std::string point_text(Vec2 p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.9g, %.9g)", p.x, p.y);
-  return buf;
-}
-
 std::string edge_text(const std::vector<Vec2>& nodes, int a, int b) {
-  return "(" + std::to_string(a) + ", " + std::to_string(b) + ") from " + point_text(nodes[std::size_t(a)]) + " to " +
-         point_text(nodes[std::size_t(b)]);
+  return "(" + std::to_string(a) + ", " + std::to_string(b) + ") from " + point_text(nodes[std::size_t(a)], 9) + " to " +
+         point_text(nodes[std::size_t(b)], 9);
 }
 
 // One use of the edge {u, v} (u < v) by a triangle: the other node, the triangle, whether the
@@ -50,7 +45,7 @@ void check_mesh_topology(const std::string& file, const std::vector<Vec2>& nodes
       std::snprintf(area, sizeof area, "%.3g", 0.5 * det);
       fail(file, item("triangles", i), "is clockwise (signed area " + std::string(area) + ", nodes " +
                                            std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) +
-                                           " at " + point_text(nodes[std::size_t(t[0])]) + "); triangles are counter-clockwise");
+                                           " at " + point_text(nodes[std::size_t(t[0])], 9) + "); triangles are counter-clockwise");
     }
   }
   // The uses of each edge, bucketed by its smaller node (a counting sort), then sorted by the other
@@ -93,7 +88,7 @@ void check_mesh_topology(const std::string& file, const std::vector<Vec2>& nodes
             const Triangle& t = triangles[second];
             fail(file, item("triangles", second),
                  "repeats triangles[" + std::to_string(first) + "] (nodes " + std::to_string(t[0]) + ", " +
-                     std::to_string(t[1]) + ", " + std::to_string(t[2]) + " at " + point_text(nodes[std::size_t(t[0])]) + ")");
+                     std::to_string(t[1]) + ", " + std::to_string(t[2]) + " at " + point_text(nodes[std::size_t(t[0])], 9) + ")");
           }
       if (k - j > 2)
         fail(file, item("triangles", std::size_t(uses[j + 2].triangle)),

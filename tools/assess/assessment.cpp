@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <exception>
 #include <functional>
-#include <sstream>
 #include <thread>
 #include <vector>
 
 #include "formats/name_check.hpp"
+#include "libcommon/number_text.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/json_file.hpp"
 #include "libcommon/log.hpp"
@@ -31,16 +31,6 @@ Criterion parse_criterion(const std::string& name) {
 
 std::string criterion_name(Criterion criterion) { return criterion == Criterion::gradient ? "gradient" : "zz"; }
 
-namespace {
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(3);
-  out << value;
-  return out.str();
-}
-
-}  // namespace
 
 AssessResult assess_solution(const Grid& grid, const Solution& solution, const SystemFile& system,
                              const std::optional<DensityField>& previous, const AssessOptions& options,
@@ -67,7 +57,7 @@ AssessResult assess_solution(const Grid& grid, const Solution& solution, const S
   // 2. Gradients: the solution's recovered ones when it has them, else recovered here the same way.
   const auto areas = triangle_areas(grid);
   std::vector<Vec2> grad = step.grad;
-  if (grad.size() != grid.nodes.size()) grad = recovered_gradients(grid, element_gradients(grid, step.T), areas);
+  if (grad.size() != grid.nodes.size()) grad = recovered_gradients(grid, step.T);
 
   const int resolution = options.physics_resolution.value_or(system.physics_resolution);
   const auto [t_lo, t_hi] = std::minmax_element(step.T.begin(), step.T.end());
@@ -176,12 +166,12 @@ AssessResult run_assess(const AssessPaths& paths, const AssessOptions& options) 
     std::vector<std::function<void()>> tasks = {
         [&] {
           draw_contours_png((dir / "contours.png").string(), grid, T, result.contour_interval,
-                            "temperature, isolines every " + format_number(result.contour_interval));
+                            "temperature, isolines every " + number_text(result.contour_interval, 3));
         },
         [&] {
           draw_density_png((dir / "density.png").string(), grid, result.density.h,
                            "log10 of the target edge length (" + criterion_name(options.criterion) + "), h from " +
-                               format_number(result.h_min) + " to " + format_number(result.h_max));
+                               number_text(result.h_min, 3) + " to " + number_text(result.h_max, 3));
         },
         [&] { write_density_file((dir / "density.json").string(), result.density); },
     };
@@ -213,8 +203,8 @@ AssessResult run_assess(const AssessPaths& paths, const AssessOptions& options) 
       }
     output_set.commit();
   }
-  log_verbose("nodes " + std::to_string(result.nodes) + ", dT mean " + format_number(result.dT.mean) + ", p95 " +
-              format_number(result.dT.p95) + ", h " + format_number(result.h_min) + " .. " + format_number(result.h_max));
+  log_verbose("nodes " + std::to_string(result.nodes) + ", dT mean " + number_text(result.dT.mean, 3) + ", p95 " +
+              number_text(result.dT.p95, 3) + ", h " + number_text(result.h_min, 3) + " .. " + number_text(result.h_max, 3));
   return result;
 }
 

@@ -6,17 +6,12 @@
 #include <vector>
 
 #include "libcommon/error.hpp"
+#include "libcommon/number_text.hpp"
 #include "tools/mesh2d/segment_grid.hpp"
 
 namespace offsetmesh::mesh2d {
 
 namespace {
-
-std::string point_text(Vec2 p) {
-  char s[96];
-  std::snprintf(s, sizeof s, "(%.9g, %.9g)", p.x, p.y);
-  return s;
-}
 
 std::string loop_name(std::size_t k) { return "loops[" + std::to_string(k) + "]"; }
 
@@ -34,7 +29,7 @@ void check_loop_layout(const BoundaryFile& boundary, const std::string& file) {
   if (!crossings.empty()) {
     const SegmentCrossing& c = crossings.front();
     const GridSegment &s = grid.segments()[c.first], &u = grid.segments()[c.second];
-    const std::string where = " at " + point_text(c.point) + " (segments " + std::to_string(s.index) + " and " +
+    const std::string where = " at " + point_text(c.point, 9) + " (segments " + std::to_string(s.index) + " and " +
                               std::to_string(u.index) + ")";
     if (s.loop == u.loop)
       throw InputError(file + ": " + loop_name(s.loop) + " crosses itself" + where +
@@ -66,14 +61,14 @@ void check_loop_layout(const BoundaryFile& boundary, const std::string& file) {
       if (hits[i] == 0) {
         inside_outer = odd;
       } else if (odd) {
-        throw InputError(file + ": " + loop_name(k) + " (a hole, first point " + point_text(a) +
+        throw InputError(file + ": " + loop_name(k) + " (a hole, first point " + point_text(a, 9) +
                          ") lies inside the hole " + loop_name(static_cast<std::size_t>(hits[i])) +
                          ": holes must not nest");
       }
       i = j;
     }
     if (!inside_outer)
-      throw InputError(file + ": " + loop_name(k) + " (a hole, first point " + point_text(a) +
+      throw InputError(file + ": " + loop_name(k) + " (a hole, first point " + point_text(a, 9) +
                        ") lies outside the outer loop loops[0]: every hole must lie inside the outer loop");
   }
 }

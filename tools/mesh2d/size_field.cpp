@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <limits>
 #include <queue>
-#include <sstream>
 #include <utility>
 
+#include "libcommon/number_text.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/expression.hpp"
 #include "tools/mesh2d/triangulate.hpp"
@@ -24,13 +24,6 @@ constexpr double inside_tolerance = 1e-12;
 constexpr double triangles_per_cell = 1.0;
 // Steps of the walk from the previous query's triangle before falling back to the bucket grid.
 constexpr int max_walk_steps = 12;
-
-std::string format_point(Vec2 p) {
-  std::ostringstream out;
-  out.precision(10);
-  out << "(" << p.x << ", " << p.y << ")";
-  return out.str();
-}
 
 // Closest point to p on segment ab, as the parameter t in [0, 1].
 double closest_parameter(Vec2 p, Vec2 a, Vec2 b) {
@@ -308,7 +301,7 @@ std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile
     }
   }
   for (std::size_t v = 0; v < n; ++v)
-    require(known[v] && value[v] > 0, region_label(boundary) + ": boundary node at " + format_point(bt.nodes[v]) +
+    require(known[v] && value[v] > 0, region_label(boundary) + ": boundary node at " + point_text(bt.nodes[v], 10) +
                                           " has no positive spacing (zero-length segments?)");
   return std::make_unique<GeometricSizeField>(std::move(bt.nodes), std::move(bt.triangles), std::move(value),
                                               std::move(bt.in_region));
@@ -423,7 +416,7 @@ class ExpressionSizeField : public SizeField {
     const double h = expression_(p.x, p.y);
     if (!(h > 0))
       throw InputError("size expression \"" + expression_.text() + "\" gives h = " + std::to_string(h) + " at " +
-                       format_point(p) + "; the size must be positive and finite over the region");
+                       point_text(p, 10) + "; the size must be positive and finite over the region");
     return h;
   }
 

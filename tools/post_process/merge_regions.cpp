@@ -3,20 +3,13 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
-#include <sstream>
 #include <unordered_map>
 
 #include "libcommon/error.hpp"
+#include "libcommon/number_text.hpp"
 
 namespace offsetmesh::post_process {
 namespace {
-
-std::string point_text(Vec2 p) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << p.x << ", " << p.y << ")";
-  return s.str();
-}
 
 // Exact coordinate key: the bit patterns of x and y (with -0 folded into +0).
 struct CoordKey {
@@ -90,8 +83,8 @@ Grid merge_region_meshes(const std::vector<RegionMesh>& meshes, const std::vecto
           const Vec2 q = grid.nodes[merged];
           if (distance(p, q) > tolerance)
             throw InputError(file + ": node " + std::to_string(i) + " (geometry point " + std::to_string(id) + ") is at " +
-                             point_text(p) + " but " + name_of(node_region[merged]) + " has that point at " +
-                             point_text(q) + "; the region meshes do not come from one geometry, rerun pre_process and mesh2d");
+                             point_text(p, 17) + " but " + name_of(node_region[merged]) + " has that point at " +
+                             point_text(q, 17) + "; the region meshes do not come from one geometry, rerun pre_process and mesh2d");
         }
       }
       const bool on_boundary =
@@ -126,8 +119,8 @@ Grid merge_region_meshes(const std::vector<RegionMesh>& meshes, const std::vecto
         throw InputError(file + ": triangle " + std::to_string(t) + " uses one node twice after coalescing");
       if (orient2d(grid.nodes[tri[0]], grid.nodes[tri[1]], grid.nodes[tri[2]]) <= 0)
         throw InputError(file + ": triangle " + std::to_string(t) + " is not counter-clockwise (nodes " +
-                         point_text(grid.nodes[tri[0]]) + ", " + point_text(grid.nodes[tri[1]]) + ", " +
-                         point_text(grid.nodes[tri[2]]) + "); the region mesh is invalid");
+                         point_text(grid.nodes[tri[0]], 17) + ", " + point_text(grid.nodes[tri[1]], 17) + ", " +
+                         point_text(grid.nodes[tri[2]], 17) + "); the region mesh is invalid");
       grid.triangles.push_back(tri);
       grid.triangle_material.push_back(m.material.id);
       grid.triangle_region.push_back(m.region_id);
