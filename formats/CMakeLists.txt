@@ -8,6 +8,7 @@ add_library(offsetmesh_formats
   density_file.cpp
   geometry_file.cpp
   grid_file.cpp
+  p1_gradients.cpp
   region_index_file.cpp
   region_mesh_file.cpp
   solution_file.cpp

@@ -490,7 +490,7 @@ def vtu_text(mesh, T, grad):
 
 
 def recover_gradients(mesh, T):
-    """Area-weighted averages of the element gradients (tools/fem2d/gradient_recovery.cpp)."""
+    """Area-weighted averages of the element gradients (formats/p1_gradients.cpp)."""
     n = len(T)
     gx, gy, w = [0.0] * n, [0.0] * n, [0.0] * n
     for a, b, c in mesh.triangles:

@@ -53,37 +53,6 @@ std::vector<double> triangle_areas(const Grid& grid) {
   return areas;
 }
 
-std::vector<Vec2> element_gradients(const Grid& grid, const std::vector<double>& T) {
-  std::vector<Vec2> grad(grid.triangles.size());
-  for (std::size_t k = 0; k < grid.triangles.size(); ++k) {
-    const Triangle& t = grid.triangles[k];
-    const Vec2 a = grid.nodes[t[0]], b = grid.nodes[t[1]], c = grid.nodes[t[2]];
-    const double twice_area = orient2d(a, b, c);
-    if (twice_area == 0) continue;  // degenerate: no gradient defined, contributes nothing
-    // grad T = sum_i T_i grad(phi_i), grad(phi_i) = the opposite edge, taken counter-clockwise
-    // and turned +90 degrees (towards vertex i), over 2 |K|.
-    const Vec2 g = perp_left(c - b) * T[t[0]] + perp_left(a - c) * T[t[1]] + perp_left(b - a) * T[t[2]];
-    grad[k] = g / twice_area;
-  }
-  return grad;
-}
-
-std::vector<Vec2> recovered_gradients(const Grid& grid, const std::vector<Vec2>& element_grad,
-                                      const std::vector<double>& areas) {
-  std::vector<Vec2> sum(grid.nodes.size());
-  std::vector<double> weight(grid.nodes.size(), 0.0);
-  for (std::size_t k = 0; k < grid.triangles.size(); ++k) {
-    const double w = std::fabs(areas[k]);
-    for (int v : grid.triangles[k]) {
-      sum[v] += element_grad[k] * w;
-      weight[v] += w;
-    }
-  }
-  for (std::size_t i = 0; i < sum.size(); ++i)
-    if (weight[i] > 0) sum[i] = sum[i] / weight[i];
-  return sum;
-}
-
 std::vector<double> element_value_change(const Grid& grid, const std::vector<double>& T) {
   std::vector<double> change(grid.triangles.size());
   for (std::size_t k = 0; k < grid.triangles.size(); ++k) {

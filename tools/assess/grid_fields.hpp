@@ -1,11 +1,12 @@
-// P1 fields on a grid: element areas and gradients, node-to-element adjacency, the unique edges,
-// area-weighted gradient recovery, and the per-element temperature change. What every criterion of
-// assess shares.
+// P1 fields on a grid: element areas, node-to-element adjacency, the unique edges and the
+// per-element temperature change; the element and recovered gradients are formats/p1_gradients.hpp.
+// What every criterion of assess shares.
 #pragma once
 
 #include <vector>
 
 #include "formats/grid_file.hpp"
+#include "formats/p1_gradients.hpp"
 #include "libcommon/geometry.hpp"
 
 namespace offsetmesh::assess {
@@ -24,13 +25,6 @@ std::vector<std::array<int, 2>> unique_edges(const Grid& grid);
 
 // Area of each triangle (> 0 for counter-clockwise), #triangles.
 std::vector<double> triangle_areas(const Grid& grid);
-
-// Constant gradient of the P1 interpolant of nodal values `T` (#nodes) on each triangle.
-std::vector<Vec2> element_gradients(const Grid& grid, const std::vector<double>& T);
-
-// Area-weighted average of element gradients at each node (the recovery fem2d also writes).
-std::vector<Vec2> recovered_gradients(const Grid& grid, const std::vector<Vec2>& element_grad,
-                                      const std::vector<double>& areas);
 
 // Temperature change across each triangle: max - min of its three nodal values, #triangles.
 std::vector<double> element_value_change(const Grid& grid, const std::vector<double>& T);

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "formats/p1_gradients.hpp"
 #include "tools/fem2d/boundary_conditions.hpp"
-#include "tools/fem2d/gradient_recovery.hpp"
 #include "tools/fem2d/quadrature.hpp"
 #include "tools/fem2d/sources.hpp"
 
@@ -61,18 +61,13 @@ std::uint64_t edge_key(int a, int b) {
   return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
 }
 
-}  // namespace
-
-HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& /*pattern*/, const SparseMatrix& K_int,
-                                 const SparseMatrix* M, const StepState& step, const std::vector<Vec2>* gradients) {
-  const Grid& grid = *model.grid;
+// The full residual R = [M (T1 - T0) / dt] + theta (K(t1) T1 - F(t1)) + (1 - theta) (K(t0) T0 - F(t0)),
+// adding the sources, perfusion and storage it sums (and their sizes) to `hb`.
+Vector step_residual(const HeatModel& model, const SparseMatrix& K_int, const SparseMatrix* M, const StepState& step,
+                     double theta, HeatBalance& hb) {
   const bool steady = step.T0 == nullptr;
-  const double theta = steady ? 1.0 : step.theta;
   const Vector& T1 = *step.T1;
   const Vector Fp = assemble_perfusion_load(model);
-
-  // The full residual R = [M (T1 - T0) / dt] + theta (K(t1) T1 - F(t1)) + (1 - theta) (K(t0) T0 - F(t0)).
-  HeatBalance hb;
   Vector R = Vector::Zero(T1.size());
   auto add_part = [&](double weight, double t, const Vector& T) {
     if (weight == 0) return;
@@ -94,9 +89,13 @@ HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& 
     hb.storage = storage.sum();
     hb.flow_scale += storage.cwiseAbs().sum();
   }
-  const Vector T_theta = steady ? T1 : Vector(theta * T1 + (1 - theta) * *step.T0);
+  return R;
+}
 
-  // Dirichlet reactions, split between the groups of each node by edge length.
+// The Dirichlet groups' outflow: the reactions -R at their nodes, a node's split between its
+// groups by the lengths of its edges on each.
+void add_dirichlet_reactions(const HeatModel& model, const Vector& R, HeatBalance& hb) {
+  const Grid& grid = *model.grid;
   std::unordered_map<int, std::vector<std::pair<int, double>>> node_share;
   for (std::size_t bi = 0; bi < model.boundaries.size(); ++bi) {
     const BoundaryModel& b = model.boundaries[bi];
@@ -112,17 +111,17 @@ HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& 
       }
     }
   }
-  hb.groups.resize(model.boundaries.size());
   for (const auto& [node, shares] : node_share) {
     double total = 0;
     for (const auto& s : shares) total += s.second;
     for (const auto& s : shares) hb.groups[s.first].outflow += -R[node] * s.second / total;
     hb.flow_scale += std::fabs(R[node]);
   }
+}
 
-  // Neumann and Robin groups from their assembled terms; recovered-gradient flows for every group.
-  // The triangle of each boundary edge (the last one in triangle order, as a map over all edges
-  // would give); only triangles with two corners on the boundary are looked up.
+// The triangle of each boundary edge (the last one in triangle order, as a map over all edges
+// would give); only triangles with two corners on the boundary are looked up.
+std::unordered_map<std::uint64_t, int> boundary_edge_triangles(const Grid& grid) {
   std::unordered_map<std::uint64_t, int> triangle_of_edge;
   std::vector<char> on_boundary(grid.nodes.size(), 0);
   for (const GroupedEdge& e : grid.boundary_edges) {
@@ -138,9 +137,34 @@ HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& 
       if (it != triangle_of_edge.end()) it->second = static_cast<int>(k);
     }
   }
-  std::vector<Vec2> recovered;
-  if (!gradients) recovered = recover_gradients(grid, T_theta);
-  const std::vector<Vec2>& g = gradients ? *gradients : recovered;
+  return triangle_of_edge;
+}
+
+// Heat leaving through boundary edge `e` of triangle `tri` by the recovered gradients `g`:
+// -k grad T . n with the mean of the edge's two nodal gradients, n outward of length |ab|.
+double recovered_edge_outflow(const HeatModel& model, const GroupedEdge& e, int tri, const std::vector<Vec2>& g) {
+  const Grid& grid = *model.grid;
+  const Vec2 pa = grid.nodes[e.a], pb = grid.nodes[e.b];
+  const Triangle& t = grid.triangles[tri];
+  int c = t[0];
+  for (int v : t)
+    if (v != e.a && v != e.b) c = v;
+  Vec2 n = perp_left(pb - pa);  // length |ab|
+  if (dot(n, grid.nodes[c] - pa) > 0) n = n * -1.0;
+  const MaterialModel& m = model.materials[model.triangle_material[tri]];
+  const Vec2 gm = (g[e.a] + g[e.b]) * 0.5;
+  const Vec2 q{-(m.k[0] * gm.x + m.k[1] * gm.y), -(m.k[2] * gm.x + m.k[3] * gm.y)};
+  return dot(q, n);
+}
+
+// Every group's flows: Neumann and Robin groups from their assembled terms, and the
+// recovered-gradient flow of every group; the boundary outflow is their sum.
+void add_boundary_flows(const HeatModel& model, const StepState& step, double theta, const std::vector<Vec2>& g,
+                        HeatBalance& hb) {
+  const Grid& grid = *model.grid;
+  const bool steady = step.T0 == nullptr;
+  const Vector& T1 = *step.T1;
+  std::unordered_map<std::uint64_t, int> triangle_of_edge = boundary_edge_triangles(grid);
   for (std::size_t bi = 0; bi < model.boundaries.size(); ++bi) {
     const BoundaryModel& b = model.boundaries[bi];
     GroupFlow& flow = hb.groups[bi];
@@ -157,20 +181,28 @@ HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& 
         hb.flow_scale += std::fabs(f);
       }
       const int tri = triangle_of_edge[edge_key(e.a, e.b)];
-      if (tri < 0) continue;
-      const Triangle& t = grid.triangles[tri];
-      int c = t[0];
-      for (int v : t)
-        if (v != e.a && v != e.b) c = v;
-      Vec2 n = perp_left(pb - pa);  // length |ab|
-      if (dot(n, grid.nodes[c] - pa) > 0) n = n * -1.0;
-      const MaterialModel& m = model.materials[model.triangle_material[tri]];
-      const Vec2 gm = (g[e.a] + g[e.b]) * 0.5;
-      const Vec2 q{-(m.k[0] * gm.x + m.k[1] * gm.y), -(m.k[2] * gm.x + m.k[3] * gm.y)};
-      flow.outflow_recovered += dot(q, n);
+      if (tri >= 0) flow.outflow_recovered += recovered_edge_outflow(model, e, tri, g);
     }
     hb.boundary_outflow += flow.outflow;
   }
+}
+
+}  // namespace
+
+HeatBalance compute_heat_balance(const HeatModel& model, const SparsityPattern& /*pattern*/, const SparseMatrix& K_int,
+                                 const SparseMatrix* M, const StepState& step, const std::vector<Vec2>* gradients) {
+  const bool steady = step.T0 == nullptr;
+  const double theta = steady ? 1.0 : step.theta;
+  HeatBalance hb;
+  const Vector R = step_residual(model, K_int, M, step, theta, hb);
+  hb.groups.resize(model.boundaries.size());
+  add_dirichlet_reactions(model, R, hb);
+  std::vector<Vec2> recovered;
+  if (!gradients) {
+    const Vector T_theta = steady ? *step.T1 : Vector(theta * *step.T1 + (1 - theta) * *step.T0);
+    recovered = recovered_gradients(*model.grid, {T_theta.data(), static_cast<std::size_t>(T_theta.size())});
+  }
+  add_boundary_flows(model, step, theta, gradients ? *gradients : recovered, hb);
   return hb;
 }
 

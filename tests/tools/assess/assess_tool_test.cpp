@@ -73,7 +73,7 @@ Case write_case(const std::string& name) {
   solution.solver = "test";
   SolutionStep step;
   step.T = test::nodal_values(grid, [](double x, double) { return 100.0 * (1.0 - std::sqrt(x / 2.0)); });
-  step.grad = recovered_gradients(grid, element_gradients(grid, step.T), triangle_areas(grid));
+  step.grad = recovered_gradients(grid, step.T);
   solution.steps.push_back(step);
   SystemFile system;
   system.materials = {MaterialProps{}, MaterialProps{}};

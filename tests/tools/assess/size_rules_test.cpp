@@ -25,8 +25,7 @@ TEST(GradientSize, PaperExampleHalvesTheSizeWhereTenDegreesDropAcrossAnElement) 
   EXPECT_DOUBLE_EQ(target_value_change(T, 20), 5.0);
 
   for (double change : element_value_change(grid, T)) EXPECT_NEAR(change, 10.0, 1e-12);
-  const auto areas = triangle_areas(grid);
-  const auto grad = recovered_gradients(grid, element_gradients(grid, T), areas);
+  const auto grad = recovered_gradients(grid, T);
   for (const Vec2& g : grad) {
     EXPECT_NEAR(g.x, -10.0, 1e-12);
     EXPECT_NEAR(g.y, 0.0, 1e-12);

@@ -57,7 +57,7 @@ TEST(ZzEstimator, LinearFieldHasNoErrorAndGetsTheMaximumSize) {
   for (double h : zz_size(grid, estimate, ZzTarget{std::nullopt, 500}, limits)) EXPECT_DOUBLE_EQ(h, 0.75);
   for (double h : zz_size(grid, estimate, ZzTarget{0.01, std::nullopt}, limits)) EXPECT_DOUBLE_EQ(h, 0.75);
   // The gradient rule refines the same field, because it is steep.
-  const auto grad = recovered_gradients(grid, element_gradients(grid, T), triangle_areas(grid));
+  const auto grad = recovered_gradients(grid, T);
   for (double h : gradient_size(grad, target_value_change(T, 20), limits)) EXPECT_LT(h, 0.2);
 }
 
