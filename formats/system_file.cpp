@@ -64,15 +64,6 @@ ScalarExpr read_scalar_or(const JsonCursor& parent, const std::string& key, doub
   return s;
 }
 
-const char* bc_name(BcType t) {
-  switch (t) {
-    case BcType::dirichlet: return "dirichlet";
-    case BcType::neumann: return "neumann";
-    case BcType::robin: return "robin";
-  }
-  return "?";
-}
-
 const char* source_name(SourceType t) {
   switch (t) {
     case SourceType::area: return "area";
@@ -181,6 +172,15 @@ void read_k(const JsonCursor& c, const std::string& material_where_text, double 
 
 }  // namespace
 
+const char* bc_type_name(BcType t) {
+  switch (t) {
+    case BcType::dirichlet: return "dirichlet";
+    case BcType::neumann: return "neumann";
+    case BcType::robin: return "robin";
+  }
+  return "?";
+}
+
 SystemFile read_system_file(const std::string& path) {
   return read_stage_file(path, "system", [&](const JsonCursor& root) {
     SystemFile s;
@@ -275,7 +275,7 @@ void write_system_file(const std::string& path, const SystemFile& system) {
   doc["groups"] = groups_json(system.groups);
   Json bcs = Json::array();
   for (const BoundaryCondition& bc : system.boundary_conditions) {
-    Json j = {{"group", bc.group}, {"group_name", bc.group_name}, {"type", bc_name(bc.type)}};
+    Json j = {{"group", bc.group}, {"group_name", bc.group_name}, {"type", bc_type_name(bc.type)}};
     if (bc.type == BcType::robin) {
       j["h"] = scalar_json(bc.h);
       j["Tamb"] = scalar_json(bc.Tamb);

@@ -74,4 +74,7 @@ struct SystemFile {
 SystemFile read_system_file(const std::string& path);
 void write_system_file(const std::string& path, const SystemFile& system);
 
+// A boundary condition's type as the system file writes it ("dirichlet", "neumann", "robin").
+const char* bc_type_name(BcType t);
+
 }  // namespace offsetmesh
