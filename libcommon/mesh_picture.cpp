@@ -189,7 +189,7 @@ class PixelRaster {
   // overlap, so cairo's union of them covers less than the sum of their areas: about 10% less on
   // meshes of 0.9-3.7 px edges (the width grows with the edge length, so the share stays), the
   // factor ink_union_share. With it the whole picture's mean colour is within 3 grey levels of
-  // cairo's drawing of the same mesh (tests/tools/post_process/mesh_picture_test.cpp).
+  // cairo's drawing of the same mesh (tests/libcommon/mesh_picture_test.cpp).
   void apply_ink(const std::vector<float>& ink, const std::array<double, 3>& colour, double union_share) {
     for (int y = 0; y < height_; ++y)
       for (int x = 0; x < width_; ++x) {

@@ -19,7 +19,7 @@ function(offsetmesh_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir formats tools/data_input tools/pre_process tools/mesh2d tools/post_process tools/fem2d tools/assess pipeline hyperthermia stress fuzz_regressions docs solver_contract workflow)
+foreach(dir libcommon formats tools/data_input tools/pre_process tools/mesh2d tools/post_process tools/fem2d tools/assess pipeline hyperthermia stress fuzz_regressions docs solver_contract workflow)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,14 +1,14 @@
 add_library(fem2d_test_grids STATIC test_grids.cpp)
 target_link_libraries(fem2d_test_grids PUBLIC fem2d_lib offsetmesh_formats)
 
-offsetmesh_add_test(fem2d_manufactured_test SOURCES test_manufactured.cpp LIBS fem2d_test_grids)
-offsetmesh_add_test(fem2d_transient_test SOURCES test_transient.cpp LIBS fem2d_test_grids)
-offsetmesh_add_test(fem2d_heat_balance_test SOURCES test_heat_balance.cpp LIBS fem2d_test_grids)
-offsetmesh_add_test(fem2d_stage_test SOURCES test_stage.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_manufactured_test SOURCES manufactured_test.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_transient_test SOURCES transient_test.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_heat_balance_test SOURCES heat_balance_test.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_stage_test SOURCES stage_test.cpp LIBS fem2d_test_grids)
 add_dependencies(fem2d_stage_test fem2d)
-offsetmesh_add_test(fem2d_freefem_test SOURCES test_freefem.cpp LIBS fem2d_test_grids)
-offsetmesh_add_test(fem2d_linear_solver_test SOURCES test_linear_solver.cpp LIBS fem2d_test_grids)
-offsetmesh_add_test(fem2d_assembly_test SOURCES test_assembly.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_freefem_test SOURCES freefem_test.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_linear_solver_test SOURCES linear_solver_test.cpp LIBS fem2d_test_grids)
+offsetmesh_add_test(fem2d_assembly_test SOURCES assembly_test.cpp LIBS fem2d_test_grids)
 
 # FreeFem++ against fem2d on the data/ examples and the plate with physics of every kind (Python).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

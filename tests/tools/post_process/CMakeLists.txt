@@ -4,8 +4,6 @@ offsetmesh_add_test(post_process_exports_test SOURCES exports_test.cpp LIBS post
 # Runs the post_process executable: build it first.
 offsetmesh_add_test(post_process_tool_test SOURCES post_process_tool_test.cpp LIBS offsetmesh_formats)
 add_dependencies(post_process_tool_test post_process)
-offsetmesh_add_test(mesh_picture_test SOURCES mesh_picture_test.cpp LIBS offsetmesh_draw PkgConfig::CAIRO)
-offsetmesh_add_test(output_set_test SOURCES output_set_test.cpp LIBS offsetmesh_common)
 # Runs data_input, pre_process, mesh2d and post_process as a user does.
 offsetmesh_add_test(post_process_quality_warning_test SOURCES quality_warning_test.cpp LIBS offsetmesh_formats)
 add_dependencies(post_process_quality_warning_test data_input pre_process mesh2d post_process)

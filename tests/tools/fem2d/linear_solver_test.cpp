@@ -35,7 +35,7 @@ SolveResult run(const HeatModel& model, SolverKind kind, bool transient) {
     o.theta = 0.5;
     o.dt = 0.02;
     o.steps = 5;
-    o.initial = FieldExpression(20.0);
+    o.initial = Expression(20.0);
   }
   return solve_heat(model, o);
 }
