@@ -6,14 +6,11 @@ find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 add_library(fem2d_lib
   assembly.cpp
   boundary_conditions.cpp
-  expression.cpp
   fem2d_stage.cpp
-  gradient_recovery.cpp
   heat_balance.cpp
   heat_model.cpp
   heat_solver.cpp
   linear_solver.cpp
-  phase_clock.cpp
   solution_vtu.cpp
   sources.cpp
   transient.cpp
