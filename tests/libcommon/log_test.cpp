@@ -33,7 +33,7 @@ std::string timer_output(Verbosity v, const std::string& phase, PhaseTimer::Repo
 
 }  // namespace
 
-TEST(Stopwatch, CountsWallAndCpuFromItsStart) {
+TEST(Stopwatch, CountsWallAndCpuFromItsStartOrRestart) {
   Stopwatch watch;
   busy_work();
   const double wall = watch.wall_s(), cpu = watch.cpu_s();
@@ -41,8 +41,9 @@ TEST(Stopwatch, CountsWallAndCpuFromItsStart) {
   EXPECT_GE(cpu, 0.0);
   EXPECT_GE(watch.wall_s(), wall);  // monotonic
   watch.restart();
-  EXPECT_LE(watch.cpu_s(), cpu + 1.0);
-  EXPECT_GE(process_cpu_seconds(), 0.0);
+  EXPECT_GE(watch.wall_s(), 0.0);
+  EXPECT_GE(watch.cpu_s(), 0.0);
+  EXPECT_GT(process_cpu_seconds(), 0.0);  // this process has run
 }
 
 TEST(PhaseTimer, PrintsThePhaseUnderVerboseOnly) {

@@ -1,8 +1,8 @@
 #include "tools/fem2d/heat_solver.hpp"
 
+#include "formats/p1_gradients.hpp"
 #include "libcommon/log.hpp"
 #include "tools/fem2d/boundary_conditions.hpp"
-#include "formats/p1_gradients.hpp"
 #include "tools/fem2d/sources.hpp"
 #include "tools/fem2d/transient.hpp"
 
