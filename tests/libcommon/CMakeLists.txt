@@ -1,2 +1,6 @@
-# libcommon's own units.
-offsetmesh_add_test(output_tasks_test SOURCES output_tasks_test.cpp LIBS offsetmesh_common)
+# libcommon, the stage-free library: expressions, atomic output sets, the output-task runner,
+# number texts, logging and timers; the mesh picture (cairo) in its own executable.
+offsetmesh_add_test(libcommon_test
+  SOURCES expression_test.cpp output_set_test.cpp output_tasks_test.cpp number_text_test.cpp log_test.cpp
+  LIBS offsetmesh_common)
+offsetmesh_add_test(mesh_picture_test SOURCES mesh_picture_test.cpp LIBS offsetmesh_draw PkgConfig::CAIRO)

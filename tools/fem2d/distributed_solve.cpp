@@ -11,7 +11,6 @@
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "tools/fem2d/boundary_conditions.hpp"
-#include "tools/fem2d/phase_clock.hpp"
 #include "tools/fem2d/sources.hpp"
 #include "tools/fem2d/transient.hpp"
 
@@ -140,7 +139,7 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
   SparseMatrix A;
   Vector F;
   {
-    PhaseClock timer("assemble the rank's rows");
+    PhaseTimer timer("assemble the rank's rows", PhaseTimer::Report::wall_and_cpu);
     build_rows_model(model, owned, rows);
     A = assemble_interior_operator(rows.model);
     if (has_robin(rows.model)) add_robin_operator(rows.model, 0, A);
@@ -202,7 +201,7 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
   HYPRE_IJVector ij_b = nullptr, ij_x = nullptr;
   HYPRE_Solver pcg = nullptr, amg = nullptr;
   {
-    std::optional<PhaseClock> timer(std::in_place, "hypre matrix and BoomerAMG setup");
+    std::optional<PhaseTimer> timer(std::in_place, "hypre matrix and BoomerAMG setup", PhaseTimer::Report::wall_and_cpu);
     HYPRE_IJMatrixCreate(MPI_COMM_WORLD, lo, hi - 1, lo, hi - 1, &ij_A);
     HYPRE_IJMatrixSetObjectType(ij_A, HYPRE_PARCSR);
     HYPRE_IJMatrixSetDiagOffdSizes(ij_A, diag_sizes.data(), offd_sizes.data());
@@ -232,7 +231,7 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
     out.figures.setup_s = std::chrono::duration<double>(clock::now() - start).count();
     out.figures.setup_cpu = process_cpu_seconds() - cpu;
 
-    timer.emplace("PCG solve");
+    timer.emplace("PCG solve", PhaseTimer::Report::wall_and_cpu);
     start = clock::now();
     cpu = process_cpu_seconds();
     HYPRE_ParCSRPCGSolve(pcg, par_A, par_b, par_x);
@@ -301,11 +300,11 @@ SolveResult solve_steady_distributed(const HeatModel& model, const SolveOptions&
     counts[static_cast<std::size_t>(q)] = static_cast<int>(split[static_cast<std::size_t>(q) + 1] - split[static_cast<std::size_t>(q)]);
     displs[static_cast<std::size_t>(q)] = static_cast<int>(split[static_cast<std::size_t>(q)]);
   }
-  const auto gather_start = std::chrono::steady_clock::now();
+  const Stopwatch gather_watch;
   std::vector<double> x_free(world.root() ? static_cast<std::size_t>(r.unknowns) : 0);
   MPI_Gatherv(rank.x.data(), static_cast<int>(rank.x.size()), MPI_DOUBLE, x_free.data(), counts.data(), displs.data(),
               MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  const double gather_s = seconds_since(gather_start);
+  const double gather_s = gather_watch.wall_s();
   const RankFigures& f = rank.figures;
   const double mine[rank_figure_count] = {f.rows,       f.nonzeros, f.halo,         f.triangles, f.assemble_s,
                                           f.setup_s,    f.solve_s,  f.assemble_cpu, f.setup_cpu, f.solve_cpu};
@@ -345,7 +344,7 @@ SolveResult solve_steady_distributed(const HeatModel& model, const SolveOptions&
   scatter_free(Eigen::Map<const Vector>(x_free.data(), static_cast<Eigen::Index>(x_free.size())), dirichlet, T);
   {
     // Rank 0 holds the whole grid: the balance needs the conduction operator on every node.
-    PhaseClock timer("gradient recovery and heat balance (rank 0)");
+    PhaseTimer timer("gradient recovery and heat balance (rank 0)", PhaseTimer::Report::wall_and_cpu);
     const SparseMatrix K_int = assemble_interior_operator(model);
     r.steps.push_back(make_step(grid, 0, T));
     StepState state;
