@@ -27,7 +27,7 @@ Error: the relative H1-seminorm error ||grad(u - u_h)|| / ||grad u||, both sides
 path on offsetmesh's grid). N e^2 is the node count needed at equal error if e ~ N^(-1/2) (the
 optimal P1 rate). BAMG iso runs at err = E and E / 4; "nodes / BAMG iso" is a row's node count
 over the nodes BAMG iso needs for the row's error, from the line through BAMG iso's two (log N,
-log e) points (extrapolated outside them): the figure of the issue's target (<= 0.7 for the best
+log e) points (extrapolated outside them): the figure the goal is stated in (<= 0.7 for the best
 isotropic mode).
 """
 import argparse

@@ -5,7 +5,7 @@ error of E, on the problems of bench/adapt_vs_bamg.py (same problem files, same 
     python3 bench/target_error.py [--bin build/bin] [--work out/target-error] [--problems a,b] [--errors 0.1,0.05]
 
 Prints per problem and E: the iterations the loop took, the final nodes, the true error, its ratio
-to E (the issue's target: within 0.85-1.15) and ZZ's estimate of it.
+to E (the goal: within 0.85-1.15) and ZZ's estimate of it.
 """
 import argparse
 import json

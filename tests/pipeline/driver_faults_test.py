@@ -192,10 +192,13 @@ class Concurrency(unittest.TestCase):
         return marker, write_solver(w, "slow_solver.py",
                                     f"open({marker!r}, 'w').write(str(os.getpid()))\ntime.sleep(60)\n" + FEM2D_PASS)
 
+    _clean_done = False  # the clean reference run, once per process (never an earlier build's)
+
     def _clean(self):
         clean = os.path.join(SCRATCH, "signals-clean")
-        if not os.path.isfile(os.path.join(clean, "mesh.msh")):
+        if not Concurrency._clean_done:
             scratch("signals-clean")
+            Concurrency._clean_done = True
             status, err = adapt(BLADE, "-o", clean, "--max-iterations", 1, "--boundary-resolution", 30)
             self.assertEqual(status, 0, err)
         return clean

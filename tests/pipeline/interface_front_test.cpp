@@ -19,7 +19,7 @@ using namespace offsetmesh;
 
 namespace {
 
-constexpr double max_error_ratio = 1.10;  // issue: within 10% of the problem without the interface
+constexpr double max_error_ratio = 1.10;  // the property: within 10% of the problem without the interface
 constexpr double max_node_ratio = 1.10;   // "at equal nodes": both runs aim at the same count
 constexpr const char* options =
     "--criterion zz --target-nodes 1500 --max-iterations 3 --tolerance 0.001 --boundary adaptive";
