@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <csignal>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -123,16 +122,20 @@ struct RankSolve {
   double rhs_norm = 0;
 };
 
-RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, const DirichletNodes& dirichlet,
-                          const Vector& point_loads, HYPRE_BigInt lo, HYPRE_BigInt hi) {
-  using clock = std::chrono::steady_clock;
-  RankSolve out;
+// This rank's rows of the free-free block in hypre's numbering of the free unknowns (global,
+// contiguous per rank), as HYPRE_IJMatrixSetValues takes them, and its part of the right-hand side.
+struct RankRows {
+  std::vector<HYPRE_Int> ncols, diag_sizes, offd_sizes;
+  std::vector<HYPRE_BigInt> row_ids, cols;
+  std::vector<double> vals, b;
+};
+
+// Assembly of this rank's rows only (the triangles and edges touching its nodes).
+RankRows assemble_rank_rows(const HeatModel& model, const DirichletNodes& dirichlet, const Vector& point_loads,
+                            HYPRE_BigInt lo, HYPRE_BigInt hi, RankFigures& figures) {
+  const Stopwatch watch;
   const Grid& grid = *model.grid;
   const HYPRE_Int local = static_cast<HYPRE_Int>(hi - lo);
-  auto start = clock::now();
-  double cpu = process_cpu_seconds();
-
-  // Assembly of this rank's rows only (the triangles and edges touching its nodes).
   std::vector<char> owned(grid.nodes.size(), 0);
   for (HYPRE_BigInt f = lo; f < hi; ++f) owned[static_cast<std::size_t>(dirichlet.free_nodes[static_cast<std::size_t>(f)])] = 1;
   RowsModel rows;
@@ -149,54 +152,73 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
   Vector T = Vector::Zero(static_cast<Eigen::Index>(grid.nodes.size()));
   apply_dirichlet_values(model, dirichlet, 0, T);
   const Vector b_all = reduced_rhs(A, F, T, dirichlet);  // correct on this rank's rows
-  out.figures.triangles = static_cast<double>(rows.grid.triangles.size());
+  figures.triangles = static_cast<double>(rows.grid.triangles.size());
 
-  // The rows, in hypre's numbering of the free unknowns (global, contiguous per rank). A is
-  // symmetric, so the column of an owned node is its row.
+  // A is symmetric, so the column of an owned node is its row.
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* values = A.valuePtr();
-  std::vector<HYPRE_Int> ncols(static_cast<std::size_t>(local)), diag_sizes(static_cast<std::size_t>(local)),
-      offd_sizes(static_cast<std::size_t>(local));
-  std::vector<HYPRE_BigInt> row_ids(static_cast<std::size_t>(local)), cols;
-  std::vector<double> vals, b(static_cast<std::size_t>(local));
+  RankRows r;
+  r.ncols.resize(static_cast<std::size_t>(local));
+  r.diag_sizes.resize(static_cast<std::size_t>(local));
+  r.offd_sizes.resize(static_cast<std::size_t>(local));
+  r.row_ids.resize(static_cast<std::size_t>(local));
+  r.b.resize(static_cast<std::size_t>(local));
   std::vector<HYPRE_BigInt> halo;
   for (HYPRE_Int i = 0; i < local; ++i) {
     const HYPRE_BigInt f = lo + i;
     const int node = dirichlet.free_nodes[static_cast<std::size_t>(f)];
-    row_ids[static_cast<std::size_t>(i)] = f;
-    b[static_cast<std::size_t>(i)] = b_all[f];
+    r.row_ids[static_cast<std::size_t>(i)] = f;
+    r.b[static_cast<std::size_t>(i)] = b_all[f];
     HYPRE_Int count = 0, in_diag = 0;
     for (int q = outer[node]; q < outer[node + 1]; ++q) {
       const int c = dirichlet.free_index[static_cast<std::size_t>(inner[q])];
       if (c < 0) continue;
-      cols.push_back(c);
-      vals.push_back(values[q]);
+      r.cols.push_back(c);
+      r.vals.push_back(values[q]);
       ++count;
       if (c >= lo && c < hi) ++in_diag;
       else halo.push_back(c);
     }
-    ncols[static_cast<std::size_t>(i)] = count;
-    diag_sizes[static_cast<std::size_t>(i)] = in_diag;
-    offd_sizes[static_cast<std::size_t>(i)] = count - in_diag;
+    r.ncols[static_cast<std::size_t>(i)] = count;
+    r.diag_sizes[static_cast<std::size_t>(i)] = in_diag;
+    r.offd_sizes[static_cast<std::size_t>(i)] = count - in_diag;
   }
   std::sort(halo.begin(), halo.end());
-  out.figures.halo = static_cast<double>(std::unique(halo.begin(), halo.end()) - halo.begin());
-  out.figures.rows = local;
-  out.figures.nonzeros = static_cast<double>(cols.size());
-  out.figures.assemble_s = std::chrono::duration<double>(clock::now() - start).count();
-  out.figures.assemble_cpu = process_cpu_seconds() - cpu;
-  { Vector().swap(F); SparseMatrix().swap(A); }
-  // Fault injection for the tests (tests/tools/fem2d/mpi_ranks_test.py): the rank named by
-  // OFFSETMESH_FEM2D_KILL_RANK dies here, between assembly and the first collective of the solve.
+  figures.halo = static_cast<double>(std::unique(halo.begin(), halo.end()) - halo.begin());
+  figures.rows = local;
+  figures.nonzeros = static_cast<double>(r.cols.size());
+  figures.assemble_s = watch.wall_s();
+  figures.assemble_cpu = watch.cpu_s();
+  return r;
+}
+
+// Fault injection for the tests (tests/tools/fem2d/mpi_ranks_test.py): the rank named by
+// OFFSETMESH_FEM2D_KILL_RANK dies here, between assembly and the first collective of the solve.
+void kill_this_rank_if_asked() {
   if (const char* kill = std::getenv("OFFSETMESH_FEM2D_KILL_RANK")) {
     int me = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
     if (std::atoi(kill) == me) std::raise(SIGKILL);
   }
+}
 
-  start = clock::now();
-  cpu = process_cpu_seconds();
+// A hypre IJ vector over this rank's rows [lo, hi), set to `values`.
+HYPRE_IJVector make_ij_vector(HYPRE_BigInt lo, HYPRE_BigInt hi, const std::vector<HYPRE_BigInt>& row_ids,
+                              const std::vector<double>& values) {
+  HYPRE_IJVector v = nullptr;
+  HYPRE_IJVectorCreate(MPI_COMM_WORLD, lo, hi - 1, &v);
+  HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
+  HYPRE_IJVectorInitialize(v);
+  HYPRE_IJVectorSetValues(v, static_cast<HYPRE_Int>(hi - lo), row_ids.data(), values.data());
+  HYPRE_IJVectorAssemble(v);
+  return v;
+}
+
+// BoomerAMG-PCG on all ranks over the rows; fills the rank's part of the solution and the figures.
+void solve_rows_with_hypre(RankRows& rows, const SolveOptions& options, HYPRE_BigInt lo, HYPRE_BigInt hi, RankSolve& out) {
+  const HYPRE_Int local = static_cast<HYPRE_Int>(hi - lo);
+  Stopwatch watch;
   HYPRE_IJMatrix ij_A = nullptr;
   HYPRE_IJVector ij_b = nullptr, ij_x = nullptr;
   HYPRE_Solver pcg = nullptr, amg = nullptr;
@@ -204,23 +226,14 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
     std::optional<PhaseTimer> timer(std::in_place, "hypre matrix and BoomerAMG setup", PhaseTimer::Report::wall_and_cpu);
     HYPRE_IJMatrixCreate(MPI_COMM_WORLD, lo, hi - 1, lo, hi - 1, &ij_A);
     HYPRE_IJMatrixSetObjectType(ij_A, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetDiagOffdSizes(ij_A, diag_sizes.data(), offd_sizes.data());
+    HYPRE_IJMatrixSetDiagOffdSizes(ij_A, rows.diag_sizes.data(), rows.offd_sizes.data());
     HYPRE_IJMatrixInitialize(ij_A);
-    HYPRE_IJMatrixSetValues(ij_A, local, ncols.data(), row_ids.data(), cols.data(), vals.data());
+    HYPRE_IJMatrixSetValues(ij_A, local, rows.ncols.data(), rows.row_ids.data(), rows.cols.data(), rows.vals.data());
     HYPRE_IJMatrixAssemble(ij_A);
-    std::vector<HYPRE_BigInt>().swap(cols);
-    std::vector<double>().swap(vals);
-    const std::vector<double> zero(static_cast<std::size_t>(local), 0.0);
-    HYPRE_IJVectorCreate(MPI_COMM_WORLD, lo, hi - 1, &ij_b);
-    HYPRE_IJVectorSetObjectType(ij_b, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(ij_b);
-    HYPRE_IJVectorSetValues(ij_b, local, row_ids.data(), b.data());
-    HYPRE_IJVectorAssemble(ij_b);
-    HYPRE_IJVectorCreate(MPI_COMM_WORLD, lo, hi - 1, &ij_x);
-    HYPRE_IJVectorSetObjectType(ij_x, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(ij_x);
-    HYPRE_IJVectorSetValues(ij_x, local, row_ids.data(), zero.data());
-    HYPRE_IJVectorAssemble(ij_x);
+    std::vector<HYPRE_BigInt>().swap(rows.cols);
+    std::vector<double>().swap(rows.vals);
+    ij_b = make_ij_vector(lo, hi, rows.row_ids, rows.b);
+    ij_x = make_ij_vector(lo, hi, rows.row_ids, std::vector<double>(static_cast<std::size_t>(local), 0.0));
     HYPRE_ParCSRMatrix par_A = nullptr;
     HYPRE_ParVector par_b = nullptr, par_x = nullptr;
     HYPRE_IJMatrixGetObject(ij_A, reinterpret_cast<void**>(&par_A));
@@ -228,12 +241,11 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
     HYPRE_IJVectorGetObject(ij_x, reinterpret_cast<void**>(&par_x));
     create_pcg_boomeramg(options.solver, MPI_COMM_WORLD, pcg, amg);
     HYPRE_ParCSRPCGSetup(pcg, par_A, par_b, par_x);
-    out.figures.setup_s = std::chrono::duration<double>(clock::now() - start).count();
-    out.figures.setup_cpu = process_cpu_seconds() - cpu;
+    out.figures.setup_s = watch.wall_s();
+    out.figures.setup_cpu = watch.cpu_s();
 
     timer.emplace("PCG solve", PhaseTimer::Report::wall_and_cpu);
-    start = clock::now();
-    cpu = process_cpu_seconds();
+    watch.restart();
     HYPRE_ParCSRPCGSolve(pcg, par_A, par_b, par_x);
   }
   HYPRE_Int iterations = 0;
@@ -241,84 +253,47 @@ RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, c
   HYPRE_PCGGetFinalRelativeResidualNorm(pcg, &out.relative_residual);
   out.iterations = iterations;
   out.x.resize(static_cast<std::size_t>(local));
-  HYPRE_IJVectorGetValues(ij_x, local, row_ids.data(), out.x.data());
-  out.figures.solve_s = std::chrono::duration<double>(clock::now() - start).count();
-  out.figures.solve_cpu = process_cpu_seconds() - cpu;
-  double local_norm2 = 0;
-  for (double v : b) local_norm2 += v * v;
-  MPI_Allreduce(&local_norm2, &out.rhs_norm, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  HYPRE_IJVectorGetValues(ij_x, local, rows.row_ids.data(), out.x.data());
+  out.figures.solve_s = watch.wall_s();
+  out.figures.solve_cpu = watch.cpu_s();
   HYPRE_ParCSRPCGDestroy(pcg);
   HYPRE_BoomerAMGDestroy(amg);
   HYPRE_IJMatrixDestroy(ij_A);
   HYPRE_IJVectorDestroy(ij_b);
   HYPRE_IJVectorDestroy(ij_x);
+}
+
+RankSolve solve_rank_rows(const HeatModel& model, const SolveOptions& options, const DirichletNodes& dirichlet,
+                          const Vector& point_loads, HYPRE_BigInt lo, HYPRE_BigInt hi) {
+  RankSolve out;
+  RankRows rows = assemble_rank_rows(model, dirichlet, point_loads, lo, hi, out.figures);
+  kill_this_rank_if_asked();
+  solve_rows_with_hypre(rows, options, lo, hi, out);
+  double local_norm2 = 0;
+  for (double v : rows.b) local_norm2 += v * v;
+  MPI_Allreduce(&local_norm2, &out.rhs_norm, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   return out;
 }
 
-}  // namespace
+// Rank 0's part once T is known on every node: gradients and the heat balance (rank 0 holds the
+// whole grid; the balance needs the conduction operator on every node).
+void finish_on_root(const HeatModel& model, const Vector& T, SolveResult& r) {
+  const SparseMatrix K_int = assemble_interior_operator(model);
+  r.steps.push_back(make_step(*model.grid, 0, T));
+  StepState state;
+  state.T1 = &T;
+  r.balance = compute_heat_balance(model, SparsityPattern(), K_int, nullptr, state, &r.steps.back().grad);
+}
 
-SolveResult solve_steady_distributed(const HeatModel& model, const SolveOptions& options, const MpiWorld& world) {
-  if (options.solver.kind == SolverKind::direct)
-    throw UsageError("--solver direct runs on one rank; on " + std::to_string(world.size) +
-                     " ranks fem2d solves with --solver amg (or auto)");
-  const Grid& grid = *model.grid;
-  SolveResult r;
-  const DirichletNodes dirichlet = find_dirichlet_nodes(model);
-  r.unknowns = static_cast<long>(dirichlet.free_nodes.size());
-  r.solver_name = "hypre-boomeramg-pcg";
-  const std::vector<long> split = contiguous_row_split(r.unknowns, world.size);
-  const long lo = split[static_cast<std::size_t>(world.rank)], hi = split[static_cast<std::size_t>(world.rank) + 1];
-
-  if (r.unknowns == 0) {  // every node fixed: nothing to solve, rank 0 writes the Dirichlet values
-    if (!world.root()) return r;
-    Vector T = Vector::Zero(static_cast<Eigen::Index>(grid.nodes.size()));
-    apply_dirichlet_values(model, dirichlet, 0, T);
-    const SparseMatrix K_int = assemble_interior_operator(model);
-    r.steps.push_back(make_step(grid, 0, T));
-    StepState state;
-    state.T1 = &T;
-    r.balance = compute_heat_balance(model, SparsityPattern(), K_int, nullptr, state, &r.steps.back().grad);
-    return r;
-  }
-  // Before any collective: an error here (a point outside the grid) is the same on every rank.
-  const Vector point_loads = point_source_load(model);
-  RankSolve rank;
-  try {
-    rank = solve_rank_rows(model, options, dirichlet, point_loads, lo, hi);
-  } catch (const std::exception& e) {
-    // The other ranks wait in hypre's collectives: stop them all, before anyone writes.
-    std::fprintf(stderr, "[fem2d] error: rank %d of %d: %s; stopping every rank, no solution written\n", world.rank,
-                 world.size, e.what());
-    std::fflush(stderr);
-    MPI_Abort(MPI_COMM_WORLD, 1);
-  }
-  r.iterations = rank.iterations;
-
-  // The solution's free unknowns and every rank's figures, on rank 0.
-  std::vector<int> counts(static_cast<std::size_t>(world.size)), displs(static_cast<std::size_t>(world.size));
-  for (int q = 0; q < world.size; ++q) {
-    counts[static_cast<std::size_t>(q)] = static_cast<int>(split[static_cast<std::size_t>(q) + 1] - split[static_cast<std::size_t>(q)]);
-    displs[static_cast<std::size_t>(q)] = static_cast<int>(split[static_cast<std::size_t>(q)]);
-  }
-  const Stopwatch gather_watch;
-  std::vector<double> x_free(world.root() ? static_cast<std::size_t>(r.unknowns) : 0);
-  MPI_Gatherv(rank.x.data(), static_cast<int>(rank.x.size()), MPI_DOUBLE, x_free.data(), counts.data(), displs.data(),
-              MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  const double gather_s = gather_watch.wall_s();
+// Every rank's figures on rank 0, one log line per rank; the phase times are the slowest rank's
+// (a phase ends when it does).
+void log_rank_figures(const MpiWorld& world, const RankSolve& rank, double gather_s, SolveResult& r) {
   const RankFigures& f = rank.figures;
   const double mine[rank_figure_count] = {f.rows,       f.nonzeros, f.halo,         f.triangles, f.assemble_s,
                                           f.setup_s,    f.solve_s,  f.assemble_cpu, f.setup_cpu, f.solve_cpu};
   std::vector<double> all(world.root() ? static_cast<std::size_t>(rank_figure_count * world.size) : 0);
   MPI_Gather(mine, rank_figure_count, MPI_DOUBLE, all.data(), rank_figure_count, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-
-  if (!(rank.relative_residual <= options.solver.amg_relative_tolerance * 10) && rank.rhs_norm > 0) {
-    std::ostringstream m;  // the same on every rank: the residual is global
-    m << "AMG-preconditioned CG on " << world.size << " ranks did not converge: relative residual "
-      << rank.relative_residual << " after " << rank.iterations << " iterations";
-    throw InputError(m.str());
-  }
-  if (!world.root()) return r;
-
+  if (!world.root()) return;
   double assemble_s = 0, setup_s = 0, solve_s = 0;
   for (int q = 0; q < world.size; ++q) {
     const double* g = all.data() + rank_figure_count * q;
@@ -335,22 +310,80 @@ SolveResult solve_steady_distributed(const HeatModel& model, const SolveOptions&
   log_verbose("CG: " + std::to_string(rank.iterations) + " iterations on " + std::to_string(world.size) +
               " ranks, relative residual " + std::to_string(rank.relative_residual) + "; gather " +
               std::to_string(gather_s) + " s");
-  r.assemble_s = assemble_s;  // the slowest rank's: the phase ends when it does
+  r.assemble_s = assemble_s;
   r.factor_s = setup_s;
   r.solve_s = solve_s + gather_s;
+}
 
+// The solution's free unknowns on rank 0 (empty elsewhere); `gather_s` the wall time it took.
+std::vector<double> gather_free_unknowns(const MpiWorld& world, const std::vector<long>& split, const RankSolve& rank,
+                                         long unknowns, double& gather_s) {
+  std::vector<int> counts(static_cast<std::size_t>(world.size)), displs(static_cast<std::size_t>(world.size));
+  for (int q = 0; q < world.size; ++q) {
+    counts[static_cast<std::size_t>(q)] = static_cast<int>(split[static_cast<std::size_t>(q) + 1] - split[static_cast<std::size_t>(q)]);
+    displs[static_cast<std::size_t>(q)] = static_cast<int>(split[static_cast<std::size_t>(q)]);
+  }
+  const Stopwatch gather_watch;
+  std::vector<double> x_free(world.root() ? static_cast<std::size_t>(unknowns) : 0);
+  MPI_Gatherv(rank.x.data(), static_cast<int>(rank.x.size()), MPI_DOUBLE, x_free.data(), counts.data(), displs.data(),
+              MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  gather_s = gather_watch.wall_s();
+  return x_free;
+}
+
+// solve_rank_rows, or every rank stopped: the other ranks wait in hypre's collectives, so an
+// error on one rank aborts them all, before anyone writes.
+RankSolve solve_rank_rows_or_abort(const HeatModel& model, const SolveOptions& options, const DirichletNodes& dirichlet,
+                                   const Vector& point_loads, long lo, long hi, const MpiWorld& world) {
+  try {
+    return solve_rank_rows(model, options, dirichlet, point_loads, lo, hi);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "[fem2d] error: rank %d of %d: %s; stopping every rank, no solution written\n", world.rank,
+                 world.size, e.what());
+    std::fflush(stderr);
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  return {};
+}
+
+}  // namespace
+
+SolveResult solve_steady_distributed(const HeatModel& model, const SolveOptions& options, const MpiWorld& world) {
+  if (options.solver.kind == SolverKind::direct)
+    throw UsageError("--solver direct runs on one rank; on " + std::to_string(world.size) +
+                     " ranks fem2d solves with --solver amg (or auto)");
+  const Grid& grid = *model.grid;
+  SolveResult r;
+  const DirichletNodes dirichlet = find_dirichlet_nodes(model);
+  r.unknowns = static_cast<long>(dirichlet.free_nodes.size());
+  r.solver_name = "hypre-boomeramg-pcg";
+  const std::vector<long> split = contiguous_row_split(r.unknowns, world.size);
+  const long lo = split[static_cast<std::size_t>(world.rank)], hi = split[static_cast<std::size_t>(world.rank) + 1];
   Vector T = Vector::Zero(static_cast<Eigen::Index>(grid.nodes.size()));
   apply_dirichlet_values(model, dirichlet, 0, T);
-  scatter_free(Eigen::Map<const Vector>(x_free.data(), static_cast<Eigen::Index>(x_free.size())), dirichlet, T);
-  {
-    // Rank 0 holds the whole grid: the balance needs the conduction operator on every node.
-    PhaseTimer timer("gradient recovery and heat balance (rank 0)", PhaseTimer::Report::wall_and_cpu);
-    const SparseMatrix K_int = assemble_interior_operator(model);
-    r.steps.push_back(make_step(grid, 0, T));
-    StepState state;
-    state.T1 = &T;
-    r.balance = compute_heat_balance(model, SparsityPattern(), K_int, nullptr, state, &r.steps.back().grad);
+
+  if (r.unknowns == 0) {  // every node fixed: nothing to solve, rank 0 writes the Dirichlet values
+    if (world.root()) finish_on_root(model, T, r);
+    return r;
   }
+  // Before any collective: an error here (a point outside the grid) is the same on every rank.
+  const Vector point_loads = point_source_load(model);
+  const RankSolve rank = solve_rank_rows_or_abort(model, options, dirichlet, point_loads, lo, hi, world);
+  r.iterations = rank.iterations;
+  double gather_s = 0;
+  const std::vector<double> x_free = gather_free_unknowns(world, split, rank, r.unknowns, gather_s);
+  log_rank_figures(world, rank, gather_s, r);
+  if (!(rank.relative_residual <= options.solver.amg_relative_tolerance * 10) && rank.rhs_norm > 0) {
+    std::ostringstream m;  // the same on every rank: the residual is global
+    m << "AMG-preconditioned CG on " << world.size << " ranks did not converge: relative residual "
+      << rank.relative_residual << " after " << rank.iterations << " iterations";
+    throw InputError(m.str());
+  }
+  if (!world.root()) return r;
+
+  scatter_free(Eigen::Map<const Vector>(x_free.data(), static_cast<Eigen::Index>(x_free.size())), dirichlet, T);
+  PhaseTimer timer("gradient recovery and heat balance (rank 0)", PhaseTimer::Report::wall_and_cpu);
+  finish_on_root(model, T, r);
   return r;
 }
 

@@ -310,6 +310,37 @@ LoopBooleanResult combine_loops_exact(const std::vector<RowLoop>& group) {
 
 namespace offsetmesh::mesh2d {
 
+namespace {
+
+// Crossings must be ordered along their segments, at least min_crossing_gap apart.
+bool crossings_apart_along_segments(const ThreadedLoops& t, const std::vector<CrossingOccurrence>& occurrences) {
+  std::vector<double> t_of(t.pos.size(), 0);
+  for (std::size_t o = 0; o < occurrences.size(); ++o) t_of[t.occurrence_element[o]] = occurrences[o].t;
+  for (int e = t.vertex_count; e < static_cast<int>(t.pos.size()); ++e) {
+    const int f = t.next[e];
+    if (f >= t.vertex_count && t_of[f] - t_of[e] < min_crossing_gap) return false;
+  }
+  return true;
+}
+
+// The joined pieces as the Boolean's result: the boundaries as loops (clockwise ones enclose
+// unmeshed area), the twice-advanced areas (counter-clockwise, 3+ points) as overlaps.
+LoopBooleanResult arrangement_result(std::vector<std::vector<Vec2>>& boundaries, std::vector<std::vector<Vec2>>& doubly) {
+  LoopBooleanResult result;
+  for (auto& b : boundaries) {
+    if (b.empty()) continue;
+    RowLoop loop;
+    loop.encloses_unmeshed = signed_area(b) < 0;
+    loop.points = std::move(b);
+    result.loops.push_back(std::move(loop));
+  }
+  for (auto& d : doubly)
+    if (d.size() >= 3 && signed_area(d) > 0) result.overlaps.push_back(std::move(d));
+  return result;
+}
+
+}  // namespace
+
 bool combine_loops_by_arrangement(const std::vector<RowLoop>& group, LoopBooleanResult& result) {
   std::vector<std::vector<Vec2>> loops;
   if (!clean_loops(group, loops)) return false;
@@ -331,14 +362,7 @@ bool combine_loops_by_arrangement(const std::vector<RowLoop>& group, LoopBoolean
   const std::size_t elements = t.pos.size();
   std::vector<char> occurrence_enters_left(elements, 0);
   for (std::size_t o = 0; o < occurrences.size(); ++o) occurrence_enters_left[t.occurrence_element[o]] = enters_left[o];
-  {  // Crossings must be ordered along their segments.
-    std::vector<double> t_of(elements, 0);
-    for (std::size_t o = 0; o < occurrences.size(); ++o) t_of[t.occurrence_element[o]] = occurrences[o].t;
-    for (int e = t.vertex_count; e < static_cast<int>(elements); ++e) {
-      const int f = t.next[e];
-      if (f >= t.vertex_count && t_of[f] - t_of[e] < min_crossing_gap) return false;
-    }
-  }
+  if (!crossings_apart_along_segments(t, occurrences)) return false;
 
   // Depths on both sides of every piece, loop by loop from its first vertex.
   std::vector<char> result_piece(elements, 0), doubly_piece(elements, 0);
@@ -381,16 +405,7 @@ bool combine_loops_by_arrangement(const std::vector<RowLoop>& group, LoopBoolean
 
   std::vector<std::vector<Vec2>> boundaries, doubly;
   if (!join_pieces(t, result_piece, boundaries) || !join_pieces(t, doubly_piece, doubly)) return false;
-  result = {};
-  for (auto& b : boundaries) {
-    if (b.empty()) continue;
-    RowLoop loop;
-    loop.encloses_unmeshed = signed_area(b) < 0;
-    loop.points = std::move(b);
-    result.loops.push_back(std::move(loop));
-  }
-  for (auto& d : doubly)
-    if (d.size() >= 3 && signed_area(d) > 0) result.overlaps.push_back(std::move(d));
+  result = arrangement_result(boundaries, doubly);
   return true;
 }
 
