@@ -432,7 +432,18 @@ void ProblemReader::add_entity_loops() {
     if (shapes_[i].closed) pending_.push_back({shapes_[i].name, {int(i)}, {false}});
 }
 
+// The name pre_process gives the edges between two materials (boundary group 0): a group of the
+// user's by that name would be two groups under one name downstream.
+constexpr const char* reserved_group_name = "interface";
+
+void refuse_reserved_group_name(const std::string& group, const JsonCursor& where) {
+  if (group == reserved_group_name)
+    where.fail("boundary group name '" + group + "' is reserved for the edges between two materials; "
+               "name this group (or the entity, when it has no group) otherwise");
+}
+
 void ProblemReader::assign_group(int e, const std::string& group, const JsonCursor& where) {
+  refuse_reserved_group_name(group, where);
   if (!group_of_[e].empty() && group_of_[e] != group)
     where.fail(shapes_[e].label + " is in two boundary groups, '" + group_of_[e] + "' and '" + group + "'");
   group_of_[e] = group;
@@ -469,13 +480,17 @@ void ProblemReader::assign_groups() {
     const JsonCursor groups = root_.at("groups");
     if (!groups.value().is_object()) groups.fail("expected an object {\"group name\": [entity or loop names]}");
     for (const auto& [name, members_json] : groups.value().items()) {
+      refuse_reserved_group_name(name, groups.at(name));
       group_names_.push_back(name);
       read_group_members(name, groups.at(name));
     }
   }
   for (const std::string& name : group_names_) add_group(name);
   for (std::size_t i = 0; i < shapes_.size(); ++i) {
-    if (group_of_[i].empty()) group_of_[i] = shapes_[i].name;
+    if (group_of_[i].empty()) {
+      refuse_reserved_group_name(shapes_[i].name, entities.at(i));
+      group_of_[i] = shapes_[i].name;
+    }
     add_group(group_of_[i]);
   }
 }

@@ -98,6 +98,17 @@ TEST(ProblemErrors, NamesOfMaterialsGroupsAndExpressions) {
                        {"source 'source-1'", "material 'lead'"});
 }
 
+// "interface" names the edges between two materials downstream (boundary group 0): a user's group
+// of that name is refused where it is given, not by post_process two stages later.
+TEST(ProblemErrors, TheInterfaceGroupNameIsReserved) {
+  const std::string named_interface = R"({"name": "interface", "type": "rectangle", "min": [0, 0], "max": [10, 10]})";
+  expect_problem_error(problem(named_interface), {"test-problem.json", "entities[0]", "'interface' is reserved"});
+  const std::string grouped = R"({"name": "sq", "type": "rectangle", "min": [0, 0], "max": [10, 10], "group": "interface"})";
+  expect_problem_error(problem(grouped), {"entities[0].group", "'interface' is reserved"});
+  expect_problem_error(problem(square, R"(, "groups": {"interface": ["sq"]})"), {"groups.interface", "'interface' is reserved"});
+  EXPECT_NO_THROW(geometry_from_text(problem(named_interface.substr(0, named_interface.size() - 1) + R"(, "group": "rim"})")));
+}
+
 TEST(ProblemSystem, MaterialsGroupsConditionsSourcesTimeAndExact) {
   const auto imported = problem_from_text(problem(
       R"({"name": "sq", "type": "rectangle", "min": [0, 0], "max": [10, 10], "group": "outer"},
