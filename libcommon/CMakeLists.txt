@@ -10,6 +10,7 @@ add_library(offsetmesh_common
   log.cpp
   output_set.cpp
   output_tasks.cpp
+  segment_grid.cpp
 )
 target_include_directories(offsetmesh_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offsetmesh_common PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen CLI11::CLI11)

@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include "tools/mesh2d/cgal_types.hpp"
-#include "tools/mesh2d/segment_grid.hpp"
+#include "libcommon/segment_grid.hpp"
 #include "tools/mesh2d/self_intersection.hpp"
 
 namespace offsetmesh::mesh2d {

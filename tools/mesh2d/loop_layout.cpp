@@ -7,7 +7,7 @@
 
 #include "libcommon/error.hpp"
 #include "libcommon/number_text.hpp"
-#include "tools/mesh2d/segment_grid.hpp"
+#include "libcommon/segment_grid.hpp"
 
 namespace offsetmesh::mesh2d {
 

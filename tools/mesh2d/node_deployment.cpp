@@ -18,7 +18,8 @@
 #include "tools/mesh2d/loop_boolean.hpp"
 #include "tools/mesh2d/offset_layer.hpp"
 #include "tools/mesh2d/row_termination.hpp"
-#include "tools/mesh2d/segment_grid.hpp"
+#include "libcommon/segment_grid.hpp"
+#include "tools/mesh2d/point_grid.hpp"
 #include "tools/mesh2d/self_intersection.hpp"
 #include "tools/mesh2d/triangulate.hpp"
 
@@ -68,7 +69,7 @@ class RegionGuard {
     const double r = std::max(search_radius, clearance);
     double best = INFINITY, best_loop = INFINITY;
     int best_seg = -1;
-    grid_->for_each_near(p - Vec2{r, r}, p + Vec2{r, r}, [&](int s) {
+    grid_->for_each_in_box(p - Vec2{r, r}, p + Vec2{r, r}, [&](int s) {
       const GridSegment& g = grid_->segments()[s];
       const double d = point_segment_distance(p, g.a, g.b);
       best = std::min(best, d);

@@ -242,7 +242,7 @@ std::vector<Vec2> centre_line(const std::vector<Vec2>& polygon, const BlendedSiz
 
 double distance_to_segments(const SegmentGrid& grid, Vec2 p, double radius) {
   double best = radius;
-  grid.for_each_near(p - Vec2{radius, radius}, p + Vec2{radius, radius}, [&](int s) {
+  grid.for_each_in_box(p - Vec2{radius, radius}, p + Vec2{radius, radius}, [&](int s) {
     const GridSegment& g = grid.segments()[s];
     best = std::min(best, point_segment_distance(p, g.a, g.b));
   });

@@ -14,7 +14,7 @@
 
 #include "tools/mesh2d/active_row.hpp"
 #include "tools/mesh2d/node_deployment.hpp"
-#include "tools/mesh2d/segment_grid.hpp"
+#include "libcommon/segment_grid.hpp"
 #include "tools/mesh2d/size_field.hpp"
 
 namespace offsetmesh::mesh2d {

@@ -3,7 +3,6 @@ find_package(CGAL REQUIRED)
 
 add_library(pre_process_lib
   exact_predicates.cpp
-  segment_grid.cpp
   segment_graph.cpp
   geometry_validation.cpp
   face_extraction.cpp

@@ -176,8 +176,7 @@ int PlanarFaces::cast_left(Vec2 q, int excluded_component) const {
   // The ray runs at height q.y + epsilon: an end point exactly at q.y counts as below it (the
   // half-open rule), and segments meeting at such an end point are ordered by their slope.
   for (int column = grid_->column_of(q.x); column >= 0; --column) {
-    for (const int* p = grid_->cell_begin(column, row); p != grid_->cell_end(column, row); ++p) {
-      const int e = *p;
+    for (const int e : grid_->cell(column, row)) {
       if (edge_component_[e] == excluded_component) continue;
       const int a = graph_.edges[e].a, b = graph_.edges[e].b;
       if (excluded_component < 0 && on_closed_segment(q, P[a], P[b])) return on_segment;

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "tools/pre_process/segment_graph.hpp"
-#include "tools/pre_process/segment_grid.hpp"
+#include "libcommon/segment_grid.hpp"
 
 namespace offsetmesh::pre_process {
 

@@ -7,7 +7,7 @@
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "tools/pre_process/exact_predicates.hpp"
-#include "tools/pre_process/segment_grid.hpp"
+#include "libcommon/segment_grid.hpp"
 
 namespace offsetmesh::pre_process {
 
@@ -106,7 +106,7 @@ void check_intersections(SegmentGraph& graph, const GraphRules& rules) {
   const std::vector<Vec2>& P = graph.points;
 
   std::vector<std::vector<int>> splits(graph.edges.size());  // vertices on an edge's interior
-  grid.for_each_candidate_pair([&](int i, int j) { check_pair(graph, rules, i, j, splits); });
+  grid.for_each_overlapping_pair([&](int i, int j) { check_pair(graph, rules, i, j, splits); });
 
   // Free vertices on a segment: split there (they must be mesh nodes anyway).
   for (int v : graph.fixed_points)

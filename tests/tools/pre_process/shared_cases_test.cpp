@@ -37,7 +37,7 @@
 #include "tests/support/test_paths.hpp"
 #include "tools/pre_process/face_extraction.hpp"
 #include "formats/region_index_file.hpp"
-#include "tools/pre_process/segment_grid.hpp"
+#include "libcommon/segment_grid.hpp"
 
 namespace offsetmesh {
 namespace {
@@ -219,7 +219,7 @@ GapResult narrowest_gap(const BoundaryFile& r, const GeometryFile& g, const Boun
     point_ids.insert(s.a);
     point_ids.insert(s.b);
   }
-  const pre_process::SegmentGrid grid(g.points, pairs);
+  const SegmentGrid grid(g.points, pairs);
   const double connected_cutoff = path_ratio * gap_spacings * g.h0;  // data_input's path search radius
   GapResult result;
   for (long p : point_ids) {

@@ -3,7 +3,7 @@
 # an annulus, slits and fixed nodes, a plate under a 20x graded size field, and the 28 polygons of
 # ../shared/cases/polygon-archive (regions test). About 1 s together in Release.
 offsetmesh_add_test(deployment_steps_test
-  SOURCES segment_grid_test.cpp offset_layer_test.cpp distance_tolerance_test.cpp angle_tolerance_test.cpp
+  SOURCES point_grid_test.cpp offset_layer_test.cpp distance_tolerance_test.cpp angle_tolerance_test.cpp
           self_intersection_test.cpp loop_boolean_test.cpp row_termination_test.cpp laplacian_smoothing_test.cpp
   LIBS mesh2d_lib)
 offsetmesh_add_test(deployment_regions_test

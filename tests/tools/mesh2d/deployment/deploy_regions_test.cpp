@@ -9,7 +9,7 @@
 
 #include "deploy_test_support.hpp"
 #include "tools/mesh2d/mesh_quality.hpp"
-#include "tools/mesh2d/segment_grid.hpp"
+#include "tools/mesh2d/point_grid.hpp"
 #include "tools/mesh2d/triangulate.hpp"
 
 namespace offsetmesh::mesh2d {
