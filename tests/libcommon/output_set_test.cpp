@@ -19,12 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> names(const std::string& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+using test::folder_entries;
 
 }  // namespace
 
@@ -42,7 +37,7 @@ TEST(OutputSet, CommitRenamesEveryMemberTogether) {
   }
   EXPECT_EQ(read_file_text(d + "/a.txt"), "new a");
   EXPECT_EQ(read_file_text(d + "/b.txt"), "new b");
-  EXPECT_EQ(names(d), (std::vector<std::string>{"a.txt", "b.txt"}));
+  EXPECT_EQ(folder_entries(d), (std::vector<std::string>{"a.txt", "b.txt"}));
   write_file_atomic(d + "/c.txt", "direct");  // the set is closed: written at once again
   EXPECT_EQ(read_file_text(d + "/c.txt"), "direct");
 }
@@ -60,7 +55,7 @@ TEST(OutputSet, FailureRemovesTemporariesAndTheEarlierSet) {
     EXPECT_NE(std::string(e.what()).find(d + "/blocked.txt"), std::string::npos) << e.what();
   }
   // b.txt and c.txt were never written in the set: their earlier files go too.
-  EXPECT_EQ(names(d), (std::vector<std::string>{"blocked.txt"}));
+  EXPECT_EQ(folder_entries(d), (std::vector<std::string>{"blocked.txt"}));
 }
 
 TEST(OutputSet, OnlyOneSetAtATime) {
@@ -83,5 +78,5 @@ TEST(OutputSet, DirectoryAppearingBeforeCommitFailsTheWholeSet) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(d + "/b.txt"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(names(d), (std::vector<std::string>{"b.txt"}));  // no new a, no old a, no temporaries
+  EXPECT_EQ(folder_entries(d), (std::vector<std::string>{"b.txt"}));  // no new a, no old a, no temporaries
 }

@@ -20,12 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> names(const std::string& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+using test::folder_entries;
 
 std::string text_or_empty(const std::string& path) { return fs::exists(path) ? read_file_text(path) : std::string(); }
 
@@ -55,8 +50,8 @@ TEST(OutputTasks, EveryFileOfTheSetIsWrittenOnAnyNumberOfThreads) {
     write_file_atomic(d + "/b.txt", "old");
     std::vector<OutputTask> tasks = tasks_in(d, 5);
     run_output_tasks(tasks, threads);
-    EXPECT_EQ(names(d), (std::vector<std::string>{"a.txt", "b.txt", "c.txt", "d.txt", "e.txt"})) << threads << " threads";
-    for (const auto& n : names(d)) EXPECT_EQ(read_file_text(d + "/" + n), "new") << n;
+    EXPECT_EQ(folder_entries(d), (std::vector<std::string>{"a.txt", "b.txt", "c.txt", "d.txt", "e.txt"})) << threads << " threads";
+    for (const auto& n : folder_entries(d)) EXPECT_EQ(read_file_text(d + "/" + n), "new") << n;
     for (const auto& t : tasks) EXPECT_GE(t.seconds, 0.0) << t.name;
   }
 }
@@ -74,7 +69,7 @@ TEST(OutputTasks, AFailureLeavesNoneOfTheSetAndReportsTheFirstFailingTask) {
     }
     // The earlier run's a.txt and d.txt would look current beside a failure: removed. A file that
     // is no task's stays.
-    EXPECT_EQ(names(d), (std::vector<std::string>{"mine.txt"})) << threads << " threads";
+    EXPECT_EQ(folder_entries(d), (std::vector<std::string>{"mine.txt"})) << threads << " threads";
   }
 }
 

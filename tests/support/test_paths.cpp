@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -11,6 +12,13 @@ namespace offsetmesh::test {
 std::string source_dir() { return OFFSETMESH_SOURCE_DIR; }
 std::string bin_dir() { return std::string(OFFSETMESH_BINARY_DIR) + "/bin"; }
 std::string tool(const std::string& name) { return bin_dir() + "/" + name; }
+
+std::vector<std::string> folder_entries(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 std::string shared_cases_dir() {
   const std::filesystem::path cases = std::filesystem::path(source_dir()).parent_path() / "shared" / "cases";

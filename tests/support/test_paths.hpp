@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace offsetmesh::test {
 
@@ -12,6 +13,8 @@ std::string tool(const std::string& name);  // bin_dir() + "/" + name
 std::string shared_cases_dir();
 // A fresh empty scratch folder for one test, under the build tree.
 std::string scratch_dir(const std::string& test_name);
+// The names of the entries of a folder, sorted (what a test expects a tool to have left there).
+std::vector<std::string> folder_entries(const std::string& dir);
 // Runs a shell command, returns its exit status (0..255); stdout+stderr go to `log_path` if given.
 int run_command(const std::string& command, const std::string& log_path = "");
 
