@@ -133,6 +133,21 @@ class Ownership(unittest.TestCase):
         self.assertEqual(read(os.path.join(w, "mesh.msh")), b"the user's own mesh\n")
         self.assertTrue(os.path.isdir(os.path.join(w, "iter-2")))
 
+    def test_user_files_of_exports_not_asked_for_are_left_alone(self):
+        # Only the names this run publishes must be free: a user's mesh.mesh does not block a run
+        # that writes no medit export, and is neither touched nor listed; asked for, it is refused.
+        w = scratch("own-unasked")
+        with open(os.path.join(w, "mesh.mesh"), "w") as f:
+            f.write("the user's own medit mesh\n")
+        status, err = adapt(SMALL, "-o", w, "--boundary-resolution", 30, "--exports", "msh")
+        self.assertEqual(status, 0, err)
+        self.assertEqual(read(os.path.join(w, "mesh.mesh")), b"the user's own medit mesh\n")
+        self.assertNotIn("mesh.mesh", report(w)["outputs"])
+        status, err = adapt(SMALL, "-o", w, "--boundary-resolution", 30, "--exports", "msh,medit")
+        self.assertEqual(status, 1, err)
+        self.assertIn("mesh.mesh already there and not written by a run of adapt", err)
+        self.assertEqual(read(os.path.join(w, "mesh.mesh")), b"the user's own medit mesh\n")
+
     def test_manifest_lists_what_was_written_and_failed_runs_keep_earlier_results(self):
         w = scratch("own-manifest")
         status, err = adapt(SMALL, "-o", w, "--boundary-resolution", 30)
