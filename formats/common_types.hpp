@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "libcommon/geometry.hpp"
+#include "libcommon/metric.hpp"
 
 namespace offsetmesh {
 

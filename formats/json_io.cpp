@@ -97,7 +97,7 @@ std::size_t bulk_type_size(BulkType type) { return type == BulkType::i32 ? 4 : 8
 bool bulk_key(const std::string& key) {
   static const std::set<std::string> keys = {"nodes", "triangles", "triangle_material", "triangle_region",
                                              "boundary_edges", "h", "T", "grad", "origin", "layer",
-                                             "boundary_ids", "points", "spacing", "segments"};
+                                             "boundary_ids", "points", "spacing", "segments", "metric"};
   return keys.count(key) > 0;
 }
 
@@ -652,6 +652,27 @@ std::vector<long> read_longs(const JsonCursor& array) {
   return out;
 }
 
+std::vector<Metric> read_metrics(const JsonCursor& array) {
+  if (const auto b = block(array, 3, false, BulkType::f64)) {
+    std::vector<Metric> out(b->count / 3);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {b->value(3 * i), b->value(3 * i + 1), b->value(3 * i + 2)};
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (!std::isfinite(out[i].m11) || !std::isfinite(out[i].m12) || !std::isfinite(out[i].m22)) {
+        if (b->type != BulkType::text_f64) array.fail("entry " + std::to_string(i) + ": a component is not finite");
+        throw NeedPlainDocument{};
+      }
+    return out;
+  }
+  const auto& a = array_of(array);
+  std::vector<Metric> out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto& r = row_at(array, i, a[i], 3, "a metric [m11, m12, m22]");
+    const JsonCursor e = array.at(i);
+    out[i] = {number_at(e, 0, r[0]), number_at(e, 1, r[1]), number_at(e, 2, r[2])};
+  }
+  return out;
+}
+
 std::vector<Triangle> read_triangles(const JsonCursor& array) {
   if (const auto b = block(array, 3, true, BulkType::i32)) {
     if (b->type == BulkType::i32) return copy_block<Triangle>(*b, 3);
@@ -919,6 +940,20 @@ void JsonWriter::doubles(const std::vector<double>& v) {
   if (binary_) return reference("f64", v.size(), 0, v.data(), v.size() * sizeof(double));
   OFFSETMESH_WRITE_SCALARS(v, append_double(buffer_, v[i]))
 }
+void JsonWriter::metrics(const std::vector<Metric>& m) {
+  static_assert(sizeof(Metric) == 3 * sizeof(double));
+  if (binary_) return reference("f64", m.size(), 3, m.data(), m.size() * sizeof(Metric));
+  OFFSETMESH_WRITE_ARRAY(m, {
+    buffer_ += '[';
+    append_double(buffer_, m[i].m11);
+    buffer_ += ',';
+    append_double(buffer_, m[i].m12);
+    buffer_ += ',';
+    append_double(buffer_, m[i].m22);
+    buffer_ += ']';
+  })
+}
+
 void JsonWriter::ints(const std::vector<int>& v) {
   if (binary_) return reference("i32", v.size(), 0, v.data(), v.size() * sizeof(int));
   OFFSETMESH_WRITE_SCALARS(v, append_int(buffer_, v[i]))

@@ -108,6 +108,7 @@ std::optional<BulkShape> bulk_shape(const Json& value);
 std::vector<Vec2> read_points(const JsonCursor& array);             // [[x,y],...], finite
 std::vector<double> read_doubles(const JsonCursor& array);          // [v,...], finite
 std::vector<int> read_ints(const JsonCursor& array);                // [i,...], fits in int
+std::vector<Metric> read_metrics(const JsonCursor& array);          // [[m11,m12,m22],...], finite
 std::vector<long> read_longs(const JsonCursor& array);
 std::vector<Triangle> read_triangles(const JsonCursor& array);      // [[a,b,c],...]
 std::vector<GroupedEdge> read_edges(const JsonCursor& array);       // [[a,b,group],...]
@@ -163,6 +164,7 @@ class JsonWriter {
   void boolean(bool b);
   void points(const std::vector<Vec2>& points);
   void doubles(const std::vector<double>& values);
+  void metrics(const std::vector<Metric>& metrics);
   void ints(const std::vector<int>& values);
   void longs(const std::vector<long>& values);
   void triangles(const std::vector<Triangle>& triangles);

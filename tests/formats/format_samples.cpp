@@ -114,6 +114,19 @@ DensityField sample_density() {
   return d;
 }
 
+DensityField sample_metric_density() {
+  DensityField d;
+  d.nodes = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  d.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  const double l1 = 1e4, l2 = third;  // spacings 0.01 and sqrt(3)
+  d.metric = {isotropic_metric(0.1),
+              {1e4, 0, 1},
+              {l1 * c * c + l2 * s * s, (l1 - l2) * c * s, l1 * s * s + l2 * c * c},
+              {third, -0.0, 1e10}};
+  return d;
+}
+
 Solution sample_solution() {
   Solution s;
   s.node_count = 3;
@@ -192,6 +205,7 @@ void write_sample(const std::string& kind, const std::string& path) {
   else if (kind == "region-mesh") write_region_mesh_file(path, sample_region_mesh());
   else if (kind == "grid") write_grid_file(path, sample_grid());
   else if (kind == "density") write_density_file(path, sample_density());
+  else if (kind == "density-metric") write_density_file(path, sample_metric_density());
   else if (kind == "solution") write_solution_file(path, sample_solution());
   else if (kind == "system") write_system_file(path, sample_system());
   else throw std::logic_error("unknown kind " + kind);
@@ -202,7 +216,7 @@ void read_with(const std::string& kind, const std::string& path) {
   else if (kind == "boundary") read_boundary_file(path);
   else if (kind == "region-mesh") read_region_mesh_file(path);
   else if (kind == "grid") read_grid_file(path);
-  else if (kind == "density") read_density_file(path);
+  else if (kind == "density" || kind == "density-metric") read_density_file(path);
   else if (kind == "solution") read_solution_file(path);
   else if (kind == "system") read_system_file(path);
   else throw std::logic_error("unknown kind " + kind);

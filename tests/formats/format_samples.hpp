@@ -20,6 +20,8 @@ BoundaryFile sample_boundary();
 RegionMesh sample_region_mesh();
 Grid sample_grid();
 DensityField sample_density();
+// The tensor form: one metric per node (isotropic, stretched 100:1 along x, rotated, awkward doubles).
+DensityField sample_metric_density();
 Solution sample_solution();
 SystemFile sample_system();
 
@@ -30,7 +32,8 @@ Grid perturbed_square_grid(int n);
 // The kinds, as in "offsetmesh-<kind>" and formats/schemas/<kind>.schema.json.
 inline const char* const all_kinds[] = {"geometry", "boundary", "region-mesh", "grid", "density", "solution", "system"};
 
-// Writes the sample of `kind` to `path` with the kind's writer.
+// Writes the sample of `kind` to `path` with the kind's writer; besides all_kinds, "density-metric"
+// is the tensor form of the density file (sample_metric_density, read by the density reader).
 void write_sample(const std::string& kind, const std::string& path);
 // Reads `path` with the kind's reader (the result is discarded; errors propagate).
 void read_with(const std::string& kind, const std::string& path);

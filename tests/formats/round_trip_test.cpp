@@ -209,6 +209,35 @@ TEST(FormatRoundTrip, Density) {
   expect_same(a.h, b.h);
 }
 
+TEST(FormatRoundTrip, MetricDensity) {
+  // The tensor form comes back exactly, in both encodings, and the reader's scalar view h is each
+  // metric's shortest spacing (what an isotropic reader meets).
+  const DensityField a = sample_metric_density();
+  for (const Encoding e : {Encoding::text, Encoding::binary}) {
+    const std::string path = scratch_file("metric-density.json");
+    write_density_file(path, a, e);
+    const DensityField b = read_density_file(path);
+    expect_same(a.nodes, b.nodes);
+    EXPECT_EQ(a.triangles, b.triangles);
+    ASSERT_EQ(a.metric.size(), b.metric.size());
+    for (std::size_t i = 0; i < a.metric.size(); ++i) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.metric[i].m11), std::bit_cast<std::uint64_t>(b.metric[i].m11)) << i;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.metric[i].m12), std::bit_cast<std::uint64_t>(b.metric[i].m12)) << i;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.metric[i].m22), std::bit_cast<std::uint64_t>(b.metric[i].m22)) << i;
+    }
+    ASSERT_EQ(b.h.size(), 4u);
+    EXPECT_DOUBLE_EQ(b.h[0], 0.1);
+    EXPECT_DOUBLE_EQ(b.h[1], 0.01);
+    EXPECT_NEAR(b.h[2], 0.01, 1e-15);
+    EXPECT_DOUBLE_EQ(b.h[3], 1e-5);
+    EXPECT_FALSE(read_json_file(path).contains("h")) << "the writer writes the metric alone";
+  }
+  // A scalar file reads as a scalar density.
+  const std::string scalar = scratch_file("scalar-density.json");
+  write_density_file(scalar, sample_density());
+  EXPECT_FALSE(read_density_file(scalar).anisotropic());
+}
+
 TEST(FormatRoundTrip, Solution) {
   const Solution a = sample_solution();
   const std::string path = scratch_file("solution.json");
