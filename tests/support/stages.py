@@ -7,9 +7,11 @@
     stages.temperatures(path)              # steps[0].T of a solution file (either encoding)
     stages.relative_difference(a, b)       # max |a - b| / max |b|
     stages.fresh_folder(path)              # PATH emptied for one test case
+    stages.plate_with_physics(source, w)   # data/plate with physics of every kind, in W/problem.json
 
 Python 3 standard library only; the stage files are read with formats/stage_file.py.
 """
+import json
 import os
 import subprocess
 import sys
@@ -52,7 +54,6 @@ class Stages:
 
     def mesh(self, problem, work, data_input_flags=()):
         """One geometry-driven mesh of PROBLEM in WORK (the pipeline's first iteration, by hand)."""
-        import json
         self.run([self.tool("data_input"), problem, "-o", work, "-q", *data_input_flags])
         regions = os.path.join(work, "regions")
         self.run([self.tool("pre_process"), os.path.join(work, "geometry.json"), "-o", regions, "--system",
@@ -64,6 +65,39 @@ class Stages:
         self.run([self.tool("post_process"), os.path.join(regions, "index.json"), "-o", work, "--system",
                   os.path.join(work, "system.json"), "-q"])
         return os.path.join(work, "grid.json")
+
+
+def plate_with_physics(source_dir, work):
+    """data/plate's geometry with physics of every kind (Robin, Neumann and Dirichlet expressions,
+    perfusion, area, disc and point sources at negative coordinates), written to WORK/problem.json.
+    The slot's group has no condition; returns the problem dict for a caller to extend before it
+    writes it again."""
+    with open(os.path.join(source_dir, "data", "plate", "problem.json")) as f:
+        problem = json.load(f)
+    problem["physics_resolution"] = 20
+    problem["groups"] = {"outer": ["rim"], "circles": ["hole-a", "hole-b"], "cutouts": ["crescent", "ell"],
+                         "slot": ["slot"]}
+    problem["materials"] = {"steel": {"k": 2.0, "c": 1.0, "omega": 0.01, "Ta": 5.0}}
+    problem["boundary_conditions"] = [
+        {"group": "outer", "type": "robin", "h": "0.05 + 0.001*x", "Tamb": "20 - 0.1*y"},
+        {"group": "circles", "type": "dirichlet", "T": "100 + 0.5*x - 0.2*y"},
+        {"group": "cutouts", "type": "neumann", "q": "0.1*y - 0.5"},
+    ]
+    problem["sources"] = [
+        {"name": "field", "type": "area", "strength": "0.01*(x + 50)"},
+        {"name": "heater", "type": "disc", "center": [-10.0, -10.0], "radius": 6.0, "strength": 2.0},
+        {"name": "spot", "type": "point", "at": [-40.0, -10.0], "strength": 50.0},
+    ]
+    write_problem(problem, work)
+    return problem
+
+
+def write_problem(problem, work):
+    """Writes PROBLEM to WORK/problem.json; returns the path."""
+    path = os.path.join(work, "problem.json")
+    with open(path, "w") as f:
+        json.dump(problem, f)
+    return path
 
 
 def load(path):

@@ -24,6 +24,12 @@
 #include "libcommon/error.hpp"
 #include "tools/fem2d/fem2d_stage.hpp"
 
+namespace {
+// The tuning groups, listed by --help-all only (libcommon/cli.hpp).
+const char* const solver_group = "Linear solver";
+const char* const guard_group = "Resource guards";
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace offsetmesh;
   fem2d::StageOptions o;
@@ -45,11 +51,11 @@ int main(int argc, char** argv) {
             ->check(CLI::IsMember({"auto", "direct", "amg"}))
             ->capture_default_str();
         app.add_option("--direct-max-unknowns", o.solver.direct_max_unknowns, "auto: direct up to this many unknowns")
-            ->capture_default_str();
+            ->capture_default_str()->group(solver_group);
         app.add_option("--direct-ordering", o.solver.direct_ordering, "direct: fill-reducing ordering auto, amd or metis")
-            ->capture_default_str();
+            ->capture_default_str()->group(solver_group);
         app.add_option("--amg-tolerance", o.solver.amg_relative_tolerance, "amg: relative residual tolerance")
-            ->capture_default_str();
+            ->capture_default_str()->group(solver_group);
         app.add_flag("--steady", o.time.steady, "solve the steady problem even if the system is transient");
         theta_opt = app.add_option("--theta", theta, "theta-method: 0 explicit, 0.5 Crank-Nicolson, 1 implicit Euler");
         dt_opt = app.add_option("--dt", dt, "time step (makes the run transient)");
@@ -58,9 +64,10 @@ int main(int argc, char** argv) {
         end_opt = app.add_option("--end-time", end_time, "end time (steps = ceil(end / dt))");
         every_opt = app.add_option("--output-every", every, "keep every N-th time step in the solution");
         app.add_option("--max-steps", o.time.max_steps,
-                       "resource guard: refuse a transient run of more time steps than this")
+                       "refuse a transient run of more time steps than this")
             ->check(CLI::PositiveNumber)
-            ->capture_default_str();
+            ->capture_default_str()
+            ->group(guard_group);
         initial_opt = app.add_option("--initial", initial, "initial field: a number, an expression of x, y or a solution file");
       },
       [&](const CommonOptions& common) {

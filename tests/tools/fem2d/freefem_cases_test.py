@@ -52,26 +52,10 @@ def data_case(name):
 def plate_with_physics():
     """data/plate's geometry with physics of every kind; the slot's group has no condition."""
     work = folder("plate")
-    with open(os.path.join(SOURCE, "data", "plate", "problem.json")) as f:
-        problem = json.load(f)
-    problem["physics_resolution"] = 20
-    problem["groups"] = {"outer": ["rim"], "circles": ["hole-a", "hole-b"], "cutouts": ["crescent", "ell"],
-                         "slot": ["slot"]}
-    problem["materials"] = {"steel": {"k": 2.0, "c": 1.0, "omega": 0.01, "Ta": 5.0}}
-    problem["boundary_conditions"] = [
-        {"group": "outer", "type": "robin", "h": "0.05 + 0.001*x", "Tamb": "20 - 0.1*y"},
-        {"group": "circles", "type": "dirichlet", "T": "100 + 0.5*x - 0.2*y"},
-        {"group": "cutouts", "type": "neumann", "q": "0.1*y - 0.5"},
-    ]
-    problem["sources"] = [
-        {"name": "field", "type": "area", "strength": "0.01*(x + 50)"},
-        {"name": "heater", "type": "disc", "center": [-10.0, -10.0], "radius": 6.0, "strength": 2.0},
-        {"name": "probe", "type": "disc", "center": [-5.0, 35.0], "radius": 4.0, "strength": "1 + 0.01*x*y"},
-        {"name": "spot", "type": "point", "at": [-40.0, -10.0], "strength": 50.0},
-    ]
-    path = os.path.join(work, "problem.json")
-    with open(path, "w") as f:
-        json.dump(problem, f)
+    problem = stages.plate_with_physics(SOURCE, work)
+    problem["sources"].insert(2, {"name": "probe", "type": "disc", "center": [-5.0, 35.0], "radius": 4.0,
+                                  "strength": "1 + 0.01*x*y"})
+    path = stages.write_problem(problem, work)
     grid = S.mesh(path, os.path.join(work, "w"))
     system_path = os.path.join(work, "w", "system.json")
     with open(system_path) as f:

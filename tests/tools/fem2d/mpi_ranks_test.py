@@ -81,27 +81,9 @@ def blade():
 
 def plate_with_physics():
     work = folder("plate")
-    with open(os.path.join(SOURCE, "data", "plate", "problem.json")) as f:
-        problem = json.load(f)
-    problem["physics_resolution"] = 20
-    problem["groups"] = {"outer": ["rim"], "circles": ["hole-a", "hole-b"], "cutouts": ["crescent", "ell"],
-                         "slot": ["slot"]}
-    problem["materials"] = {"steel": {"k": 2.0, "c": 1.0, "omega": 0.01, "Ta": 5.0}}
-    problem["boundary_conditions"] = [
-        {"group": "outer", "type": "robin", "h": "0.05 + 0.001*x", "Tamb": "20 - 0.1*y"},
-        {"group": "circles", "type": "dirichlet", "T": "100 + 0.5*x - 0.2*y"},
-        {"group": "cutouts", "type": "neumann", "q": "0.1*y - 0.5"},
-        {"group": "slot", "type": "neumann", "q": 0.0},
-    ]
-    problem["sources"] = [
-        {"name": "field", "type": "area", "strength": "0.01*(x + 50)"},
-        {"name": "heater", "type": "disc", "center": [-10.0, -10.0], "radius": 6.0, "strength": 2.0},
-        {"name": "spot", "type": "point", "at": [-40.0, -10.0], "strength": 50.0},
-    ]
-    path = os.path.join(work, "problem.json")
-    with open(path, "w") as f:
-        json.dump(problem, f)
-    grid = S.mesh(path, os.path.join(work, "w"))
+    problem = stages.plate_with_physics(SOURCE, work)
+    problem["boundary_conditions"].append({"group": "slot", "type": "neumann", "q": 0.0})
+    grid = S.mesh(stages.write_problem(problem, work), os.path.join(work, "w"))
     agree("plate (physics)", grid, os.path.join(work, "w", "system.json"))
 
 
