@@ -49,7 +49,7 @@ Json refs_json(const std::vector<MaterialRef>& refs) {
 }  // namespace
 
 Grid read_grid_file(const std::string& path) {
-  return read_stage_file(path, "grid", [&](const JsonCursor& root) {
+  Grid grid = read_stage_file(path, "grid", [&](const JsonCursor& root) {
     Grid g;
     g.nodes = read_points(root.at("nodes"));
     g.triangles = read_triangles(root.at("triangles"));
@@ -61,9 +61,10 @@ Grid read_grid_file(const std::string& path) {
     g.boundary_edges = read_edges(root.at("boundary_edges"));
     if (root.has("bandwidth_before")) g.bandwidth_before = long(root.at("bandwidth_before").integer());
     if (root.has("bandwidth_after")) g.bandwidth_after = long(root.at("bandwidth_after").integer());
-    validate_grid(g, path);
     return g;
   });
+  validate_grid(grid, path);  // after the file's bytes and parsed document are freed (a lower peak)
+  return grid;
 }
 
 void write_grid_file(const std::string& path, const Grid& grid, Encoding encoding) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 
@@ -18,11 +19,12 @@ std::string edge_text(const std::vector<Vec2>& nodes, int a, int b) {
 }
 
 // One use of the edge {u, v} (u < v) by a triangle: the other node, the triangle, whether the
-// triangle runs u -> v.
+// triangle runs u -> v (8 bytes: the triangle and the direction share one word).
 struct EdgeUse {
   int other;
-  int triangle;
-  bool forward;
+  std::uint32_t code;  // 2 * triangle + (runs u -> v)
+  int triangle() const { return int(code >> 1); }
+  bool forward() const { return (code & 1U) != 0; }
 };
 
 // Signed twice-area, and whether its sign is certain (Shewchuk's orient2d error bound).
@@ -55,22 +57,25 @@ struct EdgeUses {
 };
 
 EdgeUses edge_uses(std::size_t n, const std::vector<Triangle>& triangles) {
+  if (triangles.size() > std::size_t(std::numeric_limits<std::uint32_t>::max() / 2))
+    throw InputError("check_mesh_topology: " + std::to_string(triangles.size()) + " triangles, more than 2^31");
   EdgeUses e;
   e.start.assign(n + 1, 0);
   for (const Triangle& t : triangles)
     for (int k = 0; k < 3; ++k) ++e.start[std::size_t(std::min(t[k], t[(k + 1) % 3])) + 1];
   for (std::size_t i = 0; i < n; ++i) e.start[i + 1] += e.start[i];
   e.uses.resize(e.start[n]);
-  {
-    std::vector<std::size_t> fill(e.start.begin(), e.start.end() - 1);
-    for (std::size_t i = 0; i < triangles.size(); ++i) {
-      const Triangle& t = triangles[i];
-      for (int k = 0; k < 3; ++k) {
-        const int a = t[k], b = t[(k + 1) % 3];
-        e.uses[fill[std::size_t(std::min(a, b))]++] = {std::max(a, b), int(i), a < b};
-      }
+  // Filled through start[u] itself, which then holds the end of bucket u (the start of u + 1):
+  // shifted back by one bucket afterwards.
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const Triangle& t = triangles[i];
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      e.uses[e.start[std::size_t(std::min(a, b))]++] = {std::max(a, b), std::uint32_t(2 * i + (a < b ? 1 : 0))};
     }
   }
+  for (std::size_t u = n; u > 0; --u) e.start[u] = e.start[u - 1];
+  e.start[0] = 0;
   for (std::size_t u = 0; u < n; ++u)
     for (std::size_t j = e.start[u] + 1; j < e.start[u + 1]; ++j)
       for (std::size_t k = j; k > e.start[u] && e.uses[k - 1].other > e.uses[k].other; --k) std::swap(e.uses[k - 1], e.uses[k]);
@@ -83,27 +88,27 @@ void check_edge_run(const std::string& file, const std::vector<Vec2>& nodes, con
   const int v = uses[j].other;
   // The same triangle twice: two uses of the edge with the same third node.
   auto third = [&](std::size_t use) {
-    const Triangle& t = triangles[std::size_t(uses[use].triangle)];
+    const Triangle& t = triangles[std::size_t(uses[use].triangle())];
     return (long long)t[0] + t[1] + t[2] - (long long)u - v;
   };
   for (std::size_t a = j; a < k; ++a)
     for (std::size_t b = a + 1; b < k; ++b)
       if (third(a) == third(b)) {
-        const std::size_t first = std::size_t(std::min(uses[a].triangle, uses[b].triangle));
-        const std::size_t second = std::size_t(std::max(uses[a].triangle, uses[b].triangle));
+        const std::size_t first = std::size_t(std::min(uses[a].triangle(), uses[b].triangle()));
+        const std::size_t second = std::size_t(std::max(uses[a].triangle(), uses[b].triangle()));
         const Triangle& t = triangles[second];
         fail(file, item("triangles", second),
              "repeats triangles[" + std::to_string(first) + "] (nodes " + std::to_string(t[0]) + ", " +
                  std::to_string(t[1]) + ", " + std::to_string(t[2]) + " at " + point_text(nodes[std::size_t(t[0])], 9) + ")");
       }
   if (k - j > 2)
-    fail(file, item("triangles", std::size_t(uses[j + 2].triangle)),
+    fail(file, item("triangles", std::size_t(uses[j + 2].triangle())),
          "edge " + edge_text(nodes, int(u), v) + " is on " + std::to_string(k - j) + " triangles (also triangles[" +
-             std::to_string(uses[j].triangle) + "] and [" + std::to_string(uses[j + 1].triangle) +
+             std::to_string(uses[j].triangle()) + "] and [" + std::to_string(uses[j + 1].triangle()) +
              "]): triangles overlap there");
-  if (k - j == 2 && uses[j].forward == uses[j + 1].forward)
-    fail(file, item("triangles", std::size_t(uses[j + 1].triangle)),
-         "overlaps triangles[" + std::to_string(uses[j].triangle) + "]: both run edge " + edge_text(nodes, int(u), v) +
+  if (k - j == 2 && uses[j].forward() == uses[j + 1].forward())
+    fail(file, item("triangles", std::size_t(uses[j + 1].triangle())),
+         "overlaps triangles[" + std::to_string(uses[j].triangle()) + "]: both run edge " + edge_text(nodes, int(u), v) +
              " the same way");
 }
 
@@ -155,7 +160,7 @@ void check_mesh_topology(const std::string& file, const std::vector<Vec2>& nodes
     if (k - j == 1 && !listed[j])
       fail(file, "boundary_edges",
            "the border edge " + edge_text(nodes, int(u), e.uses[j].other) + " of triangles[" +
-               std::to_string(e.uses[j].triangle) + "] is not listed (every edge on one triangle only is a boundary edge)");
+               std::to_string(e.uses[j].triangle()) + "] is not listed (every edge on one triangle only is a boundary edge)");
   });
 }
 

@@ -35,7 +35,7 @@ void validate_region_mesh(const RegionMesh& m, const std::string& file) {
 }  // namespace
 
 RegionMesh read_region_mesh_file(const std::string& path) {
-  return read_stage_file(path, "region-mesh", [&](const JsonCursor& root) {
+  RegionMesh mesh = read_stage_file(path, "region-mesh", [&](const JsonCursor& root) {
     RegionMesh m;
     m.region_id = read_int(root.at("region_id"));
     m.region_name = root.string_or("region_name", "");
@@ -49,9 +49,10 @@ RegionMesh read_region_mesh_file(const std::string& path) {
     m.triangles = read_triangles(root.at("triangles"));
     m.boundary_edges = read_edges(root.at("boundary_edges"));
     m.groups = read_groups(root.at("groups"));
-    validate_region_mesh(m, path);
     return m;
   });
+  validate_region_mesh(mesh, path);  // after the file's bytes and parsed document are freed (a lower peak)
+  return mesh;
 }
 
 void write_region_mesh_file(const std::string& path, const RegionMesh& mesh, Encoding encoding) {

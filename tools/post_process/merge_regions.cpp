@@ -44,6 +44,15 @@ class RegionMerger {
   }
 
   Grid run(MergeStats* stats_out) {
+    // The merged arrays at their final size (nodes: at most the regions' sum) in one allocation
+    // each: grown by doubling they briefly held up to twice that, at the merge's memory peak.
+    std::size_t node_total = 0, triangle_total = 0;
+    for (const auto& m : meshes_) node_total += m.nodes.size(), triangle_total += m.triangles.size();
+    grid_.nodes.reserve(node_total);
+    node_region_.reserve(node_total);
+    grid_.triangles.reserve(triangle_total);
+    grid_.triangle_material.reserve(triangle_total);
+    grid_.triangle_region.reserve(triangle_total);
     for (std::size_t r = 0; r < meshes_.size(); ++r) {
       const RegionMesh& m = meshes_[r];
       const std::string file = name_of(r);

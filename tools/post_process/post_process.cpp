@@ -298,16 +298,18 @@ void report_grid(const PostProcessOptions& options, std::size_t region_count, Po
 
 PostProcessResult build_grid(const PostProcessOptions& options) {
   PostProcessResult result;
-  const IndexedMeshes in = read_indexed_meshes(options);  // 1. the index and the region meshes it lists
+  IndexedMeshes in = read_indexed_meshes(options);        // 1. the index and the region meshes it lists
   result.domain_area = in.index.domain_area;
   warn_unplaced_sources(options, in.index, result);
   merge_indexed_meshes(options, in, result);              // 2. merge, coalescing interface nodes
+  const std::size_t region_count = in.meshes.size();
+  in.meshes = {};                                         // (the grid holds it all now: freed before RCM's peak)
   {
     PhaseTimer timer("reverse Cuthill-McKee");            // 3. bandwidth reduction
     reduce_bandwidth(result.grid);
   }
   result.quality = mesh_quality(result.grid, options.quality_warning_angle_deg);
-  report_grid(options, in.meshes.size(), result);
+  report_grid(options, region_count, result);
   return result;
 }
 

@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/graph/cuthill_mckee_ordering.hpp>
+#include <boost/property_map/property_map.hpp>
+
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 #include <random>
 #include <set>
@@ -60,4 +65,50 @@ TEST(RcmOrdering, OrderingIsAPermutationEvenWithSeveralComponents) {
   ASSERT_EQ(values.size(), grid.nodes.size());
   EXPECT_EQ(*values.begin(), 0);
   EXPECT_EQ(*values.rbegin(), int(grid.nodes.size()) - 1);
+}
+
+namespace {
+
+// Boost's whole cuthill_mckee_ordering(graph, permutation, colour, degree) on the node graph, as
+// rcm_ordering called it before it searched the components itself: the reference numbering.
+std::vector<int> boost_rcm(std::size_t node_count, const std::vector<Triangle>& triangles) {
+  using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property, boost::no_property,
+                                                   std::uint32_t, std::size_t>;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      edges.insert({std::uint32_t(t[k]), std::uint32_t(t[(k + 1) % 3])});
+      edges.insert({std::uint32_t(t[(k + 1) % 3]), std::uint32_t(t[k])});
+    }
+  const Graph graph(boost::edges_are_sorted, edges.begin(), edges.end(), Graph::vertices_size_type(node_count),
+                    Graph::edges_size_type(edges.size()));
+  std::vector<boost::default_color_type> colour(node_count);
+  std::vector<std::uint32_t> old_of_new(node_count);
+  boost::cuthill_mckee_ordering(graph, old_of_new.rbegin(),
+                                boost::make_iterator_property_map(colour.begin(), boost::get(boost::vertex_index, graph)),
+                                boost::make_out_degree_map(graph));
+  std::vector<int> new_index(node_count, -1);
+  for (std::size_t k = 0; k < node_count; ++k) new_index[old_of_new[k]] = int(k);
+  return new_index;
+}
+
+}  // namespace
+
+// The numbering is Boost's own, node for node (the grid's bytes depend on it): on a shuffled
+// lattice, and on three components given in shuffled order with two nodes in no triangle.
+TEST(RcmOrdering, NumberingIsBoostsCuthillMcKeeNodeForNode) {
+  const Grid lattice = shuffled_lattice(37, 23, 99);
+  EXPECT_EQ(post_process::rcm_ordering(lattice.nodes.size(), lattice.triangles), boost_rcm(lattice.nodes.size(), lattice.triangles));
+
+  Grid parts = post_process::merge_region_meshes({test::lattice_region(1, 0, 7, 4, 0.2, 100, false, false),
+                                                  test::lattice_region(2, 10, 12, 9, 0.2, 100, false, false),
+                                                  test::lattice_region(3, 30, 33, 3, 0.2, 100, false, false)},
+                                                 {});
+  std::vector<int> perm(parts.nodes.size());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::mt19937 rng(7);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  post_process::renumber_nodes(parts, perm);
+  const std::size_t with_isolated = parts.nodes.size() + 2;
+  EXPECT_EQ(post_process::rcm_ordering(with_isolated, parts.triangles), boost_rcm(with_isolated, parts.triangles));
 }
