@@ -21,6 +21,10 @@
 #include <string>
 #include <vector>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "libcommon/cli.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
@@ -183,6 +187,12 @@ void log_result(const Mesh2dResult& r, const Mesh2dOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // Blocks up to 32 MB (CGAL's growing face and vertex blocks, the deployment's arrays) from the
+  // heap, whose freed space later phases reuse, instead of fresh mmap'd pages each time: 36% fewer
+  // page faults at 266k triangles, the same peak RSS (bench/README.md, "The user's path").
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+#endif
   CommandLine c;
   return offsetmesh::run_tool(
       argc, argv, "mesh2d", "Mesh one region: normal-offsetting node deployment + constrained Delaunay triangulation.",
