@@ -1,6 +1,7 @@
 #include "tools/post_process/msh_export.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <ostream>
 
@@ -104,18 +105,29 @@ void write_nodes(TextWriter& out, const Grid& grid, const MshEntities& ent, cons
 
 // Elements, one block per entity.
 void write_elements(TextWriter& out, const Grid& grid, MshEntities& ent) {
-  std::map<int, std::vector<std::size_t>> edges_of_curve, triangles_of_surface;
+  std::map<int, std::vector<std::size_t>> edges_of_curve;
   for (std::size_t e = 0; e < grid.boundary_edges.size(); ++e)
     edges_of_curve[ent.curve_of_group[grid.boundary_edges[e].group]].push_back(e);
+  // Each surface's triangles in grid order, 4-byte indices, each list reserved at its count (grown
+  // by doubling, 8-byte lists took up to 24 bytes per triangle at the outputs' memory peak).
+  std::map<int, std::vector<std::uint32_t>> triangles_of_surface;
   {
+    std::map<int, std::size_t> count;
+    for (std::size_t t = 0; t < grid.triangles.size();) {  // runs of one material
+      std::size_t end = t + 1;
+      while (end < grid.triangles.size() && grid.triangle_material[end] == grid.triangle_material[t]) ++end;
+      count[ent.surface_of_material[grid.triangle_material[t]]] += end - t;
+      t = end;
+    }
+    for (const auto& [surface, n] : count) triangles_of_surface[surface].reserve(n);
     int last_material = 0;
-    std::vector<std::size_t>* list = nullptr;
+    std::vector<std::uint32_t>* list = nullptr;
     for (std::size_t t = 0; t < grid.triangles.size(); ++t) {
       if (!list || grid.triangle_material[t] != last_material) {
         last_material = grid.triangle_material[t];
         list = &triangles_of_surface[ent.surface_of_material[last_material]];
       }
-      list->push_back(t);
+      list->push_back(std::uint32_t(t));
     }
   }
   const std::size_t total = grid.boundary_edges.size() + grid.triangles.size();
