@@ -304,7 +304,7 @@ def file_digest(path):
     driver hashes every stage's inputs and outputs)."""
     h = hashlib.blake2b(digest_size=32)
     # Into one reused buffer, unbuffered: a new bytes object per chunk cost as much again as the
-    # hashing (an allocation and fresh pages each time; 0.079 -> 0.040 CPU s for 38 MB here).
+    # hashing (see docs/decisions.md#driver-hash-buffer).
     buf = memoryview(bytearray(HASH_CHUNK))
     with open(path, "rb", buffering=0) as f:
         while True:

@@ -189,8 +189,8 @@ void log_result(const Mesh2dResult& r, const Mesh2dOptions& o) {
 int main(int argc, char** argv) {
 #if defined(__GLIBC__)
   // Blocks up to 32 MB (CGAL's growing face and vertex blocks, the deployment's arrays) from the
-  // heap, whose freed space later phases reuse, instead of fresh mmap'd pages each time: 36% fewer
-  // page faults at 266k triangles, the same peak RSS (bench/README.md, "The user's path").
+  // heap, whose freed space later phases reuse, instead of fresh mmap'd pages each time (fewer page
+  // faults, the same peak; see docs/decisions.md#mesh2d-malloc).
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif
   CommandLine c;

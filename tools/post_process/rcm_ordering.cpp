@@ -105,9 +105,9 @@ class SortedEdgeIterator {
 
 // The smallest node of each connected component, ascending: the nodes Boost's
 // cuthill_mckee_ordering(graph, permutation, colour, degree) starts its components from (it finds
-// them by a depth-first search, whose stack of iterator pairs grows with the component's depth:
-// 12 MB at 134k nodes). The components are the same whatever the search; this one is a
-// breadth-first search over a plain queue of node ids.
+// them by a depth-first search, whose stack of iterator pairs grows with the component's depth;
+// see docs/decisions.md#rcm-own-components). The components are the same whatever the search;
+// this one is a breadth-first search over a plain queue of node ids.
 std::deque<std::uint32_t> component_representatives(const NodeNeighbours& g) {
   const std::size_t n = g.start.size() - 1;
   std::vector<char> seen(n, 0);
