@@ -11,6 +11,7 @@ add_library(offsetmesh_common
   output_set.cpp
   output_tasks.cpp
   segment_grid.cpp
+  size_field.cpp
 )
 target_include_directories(offsetmesh_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offsetmesh_common PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen CLI11::CLI11)

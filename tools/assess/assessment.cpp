@@ -82,7 +82,7 @@ AssessResult assess_solution(const Grid& grid, const Solution& solution, const S
     require(!(target.relative_error && target.nodes), where + ": give only one of --target-nodes and --target-error");
     h = zz_size(grid, estimate, target, limits);
   }
-  limit_gradation(grid, h, limits.gradation);
+  limit_gradation(grid.nodes, grid.triangles, h, limits.gradation);  // the one grading of the density
 
   // 4. Convergence against the previous density, interpolated onto this grid.
   std::optional<std::vector<double>> h_previous;

@@ -6,7 +6,8 @@
 //   Criteria: `gradient` (default, the paper's: dT* = (max T - min T) / R per element,
 //   hp = dT* / |grad T|) or `zz` (Zienkiewicz-Zhu error equidistribution for a target node count
 //   or error). Sizes are clamped to [--min-size, --max-size] (defaults extent/1000, extent/4) and
-//   gradation-limited (--gradation, default 0.5: h_j <= h_i + 0.5 |x_i - x_j|).
+//   gradation-limited (--gradation, default 0.2: h_j <= h_i + 0.2 |x_i - x_j|; the one grading of the density:
+//   mesh2d uses it as given, libcommon/size_field.hpp).
 //   Converged when the new size differs from --previous (interpolated onto this grid) by less than
 //   --tolerance (default 0.1) in --norm (default l2, area-weighted, relative; linf; nodes:
 //   weighted by the node count, for zz at a singularity); with --target-error E, also only once
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
         max_opt = app.add_option("--max-size", max_size, "largest target edge length (default extent/4)")
                       ->check(CLI::PositiveNumber)
                       ->group("Size field");
-        gradation_opt = app.add_option("--gradation", gradation, "size growth per unit length (default 0.5; 0: off)")
+        gradation_opt = app.add_option("--gradation", gradation, "gradation slope s: h_j <= h_i + s |x_i - x_j| on the grid's edges (default 0.2; 0: off)")
                             ->check(CLI::NonNegativeNumber)
                             ->group("Size field");
         app.add_option("--tolerance", options.tolerance, "relative size change below which the loop has converged")

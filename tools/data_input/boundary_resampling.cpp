@@ -2,27 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <unordered_map>
 
 #include "formats/density_file.hpp"
+#include "libcommon/size_field.hpp"
 #include "tools/data_input/boundary_model.hpp"
 
 namespace offsetmesh::data_input {
 
 DensityNodes read_density_nodes(const std::string& path) {
   const DensityField density = read_density_file(path);
-  // Edge use counts keyed by (min, max) node index: an edge of one triangle lies on the boundary.
-  std::unordered_map<std::uint64_t, int> uses;
-  uses.reserve(density.triangles.size() * 3);
-  for (const Triangle& t : density.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const std::uint64_t a = static_cast<std::uint64_t>(t[k]), b = static_cast<std::uint64_t>(t[(k + 1) % 3]);
-      ++uses[(std::min(a, b) << 32) | std::max(a, b)];
-    }
-  std::vector<bool> on_boundary(density.nodes.size(), false);
-  for (const auto& [key, count] : uses)
-    if (count == 1) on_boundary[key >> 32] = on_boundary[key & 0xffffffffu] = true;
+  const std::vector<char> on_boundary = boundary_nodes(density.nodes.size(), density.triangles);
   DensityNodes nodes;
   for (std::size_t i = 0; i < density.nodes.size(); ++i)
     (on_boundary[i] ? nodes.boundary : nodes.interior).push_back({density.nodes[i], density.h[i]});

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "formats/name_check.hpp"
 #include "libcommon/number_text.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
+#include "libcommon/size_field.hpp"
 
 namespace offsetmesh::fem2d {
 
@@ -188,6 +190,7 @@ std::string add_boundary_conditions(const Grid& grid, const SystemFile& system, 
 // Step 3: the sources; an area source limited to a material names it by name or id.
 void add_sources(const Grid& grid, const SystemFile& system, const std::string& spath,
                  const std::map<int, int>& index_of_id, HeatModel& model) {
+  std::optional<TriangleLocator> locator;  // built for the first point source
   for (std::size_t i = 0; i < system.sources.size(); ++i) {
     const Source& s = system.sources[i];
     const std::string where = spath + ": source " + std::to_string(i) + (s.name.empty() ? "" : " ('" + s.name + "')");
@@ -209,6 +212,14 @@ void add_sources(const Grid& grid, const SystemFile& system, const std::string& 
       require(std::isfinite(s.center.x) && std::isfinite(s.center.y), where + ": centre is not a finite point");
     if (s.type == SourceType::disc)
       require(std::isfinite(s.radius) && s.radius > 0, where + ": disc radius must be > 0");
+    if (s.type == SourceType::point && !grid.triangles.empty()) {
+      if (!locator) locator.emplace(grid.nodes, grid.triangles);
+      const FieldLocation at = locator->locate(s.center);
+      if (at.inside()) {  // outside: assembling the source says so
+        m.point_triangle = at.triangle;
+        m.point_weight = at.weight;
+      }
+    }
     model.sources.push_back(std::move(m));
   }
 }

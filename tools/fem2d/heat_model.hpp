@@ -4,6 +4,8 @@
 // (q = -k grad T, n the outward normal, q0 > 0: heat leaves). Materials meet with continuous T.
 #pragma once
 
+#include <array>
+
 #include <string>
 #include <vector>
 
@@ -38,6 +40,10 @@ struct SourceModel {
   Expression strength;       // area/disc: per unit area; point: total
   Vec2 center;
   double radius = 0;
+  // point: the grid triangle holding the centre and the centre's barycentric weights in it
+  // (libcommon/size_field.hpp's locator); -1 when the centre lies outside the grid.
+  int point_triangle = -1;
+  std::array<double, 3> point_weight{0, 0, 0};
 };
 
 struct HeatModel {

@@ -62,27 +62,19 @@ void integrate_disc(const SourceModel& s, double t, const Vec2 p[3], const doubl
   }
 }
 
-constexpr double point_location_tolerance = 1e-12;  // relative to the triangle's area
-
 void add_source(const HeatModel& model, const SourceModel& s, double t, Vector& f) {
   const Grid& grid = *model.grid;
   const double identity[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  if (s.type == SourceType::point) {
-    for (std::size_t e = 0; e < grid.triangles.size(); ++e) {
-      const Triangle& tri = grid.triangles[e];
-      const Vec2 a = grid.nodes[tri[0]], b = grid.nodes[tri[1]], c = grid.nodes[tri[2]];
-      const double a2 = 2 * model.triangle_area[e];
-      const double l0 = orient2d(s.center, b, c) / a2, l1 = orient2d(a, s.center, c) / a2, l2 = orient2d(a, b, s.center) / a2;
-      if (l0 < -point_location_tolerance || l1 < -point_location_tolerance || l2 < -point_location_tolerance) continue;
-      const double p = model.source_scale * s.strength(s.center.x, s.center.y, t);
-      f[tri[0]] += p * l0;
-      f[tri[1]] += p * l1;
-      f[tri[2]] += p * l2;
-      return;
+  if (s.type == SourceType::point) {  // located once, when the model was built
+    if (s.point_triangle < 0) {
+      std::ostringstream m;
+      m << "point source '" << s.name << "' at (" << s.center.x << ", " << s.center.y << ") lies outside the grid";
+      throw InputError(m.str());
     }
-    std::ostringstream m;
-    m << "point source '" << s.name << "' at (" << s.center.x << ", " << s.center.y << ") lies outside the grid";
-    throw InputError(m.str());
+    const Triangle& tri = grid.triangles[s.point_triangle];
+    const double p = model.source_scale * s.strength(s.center.x, s.center.y, t);
+    for (int a = 0; a < 3; ++a) f[tri[a]] += p * s.point_weight[a];
+    return;
   }
   for (std::size_t e = 0; e < grid.triangles.size(); ++e) {
     if (s.type == SourceType::area && s.material_index >= 0 && model.triangle_material[e] != s.material_index) continue;

@@ -14,7 +14,7 @@
 // Sample runs:
 //   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json
 //   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v
-//   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v --density out/plate/density.json --gradation 1.3
+//   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v --density out/plate/density.json --gradation 0.3
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --size-expr "0.005 + 0.1*x" --placement paper
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --quality paper
 #include <cstdio>
@@ -24,6 +24,7 @@
 #include "libcommon/cli.hpp"
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
+#include "libcommon/number_text.hpp"
 #include "tools/mesh2d/mesh2d_run.hpp"
 
 namespace {
@@ -64,8 +65,10 @@ void add_user_options(CLI::App& app, CommandLine& c) {
   app.add_option("--quality", c.quality, "after the CDT: improve (off-centres inside, smoothing; no boundary node added or moved) or paper (the CDT alone)")
       ->check(CLI::IsMember({"improve", "paper"}))
       ->capture_default_str();
-  app.add_option("--gradation", o.gradation, "gradation limit g on the density field: |grad h| <= g - 1")
-      ->check(CLI::Range(1.0, 100.0))
+  app.add_option("--gradation", o.gradation,
+                 "gradation slope s, as assess's: the boundary spacing grows into the density at |grad h| <= s "
+                 "(0: off; 0.2 is the growth factor 1.2 per edge that mesh2d's --gradation used to take)")
+      ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
 }
 
@@ -145,6 +148,10 @@ void apply_modes(CommandLine& c, const offsetmesh::CommonOptions& common) {
   o.quality.improve = c.quality == "improve";
   o.boundary_grading = c.boundary_grading == "on";
   o.compute_quality = common.verbose;
+  if (o.gradation >= 1.0)
+    offsetmesh::log_warning("--gradation " + offsetmesh::number_text(o.gradation) +
+                            " is a slope |grad h| <= s (neighbours up to " + offsetmesh::number_text(1 + o.gradation) +
+                            " times larger); a growth factor g per edge is --gradation g-1, e.g. 1.2 -> 0.2");
 }
 
 void refuse_options_out_of_mode(const CommandLine& c) {

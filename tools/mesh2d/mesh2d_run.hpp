@@ -36,9 +36,11 @@ struct Mesh2dOptions {
   DeploymentOptions deployment;
   double geometry_weight_first = 0.75;  // Wg on offset layer 1 (the paper)
   double geometry_weight_later = 0.0;   // Wg after layer 1 (the paper)
-  double gradation = default_gradation; // applied to the density file's nodal h
-  // The region's boundary spacing seeds the density's gradation limit (make_graded_density_field), so
-  // the interior grades from the boundary nodes to the density; false: the paper's blend alone.
+  // Gradation slope of the boundary spacing into the density (libcommon/size_field.hpp); the density
+  // itself is used as given (assess grades it).
+  double gradation = default_gradation;
+  // The region's boundary spacing is graded into the density (make_graded_density_field), so the
+  // interior grades from the boundary nodes to the density; false: the paper's blend alone.
   bool boundary_grading = true;
   int smooth_iterations = 0;            // Laplacian smoothing sweeps (2.9), off by default
   // The quality pass after the CDT (triangulate.hpp): on by default (--quality improve); off

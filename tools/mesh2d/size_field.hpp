@@ -8,7 +8,6 @@
 // with none, h = hg.
 #pragma once
 
-#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +16,7 @@
 #include "formats/boundary_file.hpp"
 #include "formats/density_file.hpp"
 #include "libcommon/geometry.hpp"
+#include "libcommon/size_field.hpp"
 
 namespace offsetmesh::mesh2d {
 
@@ -55,58 +55,22 @@ struct BlendedSize {
 };
 
 
-// ---- Additions (mesh2d work): the P1 field with its point locator, gradation, size estimates ----
-
-// Default gradation limit g (--gradation): along every edge of a density mesh,
-// h_j <= h_i + (g - 1) * |x_i - x_j|, i.e. |grad h| <= g - 1, so an element of size h has
-// neighbours of size at most about g * h. 1.2: offset rows then widen by about 1.17 per row, few
-// enough insert/snap seams between them for the quality targets (docs/decisions.md#gradation).
-inline constexpr double default_gradation = 1.2;
-
-// A P1 (piecewise linear) field on a triangulation, with a uniform bucket grid of triangles for
-// point location: O(1) expected per query. Points outside every triangle take the value at the
-// nearest point of the nearest triangle (clamp). nodes #N, triangles #T (indices into nodes, any
-// orientation), values #N (> 0 for a size field).
+// The P1 field of libcommon/size_field.hpp (locator, interpolation, nearest point outside) as a
+// size field. nodes #N, triangles #T (indices into nodes, any orientation), values #N (> 0).
 class P1SizeField : public SizeField {
  public:
-  P1SizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangles, std::vector<double> values);
-  double size_at(Vec2 p) const override;
-  // The triangle containing p (or nearest to it) and p's barycentric coordinates in it (clamped
-  // to the triangle for outside points).
-  int locate(Vec2 p, double barycentric[3]) const;
-  const std::vector<Vec2>& nodes() const { return nodes_; }
-  const std::vector<Triangle>& triangles() const { return triangles_; }
-  const std::vector<double>& values() const { return values_; }
+  P1SizeField(std::vector<Vec2> nodes, std::vector<Triangle> triangles, std::vector<double> values)
+      : field_(std::move(nodes), std::move(triangles), std::move(values)) {}
+  double size_at(Vec2 p) const override { return field_.value_at(p); }
+  const P1Field& field() const { return field_; }
+  const std::vector<Vec2>& nodes() const { return field_.nodes(); }
+  const std::vector<Triangle>& triangles() const { return field_.triangles(); }
+  const std::vector<double>& values() const { return field_.values(); }
   // New nodal values on the same triangulation (the point locator is kept). values #N.
-  void replace_values(std::vector<double> values);
+  void replace_values(std::vector<double> values) { field_.replace_values(std::move(values)); }
 
  private:
-  void note_if_constant();  // constant_ = the common value when all values are equal
-  // The steps of the constructor.
-  void check_triangulation();   // indices in range, one value per node; box_
-  void size_bucket_grid();      // nx_, ny_, cell_w_, cell_h_
-  void find_neighbours();       // neighbours_
-  void fill_bucket_grid();      // cell_start_, cell_triangles_
-  template <class Visit>
-  void for_each_cell_met(int t, Visit&& visit) const;  // the grid cells triangle t meets
-  bool barycentric_in(int t, Vec2 p, double l[3]) const;
-  int nearest_triangle(Vec2 p, int cx, int cy) const;
-  int walk_from_hint(Vec2 p, double l[3]) const;
-  std::vector<Vec2> nodes_;
-  std::vector<Triangle> triangles_;
-  std::vector<double> values_;
-  BoundingBox box_;
-  int nx_ = 1, ny_ = 1;
-  double cell_w_ = 1, cell_h_ = 1;
-  std::vector<int> cell_start_;   // CSR: triangles of cell c are cell_triangles_[cell_start_[c] .. cell_start_[c+1])
-  std::vector<int> cell_triangles_;
-  // Neighbour of triangle t across the edge opposite its vertex k: neighbours_[3 t + k], -1 on the
-  // hull. Queries come in spatially coherent order (a front, a mesh), so each starts with a short
-  // walk from the previous answer before the bucket grid; long thin background triangles (a CDT
-  // of boundary nodes only) make grid cells crowded, the walk avoids scanning them.
-  std::vector<int> neighbours_;
-  std::optional<double> constant_;    // all nodal values equal: P1 is that constant everywhere
-  mutable std::atomic<int> hint_{0};  // only a hint: relaxed, any value is valid
+  P1Field field_;
 };
 
 // The geometric field with its background mesh exposed (nodes = unique boundary nodes, all finite
@@ -123,19 +87,16 @@ class GeometricSizeField : public P1SizeField {
 };
 std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile& boundary);
 
-// Limits the gradation of a density field's nodal h (see default_gradation): every h_j becomes
-// min over nodes i of h_i + (g - 1) * (graph distance from i to j along mesh edges). Values only
-// decrease; g >= 1 (1 makes the field the minimum everywhere on each connected piece). O(E log N).
-DensityField limit_gradation(DensityField density, double gradation);
-
-// The physics field of a density file as mesh2d queries it: validated as make_density_size_field,
-// then, when `boundary_spacing` is given (the region's boundary nodes with their spacing as
-// values), every boundary node b lowers the nodal h of the density triangle containing it to at
-// most h_b + (g - 1) |x_v - x_b|; then gradation-limited (limit_gradation, g); P1. The field so
-// grows from the boundary's own spacing at |grad h| <= g - 1 instead of jumping to the density
-// after the first offset layer (a fine fixed boundary against a coarse physics field). Seeding
-// only lowers values; O(B) point locations, on the same locator as the field's.
-std::unique_ptr<P1SizeField> make_graded_density_field(const DensityField& density, double gradation,
+// The physics field of a density file as mesh2d queries it: validated as make_density_size_field;
+// the density's h is used as given (assess wrote it graded: libcommon/size_field.hpp). When
+// `boundary_spacing` is given (the region's boundary nodes with their spacing as values) and
+// slope > 0, every boundary node b lowers the nodal h of the density triangle containing it to at
+// most h_b + slope |x_v - x_b|, and only those lowered values are propagated along the density's
+// edges at |grad h| <= slope (propagate_gradation). The field so grows from the boundary's own
+// spacing instead of jumping to the density after the first offset layer (a fine fixed boundary
+// against a coarse physics field). Seeding only lowers values; O(B) point locations, on the same
+// locator as the field's.
+std::unique_ptr<P1SizeField> make_graded_density_field(const DensityField& density, double slope,
                                                        const P1SizeField* boundary_spacing);
 
 // Estimated number of triangles of the mesh the blended size would give on the region:

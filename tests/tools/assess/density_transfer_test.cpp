@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "libcommon/error.hpp"
+#include "libcommon/size_field.hpp"
 #include "tests/tools/assess/structured_grid.hpp"
 #include "tools/assess/convergence.hpp"
 #include "tools/assess/density_transfer.hpp"
@@ -55,7 +56,7 @@ TEST(DensityTransfer, PointsOutsideTakeTheNearestTrianglesClosestPoint) {
   l_shape.triangles = kept;
   const DensityField l_density = density_on(l_shape, linear);
   const TriangleLocator locator(l_density.nodes, l_density.triangles);
-  const Location at = locator.locate({0.6, -0.1});  // nearer the arm above (y = 0) than the left arm
+  const FieldLocation at = locator.locate({0.6, -0.1});  // nearer the arm above (y = 0) than the left arm
   EXPECT_NEAR(at.distance, 0.1, 1e-12);
   EXPECT_NEAR(transfer_density(l_density, {{0.6, -0.1}})[0], linear(0.6, 0.0), 1e-12);
 }

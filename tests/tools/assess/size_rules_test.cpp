@@ -85,7 +85,7 @@ TEST(Gradation, BoundsTheRatioOfNeighboursAndOnlyShrinks) {
   h[20 * 41 + 20] = 0.001;  // one tiny size in the middle
   h[0] = 0.002;             // and one in a corner
   const auto before = h;
-  limit_gradation(grid, h, g);
+  limit_gradation(grid.nodes, grid.triangles, h, g);
   for (std::size_t i = 0; i < h.size(); ++i) EXPECT_LE(h[i], before[i] + 1e-15);
   EXPECT_DOUBLE_EQ(h[20 * 41 + 20], 0.001);
   double worst_ratio = 1;

@@ -1,5 +1,6 @@
 // Size field: P1 interpolation exact for linear data, density and expression fields, the blend,
-// gradation limiting, clamping, the node-count estimate.
+// the boundary spacing graded into a density, clamping, the node-count estimate (the P1 field and the
+// gradation rule themselves: tests/libcommon/size_field_test.cpp).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -113,14 +114,14 @@ TEST(SizeField, ClampAndBlend) {
 
 TEST(SizeField, BoundarySpacingSeedsTheGradation) {
   // A coarse density (h = 0.25) over a unit square whose boundary is split at 0.01: in the field
-  // mesh2d queries (make_graded_density_field: seeded, then limited with the same slope), h at every density node is at
+  // mesh2d queries (make_graded_density_field: seeded, the seeds propagated at the slope), h at every density node is at
   // most the nearest boundary node's spacing plus slope times the distance to it (the interior
   // grows from the boundary's own spacing) and never above the density.
-  const double g = 1.2, slope = g - 1, fine = 0.01, coarse = 0.25;
+  const double slope = 0.2, fine = 0.01, coarse = 0.25;
   BoundaryFile b = test::make_boundary({test::discretise_polygon({{0, 0}, {0, 1}, {1, 1}, {1, 0}}, [&](Vec2) { return fine; })});
   const auto boundary = make_geometric_background(b);
   DensityField d = grid_density(0, 1, 0, 1, 20, [&](Vec2) { return coarse; });
-  const std::vector<double> limited = make_graded_density_field(d, g, boundary.get())->values();
+  const std::vector<double> limited = make_graded_density_field(d, slope, boundary.get())->values();
   ASSERT_EQ(limited.size(), d.nodes.size());
   for (std::size_t i = 0; i < d.nodes.size(); ++i) {
     const Vec2 p = d.nodes[i];
@@ -136,32 +137,23 @@ TEST(SizeField, BoundarySpacingSeedsTheGradation) {
   EXPECT_GE(centre, fine + slope * 0.5 - 1e-12);
   EXPECT_LE(centre, fine + slope * (0.5 + 0.05 * std::sqrt(2.0)) + 1e-12);
   // Without seeding the coarse field stays as it was.
-  const auto plain = make_graded_density_field(d, g, nullptr);
+  const auto plain = make_graded_density_field(d, slope, nullptr);
   for (double h : plain->values()) EXPECT_DOUBLE_EQ(h, coarse);
 }
 
-TEST(SizeField, GradationLimitBoundsGrowthAlongEdges) {
-  // A spike of small h in the middle of a coarse field: after limiting, h grows by at most
-  // (g - 1) per unit length along every edge, values never increase, and the minimum is kept.
-  const double g = 1.5;
-  DensityField d = grid_density(0, 1, 0, 1, 40, [](Vec2 p) { return distance(p, {0.5, 0.5}) < 0.03 ? 0.001 : 0.2; });
-  const DensityField limited = limit_gradation(d, g);
-  double min_before = 1, min_after = 1;
-  for (std::size_t i = 0; i < d.h.size(); ++i) {
-    EXPECT_LE(limited.h[i], d.h[i] + 1e-15);
-    min_before = std::min(min_before, d.h[i]);
-    min_after = std::min(min_after, limited.h[i]);
-  }
-  EXPECT_EQ(min_before, min_after);
-  for (const Triangle& t : limited.triangles)
-    for (int e = 0; e < 3; ++e) {
-      const int a = t[e], b = t[(e + 1) % 3];
-      const double len = distance(limited.nodes[a], limited.nodes[b]);
-      ASSERT_LE(std::fabs(limited.h[a] - limited.h[b]), (g - 1) * len * (1 + 1e-12));
-    }
-  // Far from the spike the field grows back to the coarse value.
-  EXPECT_NEAR(limited.h[0], 0.2, 1e-12);
-  EXPECT_THROW(limit_gradation(d, 0.5), InputError);
+TEST(SizeField, TheDensityIsUsedAsGivenAndOnlyTheBoundaryIsGradedIntoIt) {
+  // assess grades the density; mesh2d does not grade it again. A spike of small h that breaks the
+  // slope stays as it is without seeding, and with a boundary coarser than the density the seeds
+  // lower nothing, so nothing changes either.
+  const double slope = 0.2, coarse = 0.25;
+  const DensityField d = grid_density(0, 1, 0, 1, 20, [&](Vec2 p) { return distance(p, {0.5, 0.5}) < 0.03 ? 0.001 : coarse; });
+  const auto plain = make_graded_density_field(d, slope, nullptr);
+  for (std::size_t i = 0; i < d.h.size(); ++i) ASSERT_EQ(plain->values()[i], d.h[i]);
+  BoundaryFile b = test::make_boundary({test::discretise_polygon({{0, 0}, {0, 1}, {1, 1}, {1, 0}}, [&](Vec2) { return 2 * coarse; })});
+  const auto boundary = make_geometric_background(b);
+  const auto seeded = make_graded_density_field(d, slope, boundary.get());
+  for (std::size_t i = 0; i < d.h.size(); ++i) ASSERT_EQ(seeded->values()[i], d.h[i]) << "node " << i;
+  EXPECT_THROW(make_graded_density_field(d, -0.1, nullptr), InputError);
 }
 
 TEST(SizeField, TriangleCountEstimate) {
