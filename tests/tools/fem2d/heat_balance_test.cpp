@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
+#include "libcommon/error.hpp"
 #include "tests/tools/fem2d/test_grids.hpp"
 #include "tools/fem2d/heat_solver.hpp"
 #include "tools/fem2d/sources.hpp"
@@ -115,6 +118,35 @@ TEST(Fem2dHeatBalance, DiscSourceIntegratesTheIntersection) {
   const HeatModel model = build_heat_model(grid, system, ModelOptions{});
   const double half_disc = 0.5 * M_PI * 0.04;
   EXPECT_NEAR(source_powers(model, 0)[0], half_disc, 1e-3 * half_disc);
+}
+
+TEST(Fem2dHeatBalance, PointSourceLoadsTheShapeFunctionsAtItsCentre) {
+  // A point source P at x0 loads P phi_i(x0): the loads sum to P and their first moment is P x0
+  // (P1 reproduces x and y); a centre outside the grid is an error naming the source.
+  const Grid grid = square_grid({.n = 13, .material = {}});
+  Source point;
+  point.type = SourceType::point;
+  point.name = "probe";
+  point.center = {0.3141, 0.7182};
+  point.strength = constant(2);
+  const auto walls = std::vector{dirichlet(left, constant(0)), dirichlet(right, constant(0)),
+                                 dirichlet(top, constant(0)), dirichlet(bottom, constant(0))};
+  const HeatModel model = build_heat_model(grid, system_with({material(1, "a", 1.0)}, walls, {point}), ModelOptions{});
+  const Vector f = assemble_source_load(model, 0);
+  Vec2 moment;
+  for (Eigen::Index i = 0; i < f.size(); ++i) moment += grid.nodes[static_cast<std::size_t>(i)] * f[i];
+  EXPECT_NEAR(f.sum(), 2.0, 1e-14);
+  EXPECT_NEAR(moment.x, 2.0 * point.center.x, 1e-13);
+  EXPECT_NEAR(moment.y, 2.0 * point.center.y, 1e-13);
+  EXPECT_EQ((f.array() != 0).count(), 3);
+  point.center = {1.2, 0.5};
+  const HeatModel outside = build_heat_model(grid, system_with({material(1, "a", 1.0)}, walls, {point}), ModelOptions{});
+  try {
+    assemble_source_load(outside, 0);
+    FAIL() << "a point source outside the grid was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'probe'"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
