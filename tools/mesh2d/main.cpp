@@ -173,6 +173,9 @@ void log_result(const Mesh2dResult& r, const Mesh2dOptions& o) {
   std::snprintf(line, sizeof line, "read %.3f s, size field %.3f s, deploy %.3f s, triangulate %.3f s, write %.3f s",
                 t.read_s, t.size_field_s, t.deploy_s, t.triangulate_s, t.write_s);
   offsetmesh::log_verbose(line);
+  std::snprintf(line, sizeof line, "CPU: read %.3f s, size field %.3f s, deploy %.3f s, triangulate %.3f s, write %.3f s",
+                t.read_cpu_s, t.size_field_cpu_s, t.deploy_cpu_s, t.triangulate_cpu_s, t.write_cpu_s);
+  offsetmesh::log_verbose(line);
   std::snprintf(line, sizeof line, "%d layers, %zu secondary points, %zu Boolean operations, %zu fill points between fixed nodes",
                 r.deployment.layers, r.deployment.secondary_points, r.deployment.boolean_operations,
                 r.deployment.fixed_fill_points);

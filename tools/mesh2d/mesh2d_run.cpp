@@ -89,13 +89,16 @@ Mesh2dResult run_mesh2d(const Mesh2dOptions& options) {
   std::optional<DensityField> density;
   if (!options.density_path.empty()) density = read_density_file(options.density_path);
   const double read_s = watch.wall_s();
+  const double read_cpu_s = watch.cpu_s();
 
   Mesh2dResult result = mesh_region(boundary, options, density ? &*density : nullptr);
   result.times.read_s = read_s;
+  result.times.read_cpu_s = read_cpu_s;
 
   watch.restart();
   write_region_mesh_file(options.output_path, result.mesh);
   result.times.write_s = watch.wall_s();
+  result.times.write_cpu_s = watch.cpu_s();
   return result;
 }
 

@@ -48,11 +48,11 @@ struct Mesh2dOptions {
   bool compute_quality = true;          // fill Mesh2dResult::quality (costs about 15% of the run)
 };
 
-// Wall-clock seconds per phase, and process CPU seconds for the three compute phases (on a shared
-// machine the CPU figures are the comparable ones).
+// Wall-clock and process CPU seconds per phase (on a shared machine the CPU figures are the
+// comparable ones).
 struct Mesh2dTimes {
   double read_s = 0, size_field_s = 0, deploy_s = 0, triangulate_s = 0, write_s = 0;
-  double size_field_cpu_s = 0, deploy_cpu_s = 0, triangulate_cpu_s = 0;
+  double read_cpu_s = 0, size_field_cpu_s = 0, deploy_cpu_s = 0, triangulate_cpu_s = 0, write_cpu_s = 0;
 };
 
 struct Mesh2dResult {

@@ -294,7 +294,7 @@ class QualityPass {
     }
     if (chosen < 0) return false;
     v->set_point(candidates[chosen]);
-    restore_delaunay(v);
+    if (!star_is_delaunay(v)) restore_delaunay(v);  // the check is the flips' first step, without edge look-ups
     ++stats_.quality_moved;
     return true;
   }
