@@ -16,7 +16,9 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
 
   // 1. Size fields: the geometric background, the optional physics field, their blend.
   Stopwatch watch;
-  std::unique_ptr<GeometricSizeField> geometric = make_geometric_background(boundary);
+  // The boundary CDT is the background mesh's and, with the deployed nodes inserted, the region's.
+  BoundaryCdtPtr boundary_cdt = prepare_boundary_cdt(boundary);
+  std::unique_ptr<GeometricSizeField> geometric = make_geometric_background(boundary, triangulate_boundary(*boundary_cdt));
   std::unique_ptr<SizeField> physics;
   if (!options.size_expression.empty()) {
     physics = make_expression_size_field(options.size_expression);
@@ -48,7 +50,7 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
 
   // 3. Constrained Delaunay triangulation of boundary and deployed nodes.
   watch.restart();
-  result.mesh = triangulate_region(boundary, nodes, &result.triangulation, options.quality);
+  result.mesh = triangulate_region(std::move(boundary_cdt), boundary, nodes, &result.triangulation, options.quality);
   // 4. Optional Laplacian smoothing (2.9) over the mesh's own connectivity; boundary and fixed
   //    nodes stay, and a move that would invert a triangle is not made.
   if (options.smooth_iterations > 0) {

@@ -256,7 +256,10 @@ double P1SizeField::size_at(Vec2 p) const {
 // Geometric field: the boundary nodes' CDT carrying the local boundary spacing.
 
 std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile& boundary) {
-  BoundaryTriangulation bt = triangulate_boundary(boundary);
+  return make_geometric_background(boundary, triangulate_boundary(boundary));
+}
+
+std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile& boundary, BoundaryTriangulation bt) {
   const std::size_t n = bt.nodes.size();
   std::vector<double> sum(n, 0.0);
   std::vector<int> count(n, 0);

@@ -122,6 +122,9 @@ class GeometricSizeField : public P1SizeField {
   std::vector<char> in_region_;
 };
 std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile& boundary);
+// The same from the boundary's triangulation already built (triangulate_boundary(boundary)).
+struct BoundaryTriangulation;
+std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile& boundary, BoundaryTriangulation bt);
 
 // Limits the gradation of a density field's nodal h (see default_gradation): every h_j becomes
 // min over nodes i of h_i + (g - 1) * (graph distance from i to j along mesh edges). Values only

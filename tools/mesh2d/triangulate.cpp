@@ -25,6 +25,15 @@
 
 namespace offsetmesh::mesh2d {
 
+// The region's boundary CDT: boundary nodes, loop and slit constraints, faces marked by nesting.
+struct BoundaryCdt {
+  region_cdt::Cdt cdt;
+  std::vector<region_cdt::Vertex_handle> handles;  // per boundary node (boundary-file order)
+  std::size_t fixed_begin = 0;                     // index of the first fixed node
+};
+
+void BoundaryCdtDeleter::operator()(BoundaryCdt* b) const { delete b; }
+
 namespace {
 
 using namespace region_cdt;
@@ -73,13 +82,6 @@ std::vector<Vertex_handle> insert_points(Cdt& cdt, const std::vector<Point>& poi
   }
   return handles;
 }
-
-// The region's boundary CDT: boundary nodes, loop and slit constraints, faces marked by nesting.
-struct BoundaryCdt {
-  Cdt cdt;
-  std::vector<Vertex_handle> handles;  // per boundary node (boundary-file order)
-  std::size_t fixed_begin = 0;         // index of the first fixed node
-};
 
 // Flood fill from the infinite face: crossing a loop segment raises the nesting level by one,
 // crossing a slit or an unconstrained edge keeps it (a slit has the region on both sides).
@@ -375,8 +377,15 @@ std::vector<Vec2> boundary_nodes_in_order(const BoundaryFile& boundary) {
   return nodes;
 }
 
+BoundaryCdtPtr prepare_boundary_cdt(const BoundaryFile& boundary) {
+  return BoundaryCdtPtr(new BoundaryCdt(build_boundary_cdt(boundary)));
+}
+
 BoundaryTriangulation triangulate_boundary(const BoundaryFile& boundary) {
-  BoundaryCdt b = build_boundary_cdt(boundary);
+  return triangulate_boundary(*prepare_boundary_cdt(boundary));
+}
+
+BoundaryTriangulation triangulate_boundary(const BoundaryCdt& b) {
   BoundaryTriangulation out;
   std::vector<int> vertex_node(b.handles.size(), -1);  // by representative input index
   out.input_to_node.resize(b.handles.size());
@@ -398,9 +407,15 @@ BoundaryTriangulation triangulate_boundary(const BoundaryFile& boundary) {
 
 RegionMesh triangulate_region(const BoundaryFile& boundary, const std::vector<DeployedNode>& nodes,
                               TriangulationStats* stats_out, const QualityOptions& quality) {
+  return triangulate_region(prepare_boundary_cdt(boundary), boundary, nodes, stats_out, quality);
+}
+
+RegionMesh triangulate_region(BoundaryCdtPtr boundary_cdt, const BoundaryFile& boundary, const std::vector<DeployedNode>& nodes,
+                              TriangulationStats* stats_out, const QualityOptions& quality) {
+  require(boundary_cdt != nullptr, region_label(boundary) + ": no boundary CDT given");
   TriangulationStats stats;
   stats.input_nodes = nodes.size();
-  BoundaryCdt b = build_boundary_cdt(boundary);
+  BoundaryCdt& b = *boundary_cdt;
   check_boundary_nodes(boundary, nodes, b, stats);
   insert_deployed_nodes(b, nodes, stats);
   std::vector<int> inserted_layers;

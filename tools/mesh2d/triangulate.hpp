@@ -3,6 +3,7 @@
 // No Steiner points: the mesh's nodes are exactly the input nodes.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,22 @@ struct QualityOptions {
 RegionMesh triangulate_region(const BoundaryFile& boundary, const std::vector<DeployedNode>& nodes,
                               TriangulationStats* stats = nullptr, const QualityOptions& quality = {});
 
+// The region's boundary CDT (boundary nodes, every loop and slit segment a constraint, faces marked
+// in or out of the region), built once by prepare_boundary_cdt for both the background mesh
+// (triangulate_boundary) and the region's CDT, into which triangulate_region inserts the deployed
+// nodes: the same CDT and the same mesh as building it twice, without the second build (on a
+// region with many holes most of the nodes are boundary nodes). Throws what triangulate_region
+// throws for the boundary (crossing segments, a node on a segment, a loop of < 3 points).
+struct BoundaryCdt;
+struct BoundaryCdtDeleter {
+  void operator()(BoundaryCdt* b) const;
+};
+using BoundaryCdtPtr = std::unique_ptr<BoundaryCdt, BoundaryCdtDeleter>;
+BoundaryCdtPtr prepare_boundary_cdt(const BoundaryFile& boundary);
+// `boundary_cdt` from prepare_boundary_cdt(boundary), unchanged since (triangulate_boundary only reads it).
+RegionMesh triangulate_region(BoundaryCdtPtr boundary_cdt, const BoundaryFile& boundary, const std::vector<DeployedNode>& nodes,
+                              TriangulationStats* stats = nullptr, const QualityOptions& quality = {});
+
 // The CDT of a region's boundary nodes alone (loops, slits, fixed nodes), with every loop and slit
 // segment a constraint: the paper's background mesh. nodes are the unique boundary nodes;
 // input_to_node maps each boundary node (boundary-file order) to its index in nodes; triangles are
@@ -94,6 +111,7 @@ struct BoundaryTriangulation {
   std::vector<char> in_region;
 };
 BoundaryTriangulation triangulate_boundary(const BoundaryFile& boundary);
+BoundaryTriangulation triangulate_boundary(const BoundaryCdt& boundary_cdt);
 
 // Boundary nodes in boundary-file order (loops, slits, fixed nodes): the order both functions use.
 std::vector<Vec2> boundary_nodes_in_order(const BoundaryFile& boundary);
