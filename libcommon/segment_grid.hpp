@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -130,6 +131,18 @@ class SegmentGrid {
   template <class Use>
   int ray_crossings(Vec2 p, Use&& use) const;
 
+  // The first crossing of the ray from p towards +x with a segment accepted by use(segment_index)
+  // (the same crossings as ray_crossings): its segment (-1: none) and x, and the x of the next
+  // crossing in the same cell or the cell after (infinity: none there), so that the caller can
+  // tell a clear first crossing from a near tie. Walks the row only up to the first cell holding a
+  // crossing, and one more.
+  struct RayHit {
+    int segment = -1;
+    double x = 0, next_x = 0;
+  };
+  template <class Use>
+  RayHit first_ray_crossing(Vec2 p, Use&& use) const;
+
  private:
   void build(GridCellRule rule);
   int low_column(const GridSegment& s) const { return column_of(std::min(s.a.x, s.b.x)); }
@@ -226,6 +239,30 @@ int SegmentGrid::ray_crossings(Vec2 p, Use&& use) const {
       if (use(s)) ++count;
     }
   return count;
+}
+
+template <class Use>
+SegmentGrid::RayHit SegmentGrid::first_ray_crossing(Vec2 p, Use&& use) const {
+  RayHit hit;
+  hit.x = hit.next_x = std::numeric_limits<double>::infinity();
+  const int y = row_of(p.y);
+  for (int x = column_of(p.x), last = nx_ - 1; x <= last; ++x) {
+    for (const int s : cell(x, y)) {
+      const GridSegment& g = segments_[s];
+      if ((g.a.y > p.y) == (g.b.y > p.y)) continue;
+      const double xc = g.a.x + (p.y - g.a.y) * (g.b.x - g.a.x) / (g.b.y - g.a.y);
+      if (xc <= p.x || column_of(xc) != x || !use(s)) continue;  // left of p, or found in its own cell
+      if (xc < hit.x) {
+        hit.next_x = hit.x;
+        hit.x = xc;
+        hit.segment = s;
+      } else {
+        hit.next_x = std::min(hit.next_x, xc);
+      }
+    }
+    if (hit.segment >= 0 && last == nx_ - 1) last = std::min(x + 1, nx_ - 1);  // one cell more, for the next crossing
+  }
+  return hit;
 }
 
 }  // namespace offsetmesh

@@ -4,6 +4,7 @@ offsetmesh_add_test(mesh2d_size_field_test SOURCES size_field_test.cpp LIBS mesh
 offsetmesh_add_test(mesh2d_triangulate_test SOURCES triangulate_test.cpp LIBS mesh2d_lib)
 offsetmesh_add_test(mesh2d_quality_test SOURCES mesh2d_quality_test.cpp LIBS mesh2d_lib)
 offsetmesh_add_test(mesh2d_insertion_order_test SOURCES insertion_order_test.cpp LIBS mesh2d_lib)
+offsetmesh_add_test(mesh2d_loop_layout_test SOURCES loop_layout_test.cpp LIBS mesh2d_lib)
 offsetmesh_add_test(mesh2d_tool_test SOURCES mesh2d_tool_test.cpp LIBS mesh2d_lib)
 add_dependencies(mesh2d_tool_test mesh2d)
 add_subdirectory(deployment)
