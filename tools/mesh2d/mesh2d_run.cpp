@@ -16,7 +16,9 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
 
   // 1. Size fields: the geometric background, the optional physics field, their blend.
   Stopwatch watch;
-  std::unique_ptr<GeometricSizeField> geometric = make_geometric_background(boundary);
+  // The boundary CDT is the background mesh's and, with the deployed nodes inserted, the region's.
+  BoundaryCdtPtr boundary_cdt = prepare_boundary_cdt(boundary);
+  std::unique_ptr<GeometricSizeField> geometric = make_geometric_background(boundary, triangulate_boundary(*boundary_cdt));
   std::unique_ptr<SizeField> physics;
   if (!options.size_expression.empty()) {
     physics = make_expression_size_field(options.size_expression);
@@ -48,7 +50,7 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
 
   // 3. Constrained Delaunay triangulation of boundary and deployed nodes.
   watch.restart();
-  result.mesh = triangulate_region(boundary, nodes, &result.triangulation, options.quality);
+  result.mesh = triangulate_region(std::move(boundary_cdt), boundary, nodes, &result.triangulation, options.quality);
   // 4. Optional Laplacian smoothing (2.9) over the mesh's own connectivity; boundary and fixed
   //    nodes stay, and a move that would invert a triangle is not made.
   if (options.smooth_iterations > 0) {
@@ -89,13 +91,16 @@ Mesh2dResult run_mesh2d(const Mesh2dOptions& options) {
   std::optional<DensityField> density;
   if (!options.density_path.empty()) density = read_density_file(options.density_path);
   const double read_s = watch.wall_s();
+  const double read_cpu_s = watch.cpu_s();
 
   Mesh2dResult result = mesh_region(boundary, options, density ? &*density : nullptr);
   result.times.read_s = read_s;
+  result.times.read_cpu_s = read_cpu_s;
 
   watch.restart();
   write_region_mesh_file(options.output_path, result.mesh);
   result.times.write_s = watch.wall_s();
+  result.times.write_cpu_s = watch.cpu_s();
   return result;
 }
 

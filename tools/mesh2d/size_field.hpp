@@ -86,6 +86,9 @@ class GeometricSizeField : public P1SizeField {
   std::vector<char> in_region_;
 };
 std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile& boundary);
+// The same from the boundary's triangulation already built (triangulate_boundary(boundary)).
+struct BoundaryTriangulation;
+std::unique_ptr<GeometricSizeField> make_geometric_background(const BoundaryFile& boundary, BoundaryTriangulation bt);
 
 // The physics field of a density file as mesh2d queries it: validated as make_density_size_field;
 // the density's h is used as given (assess wrote it graded: libcommon/size_field.hpp). When
