@@ -47,6 +47,7 @@ struct CommandLine {
   std::vector<CLI::Option*> quality_only;
   CLI::Option* snap_fraction = nullptr;
   CLI::Option* fan_angle = nullptr;
+  CLI::Option* edge_weight = nullptr;
   CLI::Option* fill_min = nullptr;
 };
 
@@ -102,6 +103,8 @@ void add_deployment_options(CLI::App& app, CommandLine& c) {
       ->check(CLI::Range(0.0, 10.0))->capture_default_str()->group(deployment_group);
   c.fan_angle = app.add_option("--staggered-fan-angle", d.staggered_fan_angle_deg, "staggered: extra points fanned per this turn (deg) at reflex vertices")
       ->check(CLI::Range(1.0, 180.0))->capture_default_str()->group(deployment_group);
+  c.edge_weight = app.add_option("--staggered-edge-weight", d.staggered_edge_weight, "staggered: a new point at sqrt(3)/2 h^(1-w) s^w above an edge of length s (0: sqrt(3)/2 h)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(deployment_group);
   c.fill_min = app.add_option("--fixed-fill-min", d.fixed_fill_min_edge, "fill between fixed nodes: groups of fixed-node triangles whose median edge is below this times h are left alone (the fixed nodes are the mesh there)")
       ->check(CLI::Range(0.0, 100.0))->capture_default_str()->group(deployment_group);
   app.add_option("--fixed-fill", d.fixed_fill_max_edge, "groups of triangles of three fixed nodes with median edge up to this times h get each triangle's centroid as a node before the offsetting (0 = off)")
@@ -155,6 +158,9 @@ void refuse_options_out_of_mode(const CommandLine& c) {
         "neighbours closer than 0.7 h: one point per edge); add --placement paper or leave it out");
   if (c.fan_angle->count() > 0 && o.deployment.placement != Placement::staggered)
     throw offsetmesh::UsageError("--staggered-fan-angle acts only with --placement staggered (the default); "
+                                 "leave it out with --placement paper");
+  if (c.edge_weight->count() > 0 && o.deployment.placement != Placement::staggered)
+    throw offsetmesh::UsageError("--staggered-edge-weight acts only with --placement staggered (the default); "
                                  "leave it out with --placement paper");
   if (!o.quality.improve)
     for (const CLI::Option* option : c.quality_only)

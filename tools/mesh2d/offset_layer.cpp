@@ -10,6 +10,10 @@ namespace {
 const double equilateral_height = std::sqrt(3.0) / 2.0;
 // Below this length (relative to the two segments) a normal sum counts as cancelled (a spike).
 constexpr double cancelled_normal = 1e-9;
+// Bounds of edge length / h in the staggered height (rows keep their gaps within the snap and
+// insert fractions, 0.7-1.5; the bounds only guard a degenerate edge).
+constexpr double min_edge_ratio = 0.5;
+constexpr double max_edge_ratio = 2.0;
 }  // namespace
 
 Vec2 segment_normal(Vec2 a, Vec2 b) {
@@ -84,7 +88,15 @@ RowLoop offset_loop(const RowLoop& loop, const BlendedSize& size, int layer, con
           out.points.push_back(offset_point(a, dir, 1.0, size, layer, options));
         }
       }
-      out.points.push_back(offset_point((a + b) * 0.5, n1, equilateral_height, size, layer, options));
+      const Vec2 m = (a + b) * 0.5;
+      double height = equilateral_height;
+      if (options.staggered_edge_weight > 0) {
+        // sqrt(3)/2 h^(1-w) s^w: the edge's own length s weighs in, so that a row widened or
+        // narrowed by the front's curvature is offset closer to the equilateral height over it.
+        const double ratio = std::clamp(distance(a, b) / size.at(m, layer), min_edge_ratio, max_edge_ratio);
+        height *= std::pow(ratio, options.staggered_edge_weight);
+      }
+      out.points.push_back(offset_point(m, n1, height, size, layer, options));
     }
   }
   return out;
