@@ -103,6 +103,40 @@ TEST(Mesh2dQuality, GradedPlateEdgesFollowTheSizeField) {
   }
 }
 
+// The staggered height follows the edge's own length (--staggered-edge-weight): on the plate with
+// two circular holes, where rows around the holes widen towards the insert fraction, the mean
+// radius ratio rises above what the plain height sqrt(3)/2 h gives, uniform and graded, and the
+// minimum angle stays above 33 degrees (Gmsh Frontal's on these plates: 25-31).
+TEST(Mesh2dQuality, StaggeredEdgeWeightRaisesTheMeanRadiusRatio) {
+  const double min_angle_floor = 33.0;
+  struct Case {
+    const char* name;
+    BoundaryFile boundary;
+    std::string expression;
+    double bound;  // mean 2r/R the default meets and the plain height (weight 0) does not
+  };
+  auto graded = [](Vec2 p) { return 0.01 * (1 + 4 * p.x); };
+  const Case cases[] = {{"plate uniform", test::plate_region(0.015), "0.015", 0.990},
+                        {"plate 5x graded", test::plate_region(graded), "0.01 * (1 + 4 * x)", 0.980}};
+  for (const Case& c : cases) {
+    double mean[2], min_angle[2];
+    for (int k = 0; k < 2; ++k) {
+      Mesh2dOptions options;
+      options.size_expression = c.expression;
+      if (k == 0) options.deployment.staggered_edge_weight = 0;
+      const Mesh2dResult r = mesh_region(c.boundary, options);
+      expect_valid(c.boundary, r, c.name);
+      mean[k] = r.quality.mean_radius_ratio;
+      min_angle[k] = r.quality.min_angle_deg;
+      std::printf("[quality] %s, edge weight %.2f: %zu triangles, mean radius ratio %.4f, min angle %.1f deg\n", c.name,
+                  k == 0 ? 0.0 : DeploymentOptions{}.staggered_edge_weight, r.quality.triangles, mean[k], min_angle[k]);
+    }
+    EXPECT_LT(mean[0], c.bound) << c.name;
+    EXPECT_GE(mean[1], c.bound) << c.name;
+    EXPECT_GE(min_angle[1], min_angle_floor) << c.name;
+  }
+}
+
 TEST(Mesh2dQuality, SmoothingKeepsTheMeshValidAndTheBoundaryFixed) {
   const BoundaryFile plate = test::plate_region(0.05);
   Mesh2dOptions options;
