@@ -59,7 +59,7 @@ void add_user_options(CLI::App& app, CommandLine& c) {
   app.add_option("--density", o.density_path, "density file: target edge length h on a background mesh")
       ->check(CLI::ExistingFile);
   app.add_option("--size-expr", o.size_expression, "target edge length h(x, y) as a muparser expression");
-  app.add_option("--placement", c.placement, "new points: staggered (above edge midpoints at sqrt(3)/2 h) or paper (along node normals)")
+  app.add_option("--placement", c.placement, "new points: staggered (above edge midpoints at about sqrt(3)/2 h: --staggered-edge-weight) or paper (along node normals)")
       ->check(CLI::IsMember({"staggered", "paper"}))
       ->capture_default_str();
   app.add_option("--quality", c.quality, "after the CDT: improve (off-centres inside, smoothing; no boundary node added or moved) or paper (the CDT alone)")

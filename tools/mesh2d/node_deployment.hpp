@@ -15,7 +15,8 @@ namespace offsetmesh::mesh2d {
 
 enum class Placement {
   paper,      // offset each node along its normal (the paper)
-  staggered,  // new point above the midpoint of each active-row edge at sqrt(3)/2 h (frontal practice)
+  staggered,  // new point above the midpoint of each active-row edge at about sqrt(3)/2 h (frontal
+              // practice; staggered_edge_weight)
 };
 
 // Every tolerance of the method, named, with its default (the paper's where it gives one).
@@ -32,7 +33,7 @@ struct DeploymentOptions {
                                            // node clearance it lifts the plate's min angle 19 -> 25 deg
   double staggered_edge_weight = 0.25;     // staggered: a new point at sqrt(3)/2 h^(1-w) s^w above
                                            // the midpoint of an edge of length s (0: sqrt(3)/2 h);
-                                           // plate 50k: mean 2r/R 0.9813 -> 0.9852 (docs/tools/mesh2d.md)
+                                           // see docs/decisions.md#staggered-edge-weight
   double insert_fraction = 1.5;            // 2.4: a gap wider than 1.5 h gets a midpoint
   double secondary_angle_deg = 60.0;       // 2.5: vertex angle < 60 deg leaves the row
   double snap_angle_deg = 45.0;            // 2.5: < 45 deg also snaps the two neighbours

@@ -14,6 +14,10 @@ constexpr double cancelled_normal = 1e-9;
 // insert fractions, 0.7-1.5; the bounds only guard a degenerate edge).
 constexpr double min_edge_ratio = 0.5;
 constexpr double max_edge_ratio = 2.0;
+// The edge weight acts from this layer on: the first rows follow the boundary's own spacing and
+// are near-perfect there (2r/R 0.999); weighting them too moved the rows in skimage-horse's
+// narrow wedges enough to leave a 24.4 degree triangle the quality pass could not lift.
+constexpr int first_weighted_layer = 3;
 }  // namespace
 
 Vec2 segment_normal(Vec2 a, Vec2 b) {
@@ -90,7 +94,7 @@ RowLoop offset_loop(const RowLoop& loop, const BlendedSize& size, int layer, con
       }
       const Vec2 m = (a + b) * 0.5;
       double height = equilateral_height;
-      if (options.staggered_edge_weight > 0) {
+      if (options.staggered_edge_weight > 0 && layer >= first_weighted_layer) {
         // sqrt(3)/2 h^(1-w) s^w: the edge's own length s weighs in, so that a row widened or
         // narrowed by the front's curvature is offset closer to the equilateral height over it.
         const double ratio = std::clamp(distance(a, b) / size.at(m, layer), min_edge_ratio, max_edge_ratio);

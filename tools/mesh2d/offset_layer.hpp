@@ -24,8 +24,8 @@ Vec2 offset_point(Vec2 origin, Vec2 direction, double factor, const BlendedSize&
 
 // The new loop offset from `loop` as layer `layer` (1 = first offset layer):
 //  - Placement::paper: each node moved along its node normal by h (one new point per node);
-//  - Placement::staggered: one new point per edge, above the edge midpoint at sqrt(3)/2 h along
-//    the edge normal.
+//  - Placement::staggered: one new point per edge, above the edge midpoint along the edge normal
+//    at sqrt(3)/2 h^(1-w) s^w, s the edge's length, w = options.staggered_edge_weight.
 // The result keeps the loop's kind; parent_area is set to |area(loop)|.
 RowLoop offset_loop(const RowLoop& loop, const BlendedSize& size, int layer, const DeploymentOptions& options);
 
