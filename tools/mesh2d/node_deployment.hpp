@@ -31,7 +31,7 @@ struct DeploymentOptions {
                                            // 0.7 h (disk, uniform h: mean 2r/R 0.93 -> 0.96,
                                            // triangles 1.29 -> 1.06 x area/(sqrt(3)/4 h^2)); as the
                                            // node clearance it lifts the plate's min angle 19 -> 25 deg
-  double staggered_edge_weight = 0.25;     // staggered: a new point at sqrt(3)/2 h^(1-w) s^w above
+  double staggered_edge_weight = 0;        // staggered: a new point at sqrt(3)/2 h^(1-w) s^w above
                                            // the midpoint of an edge of length s (0: sqrt(3)/2 h);
                                            // see docs/decisions.md#staggered-edge-weight
   double insert_fraction = 1.5;            // 2.4: a gap wider than 1.5 h gets a midpoint

@@ -109,11 +109,12 @@ TEST(Mesh2dQuality, GradedPlateEdgesFollowTheSizeField) {
 // minimum angle stays above 33 degrees (Gmsh Frontal's on these plates: 25-31).
 TEST(Mesh2dQuality, StaggeredEdgeWeightRaisesTheMeanRadiusRatio) {
   const double min_angle_floor = 33.0;
+  const double proposed_edge_weight = 0.25;  // docs/decisions.md#staggered-edge-weight
   struct Case {
     const char* name;
     BoundaryFile boundary;
     std::string expression;
-    double bound;  // mean 2r/R the default meets and the plain height (weight 0) does not
+    double bound;  // mean 2r/R that weight 0.25 meets and the plain height (weight 0) does not
   };
   auto graded = [](Vec2 p) { return 0.01 * (1 + 4 * p.x); };
   const Case cases[] = {{"plate uniform", test::plate_region(0.015), "0.015", 0.990},
@@ -123,13 +124,13 @@ TEST(Mesh2dQuality, StaggeredEdgeWeightRaisesTheMeanRadiusRatio) {
     for (int k = 0; k < 2; ++k) {
       Mesh2dOptions options;
       options.size_expression = c.expression;
-      if (k == 0) options.deployment.staggered_edge_weight = 0;
+      options.deployment.staggered_edge_weight = k == 0 ? 0.0 : proposed_edge_weight;
       const Mesh2dResult r = mesh_region(c.boundary, options);
       expect_valid(c.boundary, r, c.name);
       mean[k] = r.quality.mean_radius_ratio;
       min_angle[k] = r.quality.min_angle_deg;
       std::printf("[quality] %s, edge weight %.2f: %zu triangles, mean radius ratio %.4f, min angle %.1f deg\n", c.name,
-                  k == 0 ? 0.0 : DeploymentOptions{}.staggered_edge_weight, r.quality.triangles, mean[k], min_angle[k]);
+                  k == 0 ? 0.0 : proposed_edge_weight, r.quality.triangles, mean[k], min_angle[k]);
     }
     EXPECT_LT(mean[0], c.bound) << c.name;
     EXPECT_GE(mean[1], c.bound) << c.name;

@@ -42,10 +42,6 @@ TEST(DeploymentFig3, LoopsMergeIslandFormsOuterSplitsIntoCrescentsThenLeftSplits
   ConstantSizeFixture size(h);
   const BoundaryFile b = fig3_boundary(h);
   DeploymentOptions opt;
-  // The fixture's distances (tips 1.2 h apart, the bump 2.5 h from the wall) script the events for
-  // rows sqrt(3)/2 h apart: this test holds the Booleans and splits, not the placement (with the
-  // edge weight on every layer the left crescent ended one layer before it would split).
-  opt.staggered_edge_weight = 0;
   DeploymentStats stats;
   const auto nodes = deploy_nodes(b, size.blended, opt, &stats);
   std::cout << "[fig3] loops per layer:";
