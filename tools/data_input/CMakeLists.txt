@@ -9,6 +9,7 @@ add_library(data_input_lib STATIC
   gmsh_import.cpp
   iges_import.cpp
   imported_loops.cpp
+  metric_resampling.cpp
   poly_import.cpp
   problem_reader.cpp
   region_seeds.cpp

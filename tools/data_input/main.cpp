@@ -21,6 +21,7 @@
 #include "libcommon/cli.hpp"
 #include "libcommon/error.hpp"
 #include "tools/data_input/boundary_resampling.hpp"
+#include "tools/data_input/metric_resampling.hpp"
 #include "tools/data_input/data_input.hpp"
 
 int main(int argc, char** argv) {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   CLI::Option* br = nullptr;
   CLI::Option* pr = nullptr;
   std::string density_path;
+  std::string metric = "isotropic";
   return run_tool(
       argc, argv, "data_input", "Reads a 2D problem and writes its discretised boundary and system definition.",
       offsetmesh::OutputKind::folder,
@@ -71,12 +73,18 @@ int main(int argc, char** argv) {
             ->group("Boundary spacing");
         app.add_option("--density", density_path,
                        "a previous density.json: the spacing on every curve (boundary, holes, interfaces) is also at most its h (boundary adaptive)");
+        app.add_option("--metric", metric,
+                       "with a tensor --density: isotropic (its shortest spacing h) or anisotropic (the boundary at unit "
+                       "metric length along it)")
+            ->check(CLI::IsMember({"isotropic", "anisotropic"}))
+            ->capture_default_str();
       },
       [&](const CommonOptions& common) {
         if (br->count()) options.boundary_resolution = boundary_resolution;
         if (pr->count()) options.physics_resolution = physics_resolution;
         if (!density_path.empty()) {
-          data_input::DensityNodes nodes = data_input::read_density_nodes(density_path);
+          data_input::DensityNodes nodes = metric == "anisotropic" ? data_input::read_density_nodes_in_metric(density_path)
+                                                                   : data_input::read_density_nodes(density_path);
           options.discretisation.spacing_samples = std::move(nodes.boundary);
           options.density_interior_nodes = std::move(nodes.interior);
         }

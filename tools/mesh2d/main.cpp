@@ -17,6 +17,7 @@
 //   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v --density out/plate/density.json --gradation 1.3
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --size-expr "0.005 + 0.1*x" --placement paper
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --quality paper
+//   mesh2d region-1.boundary.json -o region-1.mesh.json --density metric.json --metric anisotropic -v
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -44,6 +45,7 @@ struct CommandLine {
   std::string placement = options.deployment.placement == Placement::staggered ? "staggered" : "paper";
   std::string quality = options.quality.improve ? "improve" : "paper";
   std::string boundary_grading = options.boundary_grading ? "on" : "off";
+  std::string metric = "isotropic";
   std::vector<CLI::Option*> quality_only;
   CLI::Option* snap_fraction = nullptr;
   CLI::Option* fan_angle = nullptr;
@@ -63,6 +65,11 @@ void add_user_options(CLI::App& app, CommandLine& c) {
       ->capture_default_str();
   app.add_option("--quality", c.quality, "after the CDT: improve (off-centres inside, smoothing; no boundary node added or moved) or paper (the CDT alone)")
       ->check(CLI::IsMember({"improve", "paper"}))
+      ->capture_default_str();
+  app.add_option("--metric", c.metric,
+                 "isotropic (the paper's method on the size h) or anisotropic (rows offset, spaced, triangulated and "
+                 "improved in the density's metric; docs/tools/mesh2d.md)")
+      ->check(CLI::IsMember({"isotropic", "anisotropic"}))
       ->capture_default_str();
   app.add_option("--gradation", o.gradation, "gradation limit g on the density field: |grad h| <= g - 1")
       ->check(CLI::Range(1.0, 100.0))
@@ -145,6 +152,7 @@ void apply_modes(CommandLine& c, const offsetmesh::CommonOptions& common) {
   o.quality.improve = c.quality == "improve";
   o.boundary_grading = c.boundary_grading == "on";
   o.compute_quality = common.verbose;
+  o.metric = c.metric == "anisotropic" ? MetricMode::anisotropic : MetricMode::isotropic;
 }
 
 void refuse_options_out_of_mode(const CommandLine& c) {
@@ -178,6 +186,7 @@ void log_result(const Mesh2dResult& r, const Mesh2dOptions& o) {
                 r.deployment.fixed_fill_points);
   offsetmesh::log_verbose(line);
   if (o.compute_quality) offsetmesh::log_verbose(r.quality.summary());
+  if (o.metric == MetricMode::anisotropic) offsetmesh::log_verbose(r.metric_quality.summary());
 }
 
 }  // namespace

@@ -7,10 +7,12 @@
 #include "libcommon/log.hpp"
 #include "tools/mesh2d/laplacian_smoothing.hpp"
 #include "tools/mesh2d/loop_layout.hpp"
+#include "tools/mesh2d/metric_mesh.hpp"
 
 namespace offsetmesh::mesh2d {
 
 Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& options, const DensityField* density) {
+  if (options.metric == MetricMode::anisotropic) return mesh_region_in_metric(boundary, options, density);
   Mesh2dResult result;
   const std::string label = region_label(boundary);
 

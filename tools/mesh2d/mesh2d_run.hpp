@@ -8,6 +8,7 @@
 #include "formats/density_file.hpp"
 #include "formats/region_mesh_file.hpp"
 #include "tools/mesh2d/mesh_quality.hpp"
+#include "tools/mesh2d/metric_improvement.hpp"
 #include "tools/mesh2d/node_deployment.hpp"
 #include "tools/mesh2d/size_field.hpp"
 #include "tools/mesh2d/triangulate.hpp"
@@ -28,6 +29,10 @@ inline QualityOptions default_quality_options() {
   return q;
 }
 
+// --metric: isotropic is the paper's method on the size h (the default); anisotropic deploys,
+// triangulates and improves in the metric (metric_mesh.hpp).
+enum class MetricMode { isotropic, anisotropic };
+
 struct Mesh2dOptions {
   std::string boundary_path;          // region-K.boundary.json
   std::string output_path;            // region-K.mesh.json ("-" for stdout)
@@ -46,6 +51,7 @@ struct Mesh2dOptions {
   QualityOptions quality = default_quality_options();
   double max_nodes = default_max_nodes; // resource guard on the estimated node count
   bool compute_quality = true;          // fill Mesh2dResult::quality (costs about 15% of the run)
+  MetricMode metric = MetricMode::isotropic;
 };
 
 // Wall-clock seconds per phase, and process CPU seconds for the three compute phases (on a shared
@@ -62,6 +68,8 @@ struct Mesh2dResult {
   TriangulationStats triangulation;
   Mesh2dTimes times;
   double estimated_triangles = 0;
+  MetricQuality metric_quality;       // --metric anisotropic only
+  MetricImprovementStats metric_improvement;
 };
 
 // Meshes one region in memory. `density` (optional) is the physics field before gradation

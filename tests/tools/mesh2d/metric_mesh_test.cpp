@@ -1,0 +1,149 @@
+// mesh2d --metric anisotropic on hand-made analytic metrics over the unit square: a band of short
+// edges across x = 0.5 (h_x 0.002 on the line, growing to 0.1 at |x - 0.5| = 0.25; h_y 0.05), and
+// the same band rotated by 30 degrees. What a user of the anisotropic mode cares about: a
+// conforming mesh, unit triangles of the metric (mean radius ratio in the metric >= 0.9), about the
+// number of nodes the metric asks for, and far fewer nodes than the isotropic mesh of the shortest
+// spacing; the node guard refuses a metric asking for 1e12 nodes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "libcommon/error.hpp"
+#include "libcommon/metric.hpp"
+#include "tests/support/mesh_conformity.hpp"
+#include "tests/tools/mesh2d/test_regions.hpp"
+#include "tools/mesh2d/mesh2d_run.hpp"
+
+namespace offsetmesh::mesh2d {
+namespace {
+
+using MetricFunction = std::function<Metric(Vec2)>;
+
+// The band: spacing across it (along `across`) from 0.002 on the centre line to 0.1 at distance
+// 0.25, 0.05 along it.
+MetricFunction band_metric(double angle_deg) {
+  const double t = angle_deg * M_PI / 180.0;
+  const Vec2 across{std::cos(t), std::sin(t)};
+  return [across](Vec2 p) {
+    const double s = std::fabs(dot(p - Vec2{0.5, 0.5}, across));
+    const double h_across = 0.002 + (0.1 - 0.002) * std::min(1.0, s / 0.25), h_along = 0.05;
+    const double l1 = 1 / (h_across * h_across), l2 = 1 / (h_along * h_along);
+    const double c = across.x, d = across.y;  // M = l1 a a^T + l2 b b^T, b = a rotated by 90 deg
+    return Metric{l1 * c * c + l2 * d * d, (l1 - l2) * c * d, l1 * d * d + l2 * c * c};
+  };
+}
+
+// The metric sampled on a structured background grid of the square (nx x ny cells, two triangles
+// each), fine enough across the band that its P1 interpolation follows the function.
+DensityField sampled_density(const MetricFunction& metric, int nx, int ny) {
+  DensityField d;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const Vec2 p{static_cast<double>(i) / nx, static_cast<double>(j) / ny};
+      d.nodes.push_back(p);
+      d.metric.push_back(metric(p));
+      d.h.push_back(shortest_spacing(d.metric.back()));
+    }
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 2, e = a + nx + 1;
+      d.triangles.push_back({a, b, c});
+      d.triangles.push_back({a, c, e});
+    }
+  return d;
+}
+
+// The unit square's boundary (clockwise), each side split at unit metric length along it.
+BoundaryFile square_in_metric(const MetricFunction& metric) {
+  const std::vector<Vec2> corners{{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+  std::vector<Vec2> points;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const Vec2 a = corners[k], b = corners[(k + 1) % corners.size()];
+    const int samples = 4000;
+    std::vector<double> cumulative(samples + 1, 0.0);
+    for (int s = 0; s < samples; ++s)
+      cumulative[s + 1] = cumulative[s] + metric_length(metric(a + (b - a) * ((s + 0.5) / samples)), (b - a) / samples);
+    const int pieces = std::max(1, static_cast<int>(std::lround(cumulative[samples])));
+    points.push_back(a);
+    int s = 0;
+    for (int j = 1; j < pieces; ++j) {
+      const double target = cumulative[samples] * j / pieces;
+      while (cumulative[s + 1] < target) ++s;
+      const double f = (target - cumulative[s]) / (cumulative[s + 1] - cumulative[s]);
+      points.push_back(a + (b - a) * ((s + f) / samples));
+    }
+  }
+  return test::make_boundary({points});
+}
+
+struct Outcome {
+  Mesh2dResult aniso, iso;
+};
+
+Outcome mesh_both(double angle_deg) {
+  const MetricFunction metric = band_metric(angle_deg);
+  const DensityField density = sampled_density(metric, 400, 40);
+  const BoundaryFile boundary = square_in_metric(metric);
+  Mesh2dOptions options;
+  options.metric = MetricMode::anisotropic;
+  Outcome o;
+  o.aniso = mesh_region(boundary, options, &density);
+  // The isotropic mesh of the same file: its isotropic view, h = the shortest spacing.
+  options.metric = MetricMode::isotropic;
+  o.iso = mesh_region(boundary, options, &density);
+  const offsetmesh::test::ConformityReport r = offsetmesh::test::check_conformity(o.aniso.mesh.nodes, o.aniso.mesh.triangles, offsetmesh::test::segments_of(boundary));
+  EXPECT_TRUE(r.ok()) << offsetmesh::test::summary(r);
+  EXPECT_NEAR(r.mesh_area, 1.0, 1e-9);
+  return o;
+}
+
+void expect_unit_mesh_of_the_metric(const Outcome& o) {
+  const MetricQuality& q = o.aniso.metric_quality;
+  EXPECT_GE(q.mean_radius_ratio, 0.9) << q.summary();
+  EXPECT_GE(q.mean_quality, 0.9) << q.summary();
+  EXPECT_GT(q.min_quality, 0.2) << q.summary();
+  // Node count within 25% of the metric's estimate (half its unit triangles).
+  const double nodes = static_cast<double>(o.aniso.mesh.nodes.size()), estimate = 0.5 * o.aniso.estimated_triangles;
+  EXPECT_GT(nodes, 0.75 * estimate) << nodes << " nodes, estimate " << estimate;
+  EXPECT_LT(nodes, 1.25 * estimate) << nodes << " nodes, estimate " << estimate;
+  // Far fewer nodes than the isotropic mesh of the shortest spacing.
+  EXPECT_LT(nodes, 0.35 * static_cast<double>(o.iso.mesh.nodes.size()))
+      << nodes << " anisotropic, " << o.iso.mesh.nodes.size() << " isotropic";
+}
+
+TEST(MetricMesh, BandAcrossTheSquareGivesUnitTrianglesOfTheMetric) { expect_unit_mesh_of_the_metric(mesh_both(0.0)); }
+
+TEST(MetricMesh, RotatedBandGivesUnitTrianglesOfTheMetric) { expect_unit_mesh_of_the_metric(mesh_both(30.0)); }
+
+TEST(MetricMesh, ScalarDensityIsTheIsotropicMetric) {
+  // A scalar density in the anisotropic mode is M = I / h^2: unit triangles of size h.
+  const MetricFunction metric = [](Vec2) { return isotropic_metric(0.05); };
+  DensityField density = sampled_density(metric, 4, 4);
+  density.metric.clear();
+  const BoundaryFile boundary = square_in_metric(metric);
+  Mesh2dOptions options;
+  options.metric = MetricMode::anisotropic;
+  const Mesh2dResult r = mesh_region(boundary, options, &density);
+  const offsetmesh::test::ConformityReport c = offsetmesh::test::check_conformity(r.mesh.nodes, r.mesh.triangles, offsetmesh::test::segments_of(boundary));
+  EXPECT_TRUE(c.ok()) << offsetmesh::test::summary(c);
+  EXPECT_GE(r.metric_quality.mean_radius_ratio, 0.9) << r.metric_quality.summary();
+  EXPECT_NEAR(r.metric_quality.mean_edge_length, 1.0, 0.15) << r.metric_quality.summary();
+}
+
+TEST(MetricMesh, MetricAskingForATrillionNodesIsRefusedByTheGuard) {
+  const MetricFunction metric = [](Vec2) { return Metric{1e12, 0, 1e12}; };  // h = 1e-6
+  const DensityField density = sampled_density(metric, 2, 2);
+  const BoundaryFile boundary = test::square_region(0.1);
+  Mesh2dOptions options;
+  options.metric = MetricMode::anisotropic;
+  try {
+    mesh_region(boundary, options, &density);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--max-nodes"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace offsetmesh::mesh2d
