@@ -264,3 +264,20 @@ TEST(MakefilePipeline, NextIterationWithTheBoundaryAdaptive) {
   EXPECT_GT(boundary_points(w2), boundary_points(w1) + 10) << "BOUNDARY_DENSITY did not refine the boundary";
   EXPECT_NE(read_file_text(base + ".2.log").find("--density"), std::string::npos);
 }
+
+TEST(AdaptDriver, MetricAnisotropicReachesMeshTwoDAndTheDefaultPassesNothing) {
+  // --metric anisotropic is forwarded to mesh2d (and, with a density, to data_input and assess);
+  // the isotropic default adds nothing to any stage's command line.
+  const std::string out = test::scratch_dir("AdaptDriver.Metric");
+  ASSERT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + out + "/aniso' --boundary-resolution 30 --metric anisotropic -v"),
+                              out + "/aniso.log"),
+            0)
+      << read_file_text(out + "/aniso.log");
+  const std::string aniso = read_file_text(out + "/aniso.log");
+  EXPECT_TRUE(contains(aniso, "--metric anisotropic")) << aniso;
+  EXPECT_TRUE(contains(aniso, "in the metric:")) << aniso;
+  EXPECT_TRUE(fs::exists(out + "/aniso/grid.json"));
+  ASSERT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + out + "/iso' --boundary-resolution 30 -v"), out + "/iso.log"), 0);
+  EXPECT_FALSE(contains(read_file_text(out + "/iso.log"), "--metric")) << read_file_text(out + "/iso.log");
+  EXPECT_EQ(test::run_command(adapt("'" + small_case() + "' -o '" + out + "/x' --metric sideways"), out + "/x.log"), 2);
+}

@@ -50,6 +50,8 @@ struct CommandLine {
   CLI::Option* snap_fraction = nullptr;
   CLI::Option* fan_angle = nullptr;
   CLI::Option* fill_min = nullptr;
+  CLI::Option* metric_sweeps = nullptr;
+  CLI::Option* smooth = nullptr;
 };
 
 void add_user_options(CLI::App& app, CommandLine& c) {
@@ -66,11 +68,6 @@ void add_user_options(CLI::App& app, CommandLine& c) {
   app.add_option("--quality", c.quality, "after the CDT: improve (off-centres inside, smoothing; no boundary node added or moved) or paper (the CDT alone)")
       ->check(CLI::IsMember({"improve", "paper"}))
       ->capture_default_str();
-  app.add_option("--metric", c.metric,
-                 "isotropic (the paper's method on the size h) or anisotropic (rows offset, spaced, triangulated and "
-                 "improved in the density's metric; docs/tools/mesh2d.md)")
-      ->check(CLI::IsMember({"isotropic", "anisotropic"}))
-      ->capture_default_str();
   app.add_option("--gradation", o.gradation, "gradation limit g on the density field: |grad h| <= g - 1")
       ->check(CLI::Range(1.0, 100.0))
       ->capture_default_str();
@@ -78,6 +75,10 @@ void add_user_options(CLI::App& app, CommandLine& c) {
 
 void add_size_field_options(CLI::App& app, CommandLine& c) {
   Mesh2dOptions& o = c.options;
+  app.add_option("--metric", c.metric,
+                 "isotropic (the paper's method on the size h) or anisotropic (rows offset, spaced, triangulated and "
+                 "improved in the density's metric; docs/tools/mesh2d.md)")
+      ->check(CLI::IsMember({"isotropic", "anisotropic"}))->capture_default_str()->group(size_field_group);
   app.add_option("--geometry-weight-first", o.geometry_weight_first, "weight Wg of the geometric size on offset layer 1 (h = Wg hg + (1-Wg) hp)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(size_field_group);
   app.add_option("--geometry-weight-later", o.geometry_weight_later, "weight Wg of the geometric size after offset layer 1")
@@ -133,7 +134,10 @@ void add_quality_options(CLI::App& app, CommandLine& c) {
                    ->check(CLI::Range(0, 100)));
   quality_only(app.add_option("--quality-max-inserted", q.max_inserted_fraction, "at most this many off-centres per mesh node")
                    ->check(CLI::Range(0.0, 10.0)));
-  app.add_option("--smooth", c.options.smooth_iterations, "Laplacian smoothing sweeps after the CDT, under either --quality (0 = off; paper 2.9)")
+  c.metric_sweeps = app.add_option("--metric-sweeps", c.options.metric_improvement.sweeps,
+                 "--metric anisotropic: rounds of metric flips and one smoothing sweep in the metric after the CDT (0 = the CDT alone)")
+      ->check(CLI::Range(0, 100))->capture_default_str()->group(quality_group);
+  c.smooth = app.add_option("--smooth", c.options.smooth_iterations, "Laplacian smoothing sweeps after the CDT, under either --quality (0 = off; paper 2.9)")
       ->check(CLI::Range(0, 1000))->capture_default_str()->group(quality_group);
 }
 
@@ -169,6 +173,16 @@ void refuse_options_out_of_mode(const CommandLine& c) {
       if (option->count() > 0)
         throw offsetmesh::UsageError(option->get_name() + " acts only with --quality improve (the default); "
                                      "--quality paper is the CDT alone: leave it out");
+  if (c.metric_sweeps->count() > 0 && o.metric != MetricMode::anisotropic)
+    throw offsetmesh::UsageError("--metric-sweeps acts only with --metric anisotropic; leave it out or add --metric anisotropic");
+  if (o.metric == MetricMode::anisotropic) {
+    std::vector<const CLI::Option*> isotropic_only(c.quality_only.begin(), c.quality_only.end());
+    isotropic_only.push_back(c.smooth);
+    for (const CLI::Option* option : isotropic_only)
+      if (option->count() > 0)
+        throw offsetmesh::UsageError(option->get_name() + " acts only with --metric isotropic (the default); "
+                                     "--metric anisotropic improves the CDT in the metric (--metric-sweeps): leave it out");
+  }
   if (c.fill_min->count() > 0 && o.deployment.fixed_fill_max_edge <= 0)
     throw offsetmesh::UsageError("--fixed-fill-min acts only when the fill between fixed nodes is on; "
                                  "--fixed-fill 0 turns it off: leave one of them out");

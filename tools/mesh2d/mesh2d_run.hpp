@@ -52,6 +52,7 @@ struct Mesh2dOptions {
   double max_nodes = default_max_nodes; // resource guard on the estimated node count
   bool compute_quality = true;          // fill Mesh2dResult::quality (costs about 15% of the run)
   MetricMode metric = MetricMode::isotropic;
+  MetricImprovementOptions metric_improvement;  // --metric anisotropic: flips and smoothing
 };
 
 // Wall-clock seconds per phase, and process CPU seconds for the three compute phases (on a shared

@@ -35,6 +35,7 @@ constexpr int max_bisection_depth = 30;
 constexpr int samples_per_side = 48;
 // Bucket cells at most this many (the cell grows instead).
 constexpr double max_cells = 4.0e6;
+constexpr double max_cells_per_side = 16384;
 
 enum NodeTag : int { tag_deployed = 0, tag_boundary = 1, tag_fixed = 2 };
 
@@ -55,7 +56,7 @@ class NodeBuckets {
  public:
   NodeBuckets(BoundingBox box, double cell) : box_(box) {
     const double w = std::max(box.width(), 1e-300), h = std::max(box.height(), 1e-300);
-    cell_ = std::max(cell, std::sqrt(w * h / max_cells));
+    cell_ = std::max({cell, std::sqrt(w * h / max_cells), std::max(w, h) / max_cells_per_side});
     nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
     ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
     cells_.resize(static_cast<std::size_t>(nx_) * ny_);
@@ -77,8 +78,10 @@ class NodeBuckets {
   }
 
  private:
-  int cx(double x) const { return std::clamp(static_cast<int>(std::floor((x - box_.min.x) / cell_)), 0, nx_ - 1); }
-  int cy(double y) const { return std::clamp(static_cast<int>(std::floor((y - box_.min.y) / cell_)), 0, ny_ - 1); }
+  // Clamped before the conversion (a point far outside the box must not overflow an int).
+  static int cell_index(double v, int n) { return static_cast<int>(std::clamp(std::floor(v), 0.0, static_cast<double>(n - 1))); }
+  int cx(double x) const { return cell_index((x - box_.min.x) / cell_, nx_); }
+  int cy(double y) const { return cell_index((y - box_.min.y) / cell_, ny_); }
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * nx_ + x; }
   BoundingBox box_;
   double cell_ = 1;

@@ -239,6 +239,7 @@ MetricImprovementStats improve_in_metric(RegionMesh& mesh, const MetricField& me
   std::vector<char> movable(mesh.nodes.size(), 0);
   for (std::size_t i = 0; i < movable.size(); ++i)
     movable[i] = mesh.origin[i] != NodeOrigin::boundary && mesh.origin[i] != NodeOrigin::fixed;
+  if (options.sweeps <= 0) return stats;
   Flipper flipper(mesh.nodes, mesh.triangles, metric, mesh.boundary_edges);
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
     stats.flips += flipper.flip_all();

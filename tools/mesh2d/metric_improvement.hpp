@@ -35,7 +35,8 @@ MetricQuality compute_metric_quality(const std::vector<Vec2>& nodes, const std::
                                      const MetricField& metric);
 
 struct MetricImprovementOptions {
-  int sweeps = 6;  // rounds of (flips until none improves, one smoothing sweep), then flips again
+  int sweeps = 6;  // rounds of (flips until none improves, one smoothing sweep), then flips again;
+                   // 0: the CDT as it is
 };
 
 struct MetricImprovementStats {

@@ -46,7 +46,7 @@ Mesh2dResult mesh_region_in_metric(const BoundaryFile& boundary, const Mesh2dOpt
   // 3. The CDT, then flips and smoothing in the metric.
   watch.restart();
   result.mesh = triangulate_region(boundary, nodes, &result.triangulation, QualityOptions{});
-  result.metric_improvement = improve_in_metric(result.mesh, *metric);
+  result.metric_improvement = improve_in_metric(result.mesh, *metric, options.metric_improvement);
   result.times.triangulate_s = watch.wall_s();
   result.times.triangulate_cpu_s = watch.cpu_s();
   log_verbose(label + ": in the metric: " + std::to_string(result.metric_improvement.flips) + " flips, " +

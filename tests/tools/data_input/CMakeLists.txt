@@ -9,5 +9,6 @@ offsetmesh_add_test(data_input_test
     data_input_cli_test.cpp
     wedge_spacing_test.cpp
     boundary_resampling_test.cpp
+    metric_resampling_test.cpp
   LIBS data_input_lib)
 add_subdirectory(imports)

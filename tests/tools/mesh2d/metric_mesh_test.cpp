@@ -7,11 +7,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <sstream>
 
 #include "libcommon/error.hpp"
 #include "libcommon/metric.hpp"
 #include "tests/support/mesh_conformity.hpp"
+#include "tests/support/test_paths.hpp"
 #include "tests/tools/mesh2d/test_regions.hpp"
 #include "tools/mesh2d/mesh2d_run.hpp"
 
@@ -143,6 +147,22 @@ TEST(MetricMesh, MetricAskingForATrillionNodesIsRefusedByTheGuard) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--max-nodes"), std::string::npos) << e.what();
   }
+}
+
+TEST(MetricMesh, ToolRefusesATrillionNodeMetricWithExit1AndWritesNothing) {
+  using offsetmesh::test::run_command;
+  using offsetmesh::test::tool;
+  const std::string dir = offsetmesh::test::scratch_dir("mesh2d_metric_guard");
+  write_boundary_file(dir + "/b.json", test::square_region(0.1));
+  write_density_file(dir + "/metric.json", sampled_density([](Vec2) { return Metric{1e12, 0, 1e12}; }, 2, 2));
+  const std::string base = tool("mesh2d") + " " + dir + "/b.json -o " + dir + "/m.json --density " + dir + "/metric.json";
+  EXPECT_EQ(run_command(base + " --metric anisotropic", dir + "/log.txt"), 1);
+  std::ifstream in(dir + "/log.txt");
+  std::stringstream log;
+  log << in.rdbuf();
+  EXPECT_NE(log.str().find("--max-nodes"), std::string::npos) << log.str();
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m.json"));
+  EXPECT_EQ(run_command(base + " --metric sideways", dir + "/log.txt"), 2);
 }
 
 }  // namespace
