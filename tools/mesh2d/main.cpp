@@ -17,7 +17,7 @@
 //   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v --density out/plate/density.json --gradation 1.3
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --size-expr "0.005 + 0.1*x" --placement paper
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --quality paper
-//   mesh2d region-1.boundary.json -o region-1.mesh.json --density metric.json --metric anisotropic -v
+//   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v --density out/plate/density.json --metric anisotropic
 #include <cstdio>
 #include <string>
 #include <vector>

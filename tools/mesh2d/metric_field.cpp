@@ -19,9 +19,13 @@ constexpr double max_estimate_samples = 4.0e6;
 MetricField::MetricField(const DensityField& density, std::optional<double> max_size) : max_size_(max_size) {
   require(!density.nodes.empty() && density.nodes.size() == density.h.size(), "density field: no nodes or no sizes");
   locator_ = std::make_unique<P1SizeField>(density.nodes, density.triangles, density.h);
-  nodal_.reserve(density.nodes.size());
-  for (std::size_t i = 0; i < density.nodes.size(); ++i)
-    nodal_.push_back(density.anisotropic() ? density.metric[i] : isotropic_metric(density.h[i]));
+  // A scalar density: h interpolated as the isotropic mode does, then I / h^2 (P1 on 1/h^2 would
+  // pull the size towards the finest node of each triangle).
+  if (!density.anisotropic()) {
+    size_ = locator_.get();
+    return;
+  }
+  nodal_ = density.metric;
 }
 
 MetricField::MetricField(const SizeField& size, std::optional<double> max_size) : size_(&size), max_size_(max_size) {}

@@ -13,8 +13,8 @@
 
 namespace offsetmesh::mesh2d {
 
-// M at any point: P1 per component on a density's triangulation (the tensor form as given, the
-// scalar form as M = I / h^2), located as mesh2d locates h (P1SizeField::locate: the nearest
+// M at any point: P1 per component on a density's triangulation (the tensor form; the scalar form
+// as M = I / h^2 of its P1 h, as the isotropic mode interpolates it), located as mesh2d locates h (P1SizeField::locate: the nearest
 // point of the nearest triangle outside), or I / hg^2 from the geometric field alone. A cap on the
 // spacing (the boundary file's max_size) raises the small eigenvalue to 1 / max_size^2.
 class MetricField {
@@ -28,7 +28,7 @@ class MetricField {
 
  private:
   Metric capped(Metric m) const;
-  std::unique_ptr<P1SizeField> locator_;  // the density's triangulation (values unused)
+  std::unique_ptr<P1SizeField> locator_;  // the density's triangulation (and h, for a scalar density)
   std::vector<Metric> nodal_;
   const SizeField* size_ = nullptr;       // the isotropic source, when no density
   std::optional<double> max_size_;
