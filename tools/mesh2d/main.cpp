@@ -17,6 +17,7 @@
 //   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v --density out/plate/density.json --gradation 0.3
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --size-expr "0.005 + 0.1*x" --placement paper
 //   mesh2d region-1.boundary.json -o region-1.mesh.json --quality paper
+//   mesh2d out/plate/regions/region-1.boundary.json -o out/plate/regions/region-1.mesh.json -v --density out/plate/density.json --metric anisotropic
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -49,11 +50,14 @@ struct CommandLine {
   std::string placement = options.deployment.placement == Placement::staggered ? "staggered" : "paper";
   std::string quality = options.quality.improve ? "improve" : "paper";
   std::string boundary_grading = options.boundary_grading ? "on" : "off";
+  std::string metric = "isotropic";
   std::vector<CLI::Option*> quality_only;
   CLI::Option* snap_fraction = nullptr;
   CLI::Option* fan_angle = nullptr;
   CLI::Option* edge_weight = nullptr;
   CLI::Option* fill_min = nullptr;
+  CLI::Option* metric_sweeps = nullptr;
+  CLI::Option* smooth = nullptr;
 };
 
 void add_user_options(CLI::App& app, CommandLine& c) {
@@ -79,6 +83,10 @@ void add_user_options(CLI::App& app, CommandLine& c) {
 
 void add_size_field_options(CLI::App& app, CommandLine& c) {
   Mesh2dOptions& o = c.options;
+  app.add_option("--metric", c.metric,
+                 "isotropic (the paper's method on the size h) or anisotropic (rows offset, spaced, triangulated and "
+                 "improved in the density's metric; docs/tools/mesh2d.md)")
+      ->check(CLI::IsMember({"isotropic", "anisotropic"}))->capture_default_str()->group(size_field_group);
   app.add_option("--geometry-weight-first", o.geometry_weight_first, "weight Wg of the geometric size on offset layer 1 (h = Wg hg + (1-Wg) hp)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(size_field_group);
   app.add_option("--geometry-weight-later", o.geometry_weight_later, "weight Wg of the geometric size after offset layer 1")
@@ -136,7 +144,10 @@ void add_quality_options(CLI::App& app, CommandLine& c) {
                    ->check(CLI::Range(0, 100)));
   quality_only(app.add_option("--quality-max-inserted", q.max_inserted_fraction, "at most this many off-centres per mesh node")
                    ->check(CLI::Range(0.0, 10.0)));
-  app.add_option("--smooth", c.options.smooth_iterations, "Laplacian smoothing sweeps after the CDT, under either --quality (0 = off; paper 2.9)")
+  c.metric_sweeps = app.add_option("--metric-sweeps", c.options.metric_improvement.sweeps,
+                 "--metric anisotropic: rounds of metric flips and one smoothing sweep in the metric after the CDT (0 = the CDT alone)")
+      ->check(CLI::Range(0, 100))->capture_default_str()->group(quality_group);
+  c.smooth = app.add_option("--smooth", c.options.smooth_iterations, "Laplacian smoothing sweeps after the CDT, under either --quality (0 = off; paper 2.9)")
       ->check(CLI::Range(0, 1000))->capture_default_str()->group(quality_group);
 }
 
@@ -159,6 +170,7 @@ void apply_modes(CommandLine& c, const offsetmesh::CommonOptions& common) {
     offsetmesh::log_warning("--gradation " + offsetmesh::number_text(o.gradation) +
                             " is a slope |grad h| <= s (neighbours up to " + offsetmesh::number_text(1 + o.gradation) +
                             " times larger); a growth factor g per edge is --gradation g-1, e.g. 1.2 -> 0.2");
+  o.metric = c.metric == "anisotropic" ? MetricMode::anisotropic : MetricMode::isotropic;
 }
 
 void refuse_options_out_of_mode(const CommandLine& c) {
@@ -178,6 +190,16 @@ void refuse_options_out_of_mode(const CommandLine& c) {
       if (option->count() > 0)
         throw offsetmesh::UsageError(option->get_name() + " acts only with --quality improve (the default); "
                                      "--quality paper is the CDT alone: leave it out");
+  if (c.metric_sweeps->count() > 0 && o.metric != MetricMode::anisotropic)
+    throw offsetmesh::UsageError("--metric-sweeps acts only with --metric anisotropic; leave it out or add --metric anisotropic");
+  if (o.metric == MetricMode::anisotropic) {
+    std::vector<const CLI::Option*> isotropic_only(c.quality_only.begin(), c.quality_only.end());
+    isotropic_only.push_back(c.smooth);
+    for (const CLI::Option* option : isotropic_only)
+      if (option->count() > 0)
+        throw offsetmesh::UsageError(option->get_name() + " acts only with --metric isotropic (the default); "
+                                     "--metric anisotropic improves the CDT in the metric (--metric-sweeps): leave it out");
+  }
   if (c.fill_min->count() > 0 && o.deployment.fixed_fill_max_edge <= 0)
     throw offsetmesh::UsageError("--fixed-fill-min acts only when the fill between fixed nodes is on; "
                                  "--fixed-fill 0 turns it off: leave one of them out");
@@ -198,6 +220,7 @@ void log_result(const Mesh2dResult& r, const Mesh2dOptions& o) {
                 r.deployment.fixed_fill_points);
   offsetmesh::log_verbose(line);
   if (o.compute_quality) offsetmesh::log_verbose(r.quality.summary());
+  if (o.metric == MetricMode::anisotropic) offsetmesh::log_verbose(r.metric_quality.summary());
 }
 
 }  // namespace
