@@ -7,6 +7,8 @@ add_library(assess_lib
   exact_error.cpp
   gradient_size.cpp
   grid_fields.cpp
+  hessian_recovery.cpp
+  hessian_size.cpp
   size_gradation.cpp
   zz_estimator.cpp
 )

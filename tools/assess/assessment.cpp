@@ -18,6 +18,7 @@
 #include "tools/assess/density_transfer.hpp"
 #include "tools/assess/exact_error.hpp"
 #include "tools/assess/grid_fields.hpp"
+#include "tools/assess/hessian_size.hpp"
 #include "tools/assess/size_gradation.hpp"
 #include "tools/assess/zz_estimator.hpp"
 
@@ -26,10 +27,18 @@ namespace offsetmesh::assess {
 Criterion parse_criterion(const std::string& name) {
   if (name == "gradient") return Criterion::gradient;
   if (name == "zz") return Criterion::zz;
-  throw UsageError("--criterion must be gradient or zz (got '" + name + "')");
+  if (name == "hessian") return Criterion::hessian;
+  throw UsageError("--criterion must be gradient, zz or hessian (got '" + name + "')");
 }
 
-std::string criterion_name(Criterion criterion) { return criterion == Criterion::gradient ? "gradient" : "zz"; }
+std::string criterion_name(Criterion criterion) {
+  switch (criterion) {
+    case Criterion::gradient: return "gradient";
+    case Criterion::zz: return "zz";
+    case Criterion::hessian: return "hessian";
+  }
+  return "gradient";
+}
 
 
 AssessResult assess_solution(const Grid& grid, const Solution& solution, const SystemFile& system,
@@ -50,6 +59,10 @@ AssessResult assess_solution(const Grid& grid, const Solution& solution, const S
 
   AssessResult result;
   result.criterion = options.criterion;
+  result.metric = options.metric;
+  const bool anisotropic = options.metric == MetricForm::anisotropic;
+  require(!anisotropic || options.criterion == Criterion::hessian,
+          where + ": --metric anisotropic derives the metric from the recovered Hessian (--criterion hessian)");
   result.norm = options.norm;
   result.nodes = grid.nodes.size();
   result.triangles = grid.triangles.size();
@@ -67,6 +80,7 @@ AssessResult assess_solution(const Grid& grid, const Solution& solution, const S
 
   // 3. The size the physics asks for.
   std::vector<double> h;
+  std::vector<Metric> metric;  // --metric anisotropic
   const ZzEstimate estimate = zz_estimate(grid, step.T);
   result.error_estimate = estimate.gradient_norm > 0 ? estimate.total / estimate.gradient_norm : 0.0;
   if (options.criterion == Criterion::gradient) {
@@ -74,6 +88,29 @@ AssessResult assess_solution(const Grid& grid, const Solution& solution, const S
                                  std::to_string(system.physics_resolution) +
                                  "); set physics_resolution in the problem or pass --physics-resolution");
     h = gradient_size(grad, result.target_change, limits);
+  } else if (options.criterion == Criterion::hessian) {
+    HessianTarget target;
+    target.relative_error = options.target_error;
+    target.nodes = options.target_nodes;
+    if (!target.relative_error && !target.nodes) target.nodes = static_cast<long>(grid.nodes.size());
+    require(!(target.relative_error && target.nodes), where + ": give only one of --target-nodes and --target-error");
+    HessianSizing sizing;
+    sizing.limits = limits;
+    sizing.anisotropic = anisotropic;
+    sizing.max_anisotropy = anisotropic ? options.max_anisotropy.value_or(default_max_anisotropy) : 1.0;
+    require(sizing.max_anisotropy >= 1, where + ": --max-anisotropy must be >= 1");
+    metric = hessian_metric(grid, recovered_hessians(grid, step.T), estimate, target, sizing, where);
+    if (anisotropic) {
+      limit_metric_gradation(grid, metric, limits.gradation);
+      h.resize(metric.size());
+      for (std::size_t i = 0; i < metric.size(); ++i) {
+        h[i] = shortest_spacing(metric[i]);
+        result.max_anisotropy_reached = std::max(result.max_anisotropy_reached, longest_spacing(metric[i]) / h[i]);
+      }
+    } else {
+      for (const Metric& m : metric) h.push_back(1 / std::sqrt(m.m11));
+      metric.clear();
+    }
   } else {
     ZzTarget target;
     target.relative_error = options.target_error;
@@ -82,14 +119,31 @@ AssessResult assess_solution(const Grid& grid, const Solution& solution, const S
     require(!(target.relative_error && target.nodes), where + ": give only one of --target-nodes and --target-error");
     h = zz_size(grid, estimate, target, limits);
   }
-  limit_gradation(grid, h, limits.gradation);
+  if (!anisotropic) limit_gradation(grid, h, limits.gradation);
 
-  // 4. Convergence against the previous density, interpolated onto this grid.
+  // 4. Convergence against the previous density, interpolated onto this grid. A metric compares
+  // both of its spacings, the shortest and the longest, each as a scalar size; the change is the
+  // larger of the two (an isotropic previous density has both equal to its h).
   std::optional<std::vector<double>> h_previous;
   if (previous) h_previous = transfer_density(*previous, grid.nodes);
-  const auto decision = decide_convergence(h, h_previous, lumped_node_areas(grid, areas), options.norm, options.tolerance);
+  const auto node_areas = lumped_node_areas(grid, areas);
+  auto decision = decide_convergence(h, h_previous, node_areas, options.norm, options.tolerance);
+  if (anisotropic) {
+    std::vector<double> h_long(metric.size());
+    for (std::size_t i = 0; i < metric.size(); ++i) h_long[i] = longest_spacing(metric[i]);
+    std::optional<std::vector<double>> long_previous;
+    if (previous) {
+      DensityField longest = *previous;
+      for (std::size_t i = 0; i < longest.metric.size(); ++i) longest.h[i] = longest_spacing(longest.metric[i]);
+      long_previous = transfer_density(longest, grid.nodes);
+    }
+    const auto long_decision = decide_convergence(h_long, long_previous, node_areas, options.norm, options.tolerance);
+    decision.converged = decision.converged && long_decision.converged;
+    if (decision.size_change && long_decision.size_change)
+      decision.size_change = std::max(*decision.size_change, *long_decision.size_change);
+  }
   result.converged = decision.converged;
-  if (options.criterion == Criterion::zz && options.target_error)
+  if (options.criterion != Criterion::gradient && options.target_error)
     result.converged = result.converged && error_target_met(result.error_estimate, *options.target_error);
   result.size_change = decision.size_change;
 
@@ -109,6 +163,7 @@ AssessResult assess_solution(const Grid& grid, const Solution& solution, const S
   result.density.nodes = grid.nodes;
   result.density.triangles = grid.triangles;
   result.density.h = std::move(h);
+  result.density.metric = std::move(metric);
   return result;
 }
 
@@ -130,6 +185,10 @@ std::string result_json_line(const AssessResult& result) {
       {"error_estimate", result.error_estimate},
   };
   if (result.exact_error) line["exact_error"] = *result.exact_error;
+  if (result.metric == MetricForm::anisotropic) {
+    line["metric"] = "anisotropic";
+    line["anisotropy_max"] = result.max_anisotropy_reached;
+  }
   return line.dump();
 }
 

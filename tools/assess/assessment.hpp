@@ -19,9 +19,16 @@ namespace offsetmesh::assess {
 enum class Criterion {
   gradient,  // the paper's: hp = dT* / |grad T|
   zz,        // Zienkiewicz-Zhu error equidistribution
+  hessian,   // the H1-optimal size from the recovered Hessian (hessian_size.hpp)
 };
 
-// "gradient" or "zz"; throws UsageError otherwise.
+// The form of the density written: a scalar size (the paper's) or a metric tensor per node.
+enum class MetricForm {
+  isotropic,
+  anisotropic,  // from the recovered Hessian; implies the hessian criterion
+};
+
+// "gradient", "zz" or "hessian"; throws UsageError otherwise.
 Criterion parse_criterion(const std::string& name);
 std::string criterion_name(Criterion criterion);
 
@@ -35,7 +42,9 @@ struct AssessOptions {
   std::optional<double> min_size, max_size, gradation;  // defaults: size_gradation.hpp
   double tolerance = default_convergence_tolerance;
   ChangeNorm norm = ChangeNorm::l2;
-  // zz only, at most one; with neither, the next mesh keeps the current node count.
+  MetricForm metric = MetricForm::isotropic;
+  std::optional<double> max_anisotropy;   // --metric anisotropic: default hessian_size.hpp
+  // zz and hessian only, at most one; with neither, the next mesh keeps the current node count.
   std::optional<long> target_nodes;
   std::optional<double> target_error;
   std::optional<double> contour_interval;  // default: dT* (one isoline per target change per element)
@@ -47,6 +56,8 @@ struct AssessResult {
   std::optional<double> size_change;      // none without a previous density
   ChangeNorm norm = ChangeNorm::l2;
   Criterion criterion = Criterion::gradient;
+  MetricForm metric = MetricForm::isotropic;
+  double max_anisotropy_reached = 1;      // anisotropic: largest longest / shortest spacing
   ValueChangeStatistics dT;               // per-element temperature change on the current grid
   double target_change = 0;               // dT*, 0 when the run has no physics resolution
   double contour_interval = 0;

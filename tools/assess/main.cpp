@@ -31,18 +31,20 @@
 #include <string>
 
 #include "libcommon/cli.hpp"
+#include "libcommon/error.hpp"
 #include "tools/assess/assessment.hpp"
 
 int main(int argc, char** argv) {
   using namespace offsetmesh;
   assess::AssessPaths paths;
   assess::AssessOptions options;
-  std::string previous, criterion = "gradient", norm = "l2";
+  std::string previous, criterion = "gradient", norm = "l2", metric = "isotropic";
   int physics_resolution = 0;
-  double min_size = 0, max_size = 0, gradation = 0, target_error = 0, contour_interval = 0;
+  double min_size = 0, max_size = 0, gradation = 0, target_error = 0, contour_interval = 0, max_anisotropy = 0;
   long target_nodes = 0;
   CLI::Option *previous_opt = nullptr, *resolution_opt = nullptr, *min_opt = nullptr, *max_opt = nullptr,
-              *gradation_opt = nullptr, *nodes_opt = nullptr, *error_opt = nullptr, *interval_opt = nullptr;
+              *gradation_opt = nullptr, *nodes_opt = nullptr, *error_opt = nullptr, *interval_opt = nullptr,
+              *criterion_opt = nullptr, *anisotropy_opt = nullptr;
 
   const int status = run_tool(
       argc, argv, "assess", "Mesh assessment: the physics size field for the next mesh, convergence, contours",
@@ -55,7 +57,11 @@ int main(int argc, char** argv) {
         app.add_option("solution", paths.solution, "solution file (W/solution.json)")->required();
         app.add_option("system", paths.system, "system file (W/system.json)")->required();
         previous_opt = app.add_option("--previous", previous, "the previous iteration's density.json");
-        app.add_option("--criterion", criterion, "gradient (the paper's) or zz")->check(CLI::IsMember({"gradient", "zz"}));
+        criterion_opt = app.add_option("--criterion", criterion, "gradient (the paper's), zz or hessian (the H1-optimal size from the recovered Hessian)")
+                            ->check(CLI::IsMember({"gradient", "zz", "hessian"}));
+        app.add_option("--metric", metric, "isotropic (a size per node) or anisotropic (a metric tensor per node from the "
+                                           "recovered Hessian; implies --criterion hessian)")
+            ->check(CLI::IsMember({"isotropic", "anisotropic"}));
         resolution_opt = app.add_option("--physics-resolution", physics_resolution,
                                         "elements along the solution range (overrides the system file)")
                              ->check(CLI::PositiveNumber);
@@ -74,12 +80,16 @@ int main(int argc, char** argv) {
                                        "(weighted by the node count; notices refinement at a singular corner)")
             ->check(CLI::IsMember({"l2", "linf", "nodes"}))
             ->group("Convergence");
-        nodes_opt = app.add_option("--target-nodes", target_nodes, "zz: node count of the next mesh")
+        nodes_opt = app.add_option("--target-nodes", target_nodes, "zz, hessian: node count of the next mesh")
                         ->check(CLI::PositiveNumber)
-                        ->group("ZZ criterion (--criterion zz)");
-        error_opt = app.add_option("--target-error", target_error, "zz: relative energy error of the next mesh")
+                        ->group("Targets (--criterion zz or hessian)");
+        error_opt = app.add_option("--target-error", target_error, "zz, hessian: relative energy error of the next mesh")
                         ->check(CLI::PositiveNumber)
-                        ->group("ZZ criterion (--criterion zz)");
+                        ->group("Targets (--criterion zz or hessian)");
+        anisotropy_opt = app.add_option("--max-anisotropy", max_anisotropy,
+                                        "--metric anisotropic: largest ratio of a metric's longest to shortest spacing (default 20)")
+                             ->check(CLI::Range(1.0, 1e6))
+                             ->group("Size field");
         nodes_opt->excludes(error_opt);
         app.add_flag("!--no-pictures", paths.write_pictures,
                      "write density.json only: no contours.png, no density.png (an earlier run's are removed)");
@@ -91,7 +101,17 @@ int main(int argc, char** argv) {
       [&](const CommonOptions& common) {
         paths.output_dir = common.output;
         if (previous_opt->count()) paths.previous = previous;
+        options.metric = metric == "anisotropic" ? assess::MetricForm::anisotropic : assess::MetricForm::isotropic;
+        if (options.metric == assess::MetricForm::anisotropic && !criterion_opt->count()) criterion = "hessian";
+        if (anisotropy_opt->count()) {
+          if (options.metric != assess::MetricForm::anisotropic)
+            throw UsageError("--max-anisotropy needs --metric anisotropic");
+          options.max_anisotropy = max_anisotropy;
+        }
         options.criterion = assess::parse_criterion(criterion);
+        if (options.metric == assess::MetricForm::anisotropic && options.criterion != assess::Criterion::hessian)
+          throw UsageError("--metric anisotropic derives the metric from the recovered Hessian: use it with --criterion "
+                           "hessian (or no --criterion), not " + criterion);
         options.norm = assess::parse_change_norm(norm);
         if (resolution_opt->count()) options.physics_resolution = physics_resolution;
         if (min_opt->count()) options.min_size = min_size;
