@@ -19,8 +19,11 @@ of equal k = 1, so u does not change; and
   kjump      u = a(x) atan(50 (y - 0.5)), a(x) = min(x, 0.5) + max(x - 0.5, 0) / 10, on (0,1)^2 with
              k = 1 for x < 0.5 and k = 10 for x > 0.5 (interface x = 0.5; u and the flux continuous).
 
-Modes: offsetmesh scripts/adapt --criterion gradient (the paper's, physics resolution 10) and
---criterion zz --target-nodes N; FreeFem adaptmesh iso and aniso (err = E), both from a uniform
+Modes (--modes): offsetmesh scripts/adapt --criterion gradient (the paper's, physics resolution 10),
+--criterion zz --target-nodes N, --criterion hessian --target-nodes N (while scripts/adapt does not
+offer hessian, through a tool folder whose assess turns the driver's `--criterion zz` into hessian)
+and --metric anisotropic --target-nodes N (where scripts/adapt has --metric; --adapt names another
+scripts/adapt); FreeFem adaptmesh iso and aniso (err = E), both from a uniform
 start at h0 = extent / 20, for the same number of solve-adapt iterations (4 by default).
 Error: the relative H1-seminorm error ||grad(u - u_h)|| / ||grad u||, both sides by the same rule
 (degree-5 quadrature, grad u by central differences of step 1e-6 x extent; assess's exact-error
@@ -111,9 +114,46 @@ def problem_json(name, p, with_cut):
     return doc
 
 
+ADAPT = os.path.join(ROOT, "scripts", "adapt")
+
+
+def adapt_help():
+    return subprocess.run([sys.executable, ADAPT, "--help"], capture_output=True, text=True).stdout
+
+
+def adapt_accepts(choice):
+    """Whether scripts/adapt's --criterion takes `choice` (hessian is assess's; the driver may lag)."""
+    return re.search(r"--criterion \{[^}]*\b%s\b" % choice, adapt_help()) is not None
+
+
+def hessian_bin(bindir, work, extra, mesh2d_extra=""):
+    """A tool folder whose assess turns scripts/adapt's `--criterion zz` into `--criterion hessian`
+    (plus `extra` options): the hessian criterion through a driver that does not offer it yet."""
+    folder = os.path.join(work, "bin-hessian")
+    os.makedirs(folder, exist_ok=True)
+    for name in ("data_input", "pre_process", "post_process", "fem2d") + (() if mesh2d_extra else ("mesh2d",)):
+        link = os.path.join(folder, name)
+        if os.path.lexists(link):
+            os.remove(link)
+        os.symlink(os.path.abspath(os.path.join(bindir, name)), link)
+    wrapper = os.path.join(folder, "assess")
+    with open(wrapper, "w") as f:
+        f.write("#!/bin/bash\nargs=()\nfor a in \"$@\"; do [ \"$a\" = zz ] && a=hessian; args+=(\"$a\"); done\n"
+                "exec %s \"${args[@]}\" %s\n" % (os.path.abspath(os.path.join(bindir, "assess")), extra))
+    os.chmod(wrapper, 0o755)
+    if mesh2d_extra:
+        wrapper = os.path.join(folder, "mesh2d")
+        if os.path.lexists(wrapper):
+            os.remove(wrapper)
+        with open(wrapper, "w") as f:
+            f.write("#!/bin/bash\nexec %s \"$@\" %s\n" % (os.path.abspath(os.path.join(bindir, "mesh2d")), mesh2d_extra))
+        os.chmod(wrapper, 0o755)
+    return folder
+
+
 def run_offsetmesh(bindir, problem_path, out, options):
     env = dict(os.environ, OFFSETMESH_BIN=bindir)
-    cmd = [sys.executable, os.path.join(ROOT, "scripts", "adapt"), problem_path, "-o", out, "-q", "--force", "-j", "1",
+    cmd = [sys.executable, ADAPT, problem_path, "-o", out, "-q", "--force", "-j", "1",
            "--boundary-resolution", "20"] + options
     subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     report = json.load(open(os.path.join(out, "report.json")))
@@ -170,6 +210,7 @@ def run_freefem(p, with_cut, iso, err, iterations, work, tag):
 
 
 def main():
+    global ADAPT
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "bin"))
     ap.add_argument("--work", default=os.path.join(ROOT, "out", "adapt-vs-bamg"))
@@ -177,9 +218,19 @@ def main():
     ap.add_argument("--target-nodes", type=int, default=2000, help="offsetmesh zz: node count")
     ap.add_argument("--err", type=float, default=0.01, help="adaptmesh err (iso and aniso)")
     ap.add_argument("--iterations", type=int, default=4, help="solve-adapt iterations, both tools")
+    ap.add_argument("--modes", default="paper,zz,hessian,aniso",
+                    help="offsetmesh modes to run: paper, zz, hessian, aniso (--metric anisotropic, where scripts/adapt has it)")
+    ap.add_argument("--adapt", default=ADAPT, help="the scripts/adapt to run (default this checkout's)")
+    ap.add_argument("--mesh2d-extra", default="", help="more mesh2d options for the hessian mode (e.g. --gradation 1.8)")
+    ap.add_argument("--assess-extra", default="", help="more assess options for the hessian mode (e.g. --gradation 0.8)")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     names = [n for n in args.problems.split(",") if n]
+    modes = [m for m in args.modes.split(",") if m]
+    ADAPT = os.path.abspath(args.adapt)
+    if "aniso" in modes and "--metric" not in adapt_help():
+        print("scripts/adapt has no --metric here: no anisotropic offsetmesh rows", file=sys.stderr)
+        modes.remove("aniso")
     for n in names:
         if n not in PROBLEMS:
             ap.error("unknown problem '%s' (known: %s)" % (n, ", ".join(PROBLEMS)))
@@ -194,10 +245,23 @@ def main():
         its = ["--max-iterations", str(args.iterations), "--tolerance", "1e-6"]
         rows = [("BAMG iso", run_freefem(p, with_cut, True, args.err, args.iterations, args.work, tag + "-iso")),
                 ("BAMG iso err/4", run_freefem(p, with_cut, True, args.err / 4, args.iterations, args.work, tag + "-iso4")),
-                ("BAMG aniso", run_freefem(p, with_cut, False, args.err, args.iterations, args.work, tag + "-aniso")),
-                ("offsetmesh paper", run_offsetmesh(args.bin, path, os.path.join(args.work, tag + "-paper"), its)),
-                ("offsetmesh zz", run_offsetmesh(args.bin, path, os.path.join(args.work, tag + "-zz"),
-                                                 its + ["--criterion", "zz", "--target-nodes", str(args.target_nodes)]))]
+                ("BAMG aniso", run_freefem(p, with_cut, False, args.err, args.iterations, args.work, tag + "-aniso"))]
+        target = ["--target-nodes", str(args.target_nodes)]
+        if "paper" in modes:
+            rows.append(("offsetmesh paper", run_offsetmesh(args.bin, path, os.path.join(args.work, tag + "-paper"), its)))
+        if "zz" in modes:
+            rows.append(("offsetmesh zz", run_offsetmesh(args.bin, path, os.path.join(args.work, tag + "-zz"),
+                                                         its + ["--criterion", "zz"] + target)))
+        if "hessian" in modes:
+            if adapt_accepts("hessian") and not args.assess_extra and not args.mesh2d_extra:
+                bindir, criterion = args.bin, "hessian"
+            else:
+                bindir, criterion = hessian_bin(args.bin, args.work, args.assess_extra, args.mesh2d_extra), "zz"
+            rows.append(("offsetmesh hessian", run_offsetmesh(bindir, path, os.path.join(args.work, tag + "-hessian"),
+                                                              its + ["--criterion", criterion] + target)))
+        if "aniso" in modes:
+            rows.append(("offsetmesh aniso", run_offsetmesh(args.bin, path, os.path.join(args.work, tag + "-aniso"),
+                                                            its + ["--metric", "anisotropic"] + target)))
         (n1, e1), (n2, e2) = [(rows[i][1]["nodes"], rows[i][1]["error"]) for i in (0, 1)]
         # e = C N^-rate through BAMG iso's two points; the nodes it needs for error e: N1 (e1 / e)^(1/rate).
         rate = math.log(e1 / e2) / math.log(n2 / n1) if n1 != n2 and e1 != e2 else 0.5

@@ -4,21 +4,29 @@
 //   length for the next mesh (the current grid becomes the next background mesh), say whether the
 //   adaptive loop has converged, and draw the temperature contours.
 //   Criteria: `gradient` (default, the paper's: dT* = (max T - min T) / R per element,
-//   hp = dT* / |grad T|) or `zz` (Zienkiewicz-Zhu error equidistribution for a target node count
-//   or error). Sizes are clamped to [--min-size, --max-size] (defaults extent/1000, extent/4) and
-//   gradation-limited (--gradation, default 0.5: h_j <= h_i + 0.5 |x_i - x_j|).
+//   hp = dT* / |grad T|), `zz` (Zienkiewicz-Zhu error equidistribution for a target node count
+//   or error) or `hessian` (the H1-optimal size h^2 = 1 / (c tr|H|) from the Hessian recovered by
+//   quadratic least squares, c from the target node count or error). --metric anisotropic writes a
+//   metric tensor per node instead, M = c (l1 / l2)^(1/4) |H| (the H1-optimal metric; l1 >= l2 the
+//   eigenvalues of |H|), its ratio of spacings at most --max-anisotropy (default 20). Sizes
+//   (spacings) are clamped to [--min-size, --max-size] (defaults extent/1000, extent/4) and
+//   gradation-limited (--gradation, default 0.5: h_j <= h_i + 0.5 |x_i - x_j|; for a metric, each
+//   spacing of M_i grows by 0.5 |x_i - x_j| towards x_j and M_j is intersected with it).
 //   Converged when the new size differs from --previous (interpolated onto this grid) by less than
 //   --tolerance (default 0.1) in --norm (default l2, area-weighted, relative; linf; nodes:
 //   weighted by the node count, for zz at a singularity); with --target-error E, also only once
-//   the estimated error is within 15% of E.
+//   the estimated error is within 15% of E. A metric compares both spacings (shortest and longest)
+//   and takes the larger change.
 // Reads: W/grid.json (Grid), W/solution.json (Solution, the last time step), W/system.json
 //   (SystemFile: physics_resolution, exact), optionally PREV/density.json (DensityField).
-// Writes: W/density.json (DensityField: h at the current grid's nodes), W/contours.png (mesh,
+// Writes: W/density.json (DensityField: h at the current grid's nodes, or with --metric anisotropic
+//   the tensor form: a metric [m11, m12, m22] per node), W/contours.png (mesh,
 //   materials shaded, isolines every --contour-interval, default dT*), W/density.png (h filled);
 //   --no-pictures: density.json only (a loop's intermediate iterations need nothing else);
 //   one JSON line on stdout: {"converged", "size_change", "norm", "dT_max", "dT_mean", "dT_p95",
 //   "dT_cv", "dT_target", "nodes", "triangles", "h_min", "h_max", "criterion", "error_estimate",
-//   ["exact_error"]}, where dT is the per-element temperature change (max - min nodal T).
+//   ["exact_error"], ["metric", "anisotropy_max"] (anisotropic only)}, where dT is the
+//   per-element temperature change (max - min nodal T).
 // Exit status: 0 it ran (converged or not: the verdict is "converged" in the JSON line and the
 //   loop's driver reads it there, so a `set -e` script can run one iteration by hand), 1 bad
 //   input or failed computation, 2 usage.
@@ -26,6 +34,7 @@
 //   assess W/grid.json W/solution.json W/system.json -o W
 //   assess W2/grid.json W2/solution.json W2/system.json -o W2 --previous W/density.json
 //   assess W/grid.json W/solution.json W/system.json -o W --criterion zz --target-nodes 20000
+//   assess W/grid.json W/solution.json W/system.json -o W --metric anisotropic --target-error 0.05
 #include <iostream>
 #include <optional>
 #include <string>

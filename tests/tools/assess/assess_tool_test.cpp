@@ -16,6 +16,7 @@
 #include "libcommon/json_file.hpp"
 #include "tests/support/test_paths.hpp"
 #include "tests/tools/assess/structured_grid.hpp"
+#include "tools/assess/assessment.hpp"
 #include "tools/assess/grid_fields.hpp"
 
 namespace offsetmesh::assess {
@@ -190,6 +191,70 @@ TEST(AssessTool, BlockedOutputLeavesNoMixedSet) {
   EXPECT_TRUE(fs::is_directory(out + "/density.png"));
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
+
+// --metric anisotropic writes the tensor form, which the formats reader takes back with the same
+// metric as the computation and its isotropic view h = the shortest spacing; a second iteration
+// compares both spacings. Bad targets: an unreachable node count (1e12 at the default minimum size)
+// and an error target <= 0 name the option and write nothing.
+TEST(AssessTool, AnisotropicMetricRoundTripAndBadTargets) {
+  const Case c = write_case("assess_anisotropic");
+  const std::string out = c.dir + "/A";
+  ASSERT_EQ(run_command(inputs(c) + " -o " + out + " -q --no-pictures --metric anisotropic --target-nodes 800 > " +
+                        c.dir + "/line.json"),
+            0);
+  const Json line = last_json_line(c.dir + "/line.json");
+  EXPECT_EQ(line["criterion"], "hessian");
+  EXPECT_EQ(line["metric"], "anisotropic");
+  EXPECT_GT(line["anisotropy_max"].get<double>(), 2.0);  // T varies along x only
+  EXPECT_LE(line["anisotropy_max"].get<double>(), 20.0 * (1 + 1e-9));
+  const DensityField density = read_density_file(out + "/density.json");
+  ASSERT_TRUE(density.anisotropic());
+  ASSERT_EQ(density.metric.size(), 25u * 13u);
+
+  const AssessResult computed = assess_solution(read_grid_file(c.grid), read_solution_file(c.solution),
+                                                read_system_file(c.system), std::nullopt, [] {
+                                                  AssessOptions o;
+                                                  o.criterion = Criterion::hessian;
+                                                  o.metric = MetricForm::anisotropic;
+                                                  o.target_nodes = 800;
+                                                  return o;
+                                                }());
+  ASSERT_EQ(computed.density.metric.size(), density.metric.size());
+  for (std::size_t i = 0; i < density.metric.size(); ++i) {
+    const Metric &a = density.metric[i], &b = computed.density.metric[i];
+    const double scale = std::fabs(b.m11) + std::fabs(b.m22);
+    EXPECT_NEAR(a.m11, b.m11, 1e-12 * scale) << "node " << i;
+    EXPECT_NEAR(a.m12, b.m12, 1e-12 * scale) << "node " << i;
+    EXPECT_NEAR(a.m22, b.m22, 1e-12 * scale) << "node " << i;
+    EXPECT_NEAR(density.h[i], shortest_spacing(b), 1e-12 * density.h[i]) << "node " << i;
+  }
+
+  ASSERT_EQ(run_command(inputs(c) + " -o " + c.dir + "/B -q --no-pictures --metric anisotropic --target-nodes 800 --previous " +
+                        out + "/density.json > " + c.dir + "/line2.json"),
+            0);
+  const Json second = last_json_line(c.dir + "/line2.json");
+  EXPECT_NEAR(second["size_change"].get<double>(), 0.0, 1e-9);  // the same solution: the same metric
+  EXPECT_TRUE(second["converged"].get<bool>());
+
+  // The default stays the scalar form.
+  ASSERT_EQ(run_command(inputs(c) + " -o " + c.dir + "/S -q --no-pictures --criterion hessian > " + c.dir + "/line3.json"), 0);
+  EXPECT_FALSE(read_density_file(c.dir + "/S/density.json").anisotropic());
+  EXPECT_FALSE(last_json_line(c.dir + "/line3.json").contains("metric"));
+
+  EXPECT_EQ(run_command(inputs(c) + " -o " + c.dir + "/N --metric anisotropic --target-nodes 1000000000000", c.dir + "/n.log"), 1);
+  const std::string nodes_log = read_file_text(c.dir + "/n.log");
+  EXPECT_NE(nodes_log.find("--target-nodes"), std::string::npos) << nodes_log;
+  EXPECT_NE(nodes_log.find("solution.json"), std::string::npos) << nodes_log;
+  EXPECT_FALSE(fs::exists(c.dir + "/N/density.json"));
+  for (const char* bad : {"0", "-0.1"}) {
+    EXPECT_EQ(run_command(inputs(c) + " -o " + c.dir + "/E --metric anisotropic --target-error " + bad, c.dir + "/e.log"), 2);
+    const std::string error_log = read_file_text(c.dir + "/e.log");
+    EXPECT_NE(error_log.find("--target-error"), std::string::npos) << error_log;
+    EXPECT_FALSE(fs::exists(c.dir + "/E/density.json"));
+  }
+  EXPECT_EQ(run_command(inputs(c) + " -o " + c.dir + "/U --max-anisotropy 5", c.dir + "/u1.log"), 2);
+  EXPECT_EQ(run_command(inputs(c) + " -o " + c.dir + "/U --metric anisotropic --criterion zz", c.dir + "/u2.log"), 2);
 }
 
 }  // namespace
