@@ -34,8 +34,9 @@
 
 namespace offsetmesh::assess {
 
-// Default largest ratio of the longest to the shortest spacing of a metric.
-inline constexpr double default_max_anisotropy = 20.0;
+// Default largest ratio of the longest to the shortest spacing of a metric (see
+// docs/decisions.md#hessian-size-rule: 100 against 20 lowered N e^2 by 0-25%, 1000 changed nothing).
+inline constexpr double default_max_anisotropy = 100.0;
 
 struct HessianTarget {
   std::optional<double> relative_error;  // || e || / || grad T_h ||, as the ZZ estimate measures it

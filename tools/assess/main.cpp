@@ -8,7 +8,7 @@
 //   or error) or `hessian` (the H1-optimal size h^2 = 1 / (c tr|H|) from the Hessian recovered by
 //   quadratic least squares, c from the target node count or error). --metric anisotropic writes a
 //   metric tensor per node instead, M = c (l1 / l2)^(1/4) |H| (the H1-optimal metric; l1 >= l2 the
-//   eigenvalues of |H|), its ratio of spacings at most --max-anisotropy (default 20). Sizes
+//   eigenvalues of |H|), its ratio of spacings at most --max-anisotropy (default 100). Sizes
 //   (spacings) are clamped to [--min-size, --max-size] (defaults extent/1000, extent/4) and
 //   gradation-limited (--gradation, default 0.5: h_j <= h_i + 0.5 |x_i - x_j|; for a metric, each
 //   spacing of M_i grows by 0.5 |x_i - x_j| towards x_j and M_j is intersected with it).
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
                         ->check(CLI::PositiveNumber)
                         ->group("Targets (--criterion zz or hessian)");
         anisotropy_opt = app.add_option("--max-anisotropy", max_anisotropy,
-                                        "--metric anisotropic: largest ratio of a metric's longest to shortest spacing (default 20)")
+                                        "--metric anisotropic: largest ratio of a metric's longest to shortest spacing (default 100)")
                              ->check(CLI::Range(1.0, 1e6))
                              ->group("Size field");
         nodes_opt->excludes(error_opt);

@@ -207,7 +207,7 @@ TEST(AssessTool, AnisotropicMetricRoundTripAndBadTargets) {
   EXPECT_EQ(line["criterion"], "hessian");
   EXPECT_EQ(line["metric"], "anisotropic");
   EXPECT_GT(line["anisotropy_max"].get<double>(), 2.0);  // T varies along x only
-  EXPECT_LE(line["anisotropy_max"].get<double>(), 20.0 * (1 + 1e-9));
+  EXPECT_LE(line["anisotropy_max"].get<double>(), 100.0 * (1 + 1e-9));
   const DensityField density = read_density_file(out + "/density.json");
   ASSERT_TRUE(density.anisotropic());
   ASSERT_EQ(density.metric.size(), 25u * 13u);
