@@ -75,6 +75,11 @@ std::vector<Metric> hessian_metric(const Grid& grid, const std::vector<Hessian>&
   require(target.relative_error.has_value() != target.nodes.has_value(),
           where + ": give exactly one of --target-nodes and --target-error");
   require(hessians.size() == grid.nodes.size(), where + ": one recovered Hessian per node expected");
+  if (target.relative_error)
+    require(*target.relative_error > 0,
+            where + ": --target-error must be > 0 (got " + number_text(*target.relative_error, 6) + ")");
+  if (target.nodes)
+    require(*target.nodes >= 1, where + ": --target-nodes must be >= 1 (got " + std::to_string(*target.nodes) + ")");
   const auto areas = triangle_areas(grid);
   const auto node_area = lumped_node_areas(grid, areas);
   std::vector<HessianEigen> eigen(hessians.size());
@@ -111,13 +116,16 @@ std::vector<Metric> hessian_metric(const Grid& grid, const std::vector<Hessian>&
 
   // c between "every node at max_size" and "every node with a Hessian at min_size" (the factor of
   // the anisotropic rule is at most max_anisotropy^(1/2), hence the margins).
+  require(std::isfinite(1 / (h_min * h_min)), where + ": the metric's spacing underflows (--min-size " +
+                                                  number_text(h_min, 3) + " gives 1 / min-size^2 out of range); raise --min-size");
+  // A field that P1 represents exactly (the ZZ estimate's noise rule found no error anywhere) has a
+  // Hessian of rounding noise: as coarse as allowed, as zz does.
+  if (estimate.total <= 0) lambda_max = 0;
   double c = 0;
   if (lambda_max > 0) {
+    lambda_min = std::max(lambda_min, 1e-12 * lambda_max);  // keeps c_hi finite; smaller ones sit at max_size
     double c_lo = 1 / (h_max * h_max * lambda_max * (1 + sizing.max_anisotropy));
     double c_hi = 2 * (1 + sizing.max_anisotropy * sizing.max_anisotropy) / (h_min * h_min * lambda_min);
-    require(std::isfinite(c_hi) && std::isfinite(1 / (h_min * h_min)),
-            where + ": the metric's spacing underflows (--min-size " + number_text(h_min, 3) +
-                " gives 1 / min-size^2 out of range); raise --min-size");
     if (target.nodes) {
       const double wanted = static_cast<double>(*target.nodes);
       const double most = nodes_for(c_hi);
@@ -130,8 +138,6 @@ std::vector<Metric> hessian_metric(const Grid& grid, const std::vector<Hessian>&
         (nodes_for(mid) < wanted ? c_lo : c_hi) = mid;
       }
     } else {
-      require(*target.relative_error > 0,
-              where + ": --target-error must be > 0 (got " + number_text(*target.relative_error, 6) + ")");
       const double wanted = *target.relative_error * estimate.gradient_norm;
       const double least = error_for(c_hi);
       if (wanted < least) {

@@ -129,6 +129,24 @@ TEST(HessianSize, IsotropicFieldHasTheTargetNodeCountAndFollowsTheHessian) {
   EXPECT_NEAR(h_at(1, 0.5) / h_at(0, 0.5), std::sqrt(11.0 / (9 * std::exp(3.0) + 2)), 0.05);
 }
 
+// P1 is exact for a linear field: the recovered Hessian is rounding noise, and both targets give
+// the maximum size everywhere (as zz does), isotropic and anisotropic.
+TEST(HessianSize, LinearFieldGetsTheMaximumSize) {
+  const Grid grid = perturbed_grid(10);
+  const auto T = nodal_values(grid, [](double x, double y) { return 40.0 * x - 25.0 * y + 3.0; });
+  const auto H = recovered_hessians(grid, T);
+  for (bool anisotropic : {false, true}) {
+    HessianSizing sizing;
+    sizing.limits = {0.003, 0.75, 0.5};
+    sizing.anisotropic = anisotropic;
+    for (const HessianTarget& target : {HessianTarget{std::nullopt, 500}, HessianTarget{0.01, std::nullopt}})
+      for (const Metric& m : hessian_metric(grid, H, zz_estimate(grid, T), target, sizing, "t")) {
+        EXPECT_NEAR(shortest_spacing(m), 0.75, 1e-12);
+        EXPECT_NEAR(longest_spacing(m), 0.75, 1e-12);
+      }
+  }
+}
+
 TEST(HessianSize, UnreachableNodeTargetAndBadErrorTargetAreErrors) {
   const Grid grid = perturbed_grid(8);
   const auto T = nodal_values(grid, [](double x, double y) { return x * x + y * y; });
