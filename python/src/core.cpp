@@ -10,7 +10,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -59,68 +58,71 @@ struct MeshOutcome {
   post_process::PostProcessResult post;
   double h0 = 0;
   std::size_t region_count = 0;
+  // Wall and process CPU seconds per stage.
   double seconds_data_input = 0, seconds_pre_process = 0, seconds_mesh2d = 0, seconds_post_process = 0;
+  double cpu_data_input = 0, cpu_pre_process = 0, cpu_mesh2d = 0, cpu_post_process = 0;
 };
 
-double since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 // The stages as scripts/adapt runs them for one geometry-only iteration (data_input, pre_process
-// --system, mesh2d on each region, post_process --system), the files in request.work.
+// --system, mesh2d on each region, post_process --system), each stage's result handed to the next
+// in memory: the same objects the executables write and read back (the stage files' numbers are
+// exact: shortest round-trip text or raw binary), so the same grid, without the files. Messages
+// name the files the executables would have used, relative to their folder (regions/...).
 MeshOutcome run_stages(const MeshRequest& request) {
   MeshOutcome out;
-  const fs::path work(request.work);
-  const std::string geometry_path = (work / "geometry.json").string();
-  const std::string system_path = (work / "system.json").string();
-  const fs::path regions = work / "regions";
+  const std::string geometry_path = "geometry.json", system_path = "system.json", index_path = "regions/index.json";
 
-  auto t = std::chrono::steady_clock::now();
+  Stopwatch t;
   data_input::DataInputOptions di;
   di.input = request.input;
   di.boundary_resolution = request.boundary_resolution;
   di.physics_resolution = request.physics_resolution;
   di.convex_hull = request.convex_hull;
-  if (!request.density.empty() && request.boundary_density)
-    di.discretisation.spacing_samples = data_input::density_boundary_samples(request.density);
-  data_input::write_data_input_outputs(request.work, data_input::run_data_input(di));
-  out.seconds_data_input = since(t);
-
-  t = std::chrono::steady_clock::now();
-  {
-    const GeometryFile geometry = read_geometry_file(geometry_path);
-    const SystemFile system = read_system_file(system_path);
-    out.h0 = geometry.h0;
-    pre_process::write_region_split(pre_process::split_regions(geometry, geometry_path, &system, system_path),
-                                    regions.string());
+  if (!request.density.empty() && request.boundary_density) {  // as data_input --density
+    data_input::DensityNodes nodes = data_input::read_density_nodes(request.density);
+    di.discretisation.spacing_samples = std::move(nodes.boundary);
+    di.density_interior_nodes = std::move(nodes.interior);
   }
-  out.seconds_pre_process = since(t);
+  data_input::DataInputResult input = data_input::run_data_input(di);
+  out.seconds_data_input = t.wall_s(), out.cpu_data_input = t.cpu_s();
 
-  t = std::chrono::steady_clock::now();
-  const RegionIndex index = read_region_index_file((regions / "index.json").string());
-  out.region_count = index.regions.size();
+  t.restart();
+  out.h0 = input.geometry.h0;
+  pre_process::RegionSplit split = pre_process::split_regions(input.geometry, geometry_path, &input.system, system_path);
+  out.seconds_pre_process = t.wall_s(), out.cpu_pre_process = t.cpu_s();
+
+  t.restart();
+  out.region_count = split.index.regions.size();
   mesh2d::Mesh2dOptions m;
   m.deployment.placement = request.placement == "paper" ? mesh2d::Placement::paper : mesh2d::Placement::staggered;
   m.quality.improve = request.quality == "improve";
   m.size_expression = request.size_expression;
-  m.density_path = request.density;
   m.max_nodes = request.max_nodes;
   m.compute_quality = false;
-  for (const RegionIndexEntry& entry : index.regions) {
-    m.boundary_path = (regions / entry.boundary).string();
-    m.output_path = (regions / entry.mesh).string();
-    mesh2d::run_mesh2d(m);
+  std::optional<DensityField> density;
+  if (!request.density.empty()) density = read_density_file(request.density);
+  std::vector<RegionMesh> meshes;
+  std::vector<std::string> sources;
+  meshes.reserve(split.index.regions.size());
+  for (const RegionIndexEntry& entry : split.index.regions) {
+    if (entry.id < 1 || std::size_t(entry.id) > split.regions.size() || split.regions[std::size_t(entry.id - 1)].region_id != entry.id)
+      throw std::logic_error("pre_process's split: no boundary for region " + std::to_string(entry.id));
+    const BoundaryFile& boundary = split.regions[std::size_t(entry.id - 1)];
+    mesh2d::check_loop_layout(boundary, "regions/" + entry.boundary);
+    meshes.push_back(std::move(mesh2d::mesh_region(boundary, m, density ? &*density : nullptr).mesh));
+    sources.push_back("regions/" + entry.mesh);
   }
-  out.seconds_mesh2d = since(t);
+  split.regions.clear();
+  split.regions.shrink_to_fit();
+  out.seconds_mesh2d = t.wall_s(), out.cpu_mesh2d = t.cpu_s();
 
-  t = std::chrono::steady_clock::now();
+  t.restart();
   post_process::PostProcessOptions pp;
-  pp.index_path = (regions / "index.json").string();
-  pp.output_dir = request.work;
+  pp.index_path = index_path;
   pp.system_path = system_path;
   pp.write_picture = false;
-  out.post = post_process::build_grid(pp);
-  out.seconds_post_process = since(t);
+  out.post = post_process::build_grid(split.index, std::move(meshes), std::move(sources), &input.system, pp);
+  out.seconds_post_process = t.wall_s(), out.cpu_post_process = t.cpu_s();
   return out;
 }
 
@@ -284,6 +286,12 @@ py::dict run_mesh(const std::string& input, const std::string& work, const std::
   seconds["mesh2d"] = o->seconds_mesh2d;
   seconds["post_process"] = o->seconds_post_process;
   report["seconds"] = seconds;
+  py::dict cpu;
+  cpu["data_input"] = o->cpu_data_input;
+  cpu["pre_process"] = o->cpu_pre_process;
+  cpu["mesh2d"] = o->cpu_mesh2d;
+  cpu["post_process"] = o->cpu_post_process;
+  report["cpu_seconds"] = cpu;
   r["report"] = report;
   return r;
 }

@@ -39,8 +39,7 @@ std::string format(const char* fmt, double a) {
 
 // The system file's materials and groups must agree with the grid's by id and name (fem2d joins
 // the two by id); its names fill groups and materials the meshes left unnamed.
-void attach_system_names(Grid& grid, const std::string& system_path, const std::string& index_path) {
-  const SystemFile system = read_system_file(system_path);
+void attach_system_names(Grid& grid, const SystemFile& system, const std::string& system_path, const std::string& index_path) {
   std::vector<NamedId> system_materials;
   for (const MaterialProps& m : system.materials) system_materials.push_back({m.id, m.name});
   const std::string remedy = "the regions and the system file come from different data_input runs; pass the "
@@ -59,6 +58,10 @@ void attach_system_names(Grid& grid, const std::string& system_path, const std::
     if (m.name.empty())
       for (const auto& sm : system.materials)
         if (sm.id == m.id) m.name = sm.name;
+}
+
+void attach_system_names(Grid& grid, const std::string& system_path, const std::string& index_path) {
+  attach_system_names(grid, read_system_file(system_path), system_path, index_path);
 }
 
 // W/mesh-stats.json: the figures the driver puts into report.json, so that it need not re-read
@@ -216,6 +219,20 @@ struct IndexedMeshes {
   std::vector<std::string> sources;  // the mesh files
 };
 
+// A region mesh against its entry in the index: the region it holds, and the material and groups
+// it carries (copied from the boundary file), which must be the index's.
+void check_indexed_mesh(const std::string& index_path, const RegionIndex& index, const RegionIndexEntry& entry,
+                        const RegionMesh& mesh, const std::string& mesh_path, const std::string& boundary_path) {
+  if (mesh.region_id != entry.id)
+    throw InputError(mesh_path + ": holds region " + std::to_string(mesh.region_id) + " but " + index_path +
+                     " lists it as region " + std::to_string(entry.id));
+  check_names_agree("material", mesh_path, named_ids(std::vector<MaterialRef>{mesh.material}), index_path,
+                    {{entry.material_id != 0 ? entry.material_id : mesh.material.id, entry.material}},
+                    "the mesh was made from another pre_process run; rerun mesh2d on " + boundary_path);
+  check_names_agree("boundary group", mesh_path, named_ids(mesh.groups), index_path, named_ids(index.groups),
+                    "the mesh was made from another pre_process run; rerun mesh2d on " + boundary_path);
+}
+
 IndexedMeshes read_indexed_meshes(const PostProcessOptions& options) {
   PhaseTimer timer("read region meshes");
   IndexedMeshes in;
@@ -229,16 +246,7 @@ IndexedMeshes read_indexed_meshes(const PostProcessOptions& options) {
       throw InputError(options.index_path + ": region " + std::to_string(entry.id) + " (" + entry.name +
                        "): mesh file " + mesh_path + " does not exist; run mesh2d on " + boundary_path);
     RegionMesh mesh = read_region_mesh_file(mesh_path);
-    if (mesh.region_id != entry.id)
-      throw InputError(mesh_path + ": holds region " + std::to_string(mesh.region_id) + " but " +
-                       options.index_path + " lists it as region " + std::to_string(entry.id));
-    // The mesh carries its region's material and groups (copied from the boundary file); they
-    // must be the index's.
-    check_names_agree("material", mesh_path, named_ids(std::vector<MaterialRef>{mesh.material}), options.index_path,
-                      {{entry.material_id != 0 ? entry.material_id : mesh.material.id, entry.material}},
-                      "the mesh was made from another pre_process run; rerun mesh2d on " + boundary_path);
-    check_names_agree("boundary group", mesh_path, named_ids(mesh.groups), options.index_path, named_ids(in.index.groups),
-                      "the mesh was made from another pre_process run; rerun mesh2d on " + boundary_path);
+    check_indexed_mesh(options.index_path, in.index, entry, mesh, mesh_path, boundary_path);
     in.meshes.push_back(std::move(mesh));
     in.sources.push_back(mesh_path);
   }
@@ -258,7 +266,9 @@ void warn_unplaced_sources(const PostProcessOptions& options, const RegionIndex&
 }
 
 // Merge, coalescing interface nodes; the grid's groups are the index's, by id.
-void merge_indexed_meshes(const PostProcessOptions& options, const IndexedMeshes& in, PostProcessResult& result) {
+// `system` (optional) stands for options.system_path's file.
+void merge_indexed_meshes(const PostProcessOptions& options, const IndexedMeshes& in, PostProcessResult& result,
+                          const SystemFile* system = nullptr) {
   PhaseTimer timer("merge");
   result.grid = merge_region_meshes(in.meshes, in.sources, {}, &result.merge);
   for (const auto& g : in.index.groups) {
@@ -268,7 +278,8 @@ void merge_indexed_meshes(const PostProcessOptions& options, const IndexedMeshes
     else if (it->name.empty()) it->name = g.name;
   }
   std::sort(result.grid.groups.begin(), result.grid.groups.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
-  if (!options.system_path.empty()) attach_system_names(result.grid, options.system_path, options.index_path);
+  if (system != nullptr) attach_system_names(result.grid, *system, options.system_path, options.index_path);
+  else if (!options.system_path.empty()) attach_system_names(result.grid, options.system_path, options.index_path);
 }
 
 // The merge's figures in the log; warnings for dropped nodes, an area other than the domain's and
@@ -308,6 +319,33 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
   }
   result.quality = mesh_quality(result.grid, options.quality_warning_angle_deg);
   report_grid(options, in.meshes.size(), result);
+  return result;
+}
+
+PostProcessResult build_grid(const RegionIndex& index, std::vector<RegionMesh> meshes, std::vector<std::string> sources,
+                             const SystemFile* system, const PostProcessOptions& options) {
+  if (index.regions.empty())
+    throw InputError(options.index_path + ": regions: the index lists no regions; pre_process found no closed loop");
+  if (meshes.size() != index.regions.size() || sources.size() != meshes.size())
+    throw InputError(options.index_path + ": " + std::to_string(index.regions.size()) + " regions but " +
+                     std::to_string(meshes.size()) + " region meshes (" + std::to_string(sources.size()) + " named)");
+  for (std::size_t r = 0; r < meshes.size(); ++r)
+    check_indexed_mesh(options.index_path, index, index.regions[r], meshes[r], sources[r],
+                       resolve_region_file(options.index_path, index.regions[r].boundary));
+  PostProcessResult result;
+  std::size_t region_count = meshes.size();
+  {
+    IndexedMeshes in{index, std::move(meshes), std::move(sources)};
+    result.domain_area = in.index.domain_area;
+    warn_unplaced_sources(options, in.index, result);
+    merge_indexed_meshes(options, in, result, system);  // the region meshes are freed here, before RCM's peak
+  }
+  {
+    PhaseTimer timer("reverse Cuthill-McKee");
+    reduce_bandwidth(result.grid);
+  }
+  result.quality = mesh_quality(result.grid, options.quality_warning_angle_deg);
+  report_grid(options, region_count, result);
   return result;
 }
 

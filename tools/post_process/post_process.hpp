@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "formats/grid_file.hpp"
+#include "formats/region_index_file.hpp"
+#include "formats/system_file.hpp"
 #include "tools/post_process/merge_regions.hpp"
 
 namespace offsetmesh::post_process {
@@ -67,6 +69,14 @@ std::string quality_warning(const Grid& grid, const MeshQuality& quality, double
 
 // Phases 1-3: read, merge, renumber. No files written.
 PostProcessResult build_grid(const PostProcessOptions& options);
+
+// Phases 2-3 on the index and its region meshes in memory (pre_process's and mesh2d's results:
+// the Python module's path, no file read), the grid build_grid makes from their files. meshes[i]
+// is index.regions[i]'s mesh, named sources[i] in messages; `system` (optional) stands for the
+// file options.system_path names (read when `system` is null and the path is not empty);
+// options.index_path names the index in messages.
+PostProcessResult build_grid(const RegionIndex& index, std::vector<RegionMesh> meshes, std::vector<std::string> sources,
+                             const SystemFile* system, const PostProcessOptions& options);
 
 // Threads that write the output files at once: the hardware's, at most max_output_threads.
 constexpr std::size_t max_output_threads = 4;
