@@ -9,7 +9,7 @@ import warnings
 import numpy as np
 import pytest
 
-from conftest import TOOL_DIR, cases
+from conftest import SOURCE_DIR, TOOL_DIR, cases
 
 import offsetmesh
 
@@ -53,3 +53,32 @@ def test_module_mesh_equals_the_executables(case, tmp_path):
     for key in ("regions", "materials", "groups"):
         assert module[key] == tools[key]
     assert len(module["triangles"]) > 0
+
+
+def test_a_size_field_equals_the_executables_density(tmp_path):
+    """A SizeField on a previous mesh, as scripts/adapt's boundary-adaptive remesh gives a density:
+    data_input --density, mesh2d --density. data/hyperthermia: its interfaces take density nodes too."""
+    if SELECTED not in ("", "poly"):
+        return
+    problem = os.path.join(SOURCE_DIR, "data", "hyperthermia", "problem.json")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        first = offsetmesh.mesh(problem, boundary_resolution=50)
+        field = offsetmesh.size_field(lambda x, y: 0.004 + 0.02 * np.abs(x), first)
+        module = offsetmesh.mesh(problem, boundary_resolution=50, size=field)["mesh"]
+    density = str(tmp_path / "density.json")
+    field.write(density)
+    work = str(tmp_path / "tools")
+    regions = os.path.join(work, "regions")
+    system = os.path.join(work, "system.json")
+    run("data_input", problem, "-o", work, "--boundary-resolution", "50", "--density", density)
+    run("pre_process", os.path.join(work, "geometry.json"), "-o", regions, "--system", system)
+    with open(os.path.join(regions, "index.json")) as f:
+        index = json.load(f)
+    for r in index["regions"]:
+        run("mesh2d", os.path.join(regions, r["boundary"]), "-o", os.path.join(regions, r["mesh"]), "--density", density)
+    run("post_process", os.path.join(regions, "index.json"), "-o", work, "--system", system)
+    tools = offsetmesh.read_grid(os.path.join(work, "grid.json"))
+    assert len(module["triangles"]) > len(first["mesh"]["triangles"])
+    for key in ("points", "triangles", "triangle_region", "edges", "edge_group"):
+        assert np.asarray(module[key]).tobytes() == np.asarray(tools[key]).tobytes(), f"{key} differs from the executables'"
