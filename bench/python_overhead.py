@@ -41,7 +41,7 @@ for name in ("cold", "warm"):
     r = offsetmesh.mesh(sys.argv[2], boundary_resolution=int(sys.argv[3]))
     out[name] = [time.perf_counter() - t, cpu() - c]
     out[name + " stages"] = r["report"]["seconds"]
-    out[name + " stages cpu"] = r["report"]["cpu_seconds"]
+    out[name + " stages cpu"] = r["report"].get("cpu_seconds", {})
     out["triangles"] = len(r["mesh"]["triangles"])
     del r
 print(json.dumps(out))
@@ -106,7 +106,7 @@ def main():
         for name in ("cold", "warm"):
             keep("module " + name, tuple(child[name]))
             for stage, s in child[name + " stages"].items():
-                stages.setdefault(f"module {name}: {stage}", []).append((s, child[name + " stages cpu"][stage]))
+                stages.setdefault(f"module {name}: {stage}", []).append((s, child[name + " stages cpu"].get(stage, float("nan"))))
         if not a.no_chain:
             front(True)
             keep("post_process", timed([tool("post_process"), os.path.join(regions, "index.json"), "-o", w, "--system",

@@ -185,6 +185,16 @@ def make_scratch(source, build, keep):
     return scratch, repo
 
 
+def sanitizer_build(build):
+    """Whether BUILD was configured with OFFSETMESH_SANITIZE (its CMakeCache.txt)."""
+    try:
+        with open(os.path.join(build, "CMakeCache.txt")) as f:
+            return any(line.startswith("OFFSETMESH_SANITIZE:") and line.strip().split("=", 1)[1].upper() in ("ON", "1", "TRUE", "YES")
+                       for line in f)
+    except OSError:
+        return False
+
+
 def run_page(source, build, table, page, keep):
     blocks, problems = check_page(source, table, page)
     for p in problems:
@@ -198,6 +208,7 @@ def run_page(source, build, table, page, keep):
     env["PYTHONPATH"] = os.pathsep.join([os.path.join(repo, "build", "python")] +
                                         ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
     print(f"{page}: {len(blocks)} block(s), scratch {repo}")
+    sanitized = sanitizer_build(build)
     failures, known, now_pass = [], [], []
     total = time.monotonic()
     for n, (block, listed) in enumerate(zip(blocks, table["pages"][page])):
@@ -213,9 +224,10 @@ def run_page(source, build, table, page, keep):
         for entry in listed["commands"]:
             e = {"cmd": entry} if isinstance(entry, str) else entry
             cmd = e["cmd"]
-            if block["kind"] == "```" + PYTHON_TAG and not os.path.isdir(os.path.join(repo, "build", "python", "offsetmesh")):
+            if block["kind"] == "```" + PYTHON_TAG and (sanitized or not os.path.isdir(os.path.join(repo, "build", "python", "offsetmesh"))):
                 print(f"  SKIP python block of {page}:{block['line']}  (this build has no Python module: "
-                      "OFFSETMESH_BUILD_PYTHON off, no pybind11, or the sanitizer build)")
+                      "OFFSETMESH_BUILD_PYTHON off, no pybind11; or the sanitizer build, whose module loads only "
+                      "with libasan preloaded: tests/python runs it there)")
                 continue
             if "skip" in e or "syntax" in e:
                 print(f"  {'SKIP' if 'skip' in e else 'SYNTAX'} {cmd}  ({e.get('skip') or e.get('syntax')})")
