@@ -3,12 +3,17 @@
 # The sanitizer build (OFFSETMESH_SANITIZE): the module is an ASan/UBSan-instrumented shared object
 # that an uninstrumented python3 loads, which works with libasan and libubsan preloaded (LD_PRELOAD)
 # and leak detection off (the interpreter never frees its own start-up allocations: 205 KB in 217
-# blocks reported at exit of a bare `import numpy`); checked with a small probe module, numpy and
-# pytest (gcc 12, Python 3.11). The whole module suite has not been run under ASan here (building
-# the ASan tree takes ~20 min on 2 cores), so under OFFSETMESH_SANITIZE only
-# OFFSETMESH_PYTHON_SANITIZER_TESTS=ON registers a small subset (the memory-growth bound is
-# meaningless under ASan's quarantine, as the stress tests' bounds are; the install test and the
-# archive half are left out for time).
+# blocks reported at exit of a bare `import numpy`, and every allocation of the module has the
+# interpreter's frames above it, so no suppression can tell the two apart). Checked: python3 with
+# numpy, pytest, meshio and matplotlib imported under scripts/test-sanitize's ASAN_OPTIONS and
+# UBSAN_OPTIONS with detect_leaks=0 appended, no report (gcc 12, Python 3.11). Off by default, so
+# CI's sanitizer run does not build the module: OFFSETMESH_PYTHON_SANITIZER_TESTS=ON registers a
+# small subset (triangulate, errors, the .poly half of the equality checks; the memory-growth bound
+# is meaningless under ASan's quarantine, as the stress tests' bounds are; the install test and the
+# archive half are left out for time), and the doc test skips docs/python.md's blocks there. The
+# whole subset has not been run under ASan yet: the ASan build of the stage libraries the module
+# links (position-independent, so no ccache hit from the tools' build) got through 33 of its ~95
+# objects in 28 min on the shared 2-core machine at load 13-22 (docs/python.md, "Tests").
 if(NOT TARGET offsetmesh_core)
   return()
 endif()
