@@ -12,7 +12,7 @@
 # is meaningless under ASan's quarantine, as the stress tests' bounds are; the install test and the
 # archive half are left out for time), and the doc test skips docs/python.md's blocks there. The
 # whole subset has not been run under ASan yet: the ASan build of the stage libraries the module
-# links (position-independent, so no ccache hit from the tools' build) got through 33 of its ~95
+# links (position-independent: no ccache hit from earlier sanitizer builds) got through 33 of its ~95
 # objects in 28 min on the shared 2-core machine at load 13-22 (docs/python.md, "Tests").
 if(NOT TARGET offsetmesh_core)
   return()
