@@ -1,16 +1,16 @@
 // offsetmesh._core: the stages data_input -> pre_process -> mesh2d -> post_process run in this
 // process, through the tools' libraries, on a problem file (the Python package writes a dict or
-// arrays to one first, offsetmesh/__init__.py). The stage files between them are written to and read
-// from a work folder exactly as the executables exchange them, so the mesh is the executables' mesh
-// byte for byte; the grid's arrays are handed to numpy without a copy (views kept alive by a capsule
-// owning the grid). The GIL is released while the stages run. InputError and UsageError come out as
-// ValueError with the tool's message (the work folder's paths replaced by the names the caller
-// gave), anything else as RuntimeError.
+// arrays to one first, offsetmesh/__init__.py). Each stage's result goes to the next in memory, no
+// stage file written or read: the objects are those the executables read back from their files,
+// so the mesh is the executables' mesh byte for byte (docs/decisions.md#python-in-memory); the
+// grid's arrays are handed to numpy without a copy (views kept alive by a capsule owning the grid).
+// The GIL is released while the stages run. InputError and UsageError come out as ValueError with
+// the tool's message (the caller's temporary paths replaced by the names the caller gave),
+// anything else as RuntimeError.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -35,14 +35,13 @@
 #include "tools/pre_process/region_split.hpp"
 
 namespace py = pybind11;
-namespace fs = std::filesystem;
 using namespace offsetmesh;
 
 namespace {
 
 struct MeshRequest {
   std::string input;          // the problem file data_input reads
-  std::string work;           // the folder the stage files go to (the caller's temporary folder)
+  std::string work;           // the caller's temporary folder (the problem or density file it wrote)
   std::vector<std::pair<std::string, std::string>> names;  // path in messages -> the caller's name
   std::optional<int> boundary_resolution, physics_resolution;
   bool convex_hull = false;
