@@ -47,15 +47,14 @@ Metric MetricField::capped(Metric m) const {
 
 Metric MetricField::at(Vec2 p) const {
   if (size_ != nullptr) return capped(isotropic_metric(size_->size_at(p)));
-  double l[3];
-  const int t = locator_->locate(p, l);
-  const Triangle& tri = locator_->triangles()[t];
+  const FieldLocation at = locator_->field().locator().locate(p);
+  const Triangle& tri = locator_->triangles()[at.triangle];
   Metric m;
   for (int k = 0; k < 3; ++k) {
     const Metric& n = nodal_[tri[k]];
-    m.m11 += l[k] * n.m11;
-    m.m12 += l[k] * n.m12;
-    m.m22 += l[k] * n.m22;
+    m.m11 += at.weight[k] * n.m11;
+    m.m12 += at.weight[k] * n.m12;
+    m.m22 += at.weight[k] * n.m22;
   }
   return capped(m);
 }

@@ -14,8 +14,9 @@
 namespace offsetmesh::mesh2d {
 
 // M at any point: P1 per component on a density's triangulation (the tensor form; the scalar form
-// as M = I / h^2 of its P1 h, as the isotropic mode interpolates it), located as mesh2d locates h (P1SizeField::locate: the nearest
-// point of the nearest triangle outside), or I / hg^2 from the geometric field alone. A cap on the
+// as M = I / h^2 of its P1 h, as the isotropic mode interpolates it), located as mesh2d locates h
+// (libcommon/size_field.hpp's TriangleLocator: the nearest point of the triangulation outside),
+// or I / hg^2 from the geometric field alone. A cap on the
 // spacing (the boundary file's max_size) raises the small eigenvalue to 1 / max_size^2.
 class MetricField {
  public:

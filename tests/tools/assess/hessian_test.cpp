@@ -216,7 +216,7 @@ TEST(HessianMetric, IsotropicGradationIsTheScalarRule) {
   h[100] = 0.01;
   std::vector<Metric> metric;
   for (double s : h) metric.push_back(isotropic_metric(s));
-  limit_gradation(grid, h, 0.5);
+  limit_gradation(grid.nodes, grid.triangles, h, 0.5);
   limit_metric_gradation(grid, metric, 0.5);
   for (std::size_t i = 0; i < h.size(); ++i) {
     EXPECT_NEAR(shortest_spacing(metric[i]), h[i], 1e-9 * h[i]) << "node " << i;
