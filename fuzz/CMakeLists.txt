@@ -28,8 +28,8 @@ offsetmesh_add_fuzzer(contours SOURCES ${PROJECT_SOURCE_DIR}/tools/data_input/co
 offsetmesh_add_fuzzer(node SOURCES ${PROJECT_SOURCE_DIR}/tools/data_input/poly_import.cpp ${_curve_sources} LIBS offsetmesh_formats)
 # The problem reader needs the curve code and muparser: the whole data_input library.
 offsetmesh_add_fuzzer(problem LIBS data_input_lib)
-# The CAD and drawing imports share imported_loops.cpp; IGES goes through OpenCASCADE (linked by
-# data_input_lib, not instrumented itself).
+# The CAD and drawing imports share imported_loops.cpp; IGES goes through OpenCASCADE (the module
+# liboffsetmesh_iges.so that data_input_lib opens, not instrumented itself).
 foreach(reader iges svg gmsh)
   offsetmesh_add_fuzzer(${reader} LIBS data_input_lib)
 endforeach()

@@ -61,6 +61,8 @@ add_dependencies(offsetmesh_core offsetmesh_python)
 set(OFFSETMESH_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
     CACHE STRING "Where cmake --install puts the offsetmesh Python package, relative to the prefix")
 install(TARGETS offsetmesh_core LIBRARY DESTINATION ${OFFSETMESH_PYTHON_INSTALL_DIR}/offsetmesh COMPONENT python)
+# The IGES import's OpenCASCADE module, found beside the extension (tools/data_input/iges_import.cpp).
+install(TARGETS offsetmesh_iges LIBRARY DESTINATION ${OFFSETMESH_PYTHON_INSTALL_DIR}/offsetmesh COMPONENT python)
 install(FILES ${python_sources} DESTINATION ${OFFSETMESH_PYTHON_INSTALL_DIR}/offsetmesh COMPONENT python)
 # Installed: the tools and the driver in PREFIX/bin (the top-level install rules), found from the
 # package's own place, so that `cmake --install build --prefix P` works for any P.

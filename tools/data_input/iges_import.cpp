@@ -1,188 +1,99 @@
 #include "tools/data_input/iges_import.hpp"
 
-#include <BRepAdaptor_Curve.hxx>
-#include <BRepBndLib.hxx>
-#include <BRep_Tool.hxx>
-#include <BinTools.hxx>
-#include <Bnd_Box.hxx>
-#include <IGESControl_Reader.hxx>
-#include <Message.hxx>
-#include <Message_Messenger.hxx>
-#include <Message_PrinterOStream.hxx>
-#include <Standard_Failure.hxx>
-#include <TopExp.hxx>
-#include <TopTools_IndexedMapOfShape.hxx>
-#include <TopoDS.hxx>
-#include <TopoDS_Edge.hxx>
+#include <dlfcn.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cmath>
-#include <csignal>
-#include <cstring>
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <sstream>
+#include <mutex>
+#include <string>
+#include <vector>
 
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
+#include "tools/data_input/iges_occt.hpp"
 #include "tools/data_input/imported_loops.hpp"
 
 namespace offsetmesh::data_input {
 
 namespace {
 
-const char* curve_type_name(GeomAbs_CurveType type) {
-  switch (type) {
-    case GeomAbs_Line: return "line";
-    case GeomAbs_Circle: return "circular arc";
-    case GeomAbs_Ellipse: return "elliptical arc";
-    case GeomAbs_Hyperbola: return "hyperbolic arc";
-    case GeomAbs_Parabola: return "parabolic arc";
-    case GeomAbs_BezierCurve: return "Bezier curve";
-    case GeomAbs_BSplineCurve: return "B-spline curve";
-    default: return "curve";
+constexpr const char* module_name = "liboffsetmesh_iges.so";
+
+// Where the OpenCASCADE module may be: $OFFSETMESH_IGES_MODULE, beside the executable or library
+// holding this code (the build tree's bin/ holds both), the install prefix's lib/offsetmesh/
+// relative to it and absolute, and the build tree's own copy.
+std::vector<std::string> module_candidates() {
+  std::vector<std::string> candidates;
+  if (const char* env = std::getenv("OFFSETMESH_IGES_MODULE"); env && *env) candidates.push_back(env);
+  std::vector<std::filesystem::path> dirs;
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&module_candidates), &info) != 0 && info.dli_fname &&
+      std::filesystem::path(info.dli_fname).has_parent_path())
+    dirs.push_back(std::filesystem::path(info.dli_fname).parent_path());
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back(exe.parent_path());
+  for (const auto& dir : dirs) {
+    candidates.push_back((dir / module_name).string());
+    candidates.push_back((dir / ".." / OFFSETMESH_IGES_MODULE_LIBDIR / module_name).string());
   }
+  candidates.push_back(std::string(OFFSETMESH_IGES_MODULE_INSTALLED));
+  candidates.push_back(std::string(OFFSETMESH_IGES_MODULE_BUILT));
+  std::vector<std::string> unique;
+  for (auto& candidate : candidates)
+    if (std::find(unique.begin(), unique.end(), candidate) == unique.end()) unique.push_back(std::move(candidate));
+  return unique;
 }
 
-// Samples along each curve checked against the plane z = z0.
-constexpr int planarity_samples = 16;
-
-// Reads and transfers the IGES file in this process; InputError on what OCCT reports.
-TopoDS_Shape read_iges_shape(const std::string& path) {
-  TopoDS_Shape shape;
-  try {
-    IGESControl_Reader reader;
-    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
-      throw InputError(path + ": OpenCASCADE cannot read this file as IGES");
-    reader.TransferRoots();
-    require(reader.NbShapes() > 0, path + ": the IGES file holds no curves or surfaces OpenCASCADE can transfer");
-    shape = reader.OneShape();
-  } catch (const Standard_Failure& failure) {
-    throw InputError(path + ": OpenCASCADE failed reading the IGES file: " + failure.GetMessageString());
-  }
-  return shape;
-}
-
-// OCCT 7.6 crashes on some malformed IGES files (a SEGV in IGESGeom_BSplineCurve::Init, unbounded
-// recursion through composite curves; found by fuzz/fuzz_iges), and those are signals, not
-// Standard_Failure. So the read and transfer run in a child process, which sends the shape back
-// through a pipe in OCCT's exact binary BRep format ('S' + shape) or an error message ('E' + text);
-// a child killed by a signal becomes an InputError naming the file.
-TopoDS_Shape read_iges_shape_isolated(const std::string& path) {
-  int fds[2];
-  if (::pipe(fds) != 0) return read_iges_shape(path);
-  const pid_t child = ::fork();
-  if (child < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    return read_iges_shape(path);
-  }
-  if (child == 0) {
-    ::close(fds[0]);
-    // A crash in OCCT ends the child by its signal, which the parent reports; no handler (a
-    // sanitizer's, say) should turn it into something else.
-    for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
-    std::string payload;
-    try {
-      std::ostringstream out;
-      BinTools::Write(read_iges_shape(path), out);
-      payload = "S" + out.str();
-    } catch (const std::exception& error) {
-      payload = std::string("E") + error.what();
-    } catch (const Standard_Failure& failure) {
-      payload = std::string("E") + path + ": OpenCASCADE failed: " + failure.GetMessageString();
+IgesReadFunction load_module() {
+  static std::once_flag once;
+  static IgesReadFunction function = nullptr;
+  static std::string failure;
+  std::call_once(once, [] {
+    std::string tried;
+    for (const std::string& candidate : module_candidates()) {
+      if (!std::filesystem::exists(candidate)) {
+        tried += "\n  " + candidate + ": absent";
+        continue;
+      }
+      // Kept open for the process: the curves' evaluators call into OCCT.
+      void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!handle) {
+        tried += "\n  " + candidate + ": " + ::dlerror();
+        continue;
+      }
+      function = reinterpret_cast<IgesReadFunction>(::dlsym(handle, iges_read_symbol));
+      if (function) return;
+      tried += "\n  " + candidate + ": no symbol " + iges_read_symbol;
     }
-    std::size_t sent = 0;
-    while (sent < payload.size()) {
-      const ssize_t n = ::write(fds[1], payload.data() + sent, payload.size() - sent);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) ::_exit(3);
-      sent += static_cast<std::size_t>(n);
-    }
-    ::close(fds[1]);
-    ::_exit(0);
-  }
-  ::close(fds[1]);
-  std::string payload;
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    payload.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFSIGNALED(status))
-    throw InputError(path + ": OpenCASCADE crashed reading this IGES file (signal " + std::to_string(WTERMSIG(status)) +
-                     ", " + ::strsignal(WTERMSIG(status)) + "); the file is malformed or uses entities OpenCASCADE cannot read");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || payload.empty())
-    throw InputError(path + ": OpenCASCADE's IGES reader ended without a result (exit " +
-                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
-  if (payload[0] == 'E') throw InputError(payload.substr(1));
-  TopoDS_Shape shape;
-  try {
-    std::istringstream in(payload.substr(1));
-    BinTools::Read(shape, in);
-  } catch (const Standard_Failure& failure) {
-    throw InputError(path + ": the shape OpenCASCADE read could not be passed back: " + failure.GetMessageString());
-  }
-  return shape;
+    failure = std::string("the IGES import's OpenCASCADE module (") + module_name +
+              ") could not be loaded; tried:" + tried + "\nset OFFSETMESH_IGES_MODULE to its path";
+  });
+  if (!function) throw InputError(failure);
+  return function;
 }
 
 }  // namespace
 
 LoopImport import_iges(const std::string& path) {
   require(std::filesystem::exists(path), path + ": no such file");
-  // OCCT's default printer writes progress to stdout, which carries data only; our errors say enough.
-  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
-  const TopoDS_Shape shape = read_iges_shape_isolated(path);
-  Bnd_Box box;
-  BRepBndLib::Add(shape, box);
-  require(!box.IsVoid(), path + ": the IGES model is empty");
-  double x0, y0, z0, x1, y1, z1;
-  box.Get(x0, y0, z0, x1, y1, z1);
-  const double diagonal = std::hypot(x1 - x0, y1 - y0);
-  require(diagonal > 0, path + ": the IGES model has no extent in the x-y plane");
-  const double tolerance = iges_relative_tolerance * diagonal;
-
-  TopTools_IndexedMapOfShape edges;
-  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  IgesRead read;
+  load_module()(path.c_str(), iges_relative_tolerance, &read);
+  if (!read.error.empty()) throw InputError(read.error);
   std::vector<ImportedPiece> pieces;
-  double plane_z = 0;
-  bool have_plane = false;
-  for (int k = 1; k <= edges.Extent(); ++k) {
-    const TopoDS_Edge edge = TopoDS::Edge(edges(k));
-    if (BRep_Tool::Degenerated(edge)) continue;
-    auto adaptor = std::make_shared<BRepAdaptor_Curve>(edge);
-    const std::string name = "IGES edge " + std::to_string(k) + " (" + curve_type_name(adaptor->GetType()) + ")";
-    const double t0 = adaptor->FirstParameter(), t1 = adaptor->LastParameter();
-    for (int i = 0; i <= planarity_samples; ++i) {
-      const double z = adaptor->Value(t0 + (t1 - t0) * i / planarity_samples).Z();
-      if (!have_plane) {
-        plane_z = z;
-        have_plane = true;
-      }
-      if (std::fabs(z - plane_z) > tolerance * 1e3 + tolerance)
-        throw InputError(path + ": " + name + " leaves the plane z = " + std::to_string(plane_z) + " (z = " +
-                         std::to_string(z) + "): only planar geometry in a plane z = const can be meshed");
-    }
-    auto eval = [adaptor](double t) {
-      const gp_Pnt p = adaptor->Value(t);
-      return Vec2{p.X(), p.Y()};
-    };
-    const int samples = adaptor->GetType() == GeomAbs_Line ? 2 : ParametricCurve::default_samples;
-    std::shared_ptr<const Curve> curve = std::make_shared<ParametricCurve>(eval, t0, t1, samples);
-    if (adaptor->GetType() == GeomAbs_Line) curve = std::make_shared<LineCurve>(eval(t0), eval(t1));
-    pieces.push_back({curve, name, ""});
+  pieces.reserve(read.edges.size());
+  for (IgesEdge& edge : read.edges) {
+    std::shared_ptr<const Curve> curve;
+    if (edge.line)
+      curve = std::make_shared<LineCurve>(edge.eval(edge.t0), edge.eval(edge.t1));
+    else
+      curve = std::make_shared<ParametricCurve>(std::move(edge.eval), edge.t0, edge.t1, ParametricCurve::default_samples);
+    pieces.push_back({curve, std::move(edge.name), ""});
   }
   log_verbose(path + ": " + std::to_string(pieces.size()) + " IGES edges");
-  return loop_import(build_loop_model(path, chain_loops(path, std::move(pieces), tolerance), FillRule::evenodd));
+  return loop_import(build_loop_model(path, chain_loops(path, std::move(pieces), read.tolerance), FillRule::evenodd));
 }
 
 }  // namespace offsetmesh::data_input

@@ -99,6 +99,19 @@ TEST(DataInputCli, ExitStatusesAndMessages) {
   EXPECT_NE(read_file_text(dir + "/log5").find("--boundary-resolution"), std::string::npos);
 }
 
+// OpenCASCADE is loaded only for an IGES file (its module, liboffsetmesh_iges.so): the executable
+// itself does not need its libraries, and an IGES file still imports through the module.
+TEST(DataInputCli, OpenCascadeIsLoadedOnlyForIges) {
+  const std::string dir = scratch_dir("data_input_cli_occt");
+  ASSERT_EQ(run_command("LD_TRACE_LOADED_OBJECTS=1 " + tool("data_input"), dir + "/libs"), 0);
+  const std::string libs = read_file_text(dir + "/libs");
+  EXPECT_NE(libs.find("libc.so"), std::string::npos) << libs;
+  EXPECT_EQ(libs.find("libTK"), std::string::npos) << "data_input links OpenCASCADE:\n" << libs;
+  ASSERT_EQ(run_command(tool("data_input") + " " + source_dir() + "/data/plate/plate.igs -q -o " + dir + "/w", dir + "/log"), 0)
+      << read_file_text(dir + "/log");
+  EXPECT_EQ(read_geometry_file(dir + "/w/geometry.json").holes.size(), 5u);
+}
+
 }  // namespace
 }  // namespace offsetmesh::data_input::test
 
