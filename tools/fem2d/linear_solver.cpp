@@ -41,6 +41,16 @@ namespace {
 // 1M unknowns AMD 1.9 s + 21 s vs METIS 18.8 s + 9.3 s (CHOLMOD's METIS path spends most of its
 // time in the ordering). METIS stays available as "metis".
 
+// Factorisation: CHOLMOD's simplicial LL^T up to simplicial_max_unknowns, its supernodal LL^T
+// (BLAS-3 on dense blocks) above. Measured on the blade loop's grids (AMD, one BLAS thread, CPU s,
+// analysis + numeric): 12,884 nodes supernodal 0.047-0.056, simplicial 0.024-0.025 (whole fem2d
+// 0.09-0.10 -> 0.06); 45,857 nodes 0.21-0.27 against 0.13; 90,656 nodes 0.42 against 0.36, about
+// even (the simplicial flops grow faster). At these sizes the supernodes are small and the BLAS
+// calls on them cost more than they save. The two agree to 1.1e-14 relative in T and 2.3e-14 in its
+// gradient (12,884 nodes; 2.5e-14 and 9.3e-14 at 45,857), and the simplicial factorisation calls
+// no BLAS, so its bits do not depend on OPENBLAS_NUM_THREADS (the supernodal one's do).
+constexpr long simplicial_max_unknowns = 60000;
+
 class CholmodSolver final : public LinearSolver {
  public:
   explicit CholmodSolver(const SolverSettings& s) : settings_(s) {
@@ -48,33 +58,45 @@ class CholmodSolver final : public LinearSolver {
       throw UsageError("direct ordering must be auto, amd or metis, not '" + s.direct_ordering + "'");
   }
   void factor(const SparseMatrix& A) override {
-    const bool metis = settings_.direct_ordering == "metis";
-    chol_.cholmod().nmethods = 1;
-    chol_.cholmod().method[0].ordering = metis ? CHOLMOD_METIS : CHOLMOD_AMD;
-    chol_.cholmod().postorder = 1;
-    {
-      PhaseTimer timer(std::string("cholmod ordering and symbolic analysis (") + (metis ? "metis" : "amd") + ")",
-                       PhaseTimer::Report::wall_and_cpu);
-      chol_.analyzePattern(A);
-    }
-    {
-      PhaseTimer timer("cholmod numeric factorisation", PhaseTimer::Report::wall_and_cpu);
-      chol_.factorize(A);
-    }
-    if (chol_.info() != Eigen::Success)
-      throw InputError("the system matrix is not positive definite (CHOLMOD factorisation failed); check that k > 0 "
-                       "and that the problem has a Dirichlet or Robin boundary or perfusion");
+    simplicial_ = A.rows() <= simplicial_max_unknowns;
+    if (simplicial_)
+      run(simplicial_chol_, A, "simplicial");
+    else
+      run(chol_, A, "supernodal");
   }
   Vector solve(const Vector& b) override {
-    Vector x = chol_.solve(b);
-    if (chol_.info() != Eigen::Success) throw InputError("CHOLMOD solve failed");
+    Vector x = simplicial_ ? Vector(simplicial_chol_.solve(b)) : Vector(chol_.solve(b));
+    if ((simplicial_ ? simplicial_chol_.info() : chol_.info()) != Eigen::Success) throw InputError("CHOLMOD solve failed");
     return x;
   }
   std::string name() const override { return "cholmod"; }
 
  private:
+  template <class Factorisation>
+  void run(Factorisation& chol, const SparseMatrix& A, const char* kind) {
+    const bool metis = settings_.direct_ordering == "metis";
+    chol.cholmod().nmethods = 1;
+    chol.cholmod().method[0].ordering = metis ? CHOLMOD_METIS : CHOLMOD_AMD;
+    chol.cholmod().postorder = 1;
+    {
+      PhaseTimer timer(std::string("cholmod ordering and symbolic analysis (") + (metis ? "metis" : "amd") + ", " +
+                           kind + ")",
+                       PhaseTimer::Report::wall_and_cpu);
+      chol.analyzePattern(A);
+    }
+    {
+      PhaseTimer timer("cholmod numeric factorisation", PhaseTimer::Report::wall_and_cpu);
+      chol.factorize(A);
+    }
+    if (chol.info() != Eigen::Success)
+      throw InputError("the system matrix is not positive definite (CHOLMOD factorisation failed); check that k > 0 "
+                       "and that the problem has a Dirichlet or Robin boundary or perfusion");
+  }
+
   SolverSettings settings_;
+  bool simplicial_ = false;
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> chol_;
+  Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower> simplicial_chol_;
 };
 
 #ifdef OFFSETMESH_HAVE_HYPRE

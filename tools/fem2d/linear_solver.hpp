@@ -1,6 +1,6 @@
 // Linear solvers for the symmetric positive definite systems of fem2d:
-//   direct: CHOLMOD supernodal Cholesky (SuiteSparse, through Eigen's CholmodSupport), AMD
-//           ordering by default, METIS nested dissection on request;
+//   direct: CHOLMOD Cholesky (SuiteSparse, through Eigen's CholmodSupport), simplicial up to 60k
+//           unknowns and supernodal above, AMD ordering by default, METIS nested dissection on request;
 //   amg:    conjugate gradients preconditioned with hypre's BoomerAMG (serial use of the IJ interface).
 // `auto` picks direct up to `direct_max_unknowns` and amg above (see linear_solver.cpp for the
 // measurement behind the default).
