@@ -221,7 +221,7 @@ def main():
     ap.add_argument("--modes", default="paper,zz,hessian,aniso",
                     help="offsetmesh modes to run: paper, zz, hessian, aniso (--metric anisotropic, where scripts/adapt has it)")
     ap.add_argument("--adapt", default=ADAPT, help="the scripts/adapt to run (default this checkout's)")
-    ap.add_argument("--mesh2d-extra", default="", help="more mesh2d options for the hessian mode (e.g. --gradation 1.8)")
+    ap.add_argument("--mesh2d-extra", default="", help="more mesh2d options for the hessian mode (e.g. --gradation 0.8)")
     ap.add_argument("--assess-extra", default="", help="more assess options for the hessian mode (e.g. --gradation 0.8)")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)

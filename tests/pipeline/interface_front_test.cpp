@@ -24,10 +24,10 @@ constexpr double max_node_ratio = 1.10;   // "at equal nodes": both runs aim at 
 constexpr const char* options =
     "--criterion zz --target-nodes 1500 --max-iterations 3 --tolerance 0.001 --boundary adaptive";
 
-Json run_adapt(const std::string& input, const std::string& out) {
+Json run_adapt(const std::string& input, const std::string& out, const std::string& adapt_options = options) {
   const std::string log = out + ".log";
   const std::string command = "OFFSETMESH_BIN='" + test::bin_dir() + "' python3 '" + test::source_dir() +
-                              "/scripts/adapt' '" + input + "' -o '" + out + "' -q --force " + options;
+                              "/scripts/adapt' '" + input + "' -o '" + out + "' -q --force " + adapt_options;
   EXPECT_EQ(test::run_command(command, log), 0) << read_file_text(log);
   return read_json_file(out + "/report.json");
 }
@@ -81,4 +81,21 @@ TEST(InterfaceFront, ErrorWithTheInterfaceMatchesTheErrorWithout) {
   // Both regions got the same interface nodes: the merged grid is conforming across it.
   EXPECT_EQ(open_edges_inside(read_json_file(out_two + "/grid.json")), 0u);
   EXPECT_EQ(last_stats.at("dropped_nodes").get<int>(), 0);
+}
+
+// The anisotropic mode's error target: the metric's scale comes from an error model calibrated on
+// the current mesh with each element's own shape (hessian_size.cpp). Calibrated as if the current,
+// anisotropic mesh were isotropic, the loop ended at 1.3-1.6 E on the fronts (bench/target_error.py
+// --mode aniso); now the true error ends within the band of --target-error.
+TEST(InterfaceFront, AnisotropicErrorTargetEndsWithinItsBand) {
+  constexpr double target = 0.1;
+  const std::string out = test::scratch_dir("InterfaceFront.AnisotropicTarget");
+  const Json report = run_adapt(test::source_dir() + "/tests/pipeline/front/one-material.json", out,
+                                "--metric anisotropic --target-error 0.1 --max-iterations 6 --boundary-resolution 20");
+  const double error = report.at("iterations").back().at("exact_error").get<double>();
+  EXPECT_GE(error, 0.85 * target);
+  EXPECT_LE(error, 1.15 * target);
+  // A metric density was written and read: the last iteration's density has the tensor form.
+  const Json density = read_json_file(out + "/iter-5/density.json");
+  EXPECT_TRUE(density.contains("metric"));
 }

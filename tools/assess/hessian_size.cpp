@@ -63,6 +63,38 @@ double error_density(const HessianEigen& e, const NodeField& f) {
   return s * s * (f.mu_high + f.mu_low);
 }
 
+// The metric in which triangle abc is the unit equilateral triangle: e^T M e = 1 on its three edges
+// (three linear equations in m11, m12, m22, by Cramer's rule). Empty for a degenerate triangle.
+std::optional<Metric> element_metric(Vec2 a, Vec2 b, Vec2 c) {
+  const Vec2 e[3] = {b - a, c - b, a - c};
+  double r[3][3];
+  for (int i = 0; i < 3; ++i) r[i][0] = e[i].x * e[i].x, r[i][1] = 2 * e[i].x * e[i].y, r[i][2] = e[i].y * e[i].y;
+  auto det3 = [](const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  const double d = det3(r);
+  if (!(std::fabs(d) > 0) || !std::isfinite(d)) return std::nullopt;
+  double x[3];
+  for (int k = 0; k < 3; ++k) {
+    double m[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] = j == k ? 1.0 : r[i][j];
+    x[k] = det3(m) / d;
+  }
+  const Metric metric{x[0], x[1], x[2]};
+  if (!is_positive_definite(metric)) return std::nullopt;
+  return metric;
+}
+
+// The error density of the model on an element of metric m, at a node whose |H| has eigen e: the
+// metric's diagonal entries in |H|'s eigenbasis as its mu_k.
+double element_error_density(const HessianEigen& e, const Metric& m) {
+  const Vec2 q_high{e.cos, e.sin}, q_low{-e.sin, e.cos};
+  auto along = [&](Vec2 q) { return m.m11 * q.x * q.x + 2 * m.m12 * q.x * q.y + m.m22 * q.y * q.y; };
+  return error_density(e, NodeField{along(q_high), along(q_low)});
+}
+
 }  // namespace
 
 Metric scaled_metric(const HessianEigen& e, double c, const HessianSizing& sizing) {
@@ -99,11 +131,23 @@ std::vector<Metric> hessian_metric(const Grid& grid, const std::vector<Hessian>&
     }
     return 2 / std::sqrt(3.0) * sum;
   };
-  // Error model, calibrated on the current mesh (isotropic elements of their equilateral edge).
+  // Error model, calibrated on the current mesh: the isotropic size as isotropic elements of their
+  // equilateral edge; the metric with each element's own shape (the metric in which it is the unit
+  // equilateral triangle), since the current mesh is anisotropic after the first iteration and its
+  // thin elements carry an error the isotropic reading misjudges (the loop then ended at 1.3 E).
   double current = 0;
   for (std::size_t k = 0; k < grid.triangles.size(); ++k) {
+    const Triangle& t = grid.triangles[k];
+    const std::optional<Metric> mk =
+        sizing.anisotropic ? element_metric(grid.nodes[t[0]], grid.nodes[t[1]], grid.nodes[t[2]]) : std::nullopt;
+    if (mk) {
+      double density = 0;
+      for (int v : t) density += element_error_density(eigen[v], *mk) / 3;
+      current += std::fabs(areas[k]) * density;
+      continue;
+    }
     double l = 0;
-    for (int v : grid.triangles[k]) l += (eigen[v].high + eigen[v].low) / 3;
+    for (int v : t) l += (eigen[v].high + eigen[v].low) / 3;
     const double hk = equilateral_edge_for_area(std::fabs(areas[k]));
     current += std::fabs(areas[k]) * 2 * hk * hk * l * l;
   }

@@ -16,7 +16,9 @@
 // The constant c is the only free number, from the target:
 //   nodes:  N(c) = (2 / sqrt 3) integral sqrt(det M_c)   (unit equilateral triangles, two per node)
 //   error:  E(c)^2 = K integral e^2(M_c),  K = eta_ZZ^2 / integral e^2(current mesh)
-// (the current mesh as isotropic elements of its equilateral edge h_K, eta_ZZ the ZZ estimate).
+// (eta_ZZ the ZZ estimate; the current mesh read as isotropic elements of their equilateral edge h_K
+// for the isotropic size, and with each element's own metric, the one in which it is the unit
+// equilateral triangle, for the anisotropic one).
 // The metric's eigenvalues are clamped to [1 / max_size^2, 1 / min_size^2], the ratio lambda_1 /
 // lambda_2 to max_anisotropy^2 first (so that the factor stays finite), and c is solved (bisection
 // on log c) for the clamped field.
