@@ -17,7 +17,9 @@ const double quality_scale = 4.0 * std::sqrt(3.0);
 constexpr double min_gain = 1e-9;
 // A move keeps the star's smallest q at least min(before, this).
 constexpr double move_guard_quality = 0.5;
-// Flips are bounded by this many per triangle (metrics vary per edge, so cycles are not excluded).
+// A safety bound on the flips of one pass, per triangle. A flip replaces two triangles by two whose
+// smaller q (each triangle in M at its own centroid, a function of the triangle alone) is higher,
+// so the ascending list of all q rises and no triangulation comes back: a pass ends by itself.
 constexpr std::size_t max_flips_per_triangle = 20;
 
 std::uint64_t edge_key(int a, int b) {
@@ -45,12 +47,16 @@ struct Flipper {
   const MetricField& metric;
   std::unordered_set<std::uint64_t> constraints;
   std::unordered_map<std::uint64_t, std::array<int, 2>> edges;  // the (up to) two triangles of an edge
+  std::vector<double> quality;                                    // own_quality of each triangle
 
   Flipper(std::vector<Vec2>& n, std::vector<Triangle>& t, const MetricField& m, const std::vector<GroupedEdge>& boundary_edges)
       : nodes(n), tris(t), metric(m) {
     for (const GroupedEdge& e : boundary_edges) constraints.insert(edge_key(e.a, e.b));
     rebuild();
   }
+
+  // q of a triangle in M at its own centroid: a function of the triangle alone.
+  double own_quality(Vec2 a, Vec2 b, Vec2 c) const { return metric_triangle_quality(metric.at(centroid(a, b, c)), a, b, c); }
 
   void rebuild() {
     edges.clear();
@@ -87,7 +93,8 @@ struct Flipper {
     return -1;
   }
 
-  // Flips edge `key` when that raises the smaller q of its two triangles; pushes the quad's edges.
+  // Flips edge `key` when that raises the smaller q of its two triangles (each in M at its own
+  // centroid); pushes the quad's edges.
   bool try_flip(std::uint64_t key, std::vector<std::uint64_t>& work) {
     if (constraints.count(key)) return false;
     const auto it = edges.find(key);
@@ -101,10 +108,10 @@ struct Flipper {
     if (!f1) std::swap(t1, t2), std::swap(c, d);  // now t1 = (u, v, c), t2 = (v, u, d)
     const Vec2 pu = nodes[u], pv = nodes[v], pc = nodes[c], pd = nodes[d];
     if (orient2d(pu, pd, pc) <= 0 || orient2d(pd, pv, pc) <= 0) return false;  // not convex
-    const Metric m = metric.at((pu + pv) * 0.5);
-    const double before = std::min(metric_triangle_quality(m, pu, pv, pc), metric_triangle_quality(m, pv, pu, pd));
-    const double after = std::min(metric_triangle_quality(m, pu, pd, pc), metric_triangle_quality(m, pd, pv, pc));
-    if (!(after > before + min_gain)) return false;
+    const double q1 = own_quality(pu, pd, pc), q2 = own_quality(pd, pv, pc);
+    if (!(std::min(q1, q2) > std::min(quality[t1], quality[t2]) + min_gain)) return false;
+    quality[t1] = q1;
+    quality[t2] = q2;
     tris[t1] = {u, d, c};
     tris[t2] = {d, v, c};
     edges.erase(it);
@@ -115,12 +122,14 @@ struct Flipper {
     return true;
   }
 
-  std::size_t flip_all() {
+  std::size_t flip_all(std::size_t& cap_hits) {
     std::vector<std::uint64_t> work;
     work.reserve(edges.size());
     for (const auto& [key, slots] : edges)
       if (slots[1] >= 0) work.push_back(key);
     std::sort(work.begin(), work.end());  // a deterministic order
+    quality.resize(tris.size());  // the nodes may have moved since the last pass
+    for (std::size_t t = 0; t < tris.size(); ++t) quality[t] = own_quality(nodes[tris[t][0]], nodes[tris[t][1]], nodes[tris[t][2]]);
     std::size_t flips = 0;
     const std::size_t cap = max_flips_per_triangle * tris.size();
     while (!work.empty() && flips < cap) {
@@ -128,6 +137,7 @@ struct Flipper {
       work.pop_back();
       if (try_flip(key, work)) ++flips;
     }
+    if (!work.empty()) ++cap_hits;  // stopped by the cap, not by running out of edges to try
     return flips;
   }
 };
@@ -242,12 +252,12 @@ MetricImprovementStats improve_in_metric(RegionMesh& mesh, const MetricField& me
   if (options.sweeps <= 0) return stats;
   Flipper flipper(mesh.nodes, mesh.triangles, metric, mesh.boundary_edges);
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
-    stats.flips += flipper.flip_all();
+    stats.flips += flipper.flip_all(stats.flip_cap_hits);
     const std::size_t moves = smooth_sweep(mesh.nodes, mesh.triangles, movable, metric);
     stats.moves += moves;
     if (moves == 0) break;
   }
-  stats.flips += flipper.flip_all();
+  stats.flips += flipper.flip_all(stats.flip_cap_hits);
   return stats;
 }
 

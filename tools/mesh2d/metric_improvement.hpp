@@ -4,8 +4,9 @@
 //     A_M = sqrt(det M) A its area in the metric (1 for a unit equilateral triangle of the metric,
 //     0 for a flat one), and its radius ratio 2r/R after mapping by M^(1/2).
 //   - Flips: an interior edge that is no boundary, interface or slit segment is swapped when the
-//     smaller q of its two triangles rises (both measured in M at the edge's midpoint), until no
-//     flip raises it.
+//     smaller q of its two triangles rises (each triangle measured in M at its own centroid, as
+//     the quality is reported), until no flip raises it; each flip raises the ascending list of
+//     all q, so the flips cannot cycle.
 //   - Smoothing: each interior node (never a boundary or fixed node) moves towards the mean of the
 //     apexes of the unit equilateral triangles of the metric on its link edges, when that keeps its
 //     star valid, raises the star's sum of q and keeps its smallest q at least min(before, 0.5).
@@ -41,6 +42,7 @@ struct MetricImprovementOptions {
 
 struct MetricImprovementStats {
   std::size_t flips = 0, moves = 0;
+  std::size_t flip_cap_hits = 0;  // flip passes stopped by the cap (max_flips_per_triangle x triangles)
 };
 
 // Improves `mesh` (its triangles and interior node positions) in the metric; boundary edges and

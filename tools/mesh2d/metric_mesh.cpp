@@ -49,7 +49,8 @@ Mesh2dResult mesh_region_in_metric(const BoundaryFile& boundary, const Mesh2dOpt
   result.metric_improvement = improve_in_metric(result.mesh, *metric, options.metric_improvement);
   result.times.triangulate_s = watch.wall_s();
   result.times.triangulate_cpu_s = watch.cpu_s();
-  log_verbose(label + ": in the metric: " + std::to_string(result.metric_improvement.flips) + " flips, " +
+  log_verbose(label + ": in the metric: " + std::to_string(result.metric_improvement.flips) + " flips (" +
+              std::to_string(result.metric_improvement.flip_cap_hits) + " passes stopped at the cap), " +
               std::to_string(result.metric_improvement.moves) + " node moves");
 
   result.metric_quality = compute_metric_quality(result.mesh.nodes, result.mesh.triangles, *metric);

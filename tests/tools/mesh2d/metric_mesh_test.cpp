@@ -3,13 +3,18 @@
 // the same band rotated by 30 degrees. What a user of the anisotropic mode cares about: a
 // conforming mesh, unit triangles of the metric (mean radius ratio in the metric >= 0.9), about the
 // number of nodes the metric asks for, and far fewer nodes than the isotropic mesh of the shortest
-// spacing; the node guard refuses a metric asking for 1e12 nodes.
+// spacing; the node guard refuses a metric asking for 1e12 nodes. The flips in the metric end by
+// themselves (no pass stopped by the flip cap, a few flips per triangle), on the bands and on a
+// metric like the steep front's (tests/pipeline/front: u = tanh(50 (0.8 x + 0.6 y - 0.7)), spacing
+// across the front from its second derivative).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <sstream>
 
 #include "libcommon/error.hpp"
@@ -81,6 +86,29 @@ BoundaryFile square_in_metric(const MetricFunction& metric) {
   return test::make_boundary({points});
 }
 
+// Like the Hessian metric of the steep front u = tanh(50 s), s = 0.8 x + 0.6 y - 0.7: across the
+// front h = sqrt(err / |u''(s)|) within [0.003, 0.1], along it 0.1.
+MetricFunction front_metric() {
+  const Vec2 across{0.8, 0.6};
+  return [across](Vec2 p) {
+    const double s = dot(p, across) - 0.7, t = std::tanh(50 * s);
+    const double second = std::fabs(2 * 2500 * t * (1 - t * t));
+    const double h_across = std::clamp(std::sqrt(0.02 / std::max(second, 1e-12)), 0.003, 0.1), h_along = 0.1;
+    const double l1 = 1 / (h_across * h_across), l2 = 1 / (h_along * h_along);
+    const double c = across.x, d = across.y;
+    return Metric{l1 * c * c + l2 * d * d, (l1 - l2) * c * d, l1 * d * d + l2 * c * c};
+  };
+}
+
+// The flips in the metric end by themselves: no pass stopped at the cap, and a few flips per
+// triangle (each flip raises the sorted list of triangle qualities, so none is undone later).
+void expect_flips_settle(const Mesh2dResult& r) {
+  const MetricImprovementStats& s = r.metric_improvement;
+  EXPECT_EQ(s.flip_cap_hits, 0u) << s.flips << " flips, " << r.mesh.triangles.size() << " triangles";
+  EXPECT_LT(static_cast<double>(s.flips), 3.0 * static_cast<double>(r.mesh.triangles.size()))
+      << s.flips << " flips, " << r.mesh.triangles.size() << " triangles";
+}
+
 struct Outcome {
   Mesh2dResult aniso, iso;
 };
@@ -114,11 +142,57 @@ void expect_unit_mesh_of_the_metric(const Outcome& o) {
   // Far fewer nodes than the isotropic mesh of the shortest spacing.
   EXPECT_LT(nodes, 0.35 * static_cast<double>(o.iso.mesh.nodes.size()))
       << nodes << " anisotropic, " << o.iso.mesh.nodes.size() << " isotropic";
+  expect_flips_settle(o.aniso);
 }
 
 TEST(MetricMesh, BandAcrossTheSquareGivesUnitTrianglesOfTheMetric) { expect_unit_mesh_of_the_metric(mesh_both(0.0)); }
 
 TEST(MetricMesh, RotatedBandGivesUnitTrianglesOfTheMetric) { expect_unit_mesh_of_the_metric(mesh_both(30.0)); }
+
+TEST(MetricMesh, FlipsSettleOnASteepFrontMetric) {
+  const MetricFunction metric = front_metric();
+  const DensityField density = sampled_density(metric, 200, 200);
+  const BoundaryFile boundary = square_in_metric(metric);
+  Mesh2dOptions options;
+  options.metric = MetricMode::anisotropic;
+  const Mesh2dResult r = mesh_region(boundary, options, &density);
+  const offsetmesh::test::ConformityReport c = offsetmesh::test::check_conformity(r.mesh.nodes, r.mesh.triangles, offsetmesh::test::segments_of(boundary));
+  EXPECT_TRUE(c.ok()) << offsetmesh::test::summary(c);
+  expect_flips_settle(r);
+  EXPECT_GE(r.metric_quality.mean_radius_ratio, 0.9) << r.metric_quality.summary();
+  EXPECT_GT(r.metric_quality.min_quality, 0.2) << r.metric_quality.summary();
+}
+
+TEST(MetricMesh, FlipsOfAQuadInAVaryingMetricEnd) {
+  // A convex quad u d v c whose diagonals have different midpoints, (0, 0) for u v and (0.6, 0) for
+  // c d, in a metric stretching x at x <= 0 and y at x >= 0.6: in M at its own midpoint each
+  // diagonal looks worse than the other. The flips judge both diagonals alike and stop.
+  DensityField density;
+  const double xs[] = {-1.5, 0.0, 0.6, 1.5};
+  for (double y : {-1.5, 1.5})
+    for (double x : xs) {
+      density.nodes.push_back({x, y});
+      density.metric.push_back(x <= 0 ? Metric{9, 0, 1} : x >= 0.6 ? Metric{1, 0, 9} : Metric{5, 0, 5});
+      density.h.push_back(shortest_spacing(density.metric.back()));
+    }
+  for (int i = 0; i < 3; ++i) {
+    density.triangles.push_back({i, i + 1, i + 5});
+    density.triangles.push_back({i, i + 5, i + 4});
+  }
+  const MetricField metric(density, std::nullopt);
+  RegionMesh mesh;
+  mesh.nodes = {{-1, 0}, {1, 0}, {0.6, 1}, {0.6, -1}};  // u, v, c, d
+  mesh.origin.assign(4, NodeOrigin::boundary);
+  mesh.triangles = {{0, 1, 2}, {1, 0, 3}};
+  mesh.boundary_edges = {{0, 3, 0}, {3, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+  const MetricImprovementStats s = improve_in_metric(mesh, metric);
+  EXPECT_EQ(s.flip_cap_hits, 0u) << s.flips << " flips";
+  EXPECT_LE(s.flips, 1u) << "a flip was undone";
+  std::vector<offsetmesh::test::InputSegment> sides;
+  for (const GroupedEdge& e : mesh.boundary_edges) sides.push_back({mesh.nodes[e.a], mesh.nodes[e.b]});
+  const offsetmesh::test::ConformityReport c = offsetmesh::test::check_conformity(mesh.nodes, mesh.triangles, sides);
+  EXPECT_TRUE(c.ok()) << offsetmesh::test::summary(c);
+}
 
 TEST(MetricMesh, ScalarDensityIsTheIsotropicMetric) {
   // A scalar density in the anisotropic mode is M = I / h^2: unit triangles of size h.
