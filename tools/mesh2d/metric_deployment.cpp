@@ -1,17 +1,18 @@
-// deploy_nodes_in_metric(): the step loop of node_deployment.cpp with the metric's lengths and
-// angles (metric_deployment.hpp), over the same geometric units (self_intersection, loop_boolean,
-// row_termination, region_guard).
+// deploy_nodes_in_metric(): the step of node_deployment.cpp (deployment_step) with the metric's
+// lengths and angles (metric_deployment.hpp), over the same geometric units (self_intersection,
+// loop_boolean, row_termination, region_guard).
 #include "tools/mesh2d/metric_deployment.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <memory>
 
 #include "libcommon/error.hpp"
 #include "libcommon/log.hpp"
 #include "libcommon/segment_grid.hpp"
 #include "tools/mesh2d/active_row.hpp"
+#include "tools/mesh2d/angle_tolerance.hpp"
+#include "tools/mesh2d/deployment_step.hpp"
 #include "tools/mesh2d/distance_tolerance.hpp"
 #include "tools/mesh2d/loop_boolean.hpp"
 #include "tools/mesh2d/offset_layer.hpp"
@@ -23,9 +24,6 @@ namespace offsetmesh::mesh2d {
 
 namespace {
 
-const double equilateral_height = std::sqrt(3.0) / 2.0;
-// Below this length (relative to the two segments) a normal sum counts as cancelled (a spike).
-constexpr double cancelled_normal = 1e-9;
 // How far, in the metric's longest spacings, a new point is searched for boundary segments to
 // decide its side (a front advances at most that far per step).
 constexpr double boundary_search_spacings = 3.0;
@@ -36,8 +34,6 @@ constexpr int samples_per_side = 48;
 // Bucket cells at most this many (the cell grows instead).
 constexpr double max_cells = 4.0e6;
 constexpr double max_cells_per_side = 16384;
-
-enum NodeTag : int { tag_deployed = 0, tag_boundary = 1, tag_fixed = 2 };
 
 double longest_spacing(const Metric& m) { return 1 / std::sqrt(eigenvalues(m).low); }
 
@@ -91,18 +87,6 @@ class NodeBuckets {
   std::vector<int> tags_;
 };
 
-std::vector<Vec2> oriented(std::vector<Vec2> pts, bool clockwise) {
-  const double a = signed_area(pts);
-  if ((clockwise && a > 0) || (!clockwise && a < 0)) std::reverse(pts.begin(), pts.end());
-  return pts;
-}
-
-std::vector<Vec2> slit_loop(const std::vector<Vec2>& chain) {
-  std::vector<Vec2> loop(chain.begin(), chain.end());
-  for (std::size_t i = chain.size() - 1; i-- > 1;) loop.push_back(chain[i]);
-  return loop;
-}
-
 struct MetricDeployer {
   const BoundaryFile& boundary;
   const MetricField& metric;
@@ -111,12 +95,12 @@ struct MetricDeployer {
   ShortestSpacing shortest;
   BlendedSize iso;  // the isotropic view, for the collapse of overlaps
   std::vector<DeployedNode> nodes;
-  std::vector<std::vector<Vec2>> region_loops, region_slits;
-  std::unique_ptr<RegionGuard> guard;
+  std::unique_ptr<BoundaryStart> region;  // the boundary loops and the guard
   std::unique_ptr<NodeBuckets> buckets;
+  StepCollapse collapse;  // the centre line at the shortest spacing; the placement's metric clearance thins it
 
   MetricDeployer(const BoundaryFile& b, const MetricField& m, const DeploymentOptions& o, DeploymentStats& st)
-      : boundary(b), metric(m), options(o), stats(st), shortest(m) {
+      : boundary(b), metric(m), options(o), stats(st), shortest(m), collapse(iso, o, st) {
     iso.geometric = &shortest;
   }
 
@@ -143,9 +127,7 @@ struct MetricDeployer {
   }
 
   RowLoop offset_loop(const RowLoop& loop) const {
-    RowLoop out;
-    out.encloses_unmeshed = loop.encloses_unmeshed;
-    out.parent_area = std::fabs(signed_area(loop.points));
+    RowLoop out = offspring_loop(loop);
     const std::size_t n = loop.size();
     if (n == 0) return out;
     if (options.placement == Placement::paper) {
@@ -244,54 +226,8 @@ struct MetricDeployer {
   // ---- 2.5: the angle tolerance, angles after mapping by M^(1/2) at the vertex ----
 
   void apply_angle_tolerance(RowLoop& loop, std::vector<Vec2>& secondary) const {
-    const int n = static_cast<int>(loop.size());
-    if (n <= 3) return;
-    std::vector<int> prev(n), next(n);
-    std::vector<char> alive(n, 1);
-    std::vector<Vec2>& p = loop.points;
-    for (int i = 0; i < n; ++i) {
-      prev[i] = (i + n - 1) % n;
-      next[i] = (i + 1) % n;
-    }
-    int count = n;
-    std::deque<int> work;
-    for (int i = 0; i < n; ++i) work.push_back(i);
-    bool removed = false;
-    auto unlink = [&](int v) {
-      alive[v] = 0;
-      next[prev[v]] = next[v];
-      prev[next[v]] = prev[v];
-      --count;
-    };
-    while (!work.empty() && count > 3) {
-      const int v = work.front();
-      work.pop_front();
-      if (!alive[v]) continue;
-      const int a = prev[v], c = next[v];
-      const double angle = metric_interior_angle_deg(metric.at(p[v]), p[a], p[v], p[c]);
-      if (angle >= options.secondary_angle_deg) continue;
-      secondary.push_back(p[v]);
-      unlink(v);
-      removed = true;
-      if (angle < options.snap_angle_deg && count > 3) {
-        p[a] = (p[a] + p[c]) * 0.5;
-        unlink(c);
-      }
-      work.push_back(a);
-      work.push_back(next[a]);
-      work.push_back(prev[a]);
-    }
-    if (!removed) return;
-    std::vector<Vec2> out;
-    out.reserve(count);
-    int start = 0;
-    while (!alive[start]) ++start;
-    int v = start;
-    do {
-      out.push_back(p[v]);
-      v = next[v];
-    } while (v != start);
-    p.swap(out);
+    apply_angle_tolerance_with(loop, options, secondary,
+                               [this](Vec2 a, Vec2 b, Vec2 c) { return metric_interior_angle_deg(metric.at(b), a, b, c); });
   }
 
   // ---- placement ----
@@ -305,7 +241,7 @@ struct MetricDeployer {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
     const Metric m = metric.at(p);
     const double h_short = shortest_spacing(m), h_long = longest_spacing(m);
-    if (!guard->accepts(p, options.boundary_clearance * h_short, boundary_search_spacings * h_long)) return false;
+    if (!region->guard->accepts(p, options.boundary_clearance * h_short, boundary_search_spacings * h_long)) return false;
     const double max_clearance = std::max(options.fixed_node_clearance, row_snap_fraction(options));
     if (buckets->any(p, max_clearance * h_long, [&](Vec2 q, int tag) { return metric_length(m, q - p) < clearance_of_tag(tag); }))
       return false;
@@ -315,38 +251,8 @@ struct MetricDeployer {
   }
 
   void add_boundary_nodes(ActiveRow& row) {
-    BoundingBox box;
-    for (std::size_t k = 0; k < boundary.loops.size(); ++k) {
-      const BoundaryLoop& loop = boundary.loops[k];
-      require(loop.points.size() >= 3, "boundary of region " + std::to_string(boundary.region_id) + ": loop " +
-                                           std::to_string(k) + " has fewer than 3 points");
-      for (std::size_t i = 0; i < loop.points.size(); ++i) {
-        const long id = i < loop.point_ids.size() ? loop.point_ids[i] : -1;
-        require(std::isfinite(loop.points[i].x) && std::isfinite(loop.points[i].y),
-                "boundary of region " + std::to_string(boundary.region_id) + ": loop " + std::to_string(k) +
-                    ", point " + std::to_string(i) + " has a non-finite coordinate");
-        nodes.push_back({loop.points[i], NodeOrigin::boundary, 0, id});
-        box.add(loop.points[i]);
-      }
-      const bool outer = k == 0;
-      region_loops.push_back(oriented(loop.points, outer));
-      row.loops.push_back({region_loops.back(), outer, 0.0});
-    }
-    for (const BoundarySlit& slit : boundary.slits) {
-      for (std::size_t i = 0; i < slit.points.size(); ++i) {
-        const long id = i < slit.point_ids.size() ? slit.point_ids[i] : -1;
-        nodes.push_back({slit.points[i], NodeOrigin::boundary, 0, id});
-      }
-      if (slit.points.size() >= 2) {
-        region_slits.push_back(slit.points);
-        row.loops.push_back({slit_loop(slit.points), false, 0.0});
-      }
-    }
-    for (std::size_t i = 0; i < boundary.fixed_nodes.size(); ++i) {
-      const long id = i < boundary.fixed_ids.size() ? boundary.fixed_ids[i] : -1;
-      nodes.push_back({boundary.fixed_nodes[i], NodeOrigin::fixed, 0, id});
-    }
-    guard = std::make_unique<RegionGuard>(region_loops, region_slits);
+    region = std::make_unique<BoundaryStart>(boundary, nodes, row);
+    const BoundingBox& box = region->box;
     // Bucket cells of half the smallest longest-spacing met on a lattice over the region.
     double cell = INFINITY;
     for (const DeployedNode& n : nodes) cell = std::min(cell, longest_spacing(metric.at(n.position)));
@@ -359,144 +265,19 @@ struct MetricDeployer {
     for (const DeployedNode& n : nodes) buckets->add(n.position, n.origin == NodeOrigin::fixed ? tag_fixed : tag_boundary);
   }
 
-  // ---- 2.6: crossings, collapses, Booleans (the geometric units) ----
-
-  const ActiveRow* previous_row = nullptr;
-  std::unique_ptr<SegmentGrid> previous_grid;
-  const SegmentGrid& previous_segments() {
-    if (!previous_grid) {
-      std::vector<GridSegment> segs;
-      for (std::size_t k = 0; k < previous_row->loops.size(); ++k) {
-        const auto& p = previous_row->loops[k].points;
-        for (std::size_t i = 0; i < p.size(); ++i)
-          segs.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
-      }
-      previous_grid = std::make_unique<SegmentGrid>(std::move(segs));
-    }
-    return *previous_grid;
-  }
-
-  // The centre line at the shortest spacing; the placement's metric clearance thins it.
-  void collapse(const std::vector<Vec2>& polygon, int layer, std::vector<Vec2>& secondary) {
-    ++stats.collapsed_regions;
-    const auto pts = collapse_overlap(polygon, iso, layer, options, &previous_segments());
-    secondary.insert(secondary.end(), pts.begin(), pts.end());
-  }
-
-  struct StepPoints {
-    std::vector<Vec2> secondary, final_points;
-  };
-
-  struct RowCrossings {
-    std::vector<std::vector<LoopCrossing>> self;
-    std::vector<std::pair<int, int>> pairs;
-  };
-
-  static RowCrossings find_crossings(const std::vector<RowLoop>& advancing) {
-    const SegmentGrid grid(closed_loop_segments(advancing));
-    RowCrossings out;
-    out.self.resize(advancing.size());
-    for (const SegmentCrossing& c : grid.crossings([&](const GridSegment& s, const GridSegment& u) {
-           if (s.loop != u.loop) return false;
-           const int d = std::abs(s.index - u.index), n = static_cast<int>(advancing[s.loop].size());
-           return d == 1 || d == n - 1;
-         })) {
-      const GridSegment &s = grid.segments()[c.first], &u = grid.segments()[c.second];
-      if (s.loop == u.loop)
-        out.self[s.loop].push_back({s.index, u.index, c.t_first, c.t_second, c.point});
-      else
-        out.pairs.emplace_back(s.loop, u.loop);
-    }
-    return out;
-  }
+  // ---- one step; 2.6: crossings, collapses, Booleans (the geometric units) ----
 
   ActiveRow step(const ActiveRow& row, int layer) {
-    previous_row = &row;
-    previous_grid.reset();
-    StepPoints points;
-    std::vector<RowLoop> advancing;
-    for (const RowLoop& parent : row.loops) {
-      RowLoop loop = offset_loop(parent);
-      apply_distance_tolerance(loop);
-      apply_angle_tolerance(loop, points.secondary);
-      switch (classify_loop(loop)) {
-        case LoopFate::too_few:
-        case LoopFate::element:
-          points.final_points.insert(points.final_points.end(), loop.points.begin(), loop.points.end());
-          continue;
-        case LoopFate::drop:
-          continue;
-        case LoopFate::collapse:
-          collapse(loop.points, layer, points.secondary);
-          continue;
-        case LoopFate::advance:
-          advancing.push_back(std::move(loop));
-          break;
-      }
-    }
-    const RowCrossings crossings = find_crossings(advancing);
-    bool any_split = false;
-    std::vector<RowLoop> loops;
-    for (std::size_t k = 0; k < advancing.size(); ++k) {
-      if (crossings.self[k].empty()) {
-        loops.push_back(std::move(advancing[k]));
-        continue;
-      }
-      any_split = true;
-      SelfIntersectionSplit split = split_at_crossings(advancing[k], crossings.self[k]);
-      stats.crossings += split.crossings;
-      for (const auto& overlap : split.overlaps) collapse(overlap, layer, points.secondary);
-      for (RowLoop& piece : split.loops) {
-        snap(piece.points, true);
-        loops.push_back(std::move(piece));
-      }
-    }
-    const auto groups = any_split ? find_colliding_loops(loops) : group_colliding_loops(loops.size(), crossings.pairs);
-    if (!groups.empty()) {
-      std::vector<char> replaced(loops.size(), 0);
-      std::vector<RowLoop> combined;
-      for (const auto& group : groups) {
-        std::vector<RowLoop> members;
-        for (int k : group) members.push_back(loops[k]);
-        LoopBooleanResult result = combine_loops(members);
-        if (!result.ok) continue;
-        ++stats.boolean_operations;
-        for (int k : group) replaced[k] = 1;
-        for (const auto& overlap : result.overlaps) collapse(overlap, layer, points.secondary);
-        for (RowLoop& l : result.loops) {
-          apply_distance_tolerance(l);
-          combined.push_back(std::move(l));
-        }
-      }
-      std::vector<RowLoop> kept;
-      for (std::size_t k = 0; k < loops.size(); ++k)
-        if (!replaced[k]) kept.push_back(std::move(loops[k]));
-      for (RowLoop& l : combined) kept.push_back(std::move(l));
-      loops.swap(kept);
-    }
-    // Placement: row points first, then the points that leave the row.
-    ActiveRow next;
-    for (RowLoop& loop : loops) {
-      std::vector<Vec2> placed;
-      placed.reserve(loop.size());
-      for (const Vec2& p : loop.points) {
-        if (place(p, layer, NodeOrigin::layer))
-          placed.push_back(p);
-        else
-          ++stats.rejected_points;
-      }
-      loop.points.swap(placed);
-      if (loop.size() > element_node_count) next.loops.push_back(std::move(loop));
-    }
-    for (const Vec2& p : points.final_points)
-      if (!place(p, layer, NodeOrigin::layer)) ++stats.rejected_points;
-    for (const Vec2& p : points.secondary) {
-      if (place(p, layer, NodeOrigin::secondary))
-        ++stats.secondary_points;
-      else
-        ++stats.rejected_points;
-    }
-    return next;
+    return deployment_step(
+        row, layer, stats, collapse,
+        [this](const RowLoop& parent, std::vector<Vec2>& secondary) {
+          RowLoop loop = offset_loop(parent);
+          apply_distance_tolerance(loop);
+          apply_angle_tolerance(loop, secondary);
+          return loop;
+        },
+        [this](RowLoop& piece) { snap(piece.points, true); }, [this](RowLoop& l) { apply_distance_tolerance(l); },
+        [this](Vec2 p, int l, NodeOrigin origin) { return place(p, l, origin); });
   }
 };
 
@@ -512,18 +293,12 @@ std::vector<DeployedNode> deploy_nodes_in_metric(const BoundaryFile& boundary, c
   const bool show_progress = progress_enabled();
   for (int layer = 1; layer <= options.max_layers && !row.loops.empty(); ++layer) {
     row = d.step(row, layer);
-    if (show_progress)
-      log_progress("region " + std::to_string(boundary.region_id) + ": layer " + std::to_string(layer) + ", " +
-                   std::to_string(d.nodes.size()) + " nodes deployed, " + std::to_string(row.loops.size()) +
-                   " active loops");
+    if (show_progress) log_step_progress(boundary, layer, d.nodes.size(), row);
     stats.layers = layer;
     stats.loops_per_layer.push_back(static_cast<int>(row.loops.size()));
   }
   if (show_progress) log_progress_end();
-  if (!row.loops.empty())
-    log_warning("region " + std::to_string(boundary.region_id) + ": node deployment stopped after " +
-                std::to_string(options.max_layers) + " layers with " + std::to_string(row.loops.size()) +
-                " loops still active (raise max_layers, or check the metric)");
+  warn_if_unfinished(boundary, options, row, "the metric");
   if (stats_out) *stats_out = std::move(stats);
   return std::move(d.nodes);
 }

@@ -1,7 +1,8 @@
 // deploy_nodes(): the step loop of section 2 over the units of this folder:
 //   offset (offset_layer) -> distance tolerance -> angle tolerance -> termination (row_termination)
 //   -> self-intersection (self_intersection) -> multi-loop Booleans (loop_boolean) -> placement of
-//   the surviving points as nodes (inside the region, clear of every existing node).
+//   the surviving points as nodes (inside the region, clear of every existing node); the stages
+//   shared with deploy_nodes_in_metric are in deployment_step.
 #include "tools/mesh2d/node_deployment.hpp"
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "libcommon/log.hpp"
 #include "tools/mesh2d/active_row.hpp"
 #include "tools/mesh2d/angle_tolerance.hpp"
+#include "tools/mesh2d/deployment_step.hpp"
 #include "tools/mesh2d/distance_tolerance.hpp"
 #include "tools/mesh2d/loop_boolean.hpp"
 #include "tools/mesh2d/offset_layer.hpp"
@@ -44,34 +46,18 @@ const double node_area_per_h2 = std::sqrt(3.0) / 2.0;
 // Reservation cap (the vectors still grow beyond it when needed).
 constexpr double max_reserved_nodes = 2.0e7;
 
-// Node tags in the node grid: which clearance applies.
-enum NodeTag : int { tag_deployed = 0, tag_boundary = 1, tag_fixed = 2 };
-
-std::vector<Vec2> oriented(std::vector<Vec2> pts, bool clockwise) {
-  const double a = signed_area(pts);
-  if ((clockwise && a > 0) || (!clockwise && a < 0)) std::reverse(pts.begin(), pts.end());
-  return pts;
-}
-
-// The zero-area loop around a slit p0..pm: out along one side, back along the other.
-std::vector<Vec2> slit_loop(const std::vector<Vec2>& chain) {
-  std::vector<Vec2> loop(chain.begin(), chain.end());
-  for (std::size_t i = chain.size() - 1; i-- > 1;) loop.push_back(chain[i]);
-  return loop;
-}
-
 struct Deployer {
   const BoundaryFile& boundary;
   const BlendedSize& size;
   const DeploymentOptions& options;
   DeploymentStats& stats;
   std::vector<DeployedNode> nodes;
-  std::vector<std::vector<Vec2>> region_loops, region_slits;
-  std::unique_ptr<RegionGuard> guard;
+  std::unique_ptr<BoundaryStart> region;  // the boundary loops and the guard
   std::unique_ptr<PointGrid> node_grid;
+  StepCollapse collapse;
 
   Deployer(const BoundaryFile& b, const BlendedSize& s, const DeploymentOptions& o, DeploymentStats& st)
-      : boundary(b), size(s), options(o), stats(st) {}
+      : boundary(b), size(s), options(o), stats(st), collapse(s, o, st) {}
 
   // Nodes keep apart by the placement's snap distance (2.4): the same rule along a row and across
   // rows or loops, which is what keeps the CDT well shaped where fronts collide. Fixed nodes keep
@@ -86,7 +72,7 @@ struct Deployer {
   bool place(Vec2 p, int layer, NodeOrigin origin) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
     const double h = size.at(p, layer);
-    if (!guard->accepts(p, options.boundary_clearance * h, boundary_search_radius * h)) return false;
+    if (!region->guard->accepts(p, options.boundary_clearance * h, boundary_search_radius * h)) return false;
     const double max_r = std::max(options.fixed_node_clearance, row_snap_fraction(options)) * h;
     if (node_grid->any_within(p, max_r, [&](int tag) { return clearance_of_tag(tag, h); })) return false;
     node_grid->add(p, tag_deployed);
@@ -95,38 +81,8 @@ struct Deployer {
   }
 
   void add_boundary_nodes(ActiveRow& row) {
-    BoundingBox box;
-    for (std::size_t k = 0; k < boundary.loops.size(); ++k) {
-      const BoundaryLoop& loop = boundary.loops[k];
-      require(loop.points.size() >= 3, "boundary of region " + std::to_string(boundary.region_id) + ": loop " +
-                                           std::to_string(k) + " has fewer than 3 points");
-      for (std::size_t i = 0; i < loop.points.size(); ++i) {
-        const long id = i < loop.point_ids.size() ? loop.point_ids[i] : -1;
-        require(std::isfinite(loop.points[i].x) && std::isfinite(loop.points[i].y),
-                "boundary of region " + std::to_string(boundary.region_id) + ": loop " + std::to_string(k) +
-                    ", point " + std::to_string(i) + " has a non-finite coordinate");
-        nodes.push_back({loop.points[i], NodeOrigin::boundary, 0, id});
-        box.add(loop.points[i]);
-      }
-      const bool outer = k == 0;
-      region_loops.push_back(oriented(loop.points, outer));
-      row.loops.push_back({region_loops.back(), outer, 0.0});
-    }
-    for (const BoundarySlit& slit : boundary.slits) {
-      for (std::size_t i = 0; i < slit.points.size(); ++i) {
-        const long id = i < slit.point_ids.size() ? slit.point_ids[i] : -1;
-        nodes.push_back({slit.points[i], NodeOrigin::boundary, 0, id});
-      }
-      if (slit.points.size() >= 2) {
-        region_slits.push_back(slit.points);
-        row.loops.push_back({slit_loop(slit.points), false, 0.0});
-      }
-    }
-    for (std::size_t i = 0; i < boundary.fixed_nodes.size(); ++i) {
-      const long id = i < boundary.fixed_ids.size() ? boundary.fixed_ids[i] : -1;
-      nodes.push_back({boundary.fixed_nodes[i], NodeOrigin::fixed, 0, id});
-    }
-    guard = std::make_unique<RegionGuard>(region_loops, region_slits);
+    region = std::make_unique<BoundaryStart>(boundary, nodes, row);
+    const BoundingBox& box = region->box;
 
     // Node grid cells of about half the smallest size met on a lattice over the region; the
     // expected node count (for reserving) from the lattice mean of 1 / (node area at h).
@@ -228,174 +184,19 @@ struct Deployer {
   }
   static constexpr int fill_layer = 2;
 
-  // The previous row's segments, built on the first collapse of a step (most steps have none).
-  const ActiveRow* previous_row = nullptr;
-  std::unique_ptr<SegmentGrid> previous_grid;
-  const SegmentGrid& previous_segments() {
-    if (!previous_grid) {
-      std::vector<GridSegment> segs;
-      for (std::size_t k = 0; k < previous_row->loops.size(); ++k) {
-        const auto& p = previous_row->loops[k].points;
-        for (std::size_t i = 0; i < p.size(); ++i)
-          segs.push_back({p[i], p[(i + 1) % p.size()], static_cast<int>(k), static_cast<int>(i)});
-      }
-      previous_grid = std::make_unique<SegmentGrid>(std::move(segs));
-    }
-    return *previous_grid;
-  }
-
-  void collapse(const std::vector<Vec2>& polygon, int layer, std::vector<Vec2>& secondary) {
-    ++stats.collapsed_regions;
-    const auto pts = collapse_overlap(polygon, size, layer, options, &previous_segments());
-    secondary.insert(secondary.end(), pts.begin(), pts.end());
-  }
-
   // One step: the row `row` (layer - 1) becomes layer `layer`. Returns the new row.
   ActiveRow step(const ActiveRow& row, int layer) {
-    previous_row = &row;
-    previous_grid.reset();
-    StepPoints points;
-    std::vector<RowLoop> advancing = offset_row(row, layer, points);
-    const RowCrossings crossings = find_crossings(advancing);
-    bool any_split = false;
-    std::vector<RowLoop> loops = split_self_crossings(advancing, crossings, layer, points.secondary, any_split);
-    // Crossings found again if pieces were made.
-    combine_colliding_loops(loops, any_split ? find_colliding_loops(loops) : group_colliding_loops(loops.size(), crossings.pairs),
-                            layer, points.secondary);
-    return place_row(loops, points, layer);
-  }
-
-  // The points of a step that leave the row: secondary points (angle tolerance, collapses) and the
-  // points of loops that end as one element.
-  struct StepPoints {
-    std::vector<Vec2> secondary, final_points;
-  };
-
-  // 2.3 - 2.5 and 2.7, loop by loop: each loop of `row` offset, its distance and angle tolerances
-  // applied, then kept as an advancing loop, ended as one element, dropped or collapsed.
-  std::vector<RowLoop> offset_row(const ActiveRow& row, int layer, StepPoints& points) {
-    std::vector<RowLoop> advancing;
-    for (const RowLoop& parent : row.loops) {
-      RowLoop loop = offset_loop(parent, size, layer, options);
-      apply_distance_tolerance(loop, size, layer, options);
-      apply_angle_tolerance(loop, options, points.secondary);
-      switch (classify_loop(loop)) {
-        case LoopFate::too_few:
-        case LoopFate::element:
-          points.final_points.insert(points.final_points.end(), loop.points.begin(), loop.points.end());
-          continue;
-        case LoopFate::drop:
-          continue;
-        case LoopFate::collapse:
-          collapse(loop.points, layer, points.secondary);
-          continue;
-        case LoopFate::advance:
-          advancing.push_back(std::move(loop));
-          break;
-      }
-    }
-    return advancing;
-  }
-
-  // The crossings of the new row: per loop its self-crossings (2.6.1), and the pairs of loops that
-  // cross each other (2.6.2), both found by one grid over the whole row.
-  struct RowCrossings {
-    std::vector<std::vector<LoopCrossing>> self;
-    std::vector<std::pair<int, int>> pairs;
-  };
-
-  static RowCrossings find_crossings(const std::vector<RowLoop>& advancing) {
-    const SegmentGrid grid(closed_loop_segments(advancing));
-    RowCrossings out;
-    out.self.resize(advancing.size());
-    for (const SegmentCrossing& c : grid.crossings([&](const GridSegment& s, const GridSegment& u) {
-           if (s.loop != u.loop) return false;
-           const int d = std::abs(s.index - u.index), n = static_cast<int>(advancing[s.loop].size());
-           return d == 1 || d == n - 1;  // neighbours share a vertex
-         })) {
-      const GridSegment &s = grid.segments()[c.first], &u = grid.segments()[c.second];
-      if (s.loop == u.loop)
-        out.self[s.loop].push_back({s.index, u.index, c.t_first, c.t_second, c.point});
-      else
-        out.pairs.emplace_back(s.loop, u.loop);
-    }
-    return out;
-  }
-
-  // 2.6.1: every self-crossing loop split into simple pieces, its overlaps collapsed; `any_split`
-  // says whether a piece was made.
-  std::vector<RowLoop> split_self_crossings(std::vector<RowLoop>& advancing, const RowCrossings& crossings, int layer,
-                                            std::vector<Vec2>& secondary, bool& any_split) {
-    std::vector<RowLoop> loops;
-    for (std::size_t k = 0; k < advancing.size(); ++k) {
-      if (crossings.self[k].empty()) {
-        loops.push_back(std::move(advancing[k]));
-        continue;
-      }
-      any_split = true;
-      SelfIntersectionSplit split = split_at_crossings(advancing[k], crossings.self[k]);
-      stats.crossings += split.crossings;
-      for (const auto& overlap : split.overlaps) collapse(overlap, layer, secondary);
-      for (RowLoop& piece : split.loops) {
-        snap_close_points(piece, size, layer, options);
-        loops.push_back(std::move(piece));
-      }
-    }
-    return loops;
-  }
-
-  // 2.6.2: each group of colliding loops replaced by their Boolean union, its overlaps collapsed;
-  // the combined loops go after the loops kept.
-  void combine_colliding_loops(std::vector<RowLoop>& loops, const std::vector<std::vector<int>>& groups, int layer,
-                               std::vector<Vec2>& secondary) {
-    if (groups.empty()) return;
-    std::vector<char> replaced(loops.size(), 0);
-    std::vector<RowLoop> combined;
-    for (const auto& group : groups) {
-      std::vector<RowLoop> members;
-      for (int k : group) members.push_back(loops[k]);
-      LoopBooleanResult result = combine_loops(members);
-      if (!result.ok) continue;  // a non-simple loop: leave the group as it is this step
-      ++stats.boolean_operations;
-      for (int k : group) replaced[k] = 1;
-      for (const auto& overlap : result.overlaps) collapse(overlap, layer, secondary);
-      for (RowLoop& l : result.loops) {
-        apply_distance_tolerance(l, size, layer, options);
-        combined.push_back(std::move(l));
-      }
-    }
-    std::vector<RowLoop> kept;
-    for (std::size_t k = 0; k < loops.size(); ++k)
-      if (!replaced[k]) kept.push_back(std::move(loops[k]));
-    for (RowLoop& l : combined) kept.push_back(std::move(l));
-    loops.swap(kept);
-  }
-
-  // Placement: row points first (they carry the front), then the points that leave the row.
-  // Returns the next row: the loops with more than an element's nodes placed.
-  ActiveRow place_row(std::vector<RowLoop>& loops, const StepPoints& points, int layer) {
-    ActiveRow next;
-    for (RowLoop& loop : loops) {
-      std::vector<Vec2> placed;
-      placed.reserve(loop.size());
-      for (const Vec2& p : loop.points) {
-        if (place(p, layer, NodeOrigin::layer))
-          placed.push_back(p);
-        else
-          ++stats.rejected_points;
-      }
-      loop.points.swap(placed);
-      if (loop.size() > element_node_count) next.loops.push_back(std::move(loop));
-    }
-    for (const Vec2& p : points.final_points)
-      if (!place(p, layer, NodeOrigin::layer)) ++stats.rejected_points;
-    for (const Vec2& p : points.secondary) {
-      if (place(p, layer, NodeOrigin::secondary))
-        ++stats.secondary_points;
-      else
-        ++stats.rejected_points;
-    }
-    return next;
+    return deployment_step(
+        row, layer, stats, collapse,
+        [&](const RowLoop& parent, std::vector<Vec2>& secondary) {
+          RowLoop loop = offset_loop(parent, size, layer, options);
+          apply_distance_tolerance(loop, size, layer, options);
+          apply_angle_tolerance(loop, options, secondary);
+          return loop;
+        },
+        [&](RowLoop& piece) { snap_close_points(piece, size, layer, options); },
+        [&](RowLoop& l) { apply_distance_tolerance(l, size, layer, options); },
+        [this](Vec2 p, int l, NodeOrigin origin) { return place(p, l, origin); });
   }
 };
 
@@ -419,10 +220,7 @@ std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const Blend
   const bool show_progress = progress_enabled();  // layers offset, on a terminal only
   for (int layer = 1; layer <= options.max_layers && !row.loops.empty(); ++layer) {
     row = d.step(row, layer);
-    if (show_progress)
-      log_progress("region " + std::to_string(boundary.region_id) + ": layer " + std::to_string(layer) + ", " +
-                   std::to_string(d.nodes.size()) + " nodes deployed, " + std::to_string(row.loops.size()) +
-                   " active loops");
+    if (show_progress) log_step_progress(boundary, layer, d.nodes.size(), row);
     stats.layers = layer;
     stats.loops_per_layer.push_back(static_cast<int>(row.loops.size()));
     int meshed = 0;
@@ -439,10 +237,7 @@ std::vector<DeployedNode> deploy_nodes(const BoundaryFile& boundary, const Blend
   // Fixed triangles the rows left empty (larger ones whose rows died against the filled ones):
   // their centroids too, of any size, where the clearances allow.
   if (options.fixed_fill_max_edge > 0) d.fill_fixed_triangles(std::numeric_limits<double>::infinity());
-  if (!row.loops.empty())
-    log_warning("region " + std::to_string(boundary.region_id) + ": node deployment stopped after " +
-                std::to_string(options.max_layers) + " layers with " + std::to_string(row.loops.size()) +
-                " loops still active (raise max_layers, or check the size field)");
+  warn_if_unfinished(boundary, options, row, "the size field");
   if (stats_out) *stats_out = std::move(stats);
   return std::move(d.nodes);
 }

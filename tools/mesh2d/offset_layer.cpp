@@ -6,10 +6,6 @@
 namespace offsetmesh::mesh2d {
 
 namespace {
-// Height of an equilateral triangle over its edge, in units of the edge length.
-const double equilateral_height = std::sqrt(3.0) / 2.0;
-// Below this length (relative to the two segments) a normal sum counts as cancelled (a spike).
-constexpr double cancelled_normal = 1e-9;
 // Bounds of edge length / h in the staggered height (rows keep their gaps within the snap and
 // insert fractions, 0.7-1.5; the bounds only guard a degenerate edge).
 constexpr double min_edge_ratio = 0.5;
@@ -52,9 +48,7 @@ Vec2 offset_point(Vec2 origin, Vec2 direction, double factor, const BlendedSize&
 }
 
 RowLoop offset_loop(const RowLoop& loop, const BlendedSize& size, int layer, const DeploymentOptions& options) {
-  RowLoop out;
-  out.encloses_unmeshed = loop.encloses_unmeshed;
-  out.parent_area = std::fabs(signed_area(loop.points));
+  RowLoop out = offspring_loop(loop);
   const std::size_t n = loop.size();
   if (n == 0) return out;
   if (options.placement == Placement::paper) {

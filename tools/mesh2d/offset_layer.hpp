@@ -1,11 +1,26 @@
 // Offset of the active row (section 2.3): the new layer's points, before any rectification.
 #pragma once
 
+#include <cmath>
+
 #include "tools/mesh2d/active_row.hpp"
 #include "tools/mesh2d/node_deployment.hpp"
 #include "tools/mesh2d/size_field.hpp"
 
 namespace offsetmesh::mesh2d {
+
+// Height of an equilateral triangle over its edge, in units of the edge length.
+inline const double equilateral_height = std::sqrt(3.0) / 2.0;
+// Below this length (relative to the two segments) a normal sum counts as cancelled (a spike).
+inline constexpr double cancelled_normal = 1e-9;
+
+// The loop to be offset from `parent`: no points yet, its kind and its parent's |area| (2.7).
+inline RowLoop offspring_loop(const RowLoop& parent) {
+  RowLoop out;
+  out.encloses_unmeshed = parent.encloses_unmeshed;
+  out.parent_area = std::fabs(signed_area(parent.points));
+  return out;
+}
 
 // Unit right-hand normal of the directed segment a -> b (points into the unmeshed region).
 Vec2 segment_normal(Vec2 a, Vec2 b);
