@@ -66,8 +66,7 @@ DensityField read_density_file(const std::string& path) {
       root.fail("has both \"h\" and \"metric\"; a density file gives one of them");
     if (root.has("metric")) {
       d.metric = read_metrics(root.at("metric"));
-      validate_metrics(d, path);
-      d.h = shortest_spacings(d.metric);
+      d.h = shortest_spacings(d.metric);  // validate_density checks the metrics before this view
     } else {
       d.h = read_doubles(root.at("h"));
     }
