@@ -1,4 +1,4 @@
-# Cuthill-McKee is header-only in Boost.Graph.
+# Boost.Graph (header-only): its cuthill_mckee_ordering is the reference numbering in the RCM tests.
 find_package(Boost 1.74 REQUIRED)
 
 add_library(post_process_lib

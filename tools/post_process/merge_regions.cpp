@@ -35,8 +35,10 @@ std::uint64_t edge_key(int a, int b) {
 // Merges the region meshes one after the other into one grid; run() lists the steps.
 class RegionMerger {
  public:
-  RegionMerger(const std::vector<RegionMesh>& meshes, const std::vector<std::string>& sources, const MergeOptions& options)
-      : meshes_(meshes), sources_(sources) {
+  // `owned`: meshes itself, whose lone region's node and triangle arrays the grid may take.
+  RegionMerger(const std::vector<RegionMesh>& meshes, const std::vector<std::string>& sources, const MergeOptions& options,
+               std::vector<RegionMesh>* owned = nullptr)
+      : meshes_(meshes), sources_(sources), owned_(owned) {
     BoundingBox box;
     for (const auto& m : meshes)
       for (const auto& p : m.nodes) box.add(p);
@@ -46,11 +48,14 @@ class RegionMerger {
   Grid run(MergeStats* stats_out) {
     // The merged arrays at their final size (nodes: at most the regions' sum) in one allocation
     // each: grown by doubling they briefly held up to twice that, at the merge's memory peak.
+    // A lone region's node and triangle arrays, when the merger owns them, become the grid's as
+    // they are (its nodes are merged nodes 0..n-1 and its triangles keep their order): no copy and
+    // no fresh pages for one (page faults are dear: docs/decisions.md#merge-takes-a-lone-region).
     std::size_t node_total = 0, triangle_total = 0;
     for (const auto& m : meshes_) node_total += m.nodes.size(), triangle_total += m.triangles.size();
-    grid_.nodes.reserve(node_total);
+    const bool take_lone = owned_ != nullptr && meshes_.size() == 1;
+    if (!take_lone) grid_.nodes.reserve(node_total), grid_.triangles.reserve(triangle_total);
     node_region_.reserve(node_total);
-    grid_.triangles.reserve(triangle_total);
     grid_.triangle_material.reserve(triangle_total);
     grid_.triangle_region.reserve(triangle_total);
     for (std::size_t r = 0; r < meshes_.size(); ++r) {
@@ -60,8 +65,10 @@ class RegionMerger {
         throw InputError(file + ": boundary_ids has " + std::to_string(m.boundary_ids.size()) + " entries for " +
                          std::to_string(m.nodes.size()) + " nodes");
       stats_.input_nodes += m.nodes.size();
-      const std::vector<int> to_merged = merge_nodes(r, file);  // 1. nodes
-      add_triangles(m, to_merged, file);                         // 2. triangles
+      if (take_lone) grid_.nodes = std::move((*owned_)[r].nodes);
+      const std::vector<int> to_merged = merge_nodes(r, take_lone ? grid_.nodes : m.nodes, take_lone, file);  // 1. nodes
+      if (take_lone) add_triangles_in_place((*owned_)[r], file);  // 2. triangles
+      else add_triangles(m, to_merged, file);
       add_boundary_edges(m, to_merged, file);                    // 3. boundary edges
       for (const auto& g : m.groups) group_names_.emplace(g.id, g.name);
       material_names_.emplace(m.material.id, m.material.name);
@@ -77,6 +84,9 @@ class RegionMerger {
   }
 
  private:
+  // Node i of region r (a lone region's taken nodes are the grid's).
+  Vec2 node_of(std::size_t r, std::size_t i) const { return meshes_[r].nodes.empty() ? grid_.nodes[i] : meshes_[r].nodes[i]; }
+
   std::string name_of(std::size_t r) const {
     if (r < sources_.size() && !sources_[r].empty()) return sources_[r];
     return "region " + std::to_string(meshes_[r].region_id);
@@ -84,16 +94,15 @@ class RegionMerger {
 
   // Nodes: shared points by id (checked by coordinates), boundary nodes without an id by exact
   // coordinates against earlier regions, the rest new. Returns each node's merged node.
-  std::vector<int> merge_nodes(std::size_t r, const std::string& file) {
-    const RegionMesh& m = meshes_[r];
-    std::vector<int> to_merged(m.nodes.size(), -1);
-    for (std::size_t i = 0; i < m.nodes.size(); ++i) to_merged[i] = merge_node(r, i, file);
+  // `nodes` are region r's; `in_place`: they are the grid's nodes already (a lone region's, taken).
+  std::vector<int> merge_nodes(std::size_t r, const std::vector<Vec2>& nodes, bool in_place, const std::string& file) {
+    std::vector<int> to_merged(nodes.size(), -1);
+    for (std::size_t i = 0; i < nodes.size(); ++i) to_merged[i] = merge_node(r, i, nodes[i], in_place, file);
     return to_merged;
   }
 
-  int merge_node(std::size_t r, std::size_t i, const std::string& file) {
+  int merge_node(std::size_t r, std::size_t i, Vec2 p, bool in_place, const std::string& file) {
     const RegionMesh& m = meshes_[r];
-    const Vec2 p = m.nodes[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
       throw InputError(file + ": node " + std::to_string(i) + " has a coordinate that is not a finite number");
     const long id = m.boundary_ids.empty() ? -1 : m.boundary_ids[i];
@@ -108,8 +117,8 @@ class RegionMerger {
     if (merged >= 0) {
       ++stats_.coalesced_nodes;
     } else {
-      merged = static_cast<int>(grid_.nodes.size());
-      grid_.nodes.push_back(p);
+      merged = static_cast<int>(in_place ? i : grid_.nodes.size());
+      if (!in_place) grid_.nodes.push_back(p);
       node_region_.push_back(int(r));
       if (on_boundary) by_coordinates_.emplace(coord_key(p), merged);
     }
@@ -125,7 +134,7 @@ class RegionMerger {
     if (node_region_[merged] == int(r))
       throw InputError(file + ": nodes " + std::to_string(i) + " and another node of this region both carry "
                        "geometry point id " + std::to_string(id));
-    const Vec2 p = meshes_[r].nodes[i], q = grid_.nodes[merged];
+    const Vec2 p = node_of(r, i), q = grid_.nodes[merged];
     if (distance(p, q) > tolerance_)
       throw InputError(file + ": node " + std::to_string(i) + " (geometry point " + std::to_string(id) + ") is at " +
                        point_text(p, 17) + " but " + name_of(node_region_[merged]) + " has that point at " +
@@ -139,26 +148,47 @@ class RegionMerger {
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       Triangle tri = m.triangles[t];
       for (int& v : tri) {
-        if (v < 0 || std::size_t(v) >= n)
-          throw InputError(file + ": triangle " + std::to_string(t) + " refers to node " + std::to_string(v) +
-                           " but the region mesh has " + std::to_string(n) + " nodes");
+        check_node_index(file, t, v, n);
         v = to_merged[std::size_t(v)];
       }
-      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
-        throw InputError(file + ": triangle " + std::to_string(t) + " uses one node twice after coalescing");
-      if (orient2d(grid_.nodes[tri[0]], grid_.nodes[tri[1]], grid_.nodes[tri[2]]) <= 0)
-        throw InputError(file + ": triangle " + std::to_string(t) + " is not counter-clockwise (nodes " +
-                         point_text(grid_.nodes[tri[0]], 17) + ", " + point_text(grid_.nodes[tri[1]], 17) + ", " +
-                         point_text(grid_.nodes[tri[2]], 17) + "); the region mesh is invalid");
+      check_triangle(file, t, tri);
       grid_.triangles.push_back(tri);
       grid_.triangle_material.push_back(m.material.id);
       grid_.triangle_region.push_back(m.region_id);
     }
   }
 
+  // A lone region's triangles (its nodes already the grid's: merged node i is its node i), checked
+  // as add_triangles checks them and taken as they are.
+  void add_triangles_in_place(RegionMesh& m, const std::string& file) {
+    const std::size_t n = grid_.nodes.size();
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      for (const int v : m.triangles[t]) check_node_index(file, t, v, n);
+      check_triangle(file, t, m.triangles[t]);
+    }
+    grid_.triangles = std::move(m.triangles);
+    grid_.triangle_material.assign(grid_.triangles.size(), m.material.id);
+    grid_.triangle_region.assign(grid_.triangles.size(), m.region_id);
+  }
+
+  static void check_node_index(const std::string& file, std::size_t t, int v, std::size_t n) {
+    if (v < 0 || std::size_t(v) >= n)
+      throw InputError(file + ": triangle " + std::to_string(t) + " refers to node " + std::to_string(v) +
+                       " but the region mesh has " + std::to_string(n) + " nodes");
+  }
+
+  void check_triangle(const std::string& file, std::size_t t, const Triangle& tri) const {
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+      throw InputError(file + ": triangle " + std::to_string(t) + " uses one node twice after coalescing");
+    if (orient2d(grid_.nodes[tri[0]], grid_.nodes[tri[1]], grid_.nodes[tri[2]]) <= 0)
+      throw InputError(file + ": triangle " + std::to_string(t) + " is not counter-clockwise (nodes " +
+                       point_text(grid_.nodes[tri[0]], 17) + ", " + point_text(grid_.nodes[tri[1]], 17) + ", " +
+                       point_text(grid_.nodes[tri[2]], 17) + "); the region mesh is invalid");
+  }
+
   // Boundary edges: an edge listed by two regions is an interface, written once.
   void add_boundary_edges(const RegionMesh& m, const std::vector<int>& to_merged, const std::string& file) {
-    const std::size_t n = m.nodes.size();
+    const std::size_t n = to_merged.size();
     for (std::size_t e = 0; e < m.boundary_edges.size(); ++e) {
       const GroupedEdge& ge = m.boundary_edges[e];
       if (ge.a < 0 || std::size_t(ge.a) >= n || ge.b < 0 || std::size_t(ge.b) >= n || ge.a == ge.b)
@@ -195,6 +225,7 @@ class RegionMerger {
 
   const std::vector<RegionMesh>& meshes_;
   const std::vector<std::string>& sources_;
+  std::vector<RegionMesh>* owned_ = nullptr;
   double tolerance_ = 0;
   MergeStats stats_;
   Grid grid_;
@@ -211,6 +242,11 @@ class RegionMerger {
 Grid merge_region_meshes(const std::vector<RegionMesh>& meshes, const std::vector<std::string>& sources,
                          const MergeOptions& options, MergeStats* stats_out) {
   return RegionMerger(meshes, sources, options).run(stats_out);
+}
+
+Grid merge_region_meshes(std::vector<RegionMesh>&& meshes, const std::vector<std::string>& sources,
+                         const MergeOptions& options, MergeStats* stats_out) {
+  return RegionMerger(meshes, sources, options, &meshes).run(stats_out);
 }
 
 }  // namespace offsetmesh::post_process

@@ -34,5 +34,9 @@ struct MergeStats {
 // not counter-clockwise, shared points whose copies disagree.
 Grid merge_region_meshes(const std::vector<RegionMesh>& meshes, const std::vector<std::string>& sources,
                          const MergeOptions& options = {}, MergeStats* stats = nullptr);
+// The same grid from meshes the caller gives up: a lone region's node and triangle arrays become
+// the grid's (no copy); `meshes` is left valid but unspecified.
+Grid merge_region_meshes(std::vector<RegionMesh>&& meshes, const std::vector<std::string>& sources,
+                         const MergeOptions& options = {}, MergeStats* stats = nullptr);
 
 }  // namespace offsetmesh::post_process

@@ -154,16 +154,31 @@ MeshQuality mesh_quality(const Grid& grid, double warning_angle_deg) {
   q.min_angle_deg = 180;
   q.min_radius_ratio = 1;
   double sum = 0;
+  // The smallest angle exactly (min_angle_deg: three atan2) only where it can lower the minimum or
+  // fall below the warning angle. The sine squared of a triangle's smallest angle (opposite its
+  // shortest edge) is area2^2 over the product of its two longer squared edges; a triangle whose
+  // value exceeds the threshold angle's by a relative 1e-9 (far above the rounding of either) has
+  // its smallest angle above the threshold, so the figures are those of every angle computed.
+  double threshold_deg = -1, threshold_sin2 = 0;
   for (std::size_t i = 0; i < grid.triangles.size(); ++i) {
     const Triangle& t = grid.triangles[i];
     const Vec2 a = grid.nodes[std::size_t(t[0])], b = grid.nodes[std::size_t(t[1])], c = grid.nodes[std::size_t(t[2])];
     const double rr = radius_ratio(a, b, c);
     sum += rr;
     q.min_radius_ratio = std::min(q.min_radius_ratio, rr);
+    q.area += 0.5 * orient2d(a, b, c);
+    const double limit_deg = std::max(q.min_angle_deg, warning_angle_deg);
+    if (limit_deg != threshold_deg) {
+      threshold_deg = limit_deg;  // sin is increasing below 90 degrees only
+      threshold_sin2 = limit_deg < 90 ? std::pow(std::sin(limit_deg * M_PI / 180), 2) * (1 + 1e-9) : HUGE_VAL;
+    }
+    const double ab = dot(b - a, b - a), bc = dot(c - b, c - b), ca = dot(a - c, a - c);
+    const double area2 = orient2d(a, b, c);
+    const double longest = std::max({ab, bc, ca}), middle = std::max(std::min(ab, bc), std::min(std::max(ab, bc), ca));
+    if (area2 * area2 > threshold_sin2 * (longest * middle)) continue;
     const double angle = min_angle_deg(a, b, c);
     if (angle < q.min_angle_deg) q.min_angle_deg = angle, q.worst_triangle = i;
     if (angle < warning_angle_deg) ++q.below_warning;
-    q.area += 0.5 * orient2d(a, b, c);
   }
   q.mean_radius_ratio = sum / double(grid.triangles.size());
   return q;
@@ -267,10 +282,12 @@ void warn_unplaced_sources(const PostProcessOptions& options, const RegionIndex&
 
 // Merge, coalescing interface nodes; the grid's groups are the index's, by id.
 // `system` (optional) stands for options.system_path's file.
-void merge_indexed_meshes(const PostProcessOptions& options, const IndexedMeshes& in, PostProcessResult& result,
+// The region meshes are given up to the grid (a lone region's arrays become the grid's).
+void merge_indexed_meshes(const PostProcessOptions& options, IndexedMeshes& in, PostProcessResult& result,
                           const SystemFile* system = nullptr) {
   PhaseTimer timer("merge");
-  result.grid = merge_region_meshes(in.meshes, in.sources, {}, &result.merge);
+  result.grid = merge_region_meshes(std::move(in.meshes), in.sources, {}, &result.merge);
+  in.meshes = {};
   for (const auto& g : in.index.groups) {
     if (g.id <= 0) continue;  // reserved (interface, internal): not listed in the grid
     auto it = std::find_if(result.grid.groups.begin(), result.grid.groups.end(), [&](const BoundaryGroup& x) { return x.id == g.id; });
@@ -312,9 +329,8 @@ PostProcessResult build_grid(const PostProcessOptions& options) {
   IndexedMeshes in = read_indexed_meshes(options);        // 1. the index and the region meshes it lists
   result.domain_area = in.index.domain_area;
   warn_unplaced_sources(options, in.index, result);
-  merge_indexed_meshes(options, in, result);              // 2. merge, coalescing interface nodes
   const std::size_t region_count = in.meshes.size();
-  in.meshes = {};                                         // (the grid holds it all now: freed before RCM's peak)
+  merge_indexed_meshes(options, in, result);              // 2. merge, coalescing interface nodes (and freeing the region meshes)
   {
     PhaseTimer timer("reverse Cuthill-McKee");            // 3. bandwidth reduction
     reduce_bandwidth(result.grid);

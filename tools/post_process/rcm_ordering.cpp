@@ -1,38 +1,28 @@
 #include "tools/post_process/rcm_ordering.hpp"
 
-#include <boost/graph/compressed_sparse_row_graph.hpp>
-#include <boost/graph/cuthill_mckee_ordering.hpp>
-#include <boost/property_map/property_map.hpp>
-
 #include <algorithm>
 #include <cstdint>
-#include <deque>
-#include <iterator>
-#include <numeric>
-#include <utility>
 
 #include "libcommon/error.hpp"
 
 namespace offsetmesh::post_process {
 namespace {
 
-// The node graph as Boost's compressed sparse row graph: every undirected edge stored in both
-// directions, out-edges of a node contiguous, 4-byte vertex ids. Built in linear time from the
-// triangles (no edge sort, no per-edge allocation), it is what Boost's RCM traverses fastest.
-using NodeGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
-                                                     boost::no_property, std::uint32_t, std::size_t>;
-
-// The node graph's out-edges in CSR form, each node's targets sorted and unique: a counting sort
-// of the directed triangle edges (each node gets the other two nodes of each of its triangles), then
-// a sort + unique of each short list, compacted in place: O(#triangles), no edge list of pairs.
-struct NodeNeighbours {
-  std::vector<std::size_t> start;      // node v's targets are targets[start[v], start[v + 1])
+// The node graph in compressed sparse row form: node v's neighbours are
+// targets[start[v], start[v + 1]), ascending and unique; 4-byte offsets and ids (a mesh of up to
+// 2^32 node-to-node entries: 700M triangles). Built in linear time from the triangles: a counting
+// sort of the directed triangle edges (each node gets the other two nodes of each of its
+// triangles), then a sort + unique of each short list, compacted in place.
+struct NodeGraph {
+  std::vector<std::uint32_t> start;
   std::vector<std::uint32_t> targets;
 };
 
-NodeNeighbours node_neighbours(std::size_t node_count, const std::vector<Triangle>& triangles) {
-  NodeNeighbours g;
-  std::vector<std::size_t>& start = g.start;
+NodeGraph node_graph(std::size_t node_count, const std::vector<Triangle>& triangles) {
+  if (6 * triangles.size() > std::size_t(UINT32_MAX))
+    throw InputError("rcm_ordering: " + std::to_string(triangles.size()) + " triangles are more than the node graph's 4-byte offsets hold");
+  NodeGraph g;
+  std::vector<std::uint32_t>& start = g.start;
   start.assign(node_count + 1, 0);
   for (const auto& t : triangles)
     for (int k = 0; k < 3; ++k) {
@@ -43,95 +33,92 @@ NodeNeighbours node_neighbours(std::size_t node_count, const std::vector<Triangl
   for (std::size_t i = 0; i < node_count; ++i) start[i + 1] += start[i];
   std::vector<std::uint32_t>& targets = g.targets;
   targets.resize(start[node_count]);
-  {
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (const auto& t : triangles)
-      for (int k = 0; k < 3; ++k) {
-        const auto v = std::size_t(t[k]);
-        targets[fill[v]++] = std::uint32_t(t[(k + 1) % 3]);
-        targets[fill[v]++] = std::uint32_t(t[(k + 2) % 3]);
-      }
+  // start[v] moves to the end of v's list as it fills (the beginning of v + 1's).
+  for (const auto& t : triangles) {
+    const auto a = std::uint32_t(t[0]), b = std::uint32_t(t[1]), c = std::uint32_t(t[2]);
+    std::uint32_t* to_a = &targets[start[a]];
+    to_a[0] = b, to_a[1] = c, start[a] += 2;
+    std::uint32_t* to_b = &targets[start[b]];
+    to_b[0] = c, to_b[1] = a, start[b] += 2;
+    std::uint32_t* to_c = &targets[start[c]];
+    to_c[0] = a, to_c[1] = b, start[c] += 2;
   }
-  std::size_t kept = 0;
+  std::uint32_t kept = 0, begin = 0;
   for (std::size_t v = 0; v < node_count; ++v) {
-    const auto first = targets.begin() + std::ptrdiff_t(start[v]), last = targets.begin() + std::ptrdiff_t(start[v + 1]);
+    const std::uint32_t end = start[v];
+    std::uint32_t* const first = targets.data() + begin;
+    std::uint32_t* const last = targets.data() + end;
     std::sort(first, last);
     start[v] = kept;
-    for (auto it = first; it != last; ++it)
-      if (it == first || *it != *(it - 1)) targets[kept++] = *it;
+    for (std::uint32_t* it = first; it != last; ++it)
+      if (it == first || *it != it[-1]) targets[kept++] = *it;
+    begin = end;
   }
   start[node_count] = kept;
   targets.resize(kept);
-  targets.shrink_to_fit();
   return g;
 }
 
-// The (source, target) pairs of NodeNeighbours in order, made on the fly for Boost's
-// edges_are_sorted constructor (a single pass).
-class SortedEdgeIterator {
+// Breadth-first searches over the node graph, each over the component of its source only (a
+// stamp per search marks the nodes found: no reset of all nodes between searches).
+class NodeSearch {
  public:
-  using iterator_category = std::input_iterator_tag;
-  using value_type = std::pair<std::uint32_t, std::uint32_t>;
-  using difference_type = std::ptrdiff_t;
-  using pointer = const value_type*;
-  using reference = const value_type&;
-
-  SortedEdgeIterator(const NodeNeighbours& g, std::size_t edge) : g_(&g), edge_(edge) { skip_to_source(); }
-  const value_type& operator*() const { return current_; }
-  const value_type* operator->() const { return &current_; }
-  SortedEdgeIterator& operator++() {
-    ++edge_;
-    skip_to_source();
-    return *this;
+  explicit NodeSearch(const NodeGraph& graph)
+      : graph_(graph), degree_(graph.start.size() - 1), stamp_of_(graph.start.size() - 1, 0) {
+    for (std::size_t v = 0; v + 1 < graph.start.size(); ++v) degree_[v] = graph.start[v + 1] - graph.start[v];
+    queue_.reserve(degree_.size());
   }
-  SortedEdgeIterator operator++(int) {
-    SortedEdgeIterator old = *this;
-    ++*this;
-    return old;
-  }
-  bool operator==(const SortedEdgeIterator& o) const { return edge_ == o.edge_; }
-  bool operator!=(const SortedEdgeIterator& o) const { return edge_ != o.edge_; }
 
- private:
-  void skip_to_source() {
-    while (source_ + 1 < g_->start.size() && g_->start[source_ + 1] <= edge_) ++source_;
-    if (edge_ < g_->targets.size()) current_ = {std::uint32_t(source_), g_->targets[edge_]};
-  }
-  const NodeNeighbours* g_;
-  std::size_t edge_;
-  std::size_t source_ = 0;
-  value_type current_{0, 0};
-};
+  std::uint32_t degree(std::uint32_t v) const { return degree_[v]; }
+  // The nodes the last search found, in the order it found them.
+  const std::vector<std::uint32_t>& found() const { return queue_; }
 
-// The smallest node of each connected component, ascending: the nodes Boost's
-// cuthill_mckee_ordering(graph, permutation, colour, degree) starts its components from (it finds
-// them by a depth-first search, whose stack of iterator pairs grows with the component's depth;
-// see docs/decisions.md#rcm-own-components). The components are the same whatever the search;
-// this one is a breadth-first search over a plain queue of node ids.
-std::deque<std::uint32_t> component_representatives(const NodeNeighbours& g) {
-  const std::size_t n = g.start.size() - 1;
-  std::vector<char> seen(n, 0);
-  std::vector<std::uint32_t> queue;
-  queue.reserve(n);
-  std::deque<std::uint32_t> reps;
-  for (std::size_t s = 0; s < n; ++s) {
-    if (seen[s]) continue;
-    reps.push_back(std::uint32_t(s));
-    seen[s] = 1;
-    queue.clear();
-    queue.push_back(std::uint32_t(s));
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const std::uint32_t v = queue[head];
-      for (std::size_t e = g.start[v]; e < g.start[v + 1]; ++e) {
-        const std::uint32_t w = g.targets[e];
-        if (!seen[w]) {
-          seen[w] = 1;
-          queue.push_back(w);
+  // Boost's pseudo_peripheral_pair: a search from u by levels; returns the first node of least
+  // degree in the last level, and the number of levels less one (the eccentricity of u).
+  std::uint32_t farthest_least_degree(std::uint32_t u, int& eccentricity) {
+    ++stamp_;
+    queue_.clear();
+    queue_.push_back(u);
+    stamp_of_[u] = stamp_;
+    eccentricity = -1;
+    std::uint32_t best = u;
+    for (std::size_t level = 0; level < queue_.size();) {
+      const std::size_t level_end = queue_.size();
+      best = queue_[level];
+      for (std::size_t h = level; h < level_end; ++h) {
+        const std::uint32_t v = queue_[h];
+        if (degree_[v] < degree_[best]) best = v;
+        for (std::uint32_t e = graph_.start[v], end = graph_.start[v + 1]; e < end; ++e) {
+          const std::uint32_t w = graph_.targets[e];
+          if (stamp_of_[w] != stamp_) stamp_of_[w] = stamp_, queue_.push_back(w);
         }
       }
+      ++eccentricity;
+      level = level_end;
     }
+    return best;
   }
-  return reps;
+
+ private:
+  const NodeGraph& graph_;
+  std::vector<std::uint32_t> degree_;
+  std::vector<std::uint32_t> stamp_of_;
+  std::uint32_t stamp_ = 0;
+  std::vector<std::uint32_t> queue_;
+};
+
+// Boost's find_starting_node from node r, whose search has given x (its farthest node of least
+// degree) at eccentricity eccentricity_r: searches from the far end until the eccentricity stops
+// growing; a pseudo-peripheral node.
+std::uint32_t pseudo_peripheral_node(NodeSearch& search, std::uint32_t x, int eccentricity_r) {
+  int eccentricity_x = 0;
+  std::uint32_t y = search.farthest_least_degree(x, eccentricity_x);
+  while (eccentricity_x > eccentricity_r) {
+    eccentricity_r = eccentricity_x;
+    x = y;
+    y = search.farthest_least_degree(x, eccentricity_x);
+  }
+  return x;
 }
 
 }  // namespace
@@ -143,28 +130,41 @@ long mesh_bandwidth(const std::vector<Triangle>& triangles) {
 }
 
 std::vector<int> rcm_ordering(std::size_t node_count, const std::vector<Triangle>& triangles) {
-  NodeGraph graph;
-  std::deque<std::uint32_t> starts;
-  {
-    const NodeNeighbours neighbours = node_neighbours(node_count, triangles);
-    starts = component_representatives(neighbours);
-    graph = NodeGraph(boost::edges_are_sorted, SortedEdgeIterator(neighbours, 0),
-                      SortedEdgeIterator(neighbours, neighbours.targets.size()), NodeGraph::vertices_size_type(node_count),
-                      NodeGraph::edges_size_type(neighbours.targets.size()));
-  }
-  // Cuthill-McKee gives old indices in new order; written backwards it is the reverse ordering.
-  // As Boost's cuthill_mckee_ordering(graph, permutation, colour, degree) does: each connected
-  // component starts at a pseudo-peripheral node (find_starting_node from the component's smallest
-  // node, by out-degree), and neighbours are visited by increasing degree. Only the search for
-  // the components is ours (component_representatives); the ordering is Boost's, node for node.
-  std::vector<boost::default_color_type> colour(node_count);
-  const auto colour_map = boost::make_iterator_property_map(colour.begin(), boost::get(boost::vertex_index, graph));
-  const auto degree = boost::make_out_degree_map(graph);
-  for (std::uint32_t& s : starts) s = boost::find_starting_node(graph, s, colour_map, degree);
-  std::vector<std::uint32_t> old_of_new(node_count);
-  boost::cuthill_mckee_ordering(graph, std::move(starts), old_of_new.rbegin(), colour_map, degree);
+  // Boost.Graph's cuthill_mckee_ordering(graph, permutation, colour, degree), node for node
+  // (docs/decisions.md#rcm-own-search; RcmOrdering.NumberingIsBoostsCuthillMcKeeNodeForNode checks
+  // it against Boost's call): the components in the order of their smallest node; each starts at
+  // a pseudo-peripheral node (find_starting_node from its smallest node, by degree); a node's
+  // neighbours not numbered yet join the queue in ascending id, then are sorted by degree with
+  // std::sort (Boost's bfs_rcm_visitor: the same sort on the same sequence, so the same order in
+  // every tie). Cuthill-McKee numbers written from the last: the reverse ordering.
+  const NodeGraph graph = node_graph(node_count, triangles);
+  NodeSearch search(graph);
+  const auto by_degree = [&search](std::uint32_t a, std::uint32_t b) { return search.degree(a) < search.degree(b); };
+  std::vector<char> reached(node_count, 0), queued(node_count, 0);
+  std::vector<std::uint32_t> queue;
+  queue.reserve(node_count);
   std::vector<int> new_index(node_count, -1);
-  for (std::size_t k = 0; k < node_count; ++k) new_index[old_of_new[k]] = static_cast<int>(k);
+  std::size_t numbered = 0;
+  for (std::size_t smallest = 0; smallest < node_count; ++smallest) {
+    if (reached[smallest]) continue;
+    int eccentricity = 0;
+    const std::uint32_t far = search.farthest_least_degree(std::uint32_t(smallest), eccentricity);
+    for (const std::uint32_t v : search.found()) reached[v] = 1;
+    const std::uint32_t first = pseudo_peripheral_node(search, far, eccentricity);
+    queue.clear();
+    queue.push_back(first);
+    queued[first] = 1;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::uint32_t v = queue[head];
+      new_index[v] = static_cast<int>(node_count - 1 - numbered++);
+      const std::size_t children = queue.size();
+      for (std::uint32_t e = graph.start[v], end = graph.start[v + 1]; e < end; ++e) {
+        const std::uint32_t w = graph.targets[e];
+        if (!queued[w]) queued[w] = 1, queue.push_back(w);
+      }
+      std::sort(queue.begin() + std::ptrdiff_t(children), queue.end(), by_degree);
+    }
+  }
   return new_index;
 }
 

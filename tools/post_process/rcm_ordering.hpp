@@ -1,4 +1,4 @@
-// Bandwidth reduction: reverse Cuthill-McKee (Boost.Graph) on the node graph of a triangle mesh.
+// Bandwidth reduction: reverse Cuthill-McKee on the node graph of a triangle mesh (Boost.Graph's numbering).
 #pragma once
 
 #include <vector>
@@ -12,7 +12,7 @@ long mesh_bandwidth(const std::vector<Triangle>& triangles);
 
 // The reverse Cuthill-McKee ordering of the node graph of `triangles` on `node_count` nodes:
 // returns new_index[old] (a permutation of 0..node_count-1). Each connected component starts at a
-// pseudo-peripheral node (Boost picks it); isolated nodes keep their relative order at the end.
+// pseudo-peripheral node, as Boost.Graph's cuthill_mckee_ordering numbers them, node for node.
 std::vector<int> rcm_ordering(std::size_t node_count, const std::vector<Triangle>& triangles);
 
 // Renumbers the grid's nodes: node i becomes new_index[i]; triangles and boundary edges follow.

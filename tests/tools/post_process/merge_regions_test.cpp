@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <map>
+#include <random>
 #include <set>
 
 #include "libcommon/error.hpp"
@@ -80,6 +82,42 @@ TEST(MergeRegions, QualityOfTheMergedLatticeIsThatOfItsRightTriangles) {
   EXPECT_NEAR(q.area, 2.0, 1e-12);
 }
 
+// mesh_quality computes the smallest angle exactly only where it can matter: its figures are those
+// of min_angle_deg on every triangle, on random triangles with slivers, needles, exact ties and
+// degenerate ones among them, for warning angles from none to beyond 60 degrees.
+TEST(MergeRegions, QualityFiguresEqualThoseOfEveryAngleComputed) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Grid grid;
+  for (int i = 0; i < 4000; ++i) {
+    const Vec2 a{u(rng), u(rng)}, b{u(rng), u(rng)};
+    Vec2 c{u(rng), u(rng)};
+    if (i % 5 == 1) c = a + (b - a) * 0.5 + Vec2{-(b - a).y, (b - a).x} * (1e-9 * (1 + u(rng)));  // a sliver
+    if (i % 7 == 2) c = a + (b - a) * 1e-8;                                                        // a needle
+    if (i % 11 == 3) c = a + (b - a) * 0.25;                                                       // collinear
+    if (i % 13 == 4) c = a + Vec2{(b - a).x * 0.5 - (b - a).y * std::sqrt(3.0) / 2, (b - a).y * 0.5 + (b - a).x * std::sqrt(3.0) / 2};
+    const int n = int(grid.nodes.size());
+    grid.nodes.insert(grid.nodes.end(), {a, b, c});
+    grid.triangles.push_back({n, n + 1, n + 2});
+    grid.triangle_material.push_back(1);
+    grid.triangle_region.push_back(1);
+  }
+  for (const double warning : {0.0, 1e-6, 10.0, 30.0, 59.9, 75.0}) {
+    const auto q = post_process::mesh_quality(grid, warning);
+    double min_angle = 180;
+    std::size_t worst = 0, below = 0;
+    for (std::size_t i = 0; i < grid.triangles.size(); ++i) {
+      const auto& t = grid.triangles[i];
+      const double angle = min_angle_deg(grid.nodes[t[0]], grid.nodes[t[1]], grid.nodes[t[2]]);
+      if (angle < min_angle) min_angle = angle, worst = i;
+      if (angle < warning) ++below;
+    }
+    EXPECT_EQ(q.min_angle_deg, min_angle) << warning;
+    EXPECT_EQ(q.worst_triangle, worst) << warning;
+    EXPECT_EQ(q.below_warning, below) << warning;
+  }
+}
+
 TEST(MergeRegions, SharedPointWithDifferentCoordinatesIsAnError) {
   auto meshes = two_squares();
   for (std::size_t i = 0; i < meshes[1].nodes.size(); ++i)
@@ -101,6 +139,53 @@ TEST(MergeRegions, ClockwiseTriangleAndBadIndexAreErrors) {
   meshes = two_squares();
   meshes[1].triangles[0][0] = 100000;
   EXPECT_THROW(post_process::merge_region_meshes(meshes, {"a", "b"}), InputError);
+}
+
+// A lone region given up to the merge (its arrays taken, not copied) gives the grid and the
+// errors that a copied one gives: the same nodes, triangles, tags, edges and figures; the same
+// message for a clockwise triangle, an index out of range, a node twice and a repeated point id.
+TEST(MergeRegions, LoneRegionTakenEqualsLoneRegionCopied) {
+  auto lone = [] { return std::vector<RegionMesh>{lattice_region(3, 0, 7, 5, 0.1, 100, true, true)}; };
+  const std::vector<RegionMesh> kept = lone();
+  post_process::MergeStats copied_stats, taken_stats;
+  const Grid copied = post_process::merge_region_meshes(kept, {"lone.json"}, {}, &copied_stats);
+  const Grid taken = post_process::merge_region_meshes(lone(), {"lone.json"}, {}, &taken_stats);
+  ASSERT_EQ(taken.nodes.size(), copied.nodes.size());
+  for (std::size_t i = 0; i < copied.nodes.size(); ++i) EXPECT_TRUE(taken.nodes[i] == copied.nodes[i]) << i;
+  EXPECT_EQ(taken.triangles, copied.triangles);
+  EXPECT_EQ(taken.triangle_material, copied.triangle_material);
+  EXPECT_EQ(taken.triangle_region, copied.triangle_region);
+  ASSERT_EQ(taken.boundary_edges.size(), copied.boundary_edges.size());
+  for (std::size_t e = 0; e < copied.boundary_edges.size(); ++e) {
+    EXPECT_EQ(taken.boundary_edges[e].a, copied.boundary_edges[e].a);
+    EXPECT_EQ(taken.boundary_edges[e].b, copied.boundary_edges[e].b);
+    EXPECT_EQ(taken.boundary_edges[e].group, copied.boundary_edges[e].group);
+  }
+  EXPECT_EQ(taken_stats.input_nodes, copied_stats.input_nodes);
+  EXPECT_EQ(taken_stats.interface_edges, copied_stats.interface_edges);
+
+  auto message = [](auto&& meshes) {
+    try {
+      post_process::merge_region_meshes(std::forward<decltype(meshes)>(meshes), {"lone.json"});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::vector<std::function<void(RegionMesh&)>> faults = {
+      [](RegionMesh& m) { std::swap(m.triangles[3][1], m.triangles[3][2]); },
+      [](RegionMesh& m) { m.triangles[5][2] = 100000; },
+      [](RegionMesh& m) { m.triangles[2][1] = m.triangles[2][0]; },
+      [](RegionMesh& m) { m.boundary_ids[4] = m.boundary_ids[0]; },
+  };
+  for (std::size_t f = 0; f < faults.size(); ++f) {
+    std::vector<RegionMesh> a = lone(), b = lone();
+    faults[f](a[0]);
+    faults[f](b[0]);
+    const std::string expected = message(static_cast<const std::vector<RegionMesh>&>(a));
+    EXPECT_NE(expected, "no error") << f;
+    EXPECT_EQ(message(std::move(b)), expected) << f;
+  }
 }
 
 TEST(MergeRegions, InterfaceNodesWithoutIdsCoalesceByExactCoordinates) {

@@ -112,3 +112,28 @@ TEST(RcmOrdering, NumberingIsBoostsCuthillMcKeeNodeForNode) {
   const std::size_t with_isolated = parts.nodes.size() + 2;
   EXPECT_EQ(post_process::rcm_ordering(with_isolated, parts.triangles), boost_rcm(with_isolated, parts.triangles));
 }
+
+// Ties in every form: wheels whose hubs have more neighbours than std::sort sorts by insertion
+// (16: beyond it the order among equal degrees is introsort's), each inside a ring of quads split
+// by a random diagonal (rim degrees 4 to 6), numbered at random. The numbering is still Boost's,
+// node for node.
+TEST(RcmOrdering, NumberingIsBoostsOnWheelsWithManyTiedNeighbours) {
+  std::mt19937 rng(2024);
+  for (const int spokes : {5, 17, 40, 97}) {
+    // node 0 the hub, 1..spokes the inner rim, spokes+1..2*spokes the outer rim
+    std::vector<Triangle> triangles;
+    for (int i = 0; i < spokes; ++i) {
+      const int a = 1 + i, b = 1 + (i + 1) % spokes, c = a + spokes, d = b + spokes;
+      triangles.push_back({0, a, b});
+      if (rng() % 2) triangles.push_back({a, c, d}), triangles.push_back({a, d, b});
+      else triangles.push_back({a, c, b}), triangles.push_back({b, c, d});
+    }
+    const std::size_t nodes = std::size_t(2 * spokes + 1);
+    std::vector<int> perm(nodes);
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    for (auto& t : triangles)
+      for (int& v : t) v = perm[std::size_t(v)];
+    EXPECT_EQ(post_process::rcm_ordering(nodes, triangles), boost_rcm(nodes, triangles)) << spokes << " spokes";
+  }
+}
