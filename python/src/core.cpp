@@ -11,6 +11,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -320,10 +326,28 @@ void write_density(const std::string& path, py::array_t<double, py::array::c_sty
   if (!error.empty()) throw py::value_error(error);
 }
 
+// glibc's malloc, unless the process has its own settings for it (MALLOC_MMAP_THRESHOLD_,
+// MALLOC_TRIM_THRESHOLD_, a glibc.malloc tunable): blocks up to 32 MB from the heap, and up to 64 MB
+// of freed space kept there for the next call. These are the values glibc's own dynamic threshold
+// reaches once a 32 MB block is freed; set from the start, the stages' big blocks (CGAL's faces and
+// vertices, the deployment's and the grid's arrays) reuse freed pages instead of fresh mmap'd ones,
+// as mesh2d's executable does (docs/decisions.md#python-malloc).
+void tune_malloc() {
+#if defined(__GLIBC__)
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (std::getenv("MALLOC_MMAP_THRESHOLD_") || std::getenv("MALLOC_TRIM_THRESHOLD_") ||
+      (tunables && std::strstr(tunables, "glibc.malloc.")))
+    return;
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "offsetmesh's stages in process (use the offsetmesh package, not this module)";
+  tune_malloc();
   set_log_tool("offsetmesh");
   set_verbosity(Verbosity::quiet);  // warnings still reach stderr, and the report lists them
   m.def("run_mesh", &run_mesh, py::arg("input"), py::arg("work"), py::arg("names"), py::arg("boundary_resolution"),
