@@ -18,8 +18,8 @@ endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
 find_package(pybind11 CONFIG QUIET)
 # Under OFFSETMESH_SANITIZE the module is built only for its sanitizer tests (tests/python/CMakeLists.txt
-# says why they are off by default); the doc test skips docs/python.md's blocks in a build without it.
-option(OFFSETMESH_PYTHON_SANITIZER_TESTS "Under OFFSETMESH_SANITIZE, build the module and run a subset of its tests with libasan preloaded" OFF)
+# lists them; scripts/test-sanitize turns them on); the doc test skips docs/python.md's blocks there.
+option(OFFSETMESH_PYTHON_SANITIZER_TESTS "Under OFFSETMESH_SANITIZE, build the module and run a subset of its tests with libasan preloaded (scripts/test-sanitize turns it on)" OFF)
 set(_python_default OFF)
 if(pybind11_FOUND AND Python3_Development.Module_FOUND AND (NOT OFFSETMESH_SANITIZE OR OFFSETMESH_PYTHON_SANITIZER_TESTS))
   set(_python_default ON)

@@ -1,19 +1,17 @@
 # The Python module's tests (pytest, Debian's python3-pytest), one ctest per file so that ctest -j
 # runs them side by side; the equality checks against the executables in two halves.
-# The sanitizer build (OFFSETMESH_SANITIZE): the module is an ASan/UBSan-instrumented shared object
-# that an uninstrumented python3 loads, which works with libasan and libubsan preloaded (LD_PRELOAD)
-# and leak detection off (the interpreter never frees its own start-up allocations: 205 KB in 217
-# blocks reported at exit of a bare `import numpy`, and every allocation of the module has the
-# interpreter's frames above it, so no suppression can tell the two apart). Checked: python3 with
-# numpy, pytest, meshio and matplotlib imported under scripts/test-sanitize's ASAN_OPTIONS and
-# UBSAN_OPTIONS with detect_leaks=0 appended, no report (gcc 12, Python 3.11). Off by default, so
-# CI's sanitizer run does not build the module: OFFSETMESH_PYTHON_SANITIZER_TESTS=ON registers a
-# small subset (triangulate, errors, the .poly half of the equality checks; the memory-growth bound
-# is meaningless under ASan's quarantine, as the stress tests' bounds are; the install test and the
-# archive half are left out for time), and the doc test skips docs/python.md's blocks there. The
-# whole subset has not been run under ASan yet: the ASan build of the stage libraries the module
-# links (position-independent: no ccache hit from earlier sanitizer builds) got through 33 of its ~95
-# objects in 28 min on the shared 2-core machine at load 13-22 (docs/python.md, "Tests").
+# The sanitizer build (OFFSETMESH_SANITIZE, scripts/test-sanitize turns OFFSETMESH_PYTHON_SANITIZER_TESTS
+# on): the module is an ASan/UBSan-instrumented shared object that an uninstrumented python3 loads,
+# which works with libasan and libubsan preloaded (LD_PRELOAD) and leak detection off (the
+# interpreter never frees its own start-up allocations: 205 KB in 217 blocks reported at exit of a
+# bare `import numpy`, and every allocation of the module has the interpreter's frames above it, so
+# no suppression can tell the two apart). Checked: python3 with numpy, pytest, meshio and
+# matplotlib imported under scripts/test-sanitize's ASAN_OPTIONS and UBSAN_OPTIONS with
+# detect_leaks=0 appended, no report (gcc 12, Python 3.11). Run there: triangulate, errors, both
+# halves of the equality checks and the meshio round trip. Left out there: the memory-growth bound
+# (ASan's quarantine grows resident memory far past it: meaningless there, as the stress tests'
+# bounds are) and the install test (the installed layout, which the sanitizers do not change). Their
+# cost: docs/decisions.md#python-sanitizer-tests. The doc test skips docs/python.md's blocks there.
 if(NOT TARGET offsetmesh_core)
   return()
 endif()
@@ -41,9 +39,11 @@ function(offsetmesh_python_test name file)
   endif()
 endfunction()
 if(OFFSETMESH_SANITIZE)
+  offsetmesh_python_test(python_equal_meshes_archive test_equal_meshes.py OFFSETMESH_CASES=archive)
+  offsetmesh_python_test(python_equal_meshes_poly test_equal_meshes.py OFFSETMESH_CASES=poly)
   offsetmesh_python_test(python_triangulate test_triangulate.py)
   offsetmesh_python_test(python_errors test_errors.py)
-  offsetmesh_python_test(python_equal_meshes_poly test_equal_meshes.py OFFSETMESH_CASES=poly)
+  offsetmesh_python_test(python_meshio test_meshio.py)
   return()
 endif()
 offsetmesh_python_test(python_equal_meshes_poly test_equal_meshes.py OFFSETMESH_CASES=poly)
