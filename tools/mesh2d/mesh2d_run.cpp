@@ -35,11 +35,7 @@ Mesh2dResult mesh_region(const BoundaryFile& boundary, const Mesh2dOptions& opti
   size.max_size = boundary.max_size;
   // Resource guard: about one node per two triangles.
   result.estimated_triangles = estimate_triangle_count(*geometric, size);
-  const double estimated_nodes = 0.5 * result.estimated_triangles;
-  if (estimated_nodes > options.max_nodes)
-    throw InputError(label + ": the size field asks for about " + number_text(estimated_nodes, 3) + " nodes (" +
-                     number_text(result.estimated_triangles, 3) + " triangles), above --max-nodes " +
-                     number_text(options.max_nodes, 3) + "; coarsen the size field or raise --max-nodes");
+  check_node_estimate(label, "the size field", result.estimated_triangles, options.max_nodes);
   result.times.size_field_s = watch.wall_s();
   result.times.size_field_cpu_s = watch.cpu_s();
   log_verbose(label + ": estimated " + number_text(result.estimated_triangles, 3) + " triangles");

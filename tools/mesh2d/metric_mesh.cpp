@@ -26,11 +26,7 @@ Mesh2dResult mesh_region_in_metric(const BoundaryFile& boundary, const Mesh2dOpt
     metric = std::make_unique<MetricField>(*geometric, boundary.max_size);
   }
   result.estimated_triangles = estimate_metric_triangle_count(*geometric, *metric);
-  const double estimated_nodes = 0.5 * result.estimated_triangles;
-  if (!(estimated_nodes <= options.max_nodes))
-    throw InputError(label + ": the metric asks for about " + number_text(estimated_nodes, 3) + " nodes (" +
-                     number_text(result.estimated_triangles, 3) + " triangles), above --max-nodes " +
-                     number_text(options.max_nodes, 3) + "; coarsen the metric or raise --max-nodes");
+  check_node_estimate(label, "the metric", result.estimated_triangles, options.max_nodes);
   result.times.size_field_s = watch.wall_s();
   result.times.size_field_cpu_s = watch.cpu_s();
   log_verbose(label + ": estimated " + number_text(result.estimated_triangles, 3) + " triangles (unit triangles of the metric)");

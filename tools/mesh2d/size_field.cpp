@@ -234,4 +234,15 @@ double estimate_triangle_count(const GeometricSizeField& background, const Blend
   return total;
 }
 
+void check_node_estimate(const std::string& label, const std::string& field, double estimated_triangles, double max_nodes) {
+  const double estimated_nodes = 0.5 * estimated_triangles;
+  if (std::isnan(estimated_nodes))
+    throw InputError(label + ": " + field + " gives no node estimate (not a number): a size that is not a finite "
+                     "positive number somewhere in the region");
+  if (estimated_nodes > max_nodes)
+    throw InputError(label + ": " + field + " asks for about " + number_text(estimated_nodes, 3) + " nodes (" +
+                     number_text(estimated_triangles, 3) + " triangles), above --max-nodes " + number_text(max_nodes, 3) +
+                     "; coarsen " + field + " or raise --max-nodes");
+}
+
 }  // namespace offsetmesh::mesh2d

@@ -107,4 +107,10 @@ std::unique_ptr<P1SizeField> make_graded_density_field(const DensityField& densi
 // sub-triangles, h at their centroids, offset layer 2, i.e. the physics-dominated size).
 double estimate_triangle_count(const GeometricSizeField& background, const BlendedSize& size);
 
+// The resource guard on a region's estimate (about one node per two triangles): InputError naming
+// `label` when the estimated nodes exceed max_nodes, or when the estimate is not a number (a size
+// or metric that is not finite and positive somewhere). `field` names what asks for the nodes ("the
+// size field", "the metric").
+void check_node_estimate(const std::string& label, const std::string& field, double estimated_triangles, double max_nodes);
+
 }  // namespace offsetmesh::mesh2d

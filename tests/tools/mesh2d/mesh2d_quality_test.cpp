@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 
 #include "libcommon/error.hpp"
 #include "tests/support/mesh_conformity.hpp"
@@ -163,6 +164,32 @@ TEST(Mesh2dQuality, MaxNodesGuardRefusesWithTheEstimate) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--max-nodes"), std::string::npos) << e.what();
+  }
+}
+
+// The guard answers a node estimate that is not a number as it answers one above the budget: an
+// error naming the region (the isotropic guard once let a NaN estimate through, the metric's did
+// not), and an estimate above the budget names it, the same words for both modes.
+TEST(Mesh2dQuality, NodeEstimateNotANumberOrAboveTheBudgetIsRefused) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const char* field : {"the size field", "the metric"}) {
+    try {
+      check_node_estimate("region 1 (a)", field, nan, 1e6);
+      FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), std::string("region 1 (a): ") + field +
+                                           " gives no node estimate (not a number): a size that is not a finite positive "
+                                           "number somewhere in the region");
+    }
+    try {
+      check_node_estimate("region 1 (a)", field, 4e6, 1e6);
+      FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), std::string("region 1 (a): ") + field +
+                                           " asks for about 2e+06 nodes (4e+06 triangles), above --max-nodes 1e+06; coarsen " +
+                                           field + " or raise --max-nodes");
+    }
+    EXPECT_NO_THROW(check_node_estimate("region 1 (a)", field, 2e6, 1e6));
   }
 }
 
