@@ -10,9 +10,10 @@
 namespace offsetmesh {
 
 // The size (entries - points, triangles, edges, values - in the bulk arrays of one file) from which
-// `automatic` writes binary: below it (a mesh of up to about 30k triangles), text costs little
-// and stays readable by any JSON tool.
-inline constexpr std::size_t binary_threshold_entries = 100000;
+// `automatic` writes binary: below it (a mesh of up to about 6k triangles), text stays readable by
+// any JSON tool at little cost; above it, reading and writing text is a tenth of an adaptive
+// iteration's time (docs/decisions.md#binary-threshold).
+inline constexpr std::size_t binary_threshold_entries = 20000;
 
 // Encoding::from_environment resolved: the variable's value, or automatic when it is unset or empty.
 Encoding resolve_encoding(Encoding requested);

@@ -120,7 +120,7 @@ int run_tool(int argc, char** argv, const std::string& tool_name, const std::str
   std::string encoding;
   app.add_option("--encoding", encoding,
                  "large arrays of the stage files written: text, binary (raw little-endian blocks) or auto "
-                 "(binary from 100k entries); default $OFFSETMESH_ENCODING, else auto")
+                 "(binary from 20k entries); default $OFFSETMESH_ENCODING, else auto")
       ->check([](const std::string& value) {
         try {
           parse_encoding(value);
