@@ -40,6 +40,15 @@ inline bool is_positive_definite(const Metric& m) {
 // an isotropic mesh of this size meets the metric everywhere.
 inline double shortest_spacing(const Metric& m) { return 1 / std::sqrt(eigenvalues(m).high); }
 
+// The longest edge length the metric asks for (along the eigenvector of the smaller eigenvalue).
+inline double longest_spacing(const Metric& m) { return 1 / std::sqrt(eigenvalues(m).low); }
+
+// The metric of eigenvalues `high` along the unit vector (cos, sin) and `low` across it:
+// high a a^T + low b b^T, b = a turned by 90 degrees.
+inline Metric metric_from_eigen(double high, double low, double cos, double sin) {
+  return {high * cos * cos + low * sin * sin, (high - low) * cos * sin, high * sin * sin + low * cos * cos};
+}
+
 // Metric length of the vector e: sqrt(e^T M e).
 inline double metric_length(const Metric& m, Vec2 e) {
   return std::sqrt(m.m11 * e.x * e.x + 2 * m.m12 * e.x * e.y + m.m22 * e.y * e.y);

@@ -122,7 +122,7 @@ DensityField sample_metric_density() {
   const double l1 = 1e4, l2 = third;  // spacings 0.01 and sqrt(3)
   d.metric = {isotropic_metric(0.1),
               {1e4, 0, 1},
-              {l1 * c * c + l2 * s * s, (l1 - l2) * c * s, l1 * s * s + l2 * c * c},
+              metric_from_eigen(l1, l2, c, s),
               {third, -0.0, 1e10}};
   return d;
 }

@@ -15,11 +15,6 @@ namespace offsetmesh::assess {
 
 namespace {
 
-// A metric from its eigenvalues (high along (cos, sin), low across).
-Metric from_eigen(double high, double low, double cos, double sin) {
-  return {high * cos * cos + low * sin * sin, (high - low) * cos * sin, high * sin * sin + low * cos * cos};
-}
-
 struct Eigen2 {
   double high = 0, low = 0, cos = 1, sin = 0;
 };
@@ -99,7 +94,7 @@ double element_error_density(const HessianEigen& e, const Metric& m) {
 
 Metric scaled_metric(const HessianEigen& e, double c, const HessianSizing& sizing) {
   const NodeField f = node_field(e, c, sizing);
-  return from_eigen(f.mu_high, f.mu_low, e.cos, e.sin);
+  return metric_from_eigen(f.mu_high, f.mu_low, e.cos, e.sin);
 }
 
 std::vector<Metric> hessian_metric(const Grid& grid, const std::vector<Hessian>& hessians, const ZzEstimate& estimate,
@@ -213,7 +208,7 @@ Metric intersect_metrics(const Metric& a, const Metric& b) {
   // A^(-1/2) B A^(-1/2) = R diag(beta) R^T; the intersection is A^(1/2) R diag(max(1, beta)) R^T A^(1/2).
   const Eigen2 ea = symmetric_eigen(a.m11, a.m12, a.m22);
   auto power = [&](double p) {
-    return from_eigen(std::pow(ea.high, p), std::pow(ea.low, p), ea.cos, ea.sin);
+    return metric_from_eigen(std::pow(ea.high, p), std::pow(ea.low, p), ea.cos, ea.sin);
   };
   const Metric s = power(-0.5), r = power(0.5);
   auto product = [](const Metric& x, const Metric& y, const Metric& z) {
@@ -225,11 +220,10 @@ Metric intersect_metrics(const Metric& a, const Metric& b) {
   };
   const Metric c = product(s, b, s);
   const Eigen2 ec = symmetric_eigen(c.m11, c.m12, c.m22);
-  const Metric d = from_eigen(std::max(1.0, ec.high), std::max(1.0, ec.low), ec.cos, ec.sin);
+  const Metric d = metric_from_eigen(std::max(1.0, ec.high), std::max(1.0, ec.low), ec.cos, ec.sin);
   return product(r, d, r);
 }
 
-double longest_spacing(const Metric& m) { return 1 / std::sqrt(eigenvalues(m).low); }
 
 void limit_metric_gradation(const Grid& grid, std::vector<Metric>& metric, double gradation) {
   if (gradation <= 0 || metric.empty()) return;
@@ -263,7 +257,7 @@ void limit_metric_gradation(const Grid& grid, std::vector<Metric>& metric, doubl
       const int j = neighbour[k];
       const double d = gradation * distance(grid.nodes[i], grid.nodes[j]);
       const double g1 = h1 + d, g2 = h2 + d;
-      const Metric grown = from_eigen(1 / (g1 * g1), 1 / (g2 * g2), e.cos, e.sin);
+      const Metric grown = metric_from_eigen(1 / (g1 * g1), 1 / (g2 * g2), e.cos, e.sin);
       const Metric& old = metric[j];
       const Metric next = intersect_metrics(old, grown);
       if (determinant(next) > determinant(old) * (1 + 1e-9)) {

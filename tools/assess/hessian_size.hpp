@@ -66,9 +66,6 @@ std::vector<Metric> hessian_metric(const Grid& grid, const std::vector<Hessian>&
 // reduction); isotropic metrics give the smaller size.
 Metric intersect_metrics(const Metric& a, const Metric& b);
 
-// The longest spacing a metric asks for, 1 / sqrt(lambda_min).
-double longest_spacing(const Metric& m);
-
 // Gradation of a metric field along the grid's edges, with the scalar rule's meaning: from node i
 // to a neighbour j at distance d, each spacing of M_i (along its eigenvectors) grows to h_k + s d,
 // and M_j becomes its intersection with that grown metric. For isotropic metrics this is exactly

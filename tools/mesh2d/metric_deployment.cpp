@@ -35,7 +35,6 @@ constexpr int samples_per_side = 48;
 constexpr double max_cells = 4.0e6;
 constexpr double max_cells_per_side = 16384;
 
-double longest_spacing(const Metric& m) { return 1 / std::sqrt(eigenvalues(m).low); }
 
 // The metric's isotropic view (its shortest spacing), for the units that take a scalar size.
 class ShortestSpacing : public SizeField {
