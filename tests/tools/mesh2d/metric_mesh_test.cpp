@@ -37,9 +37,7 @@ MetricFunction band_metric(double angle_deg) {
   return [across](Vec2 p) {
     const double s = std::fabs(dot(p - Vec2{0.5, 0.5}, across));
     const double h_across = 0.002 + (0.1 - 0.002) * std::min(1.0, s / 0.25), h_along = 0.05;
-    const double l1 = 1 / (h_across * h_across), l2 = 1 / (h_along * h_along);
-    const double c = across.x, d = across.y;  // M = l1 a a^T + l2 b b^T, b = a rotated by 90 deg
-    return Metric{l1 * c * c + l2 * d * d, (l1 - l2) * c * d, l1 * d * d + l2 * c * c};
+    return metric_from_eigen(1 / (h_across * h_across), 1 / (h_along * h_along), across.x, across.y);
   };
 }
 
@@ -94,10 +92,24 @@ MetricFunction front_metric() {
     const double s = dot(p, across) - 0.7, t = std::tanh(50 * s);
     const double second = std::fabs(2 * 2500 * t * (1 - t * t));
     const double h_across = std::clamp(std::sqrt(0.02 / std::max(second, 1e-12)), 0.003, 0.1), h_along = 0.1;
-    const double l1 = 1 / (h_across * h_across), l2 = 1 / (h_along * h_along);
-    const double c = across.x, d = across.y;
-    return Metric{l1 * c * c + l2 * d * d, (l1 - l2) * c * d, l1 * d * d + l2 * c * c};
+    return metric_from_eigen(1 / (h_across * h_across), 1 / (h_along * h_along), across.x, across.y);
   };
+}
+
+// mesh2d on `boundary` in `mode`, sized by `density` (its metric, or in the isotropic mode its
+// shortest spacing).
+Mesh2dResult mesh_with_density(const BoundaryFile& boundary, const DensityField& density, MetricMode mode) {
+  Mesh2dOptions options;
+  options.metric = mode;
+  return mesh_region(boundary, options, &density);
+}
+
+// The mesh conforms to the boundary; returns the check's report.
+offsetmesh::test::ConformityReport expect_conforming(const Mesh2dResult& r, const BoundaryFile& boundary) {
+  const offsetmesh::test::ConformityReport c =
+      offsetmesh::test::check_conformity(r.mesh.nodes, r.mesh.triangles, offsetmesh::test::segments_of(boundary));
+  EXPECT_TRUE(c.ok()) << offsetmesh::test::summary(c);
+  return c;
 }
 
 // The flips in the metric end by themselves: no pass stopped at the cap, and a few flips per
@@ -117,16 +129,11 @@ Outcome mesh_both(double angle_deg) {
   const MetricFunction metric = band_metric(angle_deg);
   const DensityField density = sampled_density(metric, 400, 40);
   const BoundaryFile boundary = square_in_metric(metric);
-  Mesh2dOptions options;
-  options.metric = MetricMode::anisotropic;
   Outcome o;
-  o.aniso = mesh_region(boundary, options, &density);
+  o.aniso = mesh_with_density(boundary, density, MetricMode::anisotropic);
   // The isotropic mesh of the same file: its isotropic view, h = the shortest spacing.
-  options.metric = MetricMode::isotropic;
-  o.iso = mesh_region(boundary, options, &density);
-  const offsetmesh::test::ConformityReport r = offsetmesh::test::check_conformity(o.aniso.mesh.nodes, o.aniso.mesh.triangles, offsetmesh::test::segments_of(boundary));
-  EXPECT_TRUE(r.ok()) << offsetmesh::test::summary(r);
-  EXPECT_NEAR(r.mesh_area, 1.0, 1e-9);
+  o.iso = mesh_with_density(boundary, density, MetricMode::isotropic);
+  EXPECT_NEAR(expect_conforming(o.aniso, boundary).mesh_area, 1.0, 1e-9);
   return o;
 }
 
@@ -153,11 +160,8 @@ TEST(MetricMesh, FlipsSettleOnASteepFrontMetric) {
   const MetricFunction metric = front_metric();
   const DensityField density = sampled_density(metric, 200, 200);
   const BoundaryFile boundary = square_in_metric(metric);
-  Mesh2dOptions options;
-  options.metric = MetricMode::anisotropic;
-  const Mesh2dResult r = mesh_region(boundary, options, &density);
-  const offsetmesh::test::ConformityReport c = offsetmesh::test::check_conformity(r.mesh.nodes, r.mesh.triangles, offsetmesh::test::segments_of(boundary));
-  EXPECT_TRUE(c.ok()) << offsetmesh::test::summary(c);
+  const Mesh2dResult r = mesh_with_density(boundary, density, MetricMode::anisotropic);
+  expect_conforming(r, boundary);
   expect_flips_settle(r);
   EXPECT_GE(r.metric_quality.mean_radius_ratio, 0.9) << r.metric_quality.summary();
   EXPECT_GT(r.metric_quality.min_quality, 0.2) << r.metric_quality.summary();
@@ -200,11 +204,8 @@ TEST(MetricMesh, ScalarDensityIsTheIsotropicMetric) {
   DensityField density = sampled_density(metric, 4, 4);
   density.metric.clear();
   const BoundaryFile boundary = square_in_metric(metric);
-  Mesh2dOptions options;
-  options.metric = MetricMode::anisotropic;
-  const Mesh2dResult r = mesh_region(boundary, options, &density);
-  const offsetmesh::test::ConformityReport c = offsetmesh::test::check_conformity(r.mesh.nodes, r.mesh.triangles, offsetmesh::test::segments_of(boundary));
-  EXPECT_TRUE(c.ok()) << offsetmesh::test::summary(c);
+  const Mesh2dResult r = mesh_with_density(boundary, density, MetricMode::anisotropic);
+  expect_conforming(r, boundary);
   EXPECT_GE(r.metric_quality.mean_radius_ratio, 0.9) << r.metric_quality.summary();
   EXPECT_NEAR(r.metric_quality.mean_edge_length, 1.0, 0.15) << r.metric_quality.summary();
 }
@@ -213,10 +214,8 @@ TEST(MetricMesh, MetricAskingForATrillionNodesIsRefusedByTheGuard) {
   const MetricFunction metric = [](Vec2) { return Metric{1e12, 0, 1e12}; };  // h = 1e-6
   const DensityField density = sampled_density(metric, 2, 2);
   const BoundaryFile boundary = test::square_region(0.1);
-  Mesh2dOptions options;
-  options.metric = MetricMode::anisotropic;
   try {
-    mesh_region(boundary, options, &density);
+    mesh_with_density(boundary, density, MetricMode::anisotropic);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--max-nodes"), std::string::npos) << e.what();
