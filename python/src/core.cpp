@@ -63,9 +63,16 @@ struct MeshOutcome {
   post_process::PostProcessResult post;
   double h0 = 0;
   std::size_t region_count = 0;
-  // Wall and process CPU seconds per stage.
-  double seconds_data_input = 0, seconds_pre_process = 0, seconds_mesh2d = 0, seconds_post_process = 0;
-  double cpu_data_input = 0, cpu_pre_process = 0, cpu_mesh2d = 0, cpu_post_process = 0;
+  // Wall and process CPU seconds per stage, in the order the stages ran.
+  struct StageTime {
+    const char* stage;
+    double wall_s, cpu_s;
+  };
+  std::vector<StageTime> times;
+  void timed(const char* stage, Stopwatch& t) {
+    times.push_back({stage, t.wall_s(), t.cpu_s()});
+    t.restart();
+  }
 };
 
 // The stages as scripts/adapt runs them for one geometry-only iteration (data_input, pre_process
@@ -89,14 +96,12 @@ MeshOutcome run_stages(const MeshRequest& request) {
     di.density_interior_nodes = std::move(nodes.interior);
   }
   data_input::DataInputResult input = data_input::run_data_input(di);
-  out.seconds_data_input = t.wall_s(), out.cpu_data_input = t.cpu_s();
+  out.timed("data_input", t);
 
-  t.restart();
   out.h0 = input.geometry.h0;
   pre_process::RegionSplit split = pre_process::split_regions(input.geometry, geometry_path, &input.system, system_path);
-  out.seconds_pre_process = t.wall_s(), out.cpu_pre_process = t.cpu_s();
+  out.timed("pre_process", t);
 
-  t.restart();
   out.region_count = split.index.regions.size();
   mesh2d::Mesh2dOptions m;
   m.deployment.placement = request.placement == "paper" ? mesh2d::Placement::paper : mesh2d::Placement::staggered;
@@ -119,15 +124,14 @@ MeshOutcome run_stages(const MeshRequest& request) {
   }
   split.regions.clear();
   split.regions.shrink_to_fit();
-  out.seconds_mesh2d = t.wall_s(), out.cpu_mesh2d = t.cpu_s();
+  out.timed("mesh2d", t);
 
-  t.restart();
   post_process::PostProcessOptions pp;
   pp.index_path = index_path;
   pp.system_path = system_path;
   pp.write_picture = false;
   out.post = post_process::build_grid(split.index, std::move(meshes), std::move(sources), &input.system, pp);
-  out.seconds_post_process = t.wall_s(), out.cpu_post_process = t.cpu_s();
+  out.timed("post_process", t);
   return out;
 }
 
@@ -285,17 +289,9 @@ py::dict run_mesh(const std::string& input, const std::string& work, const std::
   py::list warnings;
   for (const auto& w : o->post.warnings) warnings.append(renamed(w, request));
   report["warnings"] = warnings;
-  py::dict seconds;
-  seconds["data_input"] = o->seconds_data_input;
-  seconds["pre_process"] = o->seconds_pre_process;
-  seconds["mesh2d"] = o->seconds_mesh2d;
-  seconds["post_process"] = o->seconds_post_process;
+  py::dict seconds, cpu;
+  for (const MeshOutcome::StageTime& s : o->times) seconds[s.stage] = s.wall_s, cpu[s.stage] = s.cpu_s;
   report["seconds"] = seconds;
-  py::dict cpu;
-  cpu["data_input"] = o->cpu_data_input;
-  cpu["pre_process"] = o->cpu_pre_process;
-  cpu["mesh2d"] = o->cpu_mesh2d;
-  cpu["post_process"] = o->cpu_post_process;
   report["cpu_seconds"] = cpu;
   r["report"] = report;
   return r;
